@@ -1,0 +1,480 @@
+"""Configuration: frozen dataclasses, the defaults with their sources, TOML and --set loading.
+
+Every physical default lives here, next to where it comes from. Values are SI; units are
+in field names. A value of ``None`` for a muscle parameter means "derived from the tissue
+properties and the segment geometry" (see :mod:`octomj.params`); a float sets it for every
+segment; a list of ``n_segments`` floats sets it per segment (base first).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+import tomllib
+import typing
+from dataclasses import dataclass, field, fields, is_dataclass, replace
+from pathlib import Path
+from typing import Any
+
+
+class ConfigError(ValueError):
+    """Bad configuration input; ``str()`` is one line naming key, value and what is allowed."""
+
+    def __init__(self, key: str, value: Any, allowed: str):
+        self.key, self.value, self.allowed = key, value, allowed
+        super().__init__(f"invalid configuration: {key} = {value!r}: {allowed}")
+
+
+def _f(default, *, gt=None, ge=None, le=None, lt=None, choices=None, length=None, doc=""):
+    """A dataclass field with its validation bounds attached as metadata."""
+    meta = dict(gt=gt, ge=ge, le=le, lt=lt, choices=choices, length=length, doc=doc)
+    if isinstance(default, (list, tuple)):
+        return field(default=tuple(default), metadata=meta)
+    return field(default=default, metadata=meta)
+
+
+PerSegment = float | tuple[float, ...] | None
+
+
+@dataclass(frozen=True)
+class ArmConfig:
+    """Geometry of one arm: a tapered chain of truncated cones (paper Fig. 2)."""
+
+    # Paper §8: 20 segments "provide satisfactory precision" at reasonable cost.
+    n_segments: int = _f(20, ge=1, le=200)
+    # 0.2-0.3 m: COOMM / PyElastica octopus arm 0.2 m, gym-softrobot 0.25 m.
+    length_m: float = _f(0.25, gt=0.0, le=10.0)
+    # 12 mm at the base tapering to ~2 mm (PyElastica 12 -> 1.2 mm; gym-softrobot 13 -> 4.2 mm).
+    base_radius_m: float = _f(0.012, gt=0.0, le=1.0)
+    tip_radius_m: float = _f(0.002, gt=0.0, le=1.0)
+
+
+@dataclass(frozen=True)
+class TissueConfig:
+    """Passive arm tissue, from which default muscle stiffness, damping and mass derive."""
+
+    # 1044-1050 kg/m^3 (SophT octopus swimming case: 1044).
+    density_kg_m3: float = _f(1044.0, gt=0.0, le=1e5)
+    # E ~ 1e4-1e5 Pa; PyElastica octopus cases use 1e4-5e4 Pa.
+    youngs_modulus_pa: float = _f(3.0e4, gt=0.0, le=1e10)
+    # Kelvin-Voigt time constant: damping = stiffness * damping_time_s.
+    damping_time_s: float = _f(0.02, ge=0.0, le=10.0)
+
+
+@dataclass(frozen=True)
+class PistonConfig:
+    """One piston/cylinder family of Eqs. 7, 11 and 15: M (mass), C_v (damping), K_s (stiffness),
+    L_o / h_o / R_o (rest length). ``None`` derives the value from tissue and geometry."""
+
+    mass_kg: PerSegment = _f(None, gt=0.0)
+    damping_n_s_per_m: PerSegment = _f(None, ge=0.0)
+    stiffness_n_per_m: PerSegment = _f(None, ge=0.0)
+    rest_length_m: PerSegment = _f(None, gt=0.0)
+
+
+@dataclass(frozen=True)
+class ActuatedPistonConfig(PistonConfig):
+    """A muscle: a piston plus a contractile force. Full activation (ctrl = 1) pulls with
+    ``max_stress_pa`` over the muscle's share of the cross-section (see params.py)."""
+
+    # Fast cephalopod muscle reaches ~1e5-3e5 Pa (Kier & Curtin 2002); the default is set so
+    # that full activation of all four muscles shortens an arm by about a third.
+    max_stress_pa: float = _f(2.5e4, gt=0.0, le=1e8)
+    # First-order activation dynamics; 0 means force follows the command instantly.
+    activation_time_s: float = _f(0.0, ge=0.0, le=10.0)
+
+
+@dataclass(frozen=True)
+class MusclesConfig:
+    longitudinal: ActuatedPistonConfig = field(default_factory=ActuatedPistonConfig)
+    strut: PistonConfig = field(default_factory=PistonConfig)
+    radial: ActuatedPistonConfig = field(
+        default_factory=lambda: ActuatedPistonConfig(max_stress_pa=4.5e4)
+    )
+    # Range of the universal joint per segment (rad), a guard against folding through itself.
+    bend_limit_rad: float = _f(1.2, gt=0.0, le=math.pi)
+    # Strut length and platform radius limits, as fractions of their nominal values.
+    strut_range: tuple[float, ...] = _f((0.3, 2.5), length=2, gt=0.0)
+    radius_range: tuple[float, ...] = _f((0.4, 2.0), length=2, gt=0.0)
+
+
+@dataclass(frozen=True)
+class BodyConfig:
+    """The central body of Eqs. 26-27 (mantle and head as one rigid body)."""
+
+    # A 0.25 m arm on a body of ~4 cm radius, neutrally dense like the arms.
+    radius_m: float = _f(0.04, gt=0.0, le=10.0)
+    density_kg_m3: float = _f(1044.0, gt=0.0, le=1e5)
+    # None: a solid sphere of the radius and density above.
+    mass_kg: float | None = _f(None, gt=0.0)
+    inertia_kg_m2: float | None = _f(None, gt=0.0)
+    # C_b of Eq. 26; Eq. 27 has no angular term, a small one keeps spin bounded.
+    linear_damping_n_s_per_m: float = _f(0.05, ge=0.0, le=1e6)
+    angular_damping_n_m_s: float = _f(1e-3, ge=0.0, le=1e6)
+    # Start height of the body centre above the floor.
+    height_m: float = _f(0.3, ge=0.0, le=100.0)
+
+
+@dataclass(frozen=True)
+class ArmsConfig:
+    """Placement of arm m on the body: yaw psi_m about z_c, pitch phi_m from the x_c-y_c plane
+    (Fig. 8, Eq. 28). Negative pitch points the arm downwards."""
+
+    yaw_deg: tuple[float, ...] = _f(tuple(22.5 + 45.0 * k for k in range(8)), length=8)
+    pitch_deg: tuple[float, ...] = _f((-20.0,) * 8, length=8, ge=-90.0, le=90.0)
+
+
+@dataclass(frozen=True)
+class SingleArmConfig:
+    """A single arm on a fixed base (paper Figs. 10-13)."""
+
+    base_pos_m: tuple[float, ...] = _f((0.0, 0.0, 0.3), length=3)
+    yaw_deg: float = _f(0.0, ge=-360.0, le=360.0)
+    pitch_deg: float = _f(0.0, ge=-90.0, le=90.0)
+
+
+@dataclass(frozen=True)
+class WaterConfig:
+    # Sea water 1022 kg/m^3 (SophT octopus swimming case).
+    density_kg_m3: float = _f(1022.0, ge=0.0, le=1e5)
+    # Uniform water current (m/s) in the world frame.
+    current_m_s: tuple[float, ...] = _f((0.0, 0.0, 0.0), length=3)
+
+
+@dataclass(frozen=True)
+class HydrodynamicsConfig:
+    """Drag and lift of Eq. 24 with cross-flow coefficients for a cylinder at incidence theta:
+    C_d = C_f + C_d90 sin^3(theta), C_l = C_d90 sin^2(theta) cos(theta)."""
+
+    enabled: bool = True
+    # Cross-flow drag of a circular cylinder, C_d90 ~ 1.1-1.2 at the arm's Reynolds numbers.
+    cd90: float = _f(1.2, ge=0.0, le=100.0)
+    # Skin friction; with C_d90 this gives perpendicular/tangential drag ~ 50:1 in force per
+    # unit speed^2 along the arm (Yekutieli et al. 2005 use ~ 50x).
+    cf: float = _f(0.024, ge=0.0, le=100.0)
+    # Optional tables C_d(theta), C_l(theta) (theta in degrees, 0..90, increasing); when given
+    # they replace the cross-flow formulas.
+    table_theta_deg: tuple[float, ...] = _f(())
+    table_cd: tuple[float, ...] = _f(())
+    table_cl: tuple[float, ...] = _f(())
+
+
+@dataclass(frozen=True)
+class BuoyancyConfig:
+    """Eqs. 22-23: buoyancy of every segment from its current volume, body and objects."""
+
+    enabled: bool = True
+
+
+@dataclass(frozen=True)
+class VolumeConfig:
+    """The isovolumetric constraint (Eqs. 18-20).
+
+    ``penalty`` is the paper's form: forces on the strut (the four longitudinal muscles
+    together) and on the radial muscles proportional to the volume error, here with a
+    conservative bulk term (bulk_modulus_pa) plus the paper's activation-scaled gains K_l
+    and K_r. ``constraint`` expresses constant volume through MuJoCo's constraint solver.
+    ``off`` leaves volume free."""
+
+    mode: str = _f("penalty", choices=("penalty", "constraint", "both", "off"))
+    bulk_modulus_pa: float = _f(1.0e6, ge=0.0, le=1e12)
+    k_l: float = _f(1.0, ge=0.0, le=1e9)
+    k_r: float = _f(1.0, ge=0.0, le=1e9)
+    # Time constant of the soft volume constraint (solref[0]); 0 = twice the time step.
+    constraint_timeconst_s: float = _f(0.0, ge=0.0, le=1.0)
+
+
+@dataclass(frozen=True)
+class SuckersConfig:
+    """Eq. 25: sucker-object spring-damper, here as run-time weld equalities."""
+
+    enabled: bool = True
+    # A_d: activation distance between sucker and object surface.
+    activation_distance_m: float = _f(0.01, gt=0.0, le=10.0)
+    # K_c: control gain; 0 releases every sucker.
+    gain: float = _f(1.0, ge=0.0, le=1e6)
+    # K_s, C_s of the sucker and K_o, C_o of the default object (series combination).
+    stiffness_n_per_m: float = _f(500.0, gt=0.0, le=1e9)
+    damping_n_s_per_m: float = _f(5.0, gt=0.0, le=1e9)
+    object_stiffness_n_per_m: float = _f(500.0, gt=0.0, le=1e9)
+    object_damping_n_s_per_m: float = _f(5.0, gt=0.0, le=1e9)
+    # s_j: sucker height above the ventral skin, as a fraction of the local radius.
+    height_fraction: float = _f(0.25, ge=0.0, le=1.0)
+
+
+@dataclass(frozen=True)
+class SimConfig:
+    integrator: str = _f("implicitfast", choices=("euler", "implicit", "implicitfast", "rk4"))
+    timestep_s: float = _f(0.001, gt=0.0, le=0.1)
+    # Spatial tendons follow Eq. 4 exactly; fixed tendons linearise it (faster, see docs).
+    tendon_model: str = _f("spatial", choices=("spatial", "fixed"))
+
+
+@dataclass(frozen=True)
+class Config:
+    """The whole robot, its environment and the simulation options."""
+
+    # "octopus": eight arms on a free body; "arm": one arm on a fixed base.
+    robot: str = _f("octopus", choices=("octopus", "arm"))
+    # Magnitude of gravity along -z (m/s^2).
+    gravity: float = _f(9.81, ge=0.0, le=1000.0)
+    arm: ArmConfig = field(default_factory=ArmConfig)
+    tissue: TissueConfig = field(default_factory=TissueConfig)
+    muscles: MusclesConfig = field(default_factory=MusclesConfig)
+    body: BodyConfig = field(default_factory=BodyConfig)
+    arms: ArmsConfig = field(default_factory=ArmsConfig)
+    single_arm: SingleArmConfig = field(default_factory=SingleArmConfig)
+    water: WaterConfig = field(default_factory=WaterConfig)
+    hydrodynamics: HydrodynamicsConfig = field(default_factory=HydrodynamicsConfig)
+    buoyancy: BuoyancyConfig = field(default_factory=BuoyancyConfig)
+    volume: VolumeConfig = field(default_factory=VolumeConfig)
+    suckers: SuckersConfig = field(default_factory=SuckersConfig)
+    sim: SimConfig = field(default_factory=SimConfig)
+
+    @property
+    def n_arms(self) -> int:
+        return 8 if self.robot == "octopus" else 1
+
+
+# ----------------------------------------------------------------------------- loading
+
+
+def _type_name(tp) -> str:
+    return getattr(tp, "__name__", str(tp))
+
+
+def _bounds_text(meta) -> str:
+    parts = []
+    for key, sym in (("gt", ">"), ("ge", ">="), ("lt", "<"), ("le", "<=")):
+        if meta.get(key) is not None:
+            parts.append(f"{sym} {meta[key]:g}")
+    return " and ".join(parts)
+
+
+def _check_number(key, value, meta, integer=False):
+    if isinstance(value, bool) or not isinstance(value, (int, float)):
+        kind = "an integer" if integer else "a number"
+        raise ConfigError(key, value, f"expected {kind}" + _suffix(meta))
+    if integer and not isinstance(value, int):
+        if isinstance(value, float) and value.is_integer():
+            value = int(value)
+        else:
+            raise ConfigError(key, value, "expected an integer" + _suffix(meta))
+    if not math.isfinite(value):
+        raise ConfigError(key, value, "expected a finite number" + _suffix(meta))
+    lo_ok = (meta.get("gt") is None or value > meta["gt"]) and (
+        meta.get("ge") is None or value >= meta["ge"]
+    )
+    hi_ok = (meta.get("lt") is None or value < meta["lt"]) and (
+        meta.get("le") is None or value <= meta["le"]
+    )
+    if not (lo_ok and hi_ok):
+        kind = "an integer" if integer else "a number"
+        raise ConfigError(key, value, f"expected {kind} {_bounds_text(meta)}")
+    return int(value) if integer else float(value)
+
+
+def _suffix(meta) -> str:
+    b = _bounds_text(meta)
+    return f" {b}" if b else ""
+
+
+def _check_value(key: str, value: Any, tp, meta) -> Any:
+    origin = typing.get_origin(tp)
+    args = typing.get_args(tp)
+    if tp is bool:
+        if not isinstance(value, bool):
+            raise ConfigError(key, value, "expected true or false")
+        return value
+    if tp is int:
+        return _check_number(key, value, meta, integer=True)
+    if tp is float:
+        return _check_number(key, value, meta)
+    if tp is str:
+        choices = meta.get("choices")
+        if not isinstance(value, str) or (choices and value not in choices):
+            allowed = "one of " + ", ".join(map(repr, choices)) if choices else "a string"
+            raise ConfigError(key, value, f"expected {allowed}")
+        return value
+    if origin is tuple:
+        if not isinstance(value, (list, tuple)):
+            raise ConfigError(key, value, "expected a list of numbers")
+        n = meta.get("length")
+        if n is not None and len(value) != n:
+            raise ConfigError(key, value, f"expected a list of {n} numbers")
+        return tuple(_check_number(f"{key}[{i}]", v, meta) for i, v in enumerate(value))
+    if origin in (typing.Union, getattr(__import__("types"), "UnionType", None)):
+        if value is None and type(None) in args:
+            return None
+        # PerSegment: float or list of floats; float | None
+        if isinstance(value, (list, tuple)) and any(typing.get_origin(a) is tuple for a in args):
+            return tuple(_check_number(f"{key}[{i}]", v, meta) for i, v in enumerate(value))
+        if isinstance(value, str) and value.lower() in ("none", "auto", "derived"):
+            if type(None) in args:
+                return None
+        if float in args:
+            if isinstance(value, (list, tuple)):
+                raise ConfigError(key, value, "expected a number" + _suffix(meta))
+            return _check_number(key, value, meta)
+    raise ConfigError(key, value, f"expected {_type_name(tp)}")
+
+
+def _build(cls, data: dict, prefix: str = ""):
+    if not isinstance(data, dict):
+        raise ConfigError(prefix.rstrip(".") or "<root>", data, "expected a table")
+    hints = typing.get_type_hints(cls)
+    known = {f.name: f for f in fields(cls)}
+    for key in data:
+        if key not in known:
+            allowed = ", ".join(sorted(known))
+            raise ConfigError(prefix + key, data[key], f"unknown key; allowed here: {allowed}")
+    kwargs = {}
+    for name, f in known.items():
+        tp = hints[name]
+        key = prefix + name
+        if is_dataclass(tp):
+            sub = data.get(name, {})
+            base = f.default_factory() if f.default_factory is not dataclasses.MISSING else tp()
+            kwargs[name] = _merge(base, sub, key + ".")
+        elif name in data:
+            kwargs[name] = _check_value(key, data[name], tp, f.metadata)
+    return cls(**kwargs)
+
+
+def _merge(base, data: dict, prefix: str):
+    """``base`` with the entries of ``data`` (a nested dict) applied and validated."""
+    if not isinstance(data, dict):
+        raise ConfigError(prefix.rstrip("."), data, "expected a table")
+    hints = typing.get_type_hints(type(base))
+    known = {f.name: f for f in fields(base)}
+    changes = {}
+    for key, value in data.items():
+        if key not in known:
+            allowed = ", ".join(sorted(known))
+            raise ConfigError(prefix + key, value, f"unknown key; allowed here: {allowed}")
+        tp = hints[key]
+        if is_dataclass(tp):
+            changes[key] = _merge(getattr(base, key), value, prefix + key + ".")
+        else:
+            changes[key] = _check_value(prefix + key, value, tp, known[key].metadata)
+    return replace(base, **changes) if changes else base
+
+
+def _parse_literal(key: str, text: str) -> Any:
+    """A --set value: a TOML literal (number, bool, string, list) or a bare word."""
+    try:
+        return tomllib.loads(f"v = {text}")["v"]
+    except tomllib.TOMLDecodeError:
+        if text.strip() and all(c not in text for c in "[]{}=\"'"):
+            return text.strip()
+        raise ConfigError(key, text, "expected a TOML value (number, true/false, string or list)")
+
+
+def parse_overrides(items: list[str] | tuple[str, ...]) -> dict:
+    """``["a.b=1", "c=x"]`` -> nested dict ``{"a": {"b": 1}, "c": "x"}``."""
+    out: dict = {}
+    for item in items:
+        if "=" not in item:
+            raise ConfigError(item, item, "expected KEY=VALUE, e.g. arm.n_segments=12")
+        key, text = item.split("=", 1)
+        key = key.strip()
+        if not key or any(not part for part in key.split(".")):
+            raise ConfigError(key, text, "expected a dotted key, e.g. hydrodynamics.enabled")
+        node = out
+        parts = key.split(".")
+        for part in parts[:-1]:
+            node = node.setdefault(part, {})
+            if not isinstance(node, dict):
+                raise ConfigError(key, text, "conflicts with an earlier --set of its parent")
+        node[parts[-1]] = _parse_literal(key, text)
+    return out
+
+
+def deep_update(base: dict, extra: dict) -> dict:
+    out = dict(base)
+    for k, v in extra.items():
+        if isinstance(v, dict) and isinstance(out.get(k), dict):
+            out[k] = deep_update(out[k], v)
+        else:
+            out[k] = v
+    return out
+
+
+def read_toml(path: str | Path) -> dict:
+    path = Path(path)
+    try:
+        text = path.read_text()
+    except OSError as exc:
+        raise ConfigError("--config", str(path), f"cannot read file ({exc.strerror})") from None
+    try:
+        return tomllib.loads(text)
+    except tomllib.TOMLDecodeError as exc:
+        raise ConfigError(str(path), "<file>", f"malformed TOML: {exc}") from None
+
+
+def from_dict(data: dict, base: Config | None = None) -> Config:
+    """A validated Config from a nested dict (as read from TOML)."""
+    cfg = _merge(base or Config(), data, "")
+    validate(cfg)
+    return cfg
+
+
+def load_config(path: str | Path | None = None, overrides=()) -> Config:
+    """Config from an optional TOML file, then dotted ``KEY=VALUE`` overrides."""
+    data = read_toml(path) if path else {}
+    data = deep_update(data, parse_overrides(list(overrides)))
+    return from_dict(data)
+
+
+def validate(cfg: Config) -> None:
+    """Cross-field checks that single-field bounds cannot express."""
+    n = cfg.arm.n_segments
+    if cfg.arm.tip_radius_m > cfg.arm.base_radius_m:
+        raise ConfigError(
+            "arm.tip_radius_m", cfg.arm.tip_radius_m,
+            f"expected at most arm.base_radius_m ({cfg.arm.base_radius_m:g})",
+        )
+    for group in ("longitudinal", "strut", "radial"):
+        piston = getattr(cfg.muscles, group)
+        for f in fields(PistonConfig):
+            value = getattr(piston, f.name)
+            if isinstance(value, tuple) and len(value) != n:
+                raise ConfigError(
+                    f"muscles.{group}.{f.name}", list(value),
+                    f"expected one number or a list of arm.n_segments ({n}) numbers",
+                )
+    for key in ("strut_range", "radius_range"):
+        lo, hi = getattr(cfg.muscles, key)
+        if not lo < 1.0 < hi:
+            raise ConfigError(f"muscles.{key}", [lo, hi], "expected [lo, hi] with lo < 1 < hi")
+    h = cfg.hydrodynamics
+    nt = len(h.table_theta_deg)
+    if nt or h.table_cd or h.table_cl:
+        if nt < 2 or len(h.table_cd) != nt or len(h.table_cl) != nt:
+            raise ConfigError(
+                "hydrodynamics.table_theta_deg", list(h.table_theta_deg),
+                "expected at least 2 angles and table_cd, table_cl of the same length",
+            )
+        if any(b <= a for a, b in zip(h.table_theta_deg, h.table_theta_deg[1:])) or not (
+            0.0 <= h.table_theta_deg[0] and h.table_theta_deg[-1] <= 90.0
+        ):
+            raise ConfigError(
+                "hydrodynamics.table_theta_deg", list(h.table_theta_deg),
+                "expected increasing angles within [0, 90] degrees",
+            )
+
+
+def to_dict(cfg) -> dict:
+    """Nested plain dict (TOML-ready: tuples as lists, None dropped)."""
+    out = {}
+    for f in fields(cfg):
+        v = getattr(cfg, f.name)
+        if is_dataclass(v):
+            out[f.name] = to_dict(v)
+        elif v is None:
+            continue
+        elif isinstance(v, tuple):
+            out[f.name] = list(v)
+        else:
+            out[f.name] = v
+    return out

@@ -1,0 +1,367 @@
+"""Config -> MjSpec -> MJCF: the paper's robot (Figs. 2, 8) as a MuJoCo model.
+
+Each segment j of arm m is the moving platform body ``arm{m}_seg{jj}``, placed at the end of
+the previous one. Its joints, applied in this order, are the strut (slide along the base's z,
+qpos = h), then the universal joint: ``bend_u`` about the platform's u (x) axis (beta) and
+``bend_v`` about its v (y) axis (alpha), so ^{j-1}R_j = R_x(beta) R_y(alpha). A child body
+``..._ring`` slides along x with qpos = R_t: the radial piston. Four spatial tendons
+``..._long1..4`` join ring sites on the base (radius R_b) and platform (R_t) at 0, 90, 180, 270
+degrees; the radial tendon is a fixed tendon on the radius joint. Masses: the segment's
+tissue rides on the platform body, centred half a strut below it.
+
+The robot and the scene (floor, lights, cameras) are built by separate functions into one
+spec; static parts are declared once in default classes, only what repeats is looped.
+"""
+
+from __future__ import annotations
+
+import math
+
+import mujoco
+import numpy as np
+
+from . import naming as nm
+from .config import Config
+from .params import SegmentParams, segment_params
+
+# Collision bits: world things (floor, objects) and the robot. Robot geoms never collide
+# with each other (DESIGN §4), only with the world.
+WORLD_BIT, ROBOT_BIT = 1, 2
+VISUAL_GROUP, COLLISION_GROUP = 2, 3
+RING_MASS_FRACTION = 1e-6  # the ring body is a carrier for the radius DOF; its inertia is armature
+SUCKER_SOLREF = (0.005, 1.0)  # overwritten from Eq. 25 gains at run time, see suckers
+
+_INTEGRATORS = {
+    "euler": mujoco.mjtIntegrator.mjINT_EULER,
+    "implicit": mujoco.mjtIntegrator.mjINT_IMPLICIT,
+    "implicitfast": mujoco.mjtIntegrator.mjINT_IMPLICITFAST,
+    "rk4": mujoco.mjtIntegrator.mjINT_RK4,
+}
+
+
+def frustum_mesh_vertices(r_base: float, r_top: float, h: float, sections: int = 24):
+    """Vertices and faces of a truncated cone from z = -h (radius r_base) to z = 0 (r_top)."""
+    import trimesh
+
+    profile = np.array([[0.0, -h], [r_base, -h], [r_top, 0.0], [0.0, 0.0]])
+    mesh = trimesh.creation.revolve(profile, sections=sections)
+    return np.asarray(mesh.vertices, dtype=float), np.asarray(mesh.faces, dtype=int)
+
+
+def arm_base_frame(yaw_rad: float, pitch_rad: float) -> np.ndarray:
+    """Rotation of an arm base (Eq. 28's ^C T_0): z out along the arm, x horizontal, y = z x x.
+
+    The ventral side (suckers) is local -y: downwards for a horizontal arm.
+    """
+    z = np.array([math.cos(pitch_rad) * math.cos(yaw_rad),
+                  math.cos(pitch_rad) * math.sin(yaw_rad), math.sin(pitch_rad)])
+    x = np.array([-math.sin(yaw_rad), math.cos(yaw_rad), 0.0])
+    y = np.cross(z, x)
+    return np.column_stack([x, y, z])
+
+
+def _quat(mat: np.ndarray) -> list[float]:
+    q = np.zeros(4)
+    mujoco.mju_mat2Quat(q, np.ascontiguousarray(mat).ravel())
+    return q.tolist()
+
+
+def _add_defaults(spec: mujoco.MjSpec) -> dict[str, mujoco.MjsDefault]:
+    main = spec.default
+    main.geom.rgba = [0.85, 0.45, 0.35, 1.0]
+    visual = spec.add_default("visual", main)
+    visual.geom.contype = 0
+    visual.geom.conaffinity = 0
+    visual.geom.group = VISUAL_GROUP
+    visual.geom.density = 0.0
+    visual.geom.rgba = [0.85, 0.42, 0.33, 1.0]
+    collision = spec.add_default("collision", main)
+    collision.geom.contype = ROBOT_BIT
+    collision.geom.conaffinity = WORLD_BIT
+    collision.geom.group = COLLISION_GROUP
+    collision.geom.density = 0.0
+    collision.geom.condim = 3
+    collision.geom.friction = [1.0, 0.005, 0.0001]
+    collision.geom.rgba = [0.4, 0.6, 0.9, 0.4]
+    muscle = spec.add_default("muscle", main)
+    muscle.actuator.ctrllimited = mujoco.mjtLimited.mjLIMITED_TRUE
+    muscle.actuator.ctrlrange = [0.0, 1.0]
+    muscle.tendon.rgba = [0.7, 0.1, 0.1, 1.0]
+    muscle.tendon.width = 0.0005
+    site = spec.add_default("ring", main)
+    site.site.size = [0.0008, 0.0, 0.0]
+    site.site.group = 4
+    site.site.rgba = [0.9, 0.9, 0.2, 1.0]
+    return {"visual": visual, "collision": collision, "muscle": muscle, "ring": site}
+
+
+def _set_options(spec: mujoco.MjSpec, cfg: Config) -> None:
+    spec.modelname = "octomj"
+    spec.compiler.degree = False
+    spec.compiler.autolimits = True
+    opt = spec.option
+    opt.timestep = cfg.sim.timestep_s
+    opt.integrator = _INTEGRATORS[cfg.sim.integrator]
+    opt.gravity = [0.0, 0.0, -cfg.gravity]
+    spec.visual.global_.offwidth = 1280
+    spec.visual.global_.offheight = 720
+    spec.visual.quality.shadowsize = 2048
+    spec.stat.extent = cfg.arm.length_m * (2.5 if cfg.robot == "octopus" else 1.5)
+
+
+def add_scene(spec: mujoco.MjSpec, cfg: Config) -> None:
+    """Floor, sky, lights and cameras: what surrounds the robot."""
+    spec.add_texture(name="sky", type=mujoco.mjtTexture.mjTEXTURE_SKYBOX,
+                     builtin=mujoco.mjtBuiltin.mjBUILTIN_GRADIENT,
+                     rgb1=[0.25, 0.45, 0.65], rgb2=[0.02, 0.08, 0.16], width=256, height=256)
+    spec.add_texture(name="sand", type=mujoco.mjtTexture.mjTEXTURE_2D,
+                     builtin=mujoco.mjtBuiltin.mjBUILTIN_CHECKER,
+                     rgb1=[0.76, 0.70, 0.55], rgb2=[0.68, 0.62, 0.48], width=300, height=300)
+    mat = spec.add_material(name="sand", texrepeat=[8, 8], reflectance=0.0)
+    mat.textures[mujoco.mjtTextureRole.mjTEXROLE_RGB] = "sand"
+    world = spec.worldbody
+    world.add_geom(name=nm.FLOOR, type=mujoco.mjtGeom.mjGEOM_PLANE, size=[5, 5, 0.05],
+                   material="sand", contype=WORLD_BIT, conaffinity=ROBOT_BIT | WORLD_BIT,
+                   group=0)
+    world.add_light(name="sun", pos=[0, 0, 3], dir=[0, 0, -1], diffuse=[0.8, 0.8, 0.8],
+                    castshadow=False)
+    world.add_light(name="fill", pos=[1, -1, 2], dir=[-1, 1, -2], diffuse=[0.3, 0.3, 0.35],
+                    castshadow=False)
+    reach = cfg.arm.length_m
+    if cfg.robot == "octopus":
+        world.add_camera(name="overview", pos=[0, -4.0 * reach, 3.0 * reach + cfg.body.height_m],
+                         xyaxes=[1, 0, 0, 0, 0.6, 0.8])
+        world.add_camera(name="top", pos=[0, 0, cfg.body.height_m + 5 * reach],
+                         xyaxes=[1, 0, 0, 0, 1, 0])
+    else:
+        base = np.asarray(cfg.single_arm.base_pos_m)
+        world.add_camera(name="side", pos=(base + [0.5 * reach, -2.2 * reach, 0.0]).tolist(),
+                         xyaxes=[1, 0, 0, 0, 0, 1])
+        world.add_camera(name="overview", pos=(base + [0.5 * reach, -2 * reach, 1.2 * reach]).tolist(),
+                         xyaxes=[1, 0, 0, 0, 0.5, 0.866])
+
+
+def _add_arm(spec: mujoco.MjSpec, parent: mujoco.MjsBody, m: int, pos, rot: np.ndarray,
+             sp: SegmentParams, cfg: Config, classes: dict) -> None:
+    """One arm of n segments rooted at ``parent``, base frame at ``pos`` with rotation ``rot``."""
+    mus = cfg.muscles
+    angles = [0.5 * math.pi * k for k in range(4)]
+    base = parent.add_body(name=nm.arm_base(m), pos=list(pos), quat=_quat(rot))
+    for i, th in zip(nm.LONGITUDINAL, angles):
+        base.add_site(name=nm.ring_site(m, 0, i), default=classes["ring"],
+                      pos=[sp.radii[0] * math.cos(th), sp.radii[0] * math.sin(th), 0.0])
+    spec.add_numeric(name=nm.base_radius(m), data=[float(sp.radii[0])])
+
+    body = base
+    for j in range(1, sp.n + 1):
+        k = j - 1
+        h, r_b, r_t = sp.h0[k], sp.radii[k], sp.radii[j]
+        r_mean = 0.5 * (r_b + r_t)
+        mass = float(sp.mass[k])
+        inertia_r = mass * (3 * r_mean**2 + h**2) / 12.0
+        body = body.add_body(
+            name=nm.segment(m, j), pos=[0.0, 0.0, float(h)], mass=mass,
+            ipos=[0.0, 0.0, -0.5 * float(h)],
+            inertia=[inertia_r, inertia_r, 0.5 * mass * r_mean**2],
+            explicitinertial=True,
+        )
+        lo, hi = mus.strut_range
+        body.add_joint(
+            name=nm.strut(m, j), type=mujoco.mjtJoint.mjJNT_SLIDE, axis=[0, 0, 1],
+            ref=float(h), springref=float(sp.strut_rest[k]),
+            stiffness=[float(sp.strut_stiffness[k]), 0, 0],
+            damping=[float(sp.strut_damping[k]), 0, 0], armature=float(sp.strut_mass[k]),
+            limited=mujoco.mjtLimited.mjLIMITED_TRUE, range=[lo * h, hi * h],
+        )
+        for name, axis in ((nm.bend_u(m, j), [1, 0, 0]), (nm.bend_v(m, j), [0, 1, 0])):
+            body.add_joint(name=name, type=mujoco.mjtJoint.mjJNT_HINGE, axis=axis,
+                           limited=mujoco.mjtLimited.mjLIMITED_TRUE,
+                           range=[-mus.bend_limit_rad, mus.bend_limit_rad])
+        ring = body.add_body(
+            name=nm.ring(m, j), mass=RING_MASS_FRACTION * mass,
+            inertia=[RING_MASS_FRACTION * inertia_r] * 3, explicitinertial=True,
+        )
+        rlo, rhi = mus.radius_range
+        ring.add_joint(
+            name=nm.radius(m, j), type=mujoco.mjtJoint.mjJNT_SLIDE, axis=[1, 0, 0],
+            ref=float(r_t), springref=float(sp.radial_rest[k]),
+            stiffness=[float(sp.radial_stiffness[k]), 0, 0],
+            damping=[float(sp.radial_damping[k]), 0, 0], armature=float(sp.radial_mass[k]),
+            limited=mujoco.mjtLimited.mjLIMITED_TRUE, range=[rlo * r_t, rhi * r_t],
+        )
+        for i, th in zip(nm.LONGITUDINAL, angles):
+            body.add_site(name=nm.ring_site(m, j, i), default=classes["ring"],
+                          pos=[r_t * math.cos(th), r_t * math.sin(th), 0.0])
+        s_height = cfg.suckers.height_fraction * r_mean
+        body.add_site(name=nm.sucker(m, j), pos=[0.0, -(r_mean + s_height), -0.5 * h],
+                      size=[0.35 * r_mean, 0, 0], group=4, rgba=[0.95, 0.85, 0.8, 1])
+        body.add_geom(name=nm.visual(m, j), default=classes["visual"],
+                      type=mujoco.mjtGeom.mjGEOM_MESH, meshname=nm.frustum_mesh(j))
+        body.add_geom(name=nm.collision(m, j), default=classes["collision"],
+                      type=mujoco.mjtGeom.mjGEOM_CAPSULE, size=[r_mean, 0, 0],
+                      fromto=[0, 0, -h, 0, 0, 0])
+        _add_muscles(spec, m, j, k, sp, cfg, classes)
+        weld = spec.add_equality(
+            name=nm.sucker(m, j), type=mujoco.mjtEq.mjEQ_WELD,
+            objtype=mujoco.mjtObj.mjOBJ_BODY, name1=nm.segment(m, j), name2="world",
+            active=False, solref=list(SUCKER_SOLREF),
+        )
+        data = np.zeros(len(weld.data))
+        data[6] = 1.0  # relative pose quaternion (identity), written at run time
+        data[10] = 1.0  # torque scale
+        weld.data = data.tolist()
+
+
+def _add_muscles(spec, m, j, k, sp: SegmentParams, cfg: Config, classes) -> None:
+    """The four longitudinal muscles (Eq. 7) and the radial muscle (Eq. 15) of one segment."""
+    act_cfg = (cfg.muscles.longitudinal, cfg.muscles.radial)
+    angles = [0.5 * math.pi * q for q in range(4)]
+    for i, th in zip(nm.LONGITUDINAL, angles):
+        name = nm.longitudinal(m, j, i)
+        tendon = spec.add_tendon(
+            name=name, default=classes["muscle"],
+            stiffness=[float(sp.long_stiffness[k]), 0, 0],
+            damping=[float(sp.long_damping[k]), 0, 0], armature=float(sp.long_mass[k]),
+        )
+        if cfg.sim.tendon_model == "spatial":
+            tendon.springlength = [float(sp.long_rest[k])] * 2
+            tendon.wrap_site(nm.ring_site(m, j - 1, i))
+            tendon.wrap_site(nm.ring_site(m, j, i))
+        else:
+            # Eq. 4 linearised about the straight pose: L_i ~ h - R cos(th) alpha + R sin(th) beta
+            r = float(sp.radii[j])
+            # the straight pose has L = h0 here, so the rest length shifts by the taper term
+            taper = math.hypot(sp.h0[k], sp.radii[j] - sp.radii[k]) - sp.h0[k]
+            tendon.springlength = [float(sp.long_rest[k] - taper)] * 2
+            tendon.wrap_joint(nm.strut(m, j), 1.0)
+            tendon.wrap_joint(nm.bend_v(m, j), -r * math.cos(th))
+            tendon.wrap_joint(nm.bend_u(m, j), r * math.sin(th))
+        _add_muscle_actuator(spec, name, float(sp.long_max_force[k]), act_cfg[0], classes)
+    radial = spec.add_tendon(name=nm.radial(m, j), default=classes["muscle"])
+    radial.wrap_joint(nm.radius(m, j), 1.0)
+    _add_muscle_actuator(spec, nm.radial(m, j), float(sp.radial_max_force[k]), act_cfg[1],
+                         classes)
+
+
+def _add_muscle_actuator(spec, tendon_name: str, max_force: float, mcfg, classes) -> None:
+    """Contraction only: force = -max_force * activation (negative = tension), ctrl in [0, 1]."""
+    act = spec.add_actuator(name=tendon_name, default=classes["muscle"],
+                            trntype=mujoco.mjtTrn.mjTRN_TENDON, target=tendon_name)
+    act.gaintype = mujoco.mjtGain.mjGAIN_FIXED
+    act.biastype = mujoco.mjtBias.mjBIAS_NONE
+    gain = np.zeros(len(act.gainprm))
+    gain[0] = -max_force
+    act.gainprm = gain.tolist()
+    if mcfg.activation_time_s > 0.0:
+        act.dyntype = mujoco.mjtDyn.mjDYN_FILTEREXACT
+        dyn = np.zeros(len(act.dynprm))
+        dyn[0] = mcfg.activation_time_s
+        act.dynprm = dyn.tolist()
+
+
+def _add_volume_constraints(spec, m, sp: SegmentParams, cfg: Config) -> None:
+    """Constant volume through the solver: h - h0 = P(s - s0), s = (R_t + R_b)/2.
+
+    Eq. 20 gives h = 3 V0 / (pi (R_t^2 + R_t R_b + R_b^2)) = V0 / (pi s^2) / (1 + d^2/(12 s^2))
+    with d = R_t - R_b; neighbouring radii differ little (d/s < 0.2 keeps the neglected factor
+    under 0.4%), so h ~ V0/(pi s^2), which a quartic P fits over s in [0.5, 1.8] s0.
+    """
+    timeconst = cfg.volume.constraint_timeconst_s or 2.0 * cfg.sim.timestep_s
+    for j in range(1, sp.n + 1):
+        k = j - 1
+        s0 = 0.5 * (sp.radii[j] + sp.radii[k])
+        v0 = sp.volume0[k]
+        h_of_s = lambda s: v0 / (math.pi * s**2)  # noqa: E731
+        x = np.linspace(-0.5 * s0, 0.8 * s0, 200)
+        y = h_of_s(s0 + x) - h_of_s(s0)
+        # least squares with zero constant term: y = a1 x + a2 x^2 + a3 x^3 + a4 x^4
+        basis = np.column_stack([x**p for p in range(1, 5)])
+        coef, *_ = np.linalg.lstsq(basis, y, rcond=None)
+        th = spec.add_tendon(name=nm.volume(m, j) + "_h")
+        th.wrap_joint(nm.strut(m, j), 1.0)
+        ts = spec.add_tendon(name=nm.volume(m, j) + "_s")
+        ts.wrap_joint(nm.radius(m, j), 0.5)
+        if j > 1:
+            ts.wrap_joint(nm.radius(m, j - 1), 0.5)
+        eq = spec.add_equality(
+            name=nm.volume(m, j), type=mujoco.mjtEq.mjEQ_TENDON,
+            objtype=mujoco.mjtObj.mjOBJ_TENDON, name1=th.name, name2=ts.name,
+            solref=[timeconst, 1.0],
+        )
+        data = np.zeros(len(eq.data))
+        data[1:5] = coef
+        eq.data = data.tolist()
+
+
+def _add_meshes(spec, sp: SegmentParams) -> None:
+    for j in range(1, sp.n + 1):
+        verts, faces = frustum_mesh_vertices(sp.radii[j - 1], sp.radii[j], sp.h0[j - 1])
+        spec.add_mesh(name=nm.frustum_mesh(j), uservert=verts.ravel().tolist(),
+                      userface=faces.ravel().tolist())
+
+
+def add_robot(spec: mujoco.MjSpec, cfg: Config) -> None:
+    """The octopus (eight arms on a free body, Eqs. 26-28) or a single arm on a fixed base."""
+    sp = segment_params(cfg)
+    classes = _add_defaults(spec)
+    _add_meshes(spec, sp)
+    if cfg.robot == "octopus":
+        b = cfg.body
+        volume = 4.0 / 3.0 * math.pi * b.radius_m**3
+        mass = b.mass_kg if b.mass_kg is not None else b.density_kg_m3 * volume
+        inertia = b.inertia_kg_m2 if b.inertia_kg_m2 is not None else 0.4 * mass * b.radius_m**2
+        root = spec.worldbody.add_body(name=nm.BODY, pos=[0, 0, b.height_m], mass=mass,
+                                       inertia=[inertia] * 3, explicitinertial=True)
+        root.add_freejoint(name=nm.BODY_FREE)
+        root.add_geom(name="body_visual", default=classes["visual"],
+                      type=mujoco.mjtGeom.mjGEOM_ELLIPSOID,
+                      size=[b.radius_m, b.radius_m, 1.15 * b.radius_m],
+                      rgba=[0.8, 0.4, 0.32, 1])
+        root.add_geom(name="body_collision", default=classes["collision"],
+                      type=mujoco.mjtGeom.mjGEOM_SPHERE, size=[b.radius_m, 0, 0])
+        root.add_site(name=nm.MOUTH_SITE, pos=[0, 0, -b.radius_m], size=[0.004, 0, 0],
+                      group=4, rgba=[0.2, 0.1, 0.1, 1])
+        for m in range(1, 9):
+            yaw = math.radians(cfg.arms.yaw_deg[m - 1])
+            pitch = math.radians(cfg.arms.pitch_deg[m - 1])
+            rot = arm_base_frame(yaw, pitch)
+            _add_arm(spec, root, m, b.radius_m * rot[:, 2], rot, sp, cfg, classes)
+        extra = {nm.BODY: volume}
+    else:
+        a = cfg.single_arm
+        rot = arm_base_frame(math.radians(a.yaw_deg), math.radians(a.pitch_deg))
+        _add_arm(spec, spec.worldbody, 1, a.base_pos_m, rot, sp, cfg, classes)
+        extra = {}
+    if cfg.volume.mode in ("constraint", "both"):
+        for m in range(1, cfg.n_arms + 1):
+            _add_volume_constraints(spec, m, sp, cfg)
+    spec.add_key(name=nm.HOME_KEY)
+    _attach_plugins(spec, cfg, extra)
+
+
+def _attach_plugins(spec, cfg: Config, extra_buoyant: dict[str, float]) -> None:
+    from . import plugins
+
+    attach = getattr(plugins, "attach", None)
+    if attach is not None:
+        attach(spec, cfg, extra_buoyant)
+
+
+def build_spec(cfg: Config | None = None) -> mujoco.MjSpec:
+    """The full model (scene + robot) as an MjSpec; pure function of the configuration."""
+    cfg = cfg or Config()
+    spec = mujoco.MjSpec()
+    _set_options(spec, cfg)
+    add_scene(spec, cfg)
+    add_robot(spec, cfg)
+    return spec
+
+
+def build_model(cfg: Config | None = None) -> mujoco.MjModel:
+    return build_spec(cfg).compile()
+
+
+def to_xml(cfg: Config | None = None) -> str:
+    spec = build_spec(cfg)
+    spec.compile()
+    return spec.to_xml()

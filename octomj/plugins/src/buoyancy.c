@@ -1,0 +1,142 @@
+/* octomj.buoyancy: buoyancy of the arm segments and of named bodies (paper Eqs. 22-23).
+ *
+ * MuJoCo's own gravity acts on the tissue masses (rho_o V0). This plugin adds, for every
+ * segment, the buoyancy rho_water V_c (-g) at its centroid c = (p0 + p1)/2 on the platform
+ * body, with g = m->opt.gravity and V_c = pi h (R_t^2 + R_t R_b + R_b^2)/3 the current
+ * volume from qpos (Eq. 20), so that the net force is (rho_o V0 - rho_water V_c) g (Eq. 22).
+ * For each name in `bodies` (space-separated) with the matching entry of `volumes` (m^3):
+ * rho_water V (-g) at that body's centre of mass (xipos).
+ * Attributes: rho_water, bodies, volumes.
+ */
+#include <stdlib.h>
+#include <string.h>
+
+#include "octomj_plugins.h"
+
+typedef struct {
+  octomj_topo topo;
+  mjtNum rho;
+  int nextra;
+  int* extra_body;
+  mjtNum* extra_vol;
+} buoy_t;
+
+static const char* buoy_attr[] = {"rho_water", "bodies", "volumes"};
+
+static void buoy_free(buoy_t* b) {
+  if (!b) return;
+  octomj_topo_free(&b->topo);
+  free(b->extra_body);
+  free(b->extra_vol);
+  free(b);
+}
+
+static buoy_t* buoy_new(const mjModel* m, int instance) {
+  buoy_t* b = calloc(1, sizeof(buoy_t));
+  int ok = 1;
+  b->rho = octomj_attr_num(m, instance, "rho_water", 1000.0, &ok);
+  int nv = octomj_attr_list(m, instance, "volumes", &b->extra_vol);
+  const char* names = mj_getPluginConfig(m, instance, "bodies");
+  int nb = 0;
+  if (names && *names) {
+    b->extra_body = malloc(sizeof(int) * (strlen(names) / 2 + 1));
+    const char* p = names;
+    char buf[256];
+    while (*p) {
+      while (*p == ' ' || *p == '\t' || *p == ',') p++;
+      if (!*p) break;
+      size_t k = 0;
+      while (p[k] && p[k] != ' ' && p[k] != '\t' && p[k] != ',') k++;
+      if (k >= sizeof(buf)) k = sizeof(buf) - 1;
+      memcpy(buf, p, k);
+      buf[k] = 0;
+      p += k;
+      int id = mj_name2id(m, mjOBJ_BODY, buf);
+      if (id < 0) {
+        mju_warning("octomj.buoyancy: body '%s' not found", buf);
+        ok = 0;
+      }
+      b->extra_body[nb++] = id;
+    }
+  }
+  if (nv != nb) {
+    mju_warning("octomj.buoyancy: %d bodies but %d volumes", nb, nv);
+    ok = 0;
+  }
+  b->nextra = nb;
+  if (!ok || octomj_topo_init(m, &b->topo, "octomj.buoyancy")) {
+    buoy_free(b);
+    return NULL;
+  }
+  return b;
+}
+
+static int buoy_nstate(const mjModel* m, int instance) { (void)m; (void)instance; return 0; }
+
+static int buoy_init(const mjModel* m, mjData* d, int instance) {
+  buoy_t* b = buoy_new(m, instance);
+  if (!b) return -1;
+  d->plugin_data[instance] = (uintptr_t)b;
+  return 0;
+}
+
+static void buoy_destroy(mjData* d, int instance) {
+  buoy_free((buoy_t*)d->plugin_data[instance]);
+  d->plugin_data[instance] = 0;
+}
+
+static void buoy_copy(mjData* dest, const mjModel* m, const mjData* src, int instance) {
+  if (dest->plugin_data[instance] && dest->plugin_data[instance] != src->plugin_data[instance])
+    buoy_free((buoy_t*)dest->plugin_data[instance]);
+  dest->plugin_data[instance] = (uintptr_t)buoy_new(m, instance);
+}
+
+static void buoy_reset(const mjModel* m, mjtNum* state, void* data, int instance) {
+  (void)m; (void)state; (void)data; (void)instance;
+}
+
+static void buoy_compute(const mjModel* m, mjData* d, int instance, int capability_bit) {
+  (void)capability_bit;
+  const buoy_t* b = (const buoy_t*)d->plugin_data[instance];
+  if (!b) return;
+  const octomj_topo* t = &b->topo;
+  const mjtNum* g = m->opt.gravity;
+  if (g[0] == 0 && g[1] == 0 && g[2] == 0) return;
+  mj_markStack(d);
+  mjtNum* acc = mj_stackAllocNum(d, 6 * m->nbody);
+  mju_zero(acc, 6 * m->nbody);
+  for (int s = 0; s < t->nseg; s++) {
+    const mjtNum* p0 = d->xpos + 3 * t->pbody[s];
+    const mjtNum* p1 = d->xpos + 3 * t->body[s];
+    mjtNum c[3] = {0.5 * (p0[0] + p1[0]), 0.5 * (p0[1] + p1[1]), 0.5 * (p0[2] + p1[2])};
+    mjtNum V = octomj_segment_volume(m, t, d->qpos, s);
+    mjtNum f[3];
+    mju_scl3(f, g, -b->rho * V);
+    octomj_acc_force(m, d, acc, t->body[s], f, c);
+  }
+  for (int i = 0; i < b->nextra; i++) {
+    int id = b->extra_body[i];
+    if (id <= 0) continue;
+    mjtNum f[3];
+    mju_scl3(f, g, -b->rho * b->extra_vol[i]);
+    octomj_acc_force(m, d, acc, id, f, d->xipos + 3 * id);
+  }
+  octomj_acc_apply(m, d, acc, d->qfrc_passive);
+  mj_freeStack(d);
+}
+
+void octomj_register_buoyancy(void) {
+  mjpPlugin p;
+  mjp_defaultPlugin(&p);
+  p.name = "octomj.buoyancy";
+  p.capabilityflags |= mjPLUGIN_PASSIVE;
+  p.nattribute = sizeof(buoy_attr) / sizeof(buoy_attr[0]);
+  p.attributes = buoy_attr;
+  p.nstate = buoy_nstate;
+  p.init = buoy_init;
+  p.destroy = buoy_destroy;
+  p.copy = buoy_copy;
+  p.reset = buoy_reset;
+  p.compute = buoy_compute;
+  mjp_registerPlugin(&p);
+}

@@ -1,0 +1,73 @@
+/* Shared declarations of the octomj MuJoCo engine plugins.
+ *
+ * The plugins find the arm topology by name (DESIGN.md section 1):
+ *   body  arm{m}_seg{jj}           moving platform of segment j (origin = platform centre)
+ *   body  arm{m}_base              origin of segment 1's base
+ *   slide arm{m}_seg{jj}_strut     qpos = strut length h (m)
+ *   slide arm{m}_seg{jj}_radius    qpos = platform radius R_t (m)
+ *   numeric arm{m}_base_radius     R_b of segment 1
+ *   tendon+actuator arm{m}_seg{jj}_long1..4, arm{m}_seg{jj}_radial
+ *   body  body                     central body (absent in single-arm models)
+ * Arms m = 1..8 and segments jj = 01.. are scanned until the first missing name.
+ *
+ * Forces are accumulated as per-body 6D wrenches [torque; force] about the point
+ * subtree_com[body_rootid], summed from the leaves to the root and projected on cdof:
+ * qfrc[dof] += cdof[dof] . wrench_subtree[dof_bodyid].  This equals mj_applyFT per force
+ * without building a 3 x nv Jacobian for each.
+ */
+#ifndef OCTOMJ_PLUGINS_H_
+#define OCTOMJ_PLUGINS_H_
+
+#include <mujoco/mujoco.h>
+
+typedef struct {
+  int nseg;
+  int* body;        /* platform body of the segment */
+  int* pbody;       /* body whose origin is the segment base (arm base / previous platform) */
+  int* strut_q;     /* qpos address of the strut joint */
+  int* strut_v;     /* dof address of the strut joint */
+  int* rad_q;       /* qpos address of this segment's radius joint */
+  int* rad_v;       /* dof address of this segment's radius joint */
+  int* rb_q;        /* qpos address of the previous radius joint; -1: use rb_const */
+  int* rb_v;        /* dof address of the previous radius joint; -1: none */
+  mjtNum* rb_const; /* R_b of segment 1 (custom numeric) */
+  int* long_act;    /* 4 per segment; -1: missing */
+  int* long_ten;    /* 4 per segment; -1: missing */
+  int* radial_act;  /* -1: missing */
+  mjtNum* V0;       /* volume at qpos0 */
+  int central;      /* body id of "body"; -1: none */
+} octomj_topo;
+
+/* Fill t from the model names; returns 0 on success, -1 (with a warning) on failure. */
+int octomj_topo_init(const mjModel* m, octomj_topo* t, const char* plugin_name);
+void octomj_topo_free(octomj_topo* t);
+
+/* Radii and volume of segment s at the given qpos. */
+void octomj_segment_radii(const mjModel* m, const octomj_topo* t, const mjtNum* qpos, int s,
+                          mjtNum* Rt, mjtNum* Rb);
+mjtNum octomj_segment_volume(const mjModel* m, const octomj_topo* t, const mjtNum* qpos, int s);
+
+/* Velocity of world point p moving with body b (from cvel). */
+void octomj_point_velocity(const mjModel* m, const mjData* d, int b, const mjtNum p[3],
+                           mjtNum v[3]);
+
+/* Add force f applied at world point p on body b to acc (6 x nbody, [torque; force]). */
+void octomj_acc_force(const mjModel* m, const mjData* d, mjtNum* acc, int b,
+                      const mjtNum f[3], const mjtNum p[3]);
+
+/* Sum acc from leaves to root (modifies acc) and add cdof . acc into qfrc. */
+void octomj_acc_apply(const mjModel* m, const mjData* d, mjtNum* acc, mjtNum* qfrc);
+
+/* Attribute parsing: returns the value, or dflt when absent/empty; *ok = 0 on bad text. */
+mjtNum octomj_attr_num(const mjModel* m, int instance, const char* name, mjtNum dflt, int* ok);
+/* Parse a space-separated list; returns its length (or -1 on bad text); *out is malloc'ed. */
+int octomj_attr_list(const mjModel* m, int instance, const char* name, mjtNum** out);
+
+/* Current force of actuator a, gainprm[0] * (act or clamped ctrl); 0 for a < 0. */
+mjtNum octomj_actuator_force(const mjModel* m, const mjData* d, int a);
+
+void octomj_register_hydrodynamics(void);
+void octomj_register_buoyancy(void);
+void octomj_register_isovolume(void);
+
+#endif

@@ -118,8 +118,10 @@ class BodyConfig:
 @dataclass(frozen=True)
 class ArmsConfig:
     """Placement of arm m on the body: yaw psi_m about z_c, pitch phi_m from the x_c-y_c plane
-    (Fig. 8, Eq. 28). Negative pitch points the arm downwards."""
+    (Fig. 8, Eq. 28). Negative pitch points the arm downwards. ``count`` < 8 builds only the
+    first arms (small test models); the paper's robot has eight."""
 
+    count: int = _f(8, ge=1, le=8)
     yaw_deg: tuple[float, ...] = _f(tuple(22.5 + 45.0 * k for k in range(8)), length=8)
     pitch_deg: tuple[float, ...] = _f((-20.0,) * 8, length=8, ge=-90.0, le=90.0)
 
@@ -176,8 +178,10 @@ class VolumeConfig:
     and K_r. ``constraint`` expresses constant volume through MuJoCo's constraint solver.
     ``off`` leaves volume free."""
 
-    mode: str = _f("penalty", choices=("penalty", "constraint", "both", "off"))
-    bulk_modulus_pa: float = _f(1.0e6, ge=0.0, le=1e12)
+    # "constraint" by default: the penalty is the stiffest term of the model and limits the
+    # stable step (see docs/model.md for the measured trade-off).
+    mode: str = _f("constraint", choices=("penalty", "constraint", "both", "off"))
+    bulk_modulus_pa: float = _f(3.0e4, ge=0.0, le=1e12)
     k_l: float = _f(1.0, ge=0.0, le=1e9)
     k_r: float = _f(1.0, ge=0.0, le=1e9)
     # Time constant of the soft volume constraint (solref[0]); 0 = twice the time step.
@@ -233,7 +237,7 @@ class Config:
 
     @property
     def n_arms(self) -> int:
-        return 8 if self.robot == "octopus" else 1
+        return self.arms.count if self.robot == "octopus" else 1
 
 
 # ----------------------------------------------------------------------------- loading

@@ -28,7 +28,7 @@ from .params import SegmentParams, segment_params
 # with each other (DESIGN §4), only with the world.
 WORLD_BIT, ROBOT_BIT = 1, 2
 VISUAL_GROUP, COLLISION_GROUP = 2, 3
-RING_MASS_FRACTION = 1e-6  # the ring body is a carrier for the radius DOF; its inertia is armature
+RING_MASS_FRACTION = 1e-3  # the ring body only carries the radius DOF; its inertia is armature
 SUCKER_SOLREF = (0.005, 1.0)  # overwritten from Eq. 25 gains at run time, see suckers
 
 _INTEGRATORS = {
@@ -178,8 +178,8 @@ def _add_arm(spec: mujoco.MjSpec, parent: mujoco.MjsBody, m: int, pos, rot: np.n
                            limited=mujoco.mjtLimited.mjLIMITED_TRUE,
                            range=[-mus.bend_limit_rad, mus.bend_limit_rad])
         ring = body.add_body(
-            name=nm.ring(m, j), mass=RING_MASS_FRACTION * mass,
-            inertia=[RING_MASS_FRACTION * inertia_r] * 3, explicitinertial=True,
+            name=nm.ring(m, j), mass=RING_MASS_FRACTION * mass, ipos=[0, 0, 0],
+            inertia=[max(RING_MASS_FRACTION * inertia_r, 1e-12)] * 3, explicitinertial=True,
         )
         rlo, rhi = mus.radius_range
         ring.add_joint(
@@ -311,6 +311,7 @@ def add_robot(spec: mujoco.MjSpec, cfg: Config) -> None:
         mass = b.mass_kg if b.mass_kg is not None else b.density_kg_m3 * volume
         inertia = b.inertia_kg_m2 if b.inertia_kg_m2 is not None else 0.4 * mass * b.radius_m**2
         root = spec.worldbody.add_body(name=nm.BODY, pos=[0, 0, b.height_m], mass=mass,
+                                       ipos=[0, 0, 0],
                                        inertia=[inertia] * 3, explicitinertial=True)
         root.add_freejoint(name=nm.BODY_FREE)
         root.add_geom(name="body_visual", default=classes["visual"],
@@ -321,7 +322,7 @@ def add_robot(spec: mujoco.MjSpec, cfg: Config) -> None:
                       type=mujoco.mjtGeom.mjGEOM_SPHERE, size=[b.radius_m, 0, 0])
         root.add_site(name=nm.MOUTH_SITE, pos=[0, 0, -b.radius_m], size=[0.004, 0, 0],
                       group=4, rgba=[0.2, 0.1, 0.1, 1])
-        for m in range(1, 9):
+        for m in range(1, cfg.n_arms + 1):
             yaw = math.radians(cfg.arms.yaw_deg[m - 1])
             pitch = math.radians(cfg.arms.pitch_deg[m - 1])
             rot = arm_base_frame(yaw, pitch)
@@ -357,11 +358,14 @@ def build_spec(cfg: Config | None = None) -> mujoco.MjSpec:
     return spec
 
 
-def build_model(cfg: Config | None = None) -> mujoco.MjModel:
-    return build_spec(cfg).compile()
-
-
 def to_xml(cfg: Config | None = None) -> str:
+    """The MJCF text of the model (MuJoCo writes 6 significant digits)."""
     spec = build_spec(cfg)
-    spec.compile()
+    spec.compile()  # validates, and resolves derived attributes before writing
     return spec.to_xml()
+
+
+def build_model(cfg: Config | None = None) -> mujoco.MjModel:
+    """The compiled model, compiled from its own MJCF text so that the file a run writes
+    (``model.xml``) is exactly the model it simulated, to the last digit."""
+    return mujoco.MjModel.from_xml_string(to_xml(cfg))

@@ -7,10 +7,13 @@ The paper does not print its parameter values, so the defaults come from tissue 
 - axial stiffness E*A/h is shared half by the strut and half by the four longitudinal
   muscles; four muscles of E*A/(8h) at radius r give a bending stiffness 2*(E*A/(8h))*r^2
   = E*pi*r^4/(4h) = E*I/h, that of the tissue;
-- radial (hoop) stiffness of the platform ring: E*pi*h;
+- radial stiffness of the platform ring: a tenth of the hoop stiffness E*pi*h (relaxed
+  transverse muscle is compliant; the full hoop value makes the radial mode ~5x faster
+  than any other and forces steps below 0.5 ms);
 - damping = stiffness * tissue.damping_time_s (Kelvin-Voigt);
-- piston masses: longitudinal and strut 5% of the segment mass; radial piston half the
-  segment mass (the kinetic energy of a uniformly expanding cylinder is m*Rdot^2/4).
+- piston masses: longitudinal and strut 5% of the segment mass; radial piston the segment
+  mass (a uniformly expanding cylinder stores m*Rdot^2/4; the surrounding water it pushes,
+  its added mass, roughly doubles that).
 """
 
 from __future__ import annotations
@@ -76,7 +79,7 @@ def segment_params(cfg: Config) -> SegmentParams:
     long_rest_d = np.sqrt(h0**2 + (r_top - r_base) ** 2)
     lk = _per_segment(mus.longitudinal.stiffness_n_per_m, k_axial / 8.0)
     sk = _per_segment(mus.strut.stiffness_n_per_m, k_axial / 2.0)
-    rk = _per_segment(mus.radial.stiffness_n_per_m, E * math.pi * h0)
+    rk = _per_segment(mus.radial.stiffness_n_per_m, 0.1 * E * math.pi * h0)
     return SegmentParams(
         n=n,
         h0=h0,
@@ -96,7 +99,7 @@ def segment_params(cfg: Config) -> SegmentParams:
         radial_rest=_per_segment(mus.radial.rest_length_m, r_top.copy()),
         radial_stiffness=rk,
         radial_damping=_per_segment(mus.radial.damping_n_s_per_m, rk * tau),
-        radial_mass=_per_segment(mus.radial.mass_kg, 0.5 * mass),
+        radial_mass=_per_segment(mus.radial.mass_kg, 1.0 * mass),
         # radial muscles act over the longitudinal section 2 R h of the segment
         radial_max_force=mus.radial.max_stress_pa * 2.0 * r_top * h0,
     )

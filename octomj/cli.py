@@ -1,0 +1,119 @@
+"""The ``octomj`` command line (DESIGN §2).
+
+Every user error ends as one line on stderr naming the key, the value and what is allowed,
+with a non-zero exit status; tracebacks are kept for genuine bugs.
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import sys
+from pathlib import Path
+
+from .config import ConfigError, load_config
+
+EXIT_USAGE = 2
+
+
+class UsageError(Exception):
+    """A user-facing error that is not about a configuration key."""
+
+
+def _fail(message: str) -> int:
+    print(f"octomj: error: {message}", file=sys.stderr)
+    return EXIT_USAGE
+
+
+class _Parser(argparse.ArgumentParser):
+    def error(self, message):  # one line, not the usage dump
+        raise UsageError(message)
+
+
+def _parser() -> argparse.ArgumentParser:
+    p = _Parser(prog="octomj", description="Octopus-inspired multi-arm robot on MuJoCo.")
+    sub = p.add_subparsers(dest="command", required=True, parser_class=_Parser)
+
+    b = sub.add_parser("build", help="write the MJCF model of a configuration")
+    b.add_argument("--config", help="TOML file with configuration values")
+    b.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
+                   help="override a configuration value by its dotted key")
+    b.add_argument("-o", "--output", required=True, help="output MJCF path")
+
+    r = sub.add_parser("run", help="run a scenario and write its outputs")
+    r.add_argument("scenario", help="scenario name or TOML path")
+    r.add_argument("--out", help="output directory (default runs/SCENARIO)")
+    r.add_argument("--duration", type=float, help="simulated seconds")
+    r.add_argument("--seed", type=int, default=0)
+    r.add_argument("--set", action="append", default=[], metavar="KEY=VALUE")
+    r.add_argument("--no-video", action="store_true")
+
+    d = sub.add_parser("demo", help="the default scenario, for a first look")
+    d.add_argument("--out", default="runs/demo")
+
+    be = sub.add_parser("bench", help="throughput table")
+    be.add_argument("--json", action="store_true")
+    return p
+
+
+def cmd_build(args) -> int:
+    from .mjcf_builder import to_xml
+
+    cfg = load_config(args.config, args.set)
+    xml = to_xml(cfg)
+    out = Path(args.output)
+    if out.parent and not out.parent.exists():
+        out.parent.mkdir(parents=True, exist_ok=True)
+    tmp = out.with_name(out.name + ".tmp")
+    tmp.write_text(xml)
+    os.replace(tmp, out)
+    print(f"wrote {out} ({cfg.n_arms} arm(s) x {cfg.arm.n_segments} segments)")
+    return 0
+
+
+def cmd_run(args) -> int:
+    try:
+        from .scenarios import run_cli
+    except ImportError:
+        raise UsageError("scenarios are not available in this version") from None
+    return run_cli(args)
+
+
+def cmd_demo(args) -> int:
+    try:
+        from .scenarios import demo_cli
+    except ImportError:
+        demo_cli = None
+    if demo_cli is not None:
+        return demo_cli(args)
+    from .config import Config
+    from .render import render_home
+
+    result = render_home(Config(), Path(args.out))
+    print(f"wrote {result['png']} and {result['mp4']} ({result['fps']:.1f} frames/s)")
+    return 0
+
+
+def cmd_bench(args) -> int:
+    try:
+        from .bench import bench_cli
+    except ImportError:
+        raise UsageError("bench is not available in this version") from None
+    return bench_cli(args)
+
+
+def main(argv: list[str] | None = None) -> int:
+    try:
+        args = _parser().parse_args(argv)
+        return {"build": cmd_build, "run": cmd_run, "demo": cmd_demo,
+                "bench": cmd_bench}[args.command](args)
+    except ConfigError as exc:
+        return _fail(str(exc))
+    except UsageError as exc:
+        return _fail(str(exc))
+    except KeyboardInterrupt:
+        return _fail("interrupted")
+
+
+if __name__ == "__main__":
+    sys.exit(main())

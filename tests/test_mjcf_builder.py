@@ -1,0 +1,127 @@
+import os
+import warnings
+from pathlib import Path
+
+import mujoco
+import numpy as np
+import pytest
+
+import octomj  # noqa: F401  (registers the plugins needed to load written models)
+from octomj import naming as nm
+from octomj.config import Config, load_config
+from octomj.kinematics import ArmIndex, ArmState
+from octomj.mjcf_builder import build_model, build_spec, to_xml
+from octomj.params import segment_params
+
+GOLDEN = Path(__file__).parent / "data" / "golden_2arms_3segments.xml"
+
+
+@pytest.fixture(scope="module")
+def default_model():
+    return build_model(Config())
+
+
+def _id(model, objtype, name):
+    return mujoco.mj_name2id(model, objtype, name)
+
+
+def test_default_model_has_every_element_named(default_model):
+    m = default_model
+    o = mujoco.mjtObj
+    assert _id(m, o.mjOBJ_BODY, nm.BODY) >= 0 and _id(m, o.mjOBJ_JOINT, nm.BODY_FREE) >= 0
+    for a in range(1, 9):
+        assert _id(m, o.mjOBJ_BODY, nm.arm_base(a)) >= 0
+        assert _id(m, o.mjOBJ_NUMERIC, nm.base_radius(a)) >= 0
+        for j in range(1, 21):
+            assert _id(m, o.mjOBJ_BODY, nm.segment(a, j)) >= 0
+            for joint in (nm.strut, nm.bend_u, nm.bend_v, nm.radius):
+                assert _id(m, o.mjOBJ_JOINT, joint(a, j)) >= 0, joint(a, j)
+            for name in [nm.longitudinal(a, j, i) for i in nm.LONGITUDINAL] + [nm.radial(a, j)]:
+                assert _id(m, o.mjOBJ_TENDON, name) >= 0, name
+                assert _id(m, o.mjOBJ_ACTUATOR, name) >= 0, name
+            eq = _id(m, o.mjOBJ_EQUALITY, nm.sucker(a, j))
+            assert eq >= 0 and m.eq_type[eq] == mujoco.mjtEq.mjEQ_WELD and not m.eq_active0[eq]
+    assert _id(m, o.mjOBJ_BODY, nm.segment(1, 21)) < 0
+    assert m.nu == 8 * 20 * 5
+    assert _id(m, o.mjOBJ_KEY, nm.HOME_KEY) >= 0
+
+
+def test_qpos_means_strut_length_and_platform_radius(default_model):
+    m, sp = default_model, segment_params(Config())
+    for a in (1, 8):
+        idx = ArmIndex.from_model(m, a)
+        np.testing.assert_allclose(m.qpos0[idx.strut], sp.h0, rtol=1e-6)  # MJCF keeps 6 digits
+        np.testing.assert_allclose(m.qpos0[idx.radius], sp.radii[1:], rtol=1e-6)
+        assert idx.base_radius == pytest.approx(sp.radii[0], rel=1e-6)
+        v = ArmState.from_qpos(idx, m.qpos0).volumes()
+        np.testing.assert_allclose(v, sp.volume0, rtol=1e-5)
+
+
+def test_compiles_and_steps_without_warnings():
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        model = build_model(load_config(overrides=["arm.n_segments=6"]))
+    data = mujoco.MjData(model)
+    for _ in range(50):
+        mujoco.mj_step(model, data)
+    assert all(w.number == 0 for w in data.warning)
+    assert np.isfinite(data.qpos).all()
+
+
+def test_written_xml_loads_in_mujoco_and_dm_control(tmp_path, small_cfg):
+    model = build_model(small_cfg)
+    path = tmp_path / "model.xml"
+    path.write_text(to_xml(small_cfg))
+    again = mujoco.MjModel.from_xml_path(str(path))
+    assert (again.nq, again.nv, again.nu, again.ntendon, again.neq) == (
+        model.nq, model.nv, model.nu, model.ntendon, model.neq)
+    np.testing.assert_array_equal(again.qpos0, model.qpos0)
+    np.testing.assert_array_equal(again.tendon_stiffness, model.tendon_stiffness)
+    np.testing.assert_array_equal(again.body_mass, model.body_mass)
+
+    from dm_control import mjcf
+
+    root = mjcf.from_path(str(path))
+    physics = mjcf.Physics.from_mjcf_model(root)
+    assert physics.model.nq == model.nq
+    assert physics.named.data.qpos[nm.strut(2, 3)] == pytest.approx(model.qpos0[
+        model.jnt_qposadr[model.joint(nm.strut(2, 3)).id]])
+
+
+@pytest.mark.parametrize("n", [1, 5, 20, 40])
+def test_any_segment_count_builds(n):
+    model = build_model(load_config(overrides=[f"arm.n_segments={n}", "arms.count=2"]))
+    assert _id(model, mujoco.mjtObj.mjOBJ_BODY, nm.segment(2, n)) >= 0
+    assert _id(model, mujoco.mjtObj.mjOBJ_BODY, nm.segment(2, n + 1)) < 0
+
+
+def test_single_arm_on_fixed_base(arm_cfg):
+    model = build_model(arm_cfg)
+    assert _id(model, mujoco.mjtObj.mjOBJ_JOINT, nm.BODY_FREE) < 0
+    assert model.body_parentid[model.body(nm.arm_base(1)).id] == 0
+    assert model.nu == 20 * 5
+
+
+def test_building_twice_gives_identical_xml(small_cfg):
+    assert to_xml(small_cfg) == to_xml(small_cfg)
+
+
+def test_golden_xml(small_cfg):
+    """Catches unintended builder changes. Regenerate with OCTOMJ_REGEN_GOLDEN=1."""
+    xml = to_xml(small_cfg)
+    if os.environ.get("OCTOMJ_REGEN_GOLDEN"):
+        GOLDEN.write_text(xml)
+    assert GOLDEN.exists(), "golden file missing: run with OCTOMJ_REGEN_GOLDEN=1"
+    assert xml == GOLDEN.read_text(), "builder output changed; if intended, regenerate"
+
+
+def test_collision_and_visual_geoms_in_separate_groups(small_cfg):
+    model = build_model(small_cfg)
+    vis = model.geom(nm.visual(1, 1))
+    col = model.geom(nm.collision(1, 1))
+    assert vis.group[0] != col.group[0]
+    assert vis.contype[0] == 0 and vis.conaffinity[0] == 0
+    # robot geoms do not collide with each other, they do with the floor
+    floor = model.geom(nm.FLOOR)
+    assert not (col.contype[0] & col.conaffinity[0])
+    assert col.contype[0] & floor.conaffinity[0]

@@ -1,0 +1,187 @@
+"""Headless rendering: frames, the shape-following segment meshes, PNG and MP4 output."""
+
+import os
+
+import mujoco
+import numpy as np
+import pytest
+
+from octomj import mjcf_builder, render
+from octomj import naming as nm
+from octomj.config import Config, load_config
+
+_NO_GL = render.gl_unavailable_reason()
+pytestmark = pytest.mark.skipif(_NO_GL is not None, reason=f"rendering tests need GL: {_NO_GL}")
+
+W, H = 320, 240
+
+
+def _home(model):
+    data = mujoco.MjData(model)
+    mujoco.mj_resetDataKeyframe(model, data, model.key(nm.HOME_KEY).id)
+    mujoco.mj_forward(model, data)
+    return data
+
+
+@pytest.fixture(scope="module")
+def octopus():
+    model = mjcf_builder.build_model(Config())
+    return model, _home(model)
+
+
+@pytest.fixture(scope="module")
+def arm():
+    model = mjcf_builder.build_model(load_config(overrides=["robot='arm'"]))
+    return model, _home(model)
+
+
+def _side_camera(model, data):
+    """A fixed free camera looking at the single arm from its side."""
+    cam = mujoco.MjvCamera()
+    ids = [model.body(nm.segment(1, j)).id for j in (1, 20)]
+    cam.lookat[:] = data.xpos[ids].mean(axis=0)
+    cam.distance, cam.azimuth, cam.elevation = 0.45, 90.0, -10.0
+    return cam
+
+
+def _robot_pixels(img, background):
+    return int((np.abs(img.astype(int) - background.astype(int)).sum(axis=-1) > 30).sum())
+
+
+def test_frame_has_shape_and_shows_the_robot(octopus):
+    model, data = octopus
+    with render.Renderer(model, W, H) as r:
+        img = r.render(data)
+    assert img.shape == (H, W, 3) and img.dtype == np.uint8
+    assert img.std() > 5.0  # not one flat colour
+    with render.Renderer(model, W, H, geomgroups=(render.SCENE_GROUP,)) as r:
+        background = r.render(data)
+    # default camera frames the whole robot: many robot pixels, and none cut at the border
+    mask = np.abs(img.astype(int) - background.astype(int)).sum(axis=-1) > 30
+    assert mask.sum() > 0.02 * W * H
+    assert not (mask[0].any() or mask[-1].any() or mask[:, 0].any() or mask[:, -1].any())
+
+
+def test_render_frame_named_camera_and_bad_input(arm):
+    model, data = arm
+    img = render.render_frame(model, data, W, H, camera="overview")
+    assert img.shape == (H, W, 3) and img.std() > 5.0
+    with pytest.raises(ValueError, match="nope"):
+        render.Renderer(model, W, H, camera="nope")
+    with pytest.raises(ValueError, match="quality"):
+        render.Renderer(model, W, H, quality="ugly")
+
+
+def test_pretty_quality_renders(arm):
+    model, data = arm
+    with render.Renderer(model, W, H, quality="pretty") as r:
+        img = r.render(data)
+    assert img.shape == (H, W, 3) and img.std() > 5.0
+    assert model.vis.quality.offsamples == 4  # the renderer does not change the model
+
+
+def _scaled(model, data, radius=1.0, strut=1.0):
+    shape = render.ShapeFollower(model)
+    d = mujoco.MjData(model)
+    d.qpos[:] = data.qpos
+    d.qpos[shape._top_adr] *= radius
+    d.qpos[shape._strut_adr] *= strut
+    mujoco.mj_forward(model, d)
+    return d
+
+
+def test_segment_meshes_follow_strut_and_radius(arm):
+    model, data = arm
+    cam = _side_camera(model, data)
+    with render.Renderer(model, W, H, camera=cam, geomgroups=(0,)) as r:
+        background = r.render(data)
+    with render.Renderer(model, W, H, camera=cam) as r:
+        nominal = _robot_pixels(r.render(data), background)
+        thin = _robot_pixels(r.render(_scaled(model, data, radius=0.7)), background)
+        long = _robot_pixels(r.render(_scaled(model, data, strut=1.4)), background)
+    with render.Renderer(model, W, H, camera=cam, follow_shape=False) as r:
+        static_thin = _robot_pixels(r.render(_scaled(model, data, radius=0.7)), background)
+    assert nominal > 1000
+    assert thin < 0.85 * nominal  # thinner arm: fewer robot pixels
+    assert long > 1.15 * nominal  # longer arm: more
+    assert abs(static_thin - nominal) < 0.05 * nominal  # without following, the mesh is static
+
+
+def test_scaled_mesh_keeps_platform_at_body_origin(arm):
+    """Geometry of the scaled scene geoms: mesh spans body z in [-h, 0], radius R_b..R_t."""
+    model, data = arm
+    d = _scaled(model, data, radius=0.7, strut=1.4)
+    with render.Renderer(model, W, H) as r:
+        r.update_scene(d)
+        scene = r.scene
+        seen = 0
+        for g in scene.geoms[: scene.ngeom]:
+            if g.objtype != mujoco.mjtObj.mjOBJ_GEOM or g.objid not in r.shape.geom_ids:
+                continue
+            gid = int(g.objid)
+            mesh = model.geom_dataid[gid]
+            adr, n = model.mesh_vertadr[mesh], model.mesh_vertnum[mesh]
+            verts = model.mesh_vert[adr:adr + n].astype(float)
+            world = g.pos + verts @ np.asarray(g.mat, float).T
+            bid = model.geom_bodyid[gid]
+            local = (world - d.xpos[bid]) @ d.xmat[bid].reshape(3, 3)  # in the body frame
+            j = int(model.geom(gid).name[len("arm1_seg"):len("arm1_seg") + 2])
+            h = d.qpos[model.jnt_qposadr[model.joint(nm.strut(1, j)).id]]
+            r_t = d.qpos[model.jnt_qposadr[model.joint(nm.radius(1, j)).id]]
+            r_b = (d.qpos[model.jnt_qposadr[model.joint(nm.radius(1, j - 1)).id]] if j > 1
+                   else model.numeric(nm.base_radius(1)).data[0])
+            r_t0 = model.qpos0[model.jnt_qposadr[model.joint(nm.radius(1, j)).id]]
+            r_b0 = (model.qpos0[model.jnt_qposadr[model.joint(nm.radius(1, j - 1)).id]] if j > 1
+                    else r_b)
+            s = (r_t + r_b) / (r_t0 + r_b0)
+            np.testing.assert_allclose(local[:, 2].max(), 0.0, atol=1e-6)
+            np.testing.assert_allclose(local[:, 2].min(), -h, rtol=1e-4)
+            radial = np.hypot(local[:, 0], local[:, 1])
+            np.testing.assert_allclose(radial.max(), s * max(r_t0, r_b0), rtol=1e-3)
+            seen += 1
+    assert seen == 20
+
+
+def test_video_writer_round_trip_and_atomic(tmp_path, arm):
+    import imageio.v2 as iio
+
+    model, data = arm
+    path = tmp_path / "clip.mp4"
+    with render.Renderer(model, W, H) as r, render.VideoWriter(path, fps=10) as video:
+        for k in range(7):
+            r.camera.azimuth += 10.0
+            video.append(r.render(data))
+    assert path.stat().st_size > 1000
+    reader = iio.get_reader(path)
+    frames = [f for f in reader]
+    reader.close()
+    assert len(frames) == 7 and frames[0].shape == (H, W, 3)
+    assert os.listdir(tmp_path) == ["clip.mp4"]  # no temporary file left
+
+    with pytest.raises(RuntimeError, match="boom"):
+        with render.VideoWriter(tmp_path / "broken.mp4", fps=10) as video:
+            video.append(np.zeros((H, W, 3), np.uint8))
+            raise RuntimeError("boom")
+    assert os.listdir(tmp_path) == ["clip.mp4"]
+
+
+def test_save_png(tmp_path):
+    import imageio.v3 as iio
+
+    img = np.zeros((8, 10, 3), np.uint8)
+    img[2:5, 3:7] = (200, 40, 10)
+    path = render.save_png(tmp_path / "sub" / "x.png", img)
+    np.testing.assert_array_equal(iio.imread(path), img)
+    assert os.listdir(path.parent) == ["x.png"]
+
+
+def test_render_home_writes_png_and_orbit(tmp_path):
+    import imageio.v2 as iio
+
+    cfg = load_config(overrides=["robot='arm'", "arm.n_segments=6"])
+    res = render.render_home(cfg, tmp_path, seconds=0.4, fps=10, width=W, height=H)
+    assert res["png"].exists() and res["mp4"].exists() and res["frames"] == 4
+    assert res["fps"] > 0 and res["render_fps"] >= res["fps"]
+    frames = [f for f in iio.get_reader(res["mp4"])]
+    assert len(frames) == 4
+    assert np.abs(frames[0].astype(int) - frames[2].astype(int)).mean() > 1.0  # camera moved

@@ -354,3 +354,46 @@ def test_copies_and_rollout_threads_match_serial():
     s = np.zeros(mujoco.mj_stateSize(m, spec))
     mujoco.mj_getState(m, d, s, spec)
     assert np.array_equal(s, serial[0, -1])
+
+
+def test_bulk_term_is_the_gradient_of_its_potential():
+    """Finite differences of 1/2 (K/V0) (V - V0)^2 over the strut and radius dofs."""
+    cfg = small_config(
+        hydrodynamics=replace(Config().hydrodynamics, enabled=False),
+        buoyancy=replace(Config().buoyancy, enabled=False),
+        volume=replace(Config().volume, mode="penalty", bulk_modulus_pa=2e5, k_l=0.0, k_r=0.0),
+    )
+    m = mjcf_builder.build_model(cfg)
+    d = mujoco.MjData(m)
+    randomize(m, d, np.random.default_rng(8))
+    mujoco.mj_forward(m, d)
+    got = plugin_part(d).copy()
+    segs = oracle.topology(m)
+    K = cfg.volume.bulk_modulus_pa
+
+    def energy(qpos):
+        return sum(0.5 * K / oracle.volume(s, m.qpos0) * (oracle.volume(s, qpos) - oracle.volume(s, m.qpos0)) ** 2
+                   for s in segs)
+
+    slide = [(s.strut_q, s.strut_v) for s in segs] + [(s.rad_q, s.rad_v) for s in segs]
+    for qa, va in slide:
+        eps = 1e-7 * max(abs(d.qpos[qa]), 1e-3)
+        qp, qm = d.qpos.copy(), d.qpos.copy()
+        qp[qa] += eps
+        qm[qa] -= eps
+        fd = -(energy(qp) - energy(qm)) / (2 * eps)
+        assert abs(got[va] - fd) <= 1e-6 * max(abs(fd), 1e-3 * np.max(np.abs(got)))
+    others = np.ones(m.nv, bool)
+    others[[va for _, va in slide]] = False
+    assert np.max(np.abs(got[others])) < 1e-12 * np.max(np.abs(got))
+
+
+def test_missing_topology_is_a_clear_error():
+    xml = """<mujoco><worldbody><body name="arm1_base"><body name="arm1_seg01">
+      <joint name="arm1_seg01_strut" type="slide"/><joint name="arm1_seg01_radius" type="slide"/>
+      <geom size="0.01"/></body></body></worldbody></mujoco>"""
+    spec = mujoco.MjSpec.from_string(xml)
+    plugins.attach(spec, replace(small_config(), robot="arm"))
+    with pytest.raises(Exception, match="init failed|arm1_base_radius"):
+        m = spec.compile()
+        mujoco.MjData(m)

@@ -198,12 +198,27 @@ class SuckersConfig:
     # K_c: control gain; 0 releases every sucker.
     gain: float = _f(1.0, ge=0.0, le=1e6)
     # K_s, C_s of the sucker and K_o, C_o of the default object (series combination).
-    stiffness_n_per_m: float = _f(500.0, gt=0.0, le=1e9)
-    damping_n_s_per_m: float = _f(5.0, gt=0.0, le=1e9)
-    object_stiffness_n_per_m: float = _f(500.0, gt=0.0, le=1e9)
-    object_damping_n_s_per_m: float = _f(5.0, gt=0.0, le=1e9)
+    stiffness_n_per_m: float = _f(2000.0, gt=0.0, le=1e9)
+    damping_n_s_per_m: float = _f(30.0, gt=0.0, le=1e9)
     # s_j: sucker height above the ventral skin, as a fraction of the local radius.
     height_fraction: float = _f(0.25, ge=0.0, le=1.0)
+
+
+@dataclass(frozen=True)
+class ObjectConfig:
+    """A graspable free body placed by a scenario (the paper's food item of §8.1.3)."""
+
+    name: str = _f("object")
+    shape: str = _f("sphere", choices=("sphere", "box", "cylinder"))
+    # sphere: radius; box: half-sizes; cylinder: radius, half-length
+    size_m: tuple[float, ...] = _f((0.015,), gt=0.0)
+    # 0.05 kg, an estimate of an octopus' food item (paper §8.1.3)
+    mass_kg: float = _f(0.05, gt=0.0, le=1e4)
+    pos_m: tuple[float, ...] = _f((0.2, 0.0, 0.2), length=3)
+    # K_o, C_o of Eq. 25
+    stiffness_n_per_m: float = _f(2000.0, gt=0.0, le=1e9)
+    damping_n_s_per_m: float = _f(30.0, gt=0.0, le=1e9)
+    rgba: tuple[float, ...] = _f((0.95, 0.75, 0.1, 1.0), length=4, ge=0.0, le=1.0)
 
 
 @dataclass(frozen=True)
@@ -234,6 +249,7 @@ class Config:
     volume: VolumeConfig = field(default_factory=VolumeConfig)
     suckers: SuckersConfig = field(default_factory=SuckersConfig)
     sim: SimConfig = field(default_factory=SimConfig)
+    objects: tuple[ObjectConfig, ...] = ()
 
     @property
     def n_arms(self) -> int:
@@ -357,11 +373,28 @@ def _merge(base, data: dict, prefix: str):
             allowed = ", ".join(sorted(known))
             raise ConfigError(prefix + key, value, f"unknown key; allowed here: {allowed}")
         tp = hints[key]
-        if is_dataclass(tp):
+        if key == "objects" and isinstance(base, Config):
+            changes[key] = _objects(value, prefix + key)
+        elif is_dataclass(tp):
             changes[key] = _merge(getattr(base, key), value, prefix + key + ".")
         else:
             changes[key] = _check_value(prefix + key, value, tp, known[key].metadata)
     return replace(base, **changes) if changes else base
+
+
+def _objects(value, key: str) -> tuple:
+    if not isinstance(value, (list, tuple)):
+        raise ConfigError(key, value, "expected an array of tables ([[objects]] in TOML)")
+    out = tuple(_merge(ObjectConfig(), item, f"{key}[{i}].") for i, item in enumerate(value))
+    names = [o.name for o in out]
+    if len(set(names)) != len(names):
+        raise ConfigError(key, names, "expected distinct object names")
+    for i, o in enumerate(out):
+        need = {"sphere": 1, "box": 3, "cylinder": 2}[o.shape]
+        if len(o.size_m) != need:
+            raise ConfigError(f"{key}[{i}].size_m", list(o.size_m),
+                              f"expected {need} number(s) for shape {o.shape!r}")
+    return out
 
 
 def _parse_literal(key: str, text: str) -> Any:
@@ -473,7 +506,9 @@ def to_dict(cfg) -> dict:
     out = {}
     for f in fields(cfg):
         v = getattr(cfg, f.name)
-        if is_dataclass(v):
+        if f.name == "objects":
+            out[f.name] = [to_dict(o) for o in v]
+        elif is_dataclass(v):
             out[f.name] = to_dict(v)
         elif v is None:
             continue

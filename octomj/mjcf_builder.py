@@ -206,9 +206,10 @@ def _add_arm(spec: mujoco.MjSpec, parent: mujoco.MjsBody, m: int, pos, rot: np.n
             objtype=mujoco.mjtObj.mjOBJ_BODY, name1=nm.segment(m, j), name2="world",
             active=False, solref=list(SUCKER_SOLREF),
         )
-        data = np.zeros(len(weld.data))
-        data[6] = 1.0  # relative pose quaternion (identity), written at run time
-        data[10] = 1.0  # torque scale
+        # [anchor (body2 frame), relpos (body1 frame), relquat, torquescale, ...]: the pose is
+        # written at activation time (suckers.py); the default anchor would sit 1 m off
+        data = np.array(weld.data)
+        data[0:10] = [0, 0, 0, 0, 0, 0, 1, 0, 0, 0]
         weld.data = data.tolist()
 
 
@@ -300,7 +301,7 @@ def _add_meshes(spec, sp: SegmentParams) -> None:
                       userface=faces.ravel().tolist())
 
 
-def add_robot(spec: mujoco.MjSpec, cfg: Config) -> None:
+def add_robot(spec: mujoco.MjSpec, cfg: Config, buoyant: dict[str, float] | None = None) -> None:
     """The octopus (eight arms on a free body, Eqs. 26-28) or a single arm on a fixed base."""
     sp = segment_params(cfg)
     classes = _add_defaults(spec)
@@ -333,6 +334,7 @@ def add_robot(spec: mujoco.MjSpec, cfg: Config) -> None:
         rot = arm_base_frame(math.radians(a.yaw_deg), math.radians(a.pitch_deg))
         _add_arm(spec, spec.worldbody, 1, a.base_pos_m, rot, sp, cfg, classes)
         extra = {}
+    extra.update(buoyant or {})
     if cfg.volume.mode in ("constraint", "both"):
         for m in range(1, cfg.n_arms + 1):
             _add_volume_constraints(spec, m, sp, cfg)
@@ -348,13 +350,39 @@ def _attach_plugins(spec, cfg: Config, extra_buoyant: dict[str, float]) -> None:
         attach(spec, cfg, extra_buoyant)
 
 
+_SHAPES = {"sphere": mujoco.mjtGeom.mjGEOM_SPHERE, "box": mujoco.mjtGeom.mjGEOM_BOX,
+           "cylinder": mujoco.mjtGeom.mjGEOM_CYLINDER}
+
+
+def object_volume(shape: str, size) -> float:
+    if shape == "sphere":
+        return 4.0 / 3.0 * math.pi * size[0] ** 3
+    if shape == "box":
+        return 8.0 * size[0] * size[1] * size[2]
+    return 2.0 * math.pi * size[0] ** 2 * size[1]
+
+
+def add_objects(spec: mujoco.MjSpec, cfg: Config) -> dict[str, float]:
+    """Graspable free bodies (paper §8.1.3); returns their volumes for buoyancy."""
+    volumes = {}
+    for obj in cfg.objects:
+        body = spec.worldbody.add_body(name=obj.name, pos=list(obj.pos_m))
+        body.add_freejoint(name=f"{obj.name}_free")
+        body.add_geom(name=f"{obj.name}_geom", type=_SHAPES[obj.shape],
+                      size=list(obj.size_m) + [0.0] * (3 - len(obj.size_m)),
+                      mass=obj.mass_kg, rgba=list(obj.rgba), contype=WORLD_BIT,
+                      conaffinity=WORLD_BIT | ROBOT_BIT, condim=3, group=0)
+        volumes[obj.name] = object_volume(obj.shape, obj.size_m)
+    return volumes
+
+
 def build_spec(cfg: Config | None = None) -> mujoco.MjSpec:
     """The full model (scene + robot) as an MjSpec; pure function of the configuration."""
     cfg = cfg or Config()
     spec = mujoco.MjSpec()
     _set_options(spec, cfg)
     add_scene(spec, cfg)
-    add_robot(spec, cfg)
+    add_robot(spec, cfg, add_objects(spec, cfg))
     return spec
 
 

@@ -1,0 +1,192 @@
+"""Suckers: Eq. 25 as run-time weld equalities.
+
+Each segment has an inactive weld ``arm{m}_seg{jj}_sucker``. A sucker with gain K_c > 0 whose
+segment surface comes within the activation distance A_d of a graspable object (or the
+ground) attaches to it: the current relative pose is written into the weld first, so nothing
+jumps, then the weld is switched on. Setting K_c = 0 releases it.
+
+Mapping of Eq. 25 onto the weld. The paper's sucker force is a spring-damper with the series
+stiffness K = K_c K_s K_o / (K_s + K_o) and damping C = K_c C_s C_o / (C_s + C_o). MuJoCo's
+soft constraint behaves as a spring-damper on the constraint violation with, per unit
+effective mass, stiffness k = 1/(tau^2 zeta^2) and damping b = 2/tau (solref = (tau, zeta),
+unit impedance). With the effective mass m_e of the pair (the reduced mass of the segment
+tissue and the object; the segment alone for the ground, of infinite mass), matching
+k = K/m_e and b = C/m_e gives
+
+    tau = 2 m_e / C,    zeta = C / (2 sqrt(K m_e)).
+
+MuJoCo keeps tau >= 2 dt for stability (refsafe), which stiffens nothing and only limits how
+fast a very stiff sucker can pull the violation back.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import mujoco
+import numpy as np
+
+from . import naming as nm
+from .config import Config
+from .kinematics import count_arms, count_segments
+
+GROUND = "ground"
+
+
+@dataclass(frozen=True)
+class SuckerCommand:
+    """Set K_c of suckers ``segments`` (1-based) of ``arm``: > 0 arms them, 0 releases."""
+
+    arm: int
+    segments: tuple[int, ...]
+    gain: float
+
+    def __post_init__(self):
+        if not (math.isfinite(self.gain) and self.gain >= 0.0):
+            raise ValueError(f"sucker gain = {self.gain!r}: expected a finite number >= 0")
+
+
+def series(a: float, b: float) -> float:
+    """Series combination a b / (a + b); an infinite partner leaves a unchanged."""
+    if math.isinf(b):
+        return a
+    return a * b / (a + b)
+
+
+def weld_solref(stiffness: float, damping: float, mass: float) -> tuple[float, float]:
+    """(tau, zeta) of a MuJoCo soft constraint that acts as spring K and damper C on m_e."""
+    tau = 2.0 * mass / damping
+    zeta = damping / (2.0 * math.sqrt(stiffness * mass))
+    return tau, zeta
+
+
+@dataclass
+class _Target:
+    body: int
+    geoms: tuple[int, ...]
+    stiffness: float
+    damping: float
+    mass: float  # inf for the ground
+
+
+class Suckers:
+    """Sucker state of one simulation: gains, attachments, and the weld bookkeeping."""
+
+    def __init__(self, model: mujoco.MjModel, cfg: Config):
+        self.model = model
+        self.cfg = cfg.suckers
+        self.n_arms = count_arms(model)
+        self.n = count_segments(model, 1) if self.n_arms else 0
+        shape = (self.n_arms, self.n)
+        self.eq = np.full(shape, -1, dtype=int)
+        self.body = np.zeros(shape, dtype=int)
+        self.site = np.zeros(shape, dtype=int)
+        self.geom = np.zeros(shape, dtype=int)
+        for m in range(1, self.n_arms + 1):
+            for j in range(1, self.n + 1):
+                k = (m - 1, j - 1)
+                self.eq[k] = model.equality(nm.sucker(m, j)).id
+                self.body[k] = model.body(nm.segment(m, j)).id
+                self.site[k] = model.site(nm.sucker(m, j)).id
+                self.geom[k] = model.geom(nm.collision(m, j)).id
+        self.gain = np.zeros(shape)
+        self.attached_to = np.full(shape, -1, dtype=int)  # target body id, -1 = free
+        self.targets: dict[str, _Target] = {}
+        floor = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_GEOM, nm.FLOOR)
+        if floor >= 0:
+            self.targets[GROUND] = _Target(0, (floor,), math.inf, math.inf, math.inf)
+        for obj in cfg.objects:
+            b = model.body(obj.name).id
+            geoms = tuple(g for g in range(model.ngeom) if model.geom_bodyid[g] == b)
+            self.targets[obj.name] = _Target(b, geoms, obj.stiffness_n_per_m,
+                                             obj.damping_n_s_per_m, float(model.body_subtreemass[b]))
+        self._by_body = {t.body: name for name, t in self.targets.items()}
+
+    # ------------------------------------------------------------------ commands and queries
+
+    def command(self, data: mujoco.MjData, cmd: SuckerCommand) -> None:
+        if not 1 <= cmd.arm <= self.n_arms:
+            raise ValueError(f"sucker arm = {cmd.arm}: expected 1..{self.n_arms}")
+        for j in cmd.segments:
+            if not 1 <= j <= self.n:
+                raise ValueError(f"sucker segment = {j}: expected 1..{self.n}")
+            k = (cmd.arm - 1, j - 1)
+            self.gain[k] = cmd.gain
+            if cmd.gain == 0.0 and self.attached_to[k] >= 0:
+                self.release(data, *k)
+
+    def release_all(self, data: mujoco.MjData) -> None:
+        for k in zip(*np.nonzero(self.attached_to >= 0)):
+            self.release(data, *k)
+        self.gain[:] = 0.0
+
+    def holding(self) -> dict[tuple[int, int], str]:
+        """{(arm, segment): target name} of every attached sucker (1-based)."""
+        return {(int(a) + 1, int(s) + 1): self._by_body[int(self.attached_to[a, s])]
+                for a, s in zip(*np.nonzero(self.attached_to >= 0))}
+
+    def holders_of(self, target: str) -> list[tuple[int, int]]:
+        body = self.targets[target].body
+        return [(int(a) + 1, int(s) + 1) for a, s in zip(*np.nonzero(self.attached_to == body))]
+
+    def active_mask(self) -> np.ndarray:
+        """(n_arms, n) bool: which suckers are attached."""
+        return self.attached_to >= 0
+
+    # ------------------------------------------------------------------------------ physics
+
+    def distance(self, data: mujoco.MjData, a: int, s: int, target: str) -> float:
+        """Surface distance between segment (a, s) (0-based) and a target, capped at A_d."""
+        cap = self.cfg.activation_distance_m
+        best = math.inf
+        for g in self.targets[target].geoms:
+            d = mujoco.mj_geomDistance(self.model, data, int(self.geom[a, s]), g, cap, None)
+            best = min(best, d)
+        return best
+
+    def update(self, data: mujoco.MjData) -> list[tuple[int, int, str]]:
+        """Attach every armed, free sucker within A_d of a target; returns the new attachments."""
+        if not self.cfg.enabled:
+            return []
+        events = []
+        cap = self.cfg.activation_distance_m
+        for a, s in zip(*np.nonzero((self.gain > 0.0) & (self.attached_to < 0))):
+            for name in self.targets:
+                if self.distance(data, a, s, name) < cap:
+                    self.attach(data, int(a), int(s), name)
+                    events.append((int(a) + 1, int(s) + 1, name))
+                    break
+        return events
+
+    def attach(self, data: mujoco.MjData, a: int, s: int, target: str) -> None:
+        """Weld segment (a, s) to ``target`` at their current relative pose."""
+        m, t = self.model, self.targets[target]
+        eq, b1, b2 = int(self.eq[a, s]), int(self.body[a, s]), t.body
+        m.eq_obj2id[eq] = b2
+        p = data.site_xpos[self.site[a, s]]
+        r1, r2 = data.xmat[b1].reshape(3, 3), data.xmat[b2].reshape(3, 3)
+        q1_inv = np.zeros(4)
+        mujoco.mju_negQuat(q1_inv, data.xquat[b1])
+        relquat = np.zeros(4)
+        mujoco.mju_mulQuat(relquat, q1_inv, data.xquat[b2])
+        m.eq_data[eq, 0:3] = r2.T @ (p - data.xpos[b2])  # anchor in body2
+        m.eq_data[eq, 3:6] = r1.T @ (p - data.xpos[b1])  # the same point in body1
+        m.eq_data[eq, 6:10] = relquat
+        m.eq_data[eq, 10] = 1.0
+        m.eq_solref[eq] = self.solref(a, s, target)
+        data.eq_active[eq] = 1
+        self.attached_to[a, s] = b2
+
+    def release(self, data: mujoco.MjData, a: int, s: int) -> None:
+        data.eq_active[int(self.eq[a, s])] = 0
+        self.attached_to[a, s] = -1
+
+    def solref(self, a: int, s: int, target: str) -> tuple[float, float]:
+        t = self.targets[target]
+        gain = float(self.gain[a, s]) or 1.0
+        k = gain * series(self.cfg.stiffness_n_per_m, t.stiffness)
+        c = gain * series(self.cfg.damping_n_s_per_m, t.damping)
+        seg_mass = float(self.model.body_mass[self.body[a, s]])
+        mass = seg_mass if math.isinf(t.mass) else seg_mass * t.mass / (seg_mass + t.mass)
+        return weld_solref(k, c, mass)

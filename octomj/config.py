@@ -211,7 +211,8 @@ class ObjectConfig:
     name: str = _f("object")
     shape: str = _f("sphere", choices=("sphere", "box", "cylinder"))
     # sphere: radius; box: half-sizes; cylinder: radius, half-length
-    size_m: tuple[float, ...] = _f((0.015,), gt=0.0)
+    # 22 mm radius: with 0.05 kg a density of ~1120 kg/m^3, like a crab (not a stone)
+    size_m: tuple[float, ...] = _f((0.022,), gt=0.0)
     # 0.05 kg, an estimate of an octopus' food item (paper §8.1.3)
     mass_kg: float = _f(0.05, gt=0.0, le=1e4)
     pos_m: tuple[float, ...] = _f((0.2, 0.0, 0.2), length=3)

@@ -15,8 +15,11 @@ k = K/m_e and b = C/m_e gives
 
     tau = 2 m_e / C,    zeta = C / (2 sqrt(K m_e)).
 
-MuJoCo keeps tau >= 2 dt for stability (refsafe), which stiffens nothing and only limits how
-fast a very stiff sucker can pull the violation back.
+Stability caps the stiffness: MuJoCo integrates the constraint explicitly, which needs
+tau >= 2 dt and k <= 1/(2 dt)^2 (tau zeta >= 2 dt). A sucker stiffer than that on a light
+segment is held at the cap, solref = (2 dt, 1): critically damped, the stiffest stable weld
+(it holds to ~1e-5 m). Otherwise, if only the damping asks for tau < 2 dt, tau is raised to
+2 dt and zeta chosen so that K is kept exactly.
 """
 
 from __future__ import annotations
@@ -54,10 +57,16 @@ def series(a: float, b: float) -> float:
     return a * b / (a + b)
 
 
-def weld_solref(stiffness: float, damping: float, mass: float) -> tuple[float, float]:
+def weld_solref(stiffness: float, damping: float, mass: float,
+                timestep: float) -> tuple[float, float]:
     """(tau, zeta) of a MuJoCo soft constraint that acts as spring K and damper C on m_e."""
     tau = 2.0 * mass / damping
     zeta = damping / (2.0 * math.sqrt(stiffness * mass))
+    tau_min = 2.0 * timestep
+    if stiffness / mass > 1.0 / tau_min**2:
+        return tau_min, 1.0
+    if tau < tau_min:
+        return tau_min, 1.0 / (tau_min * math.sqrt(stiffness / mass))
     return tau, zeta
 
 
@@ -189,4 +198,4 @@ class Suckers:
         c = gain * series(self.cfg.damping_n_s_per_m, t.damping)
         seg_mass = float(self.model.body_mass[self.body[a, s]])
         mass = seg_mass if math.isinf(t.mass) else seg_mass * t.mass / (seg_mass + t.mass)
-        return weld_solref(k, c, mass)
+        return weld_solref(k, c, mass, float(self.model.opt.timestep))

@@ -48,13 +48,6 @@
         <config key="volumes" value="0.00026808257310632905"/>
       </instance>
     </plugin>
-    <plugin plugin="octomj.isovolume">
-      <instance name="octomj_isovolume">
-        <config key="bulk_modulus" value="1000000.0"/>
-        <config key="k_l" value="1.0"/>
-        <config key="k_r" value="1.0"/>
-      </instance>
-    </plugin>
   </extension>
 
   <asset>
@@ -310,6 +303,46 @@
     <fixed name="arm2_seg03_radial" class="muscle" springlength="0.002">
       <joint joint="arm2_seg03_radius" coef="1"/>
     </fixed>
+    <fixed name="arm1_seg01_volume_h" springlength="0.0833333">
+      <joint joint="arm1_seg01_strut" coef="1"/>
+    </fixed>
+    <fixed name="arm1_seg01_volume_s" springlength="0.00433333">
+      <joint joint="arm1_seg01_radius" coef="0.5"/>
+    </fixed>
+    <fixed name="arm1_seg02_volume_h" springlength="0.0833333">
+      <joint joint="arm1_seg02_strut" coef="1"/>
+    </fixed>
+    <fixed name="arm1_seg02_volume_s" springlength="0.007">
+      <joint joint="arm1_seg02_radius" coef="0.5"/>
+      <joint joint="arm1_seg01_radius" coef="0.5"/>
+    </fixed>
+    <fixed name="arm1_seg03_volume_h" springlength="0.0833333">
+      <joint joint="arm1_seg03_strut" coef="1"/>
+    </fixed>
+    <fixed name="arm1_seg03_volume_s" springlength="0.00366667">
+      <joint joint="arm1_seg03_radius" coef="0.5"/>
+      <joint joint="arm1_seg02_radius" coef="0.5"/>
+    </fixed>
+    <fixed name="arm2_seg01_volume_h" springlength="0.0833333">
+      <joint joint="arm2_seg01_strut" coef="1"/>
+    </fixed>
+    <fixed name="arm2_seg01_volume_s" springlength="0.00433333">
+      <joint joint="arm2_seg01_radius" coef="0.5"/>
+    </fixed>
+    <fixed name="arm2_seg02_volume_h" springlength="0.0833333">
+      <joint joint="arm2_seg02_strut" coef="1"/>
+    </fixed>
+    <fixed name="arm2_seg02_volume_s" springlength="0.007">
+      <joint joint="arm2_seg02_radius" coef="0.5"/>
+      <joint joint="arm2_seg01_radius" coef="0.5"/>
+    </fixed>
+    <fixed name="arm2_seg03_volume_h" springlength="0.0833333">
+      <joint joint="arm2_seg03_strut" coef="1"/>
+    </fixed>
+    <fixed name="arm2_seg03_volume_s" springlength="0.00366667">
+      <joint joint="arm2_seg03_radius" coef="0.5"/>
+      <joint joint="arm2_seg02_radius" coef="0.5"/>
+    </fixed>
   </tendon>
 
   <equality>
@@ -319,6 +352,18 @@
     <weld name="arm2_seg01_sucker" body1="arm2_seg01" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
     <weld name="arm2_seg02_sucker" body1="arm2_seg02" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
     <weld name="arm2_seg03_sucker" body1="arm2_seg03" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
+
+    <tendon name="arm1_seg01_volume" tendon1="arm1_seg01_volume_h" tendon2="arm1_seg01_volume_s" polycoef="0 -14.8968 2709.06 -491855 3.49567e+07" solref="0.002"/>
+
+    <tendon name="arm1_seg02_volume" tendon1="arm1_seg02_volume_h" tendon2="arm1_seg02_volume_s" polycoef="0 -22.2134 5963.27 -1.59825e+06 1.6768e+08" solref="0.002"/>
+
+    <tendon name="arm1_seg03_volume" tendon1="arm1_seg03_volume_h" tendon2="arm1_seg03_volume_s" polycoef="0 -44.4874 22799.9 -1.16659e+07 2.33659e+09" solref="0.002"/>
+
+    <tendon name="arm2_seg01_volume" tendon1="arm2_seg01_volume_h" tendon2="arm2_seg01_volume_s" polycoef="0 -14.8968 2709.06 -491855 3.49567e+07" solref="0.002"/>
+
+    <tendon name="arm2_seg02_volume" tendon1="arm2_seg02_volume_h" tendon2="arm2_seg02_volume_s" polycoef="0 -22.2134 5963.27 -1.59825e+06 1.6768e+08" solref="0.002"/>
+
+    <tendon name="arm2_seg03_volume" tendon1="arm2_seg03_volume_h" tendon2="arm2_seg03_volume_s" polycoef="0 -44.4874 22799.9 -1.16659e+07 2.33659e+09" solref="0.002"/>
   </equality>
 
   <actuator>

@@ -1,0 +1,174 @@
+"""Suckers on run-time welds (Eq. 25): attach without jumps, hold, release, the ground."""
+
+import mujoco
+import numpy as np
+import pytest
+
+from octomj import naming as nm
+from octomj.config import load_config
+from octomj.mjcf_builder import build_model
+from octomj.suckers import SuckerCommand, Suckers, series, weld_solref
+
+FOOD = 'objects=[{name="food", pos_m=[0.19, 0.0, 0.265]}]'
+
+
+def _arm_with_food(*extra):
+    cfg = load_config(overrides=["robot='arm'", FOOD, *extra])
+    model = build_model(cfg)
+    data = mujoco.MjData(model)
+    mujoco.mj_forward(model, data)
+    return cfg, model, data, Suckers(model, cfg)
+
+
+def _relative(data, body, point):
+    """``point`` (world) in the frame of ``body``."""
+    return data.xmat[body].reshape(3, 3).T @ (point - data.xpos[body])
+
+
+def test_series_and_solref_mapping():
+    assert series(2000.0, 2000.0) == 1000.0 and series(5.0, float("inf")) == 5.0
+    # a heavy pair keeps the paper's K and C exactly: k = 1/(tau zeta)^2, b = 2/tau per kg
+    tau, zeta = weld_solref(1000.0, 20.0, 1.0, 0.001)
+    assert 1.0 / (tau * zeta) ** 2 == pytest.approx(1000.0) and 2.0 / tau == pytest.approx(20.0)
+    # damping alone asks for tau < 2 dt: tau raised to 2 dt, stiffness kept
+    tau, zeta = weld_solref(1000.0, 200.0, 0.01, 0.001)
+    assert tau == 0.002 and 0.01 / (tau * zeta) ** 2 == pytest.approx(1000.0)
+    # a light segment on a stiff sucker: capped at the stiffest stable weld
+    assert weld_solref(1000.0, 20.0, 0.003, 0.001) == (0.002, 1.0)
+
+
+def test_attach_moves_object_less_than_a_millimetre():
+    cfg, model, data, suckers = _arm_with_food()
+    food = model.body("food").id
+    suckers.command(data, SuckerCommand(1, tuple(range(1, 21)), 1.0))
+    events = suckers.update(data)
+    assert events and all(name == "food" for _, _, name in events)
+    start = data.xpos[food].copy()
+    for _ in range(int(round(0.01 / model.opt.timestep))):
+        mujoco.mj_step(model, data)
+    assert np.linalg.norm(data.xpos[food] - start) < 1e-3
+
+
+def test_outside_activation_distance_or_zero_gain_never_attaches():
+    cfg, model, data, suckers = _arm_with_food()
+    suckers.command(data, SuckerCommand(1, (15,), 0.0))  # inside A_d, K_c = 0
+    assert suckers.distance(data, 0, 14, "food") < cfg.suckers.activation_distance_m
+    assert suckers.update(data) == [] and not suckers.active_mask().any()
+    suckers.command(data, SuckerCommand(1, (1, 2, 3, 4, 5), 1.0))  # far from everything
+    for _ in range(200):
+        mujoco.mj_step(model, data)
+        assert suckers.update(data) == []
+    assert not suckers.active_mask().any()
+    with pytest.raises(ValueError, match="gain"):
+        SuckerCommand(1, (1,), -1.0)
+
+
+def _curl(model, data, amount):
+    """Contract the dorsal longitudinal muscles (long2, +y) of arm 1: the arm curls up."""
+    for j in range(1, 21):
+        data.ctrl[model.actuator(nm.longitudinal(1, j, 2)).id] = amount
+
+
+def test_held_object_follows_a_fast_arm_then_flies_free():
+    cfg, model, data, suckers = _arm_with_food()
+    food = model.body("food").id
+    suckers.command(data, SuckerCommand(1, (14, 15, 16), 1.0))
+    suckers.update(data)
+    holders = suckers.holders_of("food")
+    assert holders
+    seg = model.body(nm.segment(1, holders[0][1])).id
+    tip = model.body(nm.segment(1, 20)).id
+    attached = _relative(data, seg, data.xpos[food])
+    _curl(model, data, 0.6)
+    worst, tip_speed = 0.0, 0.0
+    vel = np.zeros(6)
+    for _ in range(int(round(0.4 / model.opt.timestep))):
+        mujoco.mj_step(model, data)
+        worst = max(worst, np.linalg.norm(_relative(data, seg, data.xpos[food]) - attached))
+        mujoco.mj_objectVelocity(model, data, mujoco.mjtObj.mjOBJ_BODY, tip, vel, 0)
+        tip_speed = max(tip_speed, np.linalg.norm(vel[3:]))
+    assert 0.5 < tip_speed < 1.2, "the test must move the arm at about 1 m/s"
+    assert worst < 2e-3
+    # release: from then on the object follows its own ballistic path (no drag on objects):
+    # x(t) = x0 + v0 t + a t^2 / 2 with a = (1 - rho_w V / m) g
+    suckers.command(data, SuckerCommand(1, (14, 15, 16), 0.0))
+    assert not suckers.active_mask().any()
+    x0 = data.xpos[food].copy()
+    v0 = data.qvel[model.jnt_dofadr[model.joint("food_free").id]:][:3].copy()
+    volume = 4.0 / 3.0 * np.pi * cfg.objects[0].size_m[0] ** 3
+    a = (1.0 - cfg.water.density_kg_m3 * volume / cfg.objects[0].mass_kg) * model.opt.gravity
+    seg_start = data.xpos[seg].copy()
+    n = int(round(0.01 / model.opt.timestep))
+    for _ in range(n):
+        mujoco.mj_step(model, data)
+    t = data.time - (data.time - n * model.opt.timestep)
+    predicted = x0 + v0 * t + 0.5 * a * t**2
+    assert data.ncon == 0 or all(model.geom_bodyid[c.geom] .tolist().count(food) == 0
+                                 for c in data.contact[:data.ncon])
+    assert np.linalg.norm(data.xpos[food] - predicted) < 1e-4
+    # and it separates from the arm, which keeps curling away
+    moved_apart = np.linalg.norm((data.xpos[food] - x0) - (data.xpos[seg] - seg_start))
+    assert moved_apart > 1e-4
+
+
+def test_thousand_attach_release_cycles_stay_finite_and_bounded():
+    cfg, model, data, suckers = _arm_with_food()
+    food = model.body("food").id
+    segs = (13, 14, 15, 16, 17)
+    vel = np.zeros(6)
+    attaches = 0
+    for cycle in range(1000):
+        _curl(model, data, 0.5 + 0.5 * np.sin(cycle / 25.0))
+        suckers.command(data, SuckerCommand(1, segs, 1.0))
+        if not suckers.update(data):  # drifted out of reach: weld where it is (any pose)
+            suckers.attach(data, 0, 14, "food")
+        attaches += len(suckers.holders_of("food")) > 0
+        for _ in range(3):
+            mujoco.mj_step(model, data)
+        suckers.command(data, SuckerCommand(1, segs, 0.0))
+        mujoco.mj_step(model, data)
+        assert np.isfinite(data.qpos).all() and np.isfinite(data.qvel).all()
+        # the arm's fastest point, extended rigidly to where the object's centre is: the
+        # speed at which the arm can carry the object
+        arm_fastest = 0.0
+        for j in range(1, 21):
+            b = model.body(nm.segment(1, j)).id
+            mujoco.mj_objectVelocity(model, data, mujoco.mjtObj.mjOBJ_BODY, b, vel, 0)
+            carried = vel[3:] + np.cross(vel[:3], data.xpos[food] - data.xpos[b])
+            arm_fastest = max(arm_fastest, np.linalg.norm(vel[3:]), np.linalg.norm(carried))
+        mujoco.mj_objectVelocity(model, data, mujoco.mjtObj.mjOBJ_BODY, food, vel, 0)
+        # no snap: attaching and releasing never fling the object (1 cm/s of slack for
+        # what its net weight adds during a release step)
+        assert np.linalg.norm(vel[3:]) <= 1.1 * arm_fastest + 0.01
+    assert attaches == 1000, "every cycle must really attach"
+    assert all(w.number == 0 for w in data.warning)
+
+
+def test_rear_arms_hold_the_ground_with_under_a_millimetre_of_slip():
+    cfg = load_config(overrides=["body.height_m=0.095", "hydrodynamics.enabled=true"])
+    model = build_model(cfg)
+    data = mujoco.MjData(model)
+    suckers = Suckers(model, cfg)
+    segs = (17, 18, 19)
+    for arm in (4, 5, 6):
+        suckers.command(data, SuckerCommand(arm, segs, 1.0))
+    attached = {}
+    for _ in range(int(round(1.5 / model.opt.timestep))):
+        mujoco.mj_step(model, data)
+        for a, s, _name in suckers.update(data):
+            attached[(a, s)] = None
+        if len(attached) >= 3:
+            break
+    assert len(attached) >= 3, f"only {sorted(attached)} reached the ground"
+    sites = {k: model.site(nm.sucker(*k)).id for k in attached}
+    start = {k: data.site_xpos[i].copy() for k, i in sites.items()}
+    # the other arms push: contract arm 1's and arm 8's ventral muscles
+    for arm in (1, 8):
+        for j in range(1, 21):
+            data.ctrl[model.actuator(nm.longitudinal(arm, j, 4)).id] = 1.0
+    slip = 0.0
+    for _ in range(int(round(1.0 / model.opt.timestep))):
+        mujoco.mj_step(model, data)
+        for k, i in sites.items():
+            slip = max(slip, np.linalg.norm(data.site_xpos[i] - start[k]))
+    assert slip < 1e-3

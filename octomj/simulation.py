@@ -1,0 +1,621 @@
+"""Model + data + controller + recording: the loop that scripts and the command line use.
+
+Data flows one way: a compiled model -> :class:`Simulation` (controller in the loop, suckers,
+recording, divergence checks) -> outputs (:meth:`Simulation.save`, plots, video).
+
+One control period
+    At every control step (every physics step by default, or every ``control_dt`` seconds,
+    a whole multiple of the time step) the simulation refreshes the kinematics
+    (``mj_kinematics``: positions of bodies and sites at the current qpos; this does not
+    change the trajectory, ``mj_step`` recomputes them), builds the observation
+    (:class:`Observer`), calls the controller, clips its activations to each actuator's
+    ``ctrlrange`` into ``data.ctrl``, applies its sucker commands, attaches armed suckers
+    within reach (``Suckers.update``), and then steps the physics until the next control
+    step. Recording and hooks run on the state *before* the step, so sample k pairs the
+    state at t_k with the activations held from t_k on.
+
+Divergence
+    After each physics step the simulation checks MuJoCo's own instability warnings
+    (``mjWARN_BADQPOS``, ``mjWARN_BADQVEL``, ``mjWARN_BADQACC``: NaN, Inf or huge values;
+    MuJoCo resets the state when it raises them) and runaway kinetic energy (energy
+    computation is switched on at construction). The energy bound is
+
+        E_kin > KE_RUNAWAY_FACTOR * M_total * (10 m/s)^2 / 2,   KE_RUNAWAY_FACTOR = 1000,
+
+    i.e. every kilogram of the model moving at ~316 m/s, far beyond anything an arm in water
+    can do, but reached within a few steps once an explicit integration blows up. On either,
+    the run stops, keeps what was recorded, and sets ``diverged`` and ``divergence_message``
+    (simulated time, cause, the DOF and joint MuJoCo names, a suggestion).
+
+Determinism
+    The same model, configuration, controller and seed give a bit-identical trajectory.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import os
+import sys
+import tempfile
+import time as _time
+from pathlib import Path
+from typing import Any, Callable
+
+import mujoco
+import numpy as np
+
+from . import naming as nm
+from .config import Config
+from .controllers.base import Action, Controller, Idle
+from .kinematics import ArmIndex, count_arms
+from .params import frustum_volume
+from .suckers import Suckers
+
+KE_RUNAWAY_FACTOR = 1000.0
+KE_REFERENCE_SPEED_M_S = 10.0
+
+_W = mujoco.mjtWarning
+_BAD_WARNINGS = {
+    int(_W.mjWARN_BADQPOS): ("qpos", "Nan, Inf or huge value in QPOS at DOF {}"),
+    int(_W.mjWARN_BADQVEL): ("qvel", "Nan, Inf or huge value in QVEL at DOF {}"),
+    int(_W.mjWARN_BADQACC): ("qacc", "Nan, Inf or huge value in QACC at DOF {}"),
+}
+_WARNING_NAMES = {int(getattr(_W, k)): k[len("mjWARN_"):].lower()
+                  for k in dir(_W) if k.startswith("mjWARN_")}
+
+
+class ControllerError(RuntimeError):
+    """A controller returned something the simulation cannot apply (shape, NaN, type)."""
+
+
+# ----------------------------------------------------------------------------- atomic files
+
+
+def _umask() -> int:
+    old = os.umask(0o022)
+    os.umask(old)
+    return old
+
+
+_UMASK = _umask()
+
+
+def atomic_write_bytes(path: str | os.PathLike, write: Callable[[Any], None],
+                       mode: str = "wb") -> Path:
+    """Call ``write(fileobj)`` on a temporary file in the target folder, then rename it."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
+    try:
+        with os.fdopen(fd, mode) as f:
+            write(f)
+        os.chmod(tmp, 0o666 & ~_UMASK)  # mkstemp makes 0600; give the usual permissions
+        os.replace(tmp, path)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
+    return path
+
+
+def atomic_write_text(path: str | os.PathLike, text: str) -> Path:
+    return atomic_write_bytes(path, lambda f: f.write(text), mode="w")
+
+
+def json_safe(value):
+    """Plain JSON types; non-finite floats become null (JSON has no NaN)."""
+    if isinstance(value, dict):
+        return {str(k): json_safe(v) for k, v in value.items()}
+    if isinstance(value, (list, tuple)):
+        return [json_safe(v) for v in value]
+    if isinstance(value, np.ndarray):
+        return json_safe(value.tolist())
+    if isinstance(value, (bool, np.bool_)):
+        return bool(value)
+    if isinstance(value, (int, np.integer)):
+        return int(value)
+    if isinstance(value, (float, np.floating)):
+        v = float(value)
+        return v if math.isfinite(v) else None
+    return value
+
+
+# ----------------------------------------------------------------------------- observation
+
+
+def _dof_of_qpos(model: mujoco.MjModel, qadr: np.ndarray) -> np.ndarray:
+    """dof address of 1-DOF joints given their qpos addresses."""
+    lookup = {int(model.jnt_qposadr[j]): int(model.jnt_dofadr[j]) for j in range(model.njnt)}
+    return np.array([[lookup[int(a)] for a in row] for row in qadr], dtype=int).reshape(qadr.shape)
+
+
+def _free_joint(model: mujoco.MjModel, body: int) -> tuple[int, int] | None:
+    """(qpos address, dof address) of a body's free joint, or None."""
+    if model.body_jntnum[body] < 1:
+        return None
+    j = int(model.body_jntadr[body])
+    if model.jnt_type[j] != mujoco.mjtJoint.mjJNT_FREE:
+        return None
+    return int(model.jnt_qposadr[j]), int(model.jnt_dofadr[j])
+
+
+class Observer:
+    """Index arrays computed once; ``observer(data, suckers)`` returns named arrays.
+
+    Keys (n_arms arms of n segments; arrays are copies, safe to keep):
+
+    ``h``, ``alpha`` (bend_v), ``beta`` (bend_u), ``radius`` (n_arms, n) from qpos and their
+    rates ``h_dot``, ``alpha_dot``, ``beta_dot``, ``radius_dot`` from qvel;
+    ``sucker_attached`` (n_arms, n) bool, ``sucker_gain`` (n_arms, n);
+    ``tip_pos`` (n_arms, 3) world position of each last segment body;
+    ``body_pos`` (3,), ``body_quat`` (4,), ``body_vel`` (6,: linear velocity in the world
+    frame, angular velocity in the body frame, MuJoCo's free-joint convention) when the
+    model has a ``body``; ``object_pos:{name}`` (3,) and ``object_vel:{name}`` (6,) per
+    object; ``mouth_pos`` (3,) when the model has a ``mouth`` site; ``time`` (scalar array).
+
+    Positions taken from ``xpos`` / ``site_xpos`` (tips, mouth) are as fresh as the last
+    kinematics pass; :class:`Simulation` refreshes them before every control step.
+    """
+
+    def __init__(self, model: mujoco.MjModel, object_names: tuple[str, ...] | None = None):
+        self.model = model
+        self.n_arms = count_arms(model)
+        arms = [ArmIndex.from_model(model, m) for m in range(1, self.n_arms + 1)]
+        self.arms = arms
+        n = arms[0].n if arms else 0
+        self.n = n
+
+        def stack(attr):
+            return np.array([getattr(a, attr) for a in arms], dtype=int).reshape(self.n_arms, n)
+
+        self.q = {"h": stack("strut"), "alpha": stack("bend_v"), "beta": stack("bend_u"),
+                  "radius": stack("radius")}
+        self.v = {k + "_dot": _dof_of_qpos(model, v) for k, v in self.q.items()}
+        self.tip_bodies = np.array([a.segment_bodies[-1] for a in arms], dtype=int)
+        body = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, nm.BODY)
+        self.body_free = _free_joint(model, body) if body >= 0 else None
+        self.body_id = body
+        self.mouth = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_SITE, nm.MOUTH_SITE)
+        if object_names is None:
+            object_names = ()
+        self.objects = {}
+        for name in object_names:
+            b = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, name)
+            if b >= 0:
+                self.objects[name] = (b, _free_joint(model, b))
+
+    def __call__(self, data: mujoco.MjData, suckers: Suckers | None = None) -> dict:
+        qpos, qvel = data.qpos, data.qvel
+        out: dict[str, np.ndarray] = {k: qpos[i] for k, i in self.q.items()}
+        out.update({k: qvel[i] for k, i in self.v.items()})
+        if suckers is not None and suckers.n_arms:
+            out["sucker_attached"] = suckers.active_mask()
+            out["sucker_gain"] = suckers.gain.copy()
+        else:
+            out["sucker_attached"] = np.zeros((self.n_arms, self.n), dtype=bool)
+            out["sucker_gain"] = np.zeros((self.n_arms, self.n))
+        out["tip_pos"] = data.xpos[self.tip_bodies]
+        if self.body_free is not None:
+            qa, da = self.body_free
+            out["body_pos"] = qpos[qa:qa + 3].copy()
+            out["body_quat"] = qpos[qa + 3:qa + 7].copy()
+            out["body_vel"] = qvel[da:da + 6].copy()
+        for name, (b, free) in self.objects.items():
+            if free is not None:
+                qa, da = free
+                out[f"object_pos:{name}"] = qpos[qa:qa + 3].copy()
+                out[f"object_vel:{name}"] = qvel[da:da + 6].copy()
+            else:
+                out[f"object_pos:{name}"] = data.xpos[b].copy()
+        if self.mouth >= 0:
+            out["mouth_pos"] = data.site_xpos[self.mouth].copy()
+        out["time"] = np.array(data.time)
+        return out
+
+
+def observe(model: mujoco.MjModel, data: mujoco.MjData, suckers: Suckers | None = None,
+            object_names: tuple[str, ...] | None = None) -> dict:
+    """One observation (see :class:`Observer`); builds the index arrays each call, so loops
+    should keep an :class:`Observer`. Objects default to the suckers' targets."""
+    if object_names is None and suckers is not None:
+        object_names = tuple(k for k in suckers.targets if k != "ground")
+    return Observer(model, object_names)(data, suckers)
+
+
+# ----------------------------------------------------------------------------- volume
+
+
+def volume_error_series(model: mujoco.MjModel, qpos: np.ndarray) -> np.ndarray:
+    """(T, n_arms, n): (V - V0)/V0 per segment for every row of ``qpos`` (T, nq), Eq. 20.
+
+    The same quantity as :func:`octomj.kinematics.volume_error`, vectorised over time."""
+    qpos = np.atleast_2d(qpos)
+    n_arms = count_arms(model)
+    if n_arms == 0:
+        return np.zeros((len(qpos), 0, 0))
+    out = []
+    for m in range(1, n_arms + 1):
+        idx = ArmIndex.from_model(model, m)
+
+        def vol(q):
+            h, r = q[..., idx.strut], q[..., idx.radius]
+            rb = np.concatenate([np.full(r.shape[:-1] + (1,), idx.base_radius), r[..., :-1]],
+                                axis=-1)
+            return frustum_volume(h, r, rb)
+
+        v0 = vol(model.qpos0)
+        out.append((vol(qpos) - v0) / v0)
+    return np.stack(out, axis=1)
+
+
+# ----------------------------------------------------------------------------- simulation
+
+
+class _Hook:
+    __slots__ = ("fn", "period", "k", "start", "next_t")
+
+    def __init__(self, fn, period, start):
+        self.fn, self.period, self.k = fn, period, 0
+        self.start = self.next_t = start
+
+
+class Simulation:
+    """A compiled model with its data, controller, suckers, recorder and divergence checks.
+
+    ``Simulation(model, cfg, controller=None, seed=0, rng=None, control_dt=None,
+    record_hz=100, xml=None)``: ``controller`` defaults to :class:`Idle`; ``rng`` (a
+    ``numpy.random.Generator``) overrides ``seed``; ``xml`` is the MJCF text the model was
+    compiled from (kept for :meth:`save`; :meth:`from_config` does this for you).
+
+    The model is owned by the simulation: energy computation is switched on in its options
+    and the suckers write their weld poses into ``model.eq_data``.
+    """
+
+    def __init__(self, model: mujoco.MjModel, cfg: Config, controller: Controller | None = None,
+                 seed: int = 0, rng: np.random.Generator | None = None,
+                 control_dt: float | None = None, record_hz: float = 100.0,
+                 xml: str | None = None):
+        self.model, self.cfg, self.xml = model, cfg, xml
+        dt = float(model.opt.timestep)
+        self.dt = dt
+        if control_dt is None:
+            self.substeps = 1
+        else:
+            ratio = control_dt / dt
+            if not (math.isfinite(ratio) and ratio >= 1.0 - 1e-9
+                    and abs(ratio - round(ratio)) < 1e-6):
+                raise ValueError(f"control_dt = {control_dt!r}: expected a whole multiple of "
+                                 f"the time step {dt:g} s")
+            self.substeps = int(round(ratio))
+        if not (math.isfinite(record_hz) and record_hz > 0):
+            raise ValueError(f"record_hz = {record_hz!r}: expected a positive number")
+        self.record_hz = float(record_hz)
+        self.control_dt = self.substeps * dt
+
+        model.opt.enableflags |= int(mujoco.mjtEnableBit.mjENBL_ENERGY)
+        self.data = mujoco.MjData(model)
+        key = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_KEY, nm.HOME_KEY)
+        if key >= 0:
+            mujoco.mj_resetDataKeyframe(model, self.data, key)
+        self.data.warning.number[:] = 0
+        mujoco.mj_forward(model, self.data)
+        self._fresh = True
+
+        self.suckers = Suckers(model, cfg)
+        self.object_names = tuple(o.name for o in cfg.objects)
+        self.observer = Observer(model, self.object_names)
+        self.rng = rng if rng is not None else np.random.default_rng(seed)
+        self.seed = seed
+        self.controller = controller if controller is not None else Idle()
+        self.controller.reset(model, self.rng)
+
+        lim = model.actuator_ctrllimited.astype(bool)
+        rng_ = model.actuator_ctrlrange
+        self._lo = np.where(lim, rng_[:, 0], -np.inf)
+        self._hi = np.where(lim, rng_[:, 1], np.inf)
+        self.total_mass = float(np.sum(model.body_mass))
+        self.ke_bound = KE_RUNAWAY_FACTOR * self.total_mass * KE_REFERENCE_SPEED_M_S**2 / 2.0
+
+        self.n_steps = 0
+        self.diverged = False
+        self.divergence_message = ""
+        self.divergence_time: float | None = None
+        self.wall_time_s = 0.0
+        self.hooks: list[_Hook] = []
+        self.events: list[tuple[float, int, int, str]] = []  # (t, arm, segment, target)
+        self._rec_period = 1.0 / self.record_hz
+        self._rec_k = 0
+        self._rec_start = self._rec_next = float(self.data.time)
+        self._buf: dict[str, np.ndarray] = {}
+        self._nrec = 0
+        self._next_control = 0  # physics steps until the next control step
+
+    # ------------------------------------------------------------------ construction helpers
+
+    @classmethod
+    def from_config(cls, cfg: Config, controller: Controller | None = None, **kwargs):
+        """Build the MJCF text, compile the model from it and wrap it."""
+        from .mjcf_builder import to_xml
+
+        xml = to_xml(cfg)
+        model = mujoco.MjModel.from_xml_string(xml)
+        return cls(model, cfg, controller, xml=xml, **kwargs)
+
+    def add_hook(self, fn: Callable[["Simulation"], None], hz: float | None = None) -> None:
+        """Call ``fn(sim)`` at t = now and then every 1/hz simulated seconds (every recorded
+        sample if ``hz`` is None), with fresh kinematics, during :meth:`run`. A video
+        recorder grabs its frames this way, at its own frame rate."""
+        period = self._rec_period if hz is None else 1.0 / float(hz)
+        if not (math.isfinite(period) and period > 0):
+            raise ValueError(f"hook rate {hz!r}: expected a positive number")
+        self.hooks.append(_Hook(fn, period, self.data.time))
+
+    # ------------------------------------------------------------------ state access
+
+    @property
+    def time(self) -> float:
+        """Simulated time reached (the divergence time if the run diverged)."""
+        if self.diverged and self.divergence_time is not None:
+            return self.divergence_time
+        return float(self.data.time)
+
+    def refresh(self) -> None:
+        """Bring positions of bodies, sites and geoms up to the current qpos (no-op if fresh)."""
+        if not self._fresh:
+            mujoco.mj_kinematics(self.model, self.data)
+            self._fresh = True
+
+    def observe(self) -> dict:
+        self.refresh()
+        return self.observer(self.data, self.suckers)
+
+    def trajectory(self) -> dict[str, np.ndarray]:
+        """The recorded arrays, trimmed to the samples taken (copies)."""
+        n = self._nrec
+        if not self._buf:
+            shapes = self._record_shapes()
+            return {k: np.zeros((0,) + s, dtype=d) for k, (s, d) in shapes.items()}
+        return {k: v[:n].copy() for k, v in self._buf.items()}
+
+    def named(self, joint: str) -> np.ndarray:
+        """Recorded qpos of one joint over time: (T,) for hinge/slide, (T, 7) free."""
+        j = self.model.joint(joint)
+        adr = int(self.model.jnt_qposadr[j.id])
+        width = {0: 7, 1: 4}.get(int(self.model.jnt_type[j.id]), 1)
+        q = self._buf["qpos"][: self._nrec, adr:adr + width] if self._buf else np.zeros((0, width))
+        return q[:, 0].copy() if width == 1 else q.copy()
+
+    # ------------------------------------------------------------------ recording
+
+    def _record_shapes(self):
+        m, s = self.model, self.suckers
+        return {
+            "time": ((), np.float64),
+            "qpos": ((m.nq,), np.float64),
+            "qvel": ((m.nv,), np.float64),
+            "ctrl": ((m.nu,), np.float64),
+            "eq_active": ((m.neq,), np.uint8),
+            "sucker_attached": ((s.n_arms, s.n), bool),
+            "sucker_body": ((s.n_arms, s.n), np.int32),
+        }
+
+    def _reserve(self, extra: int) -> None:
+        need = self._nrec + extra
+        if self._buf and len(self._buf["time"]) >= need:
+            return
+        cap = max(need, 2 * len(self._buf["time"]) if self._buf else 16)
+        shapes = self._record_shapes()
+        new = {k: np.zeros((cap,) + s, dtype=d) for k, (s, d) in shapes.items()}
+        for k, v in self._buf.items():
+            new[k][: self._nrec] = v[: self._nrec]
+        self._buf = new
+
+    def _record(self) -> None:
+        if not self._buf or self._nrec >= len(self._buf["time"]):
+            self._reserve(1)
+        d, i, b = self.data, self._nrec, self._buf
+        b["time"][i] = d.time
+        b["qpos"][i] = d.qpos
+        b["qvel"][i] = d.qvel
+        b["ctrl"][i] = d.ctrl
+        b["eq_active"][i] = d.eq_active
+        if self.suckers.n_arms:
+            b["sucker_attached"][i] = self.suckers.attached_to >= 0
+            b["sucker_body"][i] = self.suckers.attached_to
+        self._nrec += 1
+
+    def _events(self) -> None:
+        """Record and run hooks whose time has come (state before the next step)."""
+        t = self.data.time + 0.5 * self.dt
+        if t >= self._rec_next:
+            self._record()
+            self._rec_k += 1
+            self._rec_next = self._rec_start + self._rec_k * self._rec_period
+        for h in self.hooks:
+            if t >= h.next_t:
+                self.refresh()
+                h.fn(self)
+                h.k += 1
+                h.next_t = h.start + h.k * h.period
+        self._next_event = min([self._rec_next] + [h.next_t for h in self.hooks])
+
+    # ------------------------------------------------------------------ control
+
+    def _control(self) -> None:
+        self.refresh()
+        d = self.data
+        obs = self.observer(d, self.suckers)
+        action = self.controller(d.time, obs)
+        name = type(self.controller).__name__
+        if isinstance(action, Action):
+            ctrl, cmds = action.ctrl, action.suckers
+        elif isinstance(action, (np.ndarray, list, tuple)):
+            ctrl, cmds = action, ()
+        else:
+            raise ControllerError(
+                f"controller {name} returned {type(action).__name__} at t = {d.time:.3f} s; "
+                "expected an octomj.controllers.Action(ctrl, suckers)")
+        try:
+            ctrl = np.asarray(ctrl, dtype=float)
+        except (TypeError, ValueError):
+            raise ControllerError(f"controller {name} returned a ctrl that is not numeric at "
+                                  f"t = {d.time:.3f} s") from None
+        nu = self.model.nu
+        if ctrl.shape != (nu,):
+            raise ControllerError(
+                f"controller {name} returned ctrl of shape {ctrl.shape} at t = {d.time:.3f} s; "
+                f"expected ({nu},), one activation per actuator")
+        if not np.isfinite(ctrl).all():
+            k = int(np.flatnonzero(~np.isfinite(ctrl))[0])
+            raise ControllerError(
+                f"controller {name} returned a non-finite activation ctrl[{k}] = {ctrl[k]} "
+                f"(actuator {self.model.actuator(k).name!r}) at t = {d.time:.3f} s")
+        np.clip(ctrl, self._lo, self._hi, out=d.ctrl)
+        for cmd in cmds:
+            try:
+                self.suckers.command(d, cmd)
+            except (ValueError, AttributeError, TypeError) as exc:
+                raise ControllerError(f"controller {name} gave a bad sucker command at "
+                                      f"t = {d.time:.3f} s: {exc}") from None
+        for arm, seg, target in self.suckers.update(d):
+            self.events.append((float(d.time), arm, seg, target))
+
+    # ------------------------------------------------------------------ running
+
+    def run(self, duration: float, progress: bool | str = False) -> "Simulation":
+        """Advance ``duration`` simulated seconds (rounded to whole time steps), recording at
+        ``record_hz`` and running hooks; stops early on divergence. ``progress``: show a
+        ``\\r`` progress line on stderr once the run has taken more than 2 s of wall time
+        (a string is used as its label)."""
+        if not (math.isfinite(duration) and duration >= 0):
+            raise ValueError(f"duration = {duration!r}: expected a finite number >= 0")
+        if self.diverged:
+            return self
+        n_total = int(round(duration / self.dt))
+        m, d = self.model, self.data
+        self._reserve(int(duration * self.record_hz) + 2)
+        self._next_event = min([self._rec_next] + [h.next_t for h in self.hooks])
+        wn = d.warning.number
+        energy = d.energy
+        iq, iv, ia = (int(_W.mjWARN_BADQPOS), int(_W.mjWARN_BADQVEL), int(_W.mjWARN_BADQACC))
+        bound = self.ke_bound
+        half = 0.5 * self.dt
+        step = mujoco.mj_step
+        label = progress if isinstance(progress, str) else ""
+        wall0 = _time.perf_counter()
+        last_print = wall0
+        printed = False
+        t_end = d.time + n_total * self.dt
+        try:
+            for _ in range(n_total):
+                if self._next_control == 0:
+                    self._control()
+                    self._next_control = self.substeps
+                if d.time + half >= self._next_event:
+                    self._events()
+                    if progress:
+                        now = _time.perf_counter()
+                        if now - wall0 > 2.0 and now - last_print > 0.25:
+                            self._progress(label, d.time, t_end, now - wall0, duration)
+                            last_print, printed = now, True
+                t_before = d.time
+                step(m, d)
+                self._fresh = False
+                self._next_control -= 1
+                self.n_steps += 1
+                if wn[ia] or wn[iv] or wn[iq] or energy[1] > bound:
+                    self._diverge(t_before)
+                    break
+            if not self.diverged and d.time + half >= self._next_event:
+                if np.isfinite(d.qpos).all() and np.isfinite(d.qvel).all():
+                    self._events()
+        finally:
+            self.wall_time_s += _time.perf_counter() - wall0
+            if printed:
+                self._progress(label, self.time, t_end, _time.perf_counter() - wall0, duration)
+                print(file=sys.stderr, flush=True)
+        return self
+
+    def _progress(self, label, t, t_end, wall, duration) -> None:
+        frac = 1.0 if duration <= 0 else min(1.0, max(0.0, 1.0 - (t_end - t) / duration))
+        bar = "#" * int(30 * frac)
+        eta = wall * (1.0 - frac) / frac if frac > 0 else float("nan")
+        head = f"{label}: " if label else ""
+        print(f"\r{head}[{bar:<30}] {100 * frac:3.0f}%  t = {t:.2f}/{t_end:.2f} s  "
+              f"wall {wall:.0f} s, eta {eta:.0f} s ", end="", file=sys.stderr, flush=True)
+
+    def _diverge(self, t: float) -> None:
+        d, m = self.data, self.model
+        self.diverged = True
+        self.divergence_time = float(t)
+        suggestion = f"try --set sim.timestep_s={self.dt / 2:g}"
+        if self.cfg.sim.integrator == "euler":
+            suggestion += " or --set sim.integrator='implicitfast'"
+        for w, (what, text) in _BAD_WARNINGS.items():
+            if d.warning.number[w]:
+                dof = int(d.warning.lastinfo[w])
+                where = ""
+                if 0 <= dof < m.nv:
+                    where = f", joint {m.joint(int(m.dof_jntid[dof])).name!r}"
+                self.divergence_message = (
+                    f"simulation diverged at t = {t:.3f} s: NaN/Inf in {what} "
+                    f"(MuJoCo: '{text.format(dof)}'{where}); likely cause: time step too large "
+                    f"for the stiffest element — {suggestion}")
+                return
+        ke = float(d.energy[1])
+        self.divergence_message = (
+            f"simulation diverged at t = {t:.3f} s: kinetic energy {ke:.3g} J exceeds the "
+            f"runaway bound {self.ke_bound:.3g} J ({KE_RUNAWAY_FACTOR:g} x total mass "
+            f"{self.total_mass:.3g} kg x ({KE_REFERENCE_SPEED_M_S:g} m/s)^2 / 2); likely cause: "
+            f"forces too strong for the time step (an actuator, a sucker weld or a plugin "
+            f"term) — {suggestion}")
+
+    # ------------------------------------------------------------------ outputs
+
+    def warnings(self) -> dict[str, int]:
+        """MuJoCo warning counts since the start, by name (non-zero only)."""
+        num = self.data.warning.number
+        return {_WARNING_NAMES.get(i, str(i)): int(num[i]) for i in range(len(num)) if num[i]}
+
+    def metrics(self) -> dict:
+        """The scenario-independent metrics of DESIGN §2."""
+        traj = self.trajectory()
+        err = volume_error_series(self.model, traj["qpos"]) if len(traj["qpos"]) else None
+        max_err = float(np.max(np.abs(err))) if err is not None and err.size else 0.0
+        sim_time = self.time - (float(traj["time"][0]) if len(traj["time"]) else 0.0)
+        wall = self.wall_time_s
+        out = {
+            "sim_time_s": sim_time,
+            "wall_time_s": wall,
+            "realtime_factor": sim_time / wall if wall > 0 else None,
+            "max_volume_error": max_err,
+            "diverged": bool(self.diverged),
+            "seed": self.seed,
+            "timestep_s": self.dt,
+            "integrator": self.cfg.sim.integrator,
+            "n_steps": self.n_steps,
+            "n_samples": int(len(traj["time"])),
+            "record_hz": self.record_hz,
+            "mujoco_warnings": self.warnings(),
+        }
+        if self.diverged:
+            out["divergence_message"] = self.divergence_message
+        return out
+
+    def save(self, out_dir: str | os.PathLike, metrics: dict | None = None) -> dict:
+        """Write ``model.xml``, ``trajectory.npz`` and ``metrics.json`` into ``out_dir``,
+        each atomically. ``metrics`` defaults to :meth:`metrics`. Returns the metrics."""
+        from .mjcf_builder import to_xml
+
+        out = Path(out_dir)
+        out.mkdir(parents=True, exist_ok=True)
+        xml = self.xml if self.xml is not None else to_xml(self.cfg)
+        atomic_write_text(out / "model.xml", xml)
+        traj = self.trajectory()
+        traj["record_hz"] = np.array(self.record_hz)
+        traj["timestep_s"] = np.array(self.dt)
+        atomic_write_bytes(out / "trajectory.npz", lambda f: np.savez_compressed(f, **traj))
+        metrics = self.metrics() if metrics is None else metrics
+        atomic_write_text(out / "metrics.json",
+                          json.dumps(json_safe(metrics), indent=2, allow_nan=False) + "\n")
+        return metrics

@@ -1,0 +1,216 @@
+"""Plots of a recorded run (matplotlib, Agg canvas: no display, no pyplot global state).
+
+* ``arm_snapshots.png``: arm backbones in a side view (world x-z plane) at ~6 evenly spaced
+  times, coloured by time, in the manner of the paper's Figs. 10-13. A single arm: all
+  snapshots on one axes. The octopus: one panel per time with all arms and the body.
+* ``volume_error.png``: max over segments of |V - V0|/V0 against time (Eq. 20 from qpos).
+* ``body_path.png``: the body's path in the xy plane (top view), octopus runs only.
+
+Every file is written atomically (temporary file in the same folder, then renamed).
+"""
+
+from __future__ import annotations
+
+import math
+import os
+from pathlib import Path
+
+import mujoco
+import numpy as np
+from matplotlib import colormaps
+from matplotlib.backends.backend_agg import FigureCanvasAgg
+from matplotlib.figure import Figure
+
+from . import naming as nm
+from .kinematics import arm_world_transforms, count_arms
+from .simulation import atomic_write_bytes, volume_error_series
+
+CMAP = "viridis"
+
+
+def _save(fig: Figure, path) -> Path:
+    FigureCanvasAgg(fig)
+    return atomic_write_bytes(path, lambda f: fig.savefig(f, format="png", dpi=110))
+
+
+def snapshot_indices(n_samples: int, n: int = 6) -> np.ndarray:
+    """~n evenly spaced sample indices, first and last included."""
+    if n_samples <= 0:
+        return np.zeros(0, dtype=int)
+    return np.unique(np.round(np.linspace(0, n_samples - 1, min(n, n_samples))).astype(int))
+
+
+def world_backbones(model: mujoco.MjModel, qpos: np.ndarray) -> list[np.ndarray]:
+    """Per arm, (n+1, 3) world positions of the platform centres, base first (Eq. 28)."""
+    return [arm_world_transforms(model, qpos, m)[:, :3, 3]
+            for m in range(1, count_arms(model) + 1)]
+
+
+def _free_pos(model, qpos, body_name):
+    b = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, body_name)
+    if b < 0 or model.body_jntnum[b] < 1:
+        return None
+    j = model.body_jntadr[b]
+    if model.jnt_type[j] != mujoco.mjtJoint.mjJNT_FREE:
+        return None
+    a = int(model.jnt_qposadr[j])
+    return qpos[..., a:a + 3]
+
+
+def arm_snapshots(model: mujoco.MjModel, time: np.ndarray, qpos: np.ndarray, path,
+                  n: int = 6, objects: tuple[str, ...] = (), target=None,
+                  title: str = "") -> Path:
+    idx = snapshot_indices(len(time), n)
+    cmap = colormaps[CMAP]
+    t0, t1 = (float(time[0]), float(time[-1])) if len(time) else (0.0, 1.0)
+    span = max(t1 - t0, 1e-12)
+    octopus = _free_pos(model, qpos[:1], nm.BODY) is not None
+    # one scale for all panels
+    bones = {int(k): world_backbones(model, qpos[k]) for k in idx}
+    pts = np.concatenate([np.concatenate(b) for b in bones.values()]) if bones else np.zeros((1, 3))
+    x_lo, x_hi = pts[:, 0].min(), pts[:, 0].max()
+    z_lo, z_hi = pts[:, 2].min(), pts[:, 2].max()
+    if z_lo < 0.25 * (z_hi - z_lo) + 0.02:  # the floor is near: show it
+        z_lo = min(z_lo, 0.0)
+    pad = 0.05 * max(x_hi - x_lo, z_hi - z_lo, 1e-3)
+
+    def draw(ax, k, label_arms):
+        c = cmap((time[k] - t0) / span)
+        for m, b in enumerate(bones[k], start=1):
+            ax.plot(b[:, 0], b[:, 2], "-", color=c, lw=1.8,
+                    label=f"t = {time[k]:.2f} s" if (m == 1 and label_arms) else None)
+            ax.plot(b[-1, 0], b[-1, 2], "o", color=c, ms=3)
+        for name in objects:
+            p = _free_pos(model, qpos[k], name)
+            if p is not None:
+                ax.plot(p[0], p[2], "s", color=c, mec="k", ms=6)
+        if octopus:
+            p = _free_pos(model, qpos[k], nm.BODY)
+            r = float(model.geom_size[model.geom("body_collision").id][0]) if \
+                mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_GEOM, "body_collision") >= 0 else 0.02
+            ax.add_patch(_circle(p[0], p[2], r, c))
+
+    if octopus:
+        cols = len(idx)
+        fig = Figure(figsize=(2.6 * cols, 3.4))
+        axes = fig.subplots(1, cols, sharey=True, squeeze=False)[0]
+        for ax, k in zip(axes, idx):
+            draw(ax, k, False)
+            ax.set_title(f"t = {time[k]:.2f} s", fontsize=9)
+            ax.set_xlim(x_lo - pad, x_hi + pad)
+            ax.set_ylim(z_lo - pad, z_hi + pad)
+            ax.set_aspect("equal")
+            ax.axhline(0.0, color="0.6", lw=0.8)
+            ax.set_xlabel("x (m)")
+        axes[0].set_ylabel("z (m)")
+    else:
+        fig = Figure(figsize=(6.4, 4.8))
+        ax = fig.subplots()
+        for k in idx:
+            draw(ax, k, True)
+        if target is not None:
+            ax.plot(target[0], target[2], "x", color="crimson", ms=10, mew=2, label="target")
+            x_lo, x_hi = min(x_lo, target[0]), max(x_hi, target[0])
+            z_lo, z_hi = min(z_lo, target[2]), max(z_hi, target[2])
+        base = bones[int(idx[0])][0][0] if bones else np.zeros(3)
+        ax.plot(base[0], base[2], "k^", ms=8, label="base")
+        ax.set_xlim(x_lo - pad, x_hi + pad)
+        ax.set_ylim(z_lo - pad, z_hi + pad)
+        ax.set_aspect("equal")
+        ax.axhline(0.0, color="0.6", lw=0.8)
+        ax.set_xlabel("x (m)")
+        ax.set_ylabel("z (m)")
+        ax.legend(fontsize=8, loc="best")
+        ax.grid(alpha=0.3)
+    fig.suptitle(title or "arm backbones, side view (x-z)", fontsize=10)
+    fig.tight_layout()
+    return _save(fig, path)
+
+
+def _circle(x, y, r, color):
+    from matplotlib.patches import Circle
+
+    return Circle((x, y), r, facecolor=color, edgecolor="k", alpha=0.5, lw=0.8)
+
+
+def volume_error_plot(model: mujoco.MjModel, time: np.ndarray, qpos: np.ndarray, path,
+                      title: str = "") -> Path:
+    err = np.abs(volume_error_series(model, qpos))
+    fig = Figure(figsize=(6.4, 3.6))
+    ax = fig.subplots()
+    if err.size:
+        flat = err.reshape(len(time), -1)
+        ax.plot(time, flat.max(axis=1), label="max over segments")
+        ax.plot(time, flat.mean(axis=1), "--", label="mean over segments")
+        ax.legend(fontsize=8)
+    ax.set_xlabel("time (s)")
+    ax.set_ylabel("|V - V0| / V0")
+    ax.set_yscale("symlog", linthresh=1e-6)
+    ax.grid(alpha=0.3)
+    ax.set_title(title or "volume error (Eq. 20, from qpos)", fontsize=10)
+    fig.tight_layout()
+    return _save(fig, path)
+
+
+def body_path_plot(model: mujoco.MjModel, time: np.ndarray, qpos: np.ndarray, path,
+                   direction_deg: float | None = None, title: str = "") -> Path | None:
+    xyz = _free_pos(model, qpos, nm.BODY)
+    if xyz is None:
+        return None
+    fig = Figure(figsize=(5.2, 5.2))
+    ax = fig.subplots()
+    sc = ax.scatter(xyz[:, 0], xyz[:, 1], c=time, cmap=CMAP, s=6)
+    ax.plot(xyz[:, 0], xyz[:, 1], "-", color="0.5", lw=0.8)
+    ax.plot(xyz[0, 0], xyz[0, 1], "ko", ms=6, label="start")
+    ax.plot(xyz[-1, 0], xyz[-1, 1], "k*", ms=10, label="end")
+    span = max(float(np.ptp(xyz[:, :2], axis=0).max()), 0.05)
+    if direction_deg is not None:
+        a = math.radians(direction_deg)
+        ax.annotate("", xy=(xyz[0, 0] + 0.5 * span * math.cos(a),
+                            xyz[0, 1] + 0.5 * span * math.sin(a)),
+                    xytext=(xyz[0, 0], xyz[0, 1]),
+                    arrowprops=dict(arrowstyle="->", color="crimson", lw=1.5))
+        ax.plot([], [], color="crimson", label=f"commanded {direction_deg:g} deg")
+    c = xyz[:, :2].mean(axis=0)
+    ax.set_xlim(c[0] - 0.7 * span, c[0] + 0.7 * span)
+    ax.set_ylim(c[1] - 0.7 * span, c[1] + 0.7 * span)
+    ax.set_aspect("equal")
+    ax.set_xlabel("x (m)")
+    ax.set_ylabel("y (m)")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8)
+    fig.colorbar(sc, ax=ax, label="time (s)", shrink=0.8)
+    ax.set_title(title or "body path, top view", fontsize=10)
+    fig.tight_layout()
+    return _save(fig, path)
+
+
+def save_all(sim, out_dir, scenario=None) -> list[Path]:
+    """The plots of a :class:`~octomj.simulation.Simulation` into ``out_dir``."""
+    out = Path(out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    traj = sim.trajectory()
+    t, q = traj["time"], traj["qpos"]
+    if len(t) == 0:
+        return []
+    name = scenario.name if scenario is not None else ""
+    metrics = scenario.metrics if scenario is not None else {}
+    written = [
+        arm_snapshots(sim.model, t, q, out / "arm_snapshots.png",
+                      objects=tuple(o.name for o in sim.cfg.objects),
+                      target=metrics.get("target_m"),
+                      title=f"{name}: arm backbones, side view (x-z)" if name else ""),
+        volume_error_plot(sim.model, t, q, out / "volume_error.png",
+                          title=f"{name}: volume error (Eq. 20)" if name else ""),
+    ]
+    bp = body_path_plot(sim.model, t, q, out / "body_path.png",
+                        direction_deg=metrics.get("direction_deg",
+                                                  0.0 if name in ("crawl", "swim") else None),
+                        title=f"{name}: body path, top view" if name else "")
+    if bp is not None:
+        written.append(bp)
+    return written
+
+
+__all__ = ["arm_snapshots", "volume_error_plot", "body_path_plot", "save_all",
+           "world_backbones", "snapshot_indices"]

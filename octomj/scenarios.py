@@ -1,0 +1,619 @@
+"""Scenario files -> simulations, metrics and the ``octomj run`` / ``octomj demo`` commands.
+
+A scenario is a TOML file (``scenarios/{name}.toml`` in the repository, or any path)::
+
+    name = "reach"                 # also selects the scenario metrics (see [metrics].kind)
+    description = "..."
+    duration_s = 4.0
+    record_hz = 100                # trajectory sampling rate (default 100)
+    camera = "side"                # optional: a model camera for the video
+    video_fps = 30                 # default 30
+    control_dt_s = 0.005           # optional: control period, a multiple of sim.timestep_s
+
+    [config]                       # any Config keys (see octomj.config), e.g.
+    robot = "arm"
+    arm.n_segments = 20
+    [[config.objects]]
+    name = "food"
+
+    [controller]                   # given to octomj.controllers.from_spec (type = "idle" built in)
+    type = "idle"
+
+    [metrics]                      # scenario-specific metric parameters
+    target_m = [0.2, 0.0, 0.1]     # reach
+    object = "food"                # fetch, pick_throw (default: the first object)
+    mouth_m = [0.0, 0.0, 0.3]      # fetch with a single arm (an octopus has a mouth site)
+    direction_deg = 0.0            # crawl, swim: commanded direction in the xy plane
+    arm = 1                        # reach, elongate, shorten: the arm measured
+    kind = "reach"                 # which metric set (default: name)
+
+Python API (what the command line uses)::
+
+    scenario = load_scenario("reach", overrides=["arm.n_segments=10"], duration=2.0)
+    sim = scenario.simulation(seed=0)          # or controller=MyController()
+    sim.run(scenario.duration_s)
+    obs = sim.observe()                         # named arrays, see octomj.simulation.Observer
+    metrics = scenario.save(sim, "runs/reach", video=True)
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import sys
+import time
+from dataclasses import dataclass, field, replace
+from pathlib import Path
+from typing import Any, Mapping
+
+import mujoco
+import numpy as np
+
+from . import naming as nm
+from .config import Config, ConfigError, deep_update, from_dict, parse_overrides
+from .simulation import ControllerError, Simulation
+
+KINDS = ("reach", "fetch", "elongate", "shorten", "pick_throw", "crawl", "swim")
+EXIT_DIVERGED = 3
+EXIT_CONTROLLER = 1
+VIDEO_SIZE = (640, 480)
+
+_TOP_KEYS = ("name", "description", "duration_s", "record_hz", "camera", "video_fps",
+             "control_dt_s", "config", "controller", "metrics")
+_METRIC_KEYS = ("kind", "target_m", "object", "mouth_m", "direction_deg", "arm")
+
+
+def scenarios_dir() -> Path:
+    """The repository's ``scenarios/`` folder."""
+    import octomj
+
+    return Path(octomj.__file__).resolve().parent.parent / "scenarios"
+
+
+def available() -> list[str]:
+    d = scenarios_dir()
+    return sorted(p.stem for p in d.glob("*.toml")) if d.is_dir() else []
+
+
+# ----------------------------------------------------------------------------- the file
+
+
+def _number(key, value, *, gt=None, ge=None, le=None, integer=False):
+    kind = "an integer" if integer else "a number"
+    bounds = " and ".join(f"{s} {b:g}" for s, b in ((">", gt), (">=", ge), ("<=", le))
+                          if b is not None)
+    allowed = f"expected {kind}" + (f" {bounds}" if bounds else "")
+    if isinstance(value, bool) or not isinstance(value, (int, float)):
+        raise ConfigError(key, value, allowed)
+    if integer and not (isinstance(value, int) or float(value).is_integer()):
+        raise ConfigError(key, value, allowed)
+    if not math.isfinite(value):
+        raise ConfigError(key, value, "expected a finite number" + (f" {bounds}" if bounds else ""))
+    if (gt is not None and not value > gt) or (ge is not None and not value >= ge) or \
+            (le is not None and not value <= le):
+        raise ConfigError(key, value, allowed)
+    return int(value) if integer else float(value)
+
+
+def _vec3(key, value):
+    if not isinstance(value, (list, tuple)) or len(value) != 3:
+        raise ConfigError(key, value, "expected a list of 3 numbers [x, y, z] in metres")
+    return tuple(_number(f"{key}[{i}]", v) for i, v in enumerate(value))
+
+
+def _string(key, value):
+    if not isinstance(value, str):
+        raise ConfigError(key, value, "expected a string")
+    return value
+
+
+def _table(key, value):
+    if not isinstance(value, dict):
+        raise ConfigError(key, value, "expected a table")
+    return value
+
+
+@dataclass(frozen=True)
+class Scenario:
+    """A validated scenario: its settings, its configuration (overrides applied) and the raw
+    tables it came from."""
+
+    name: str
+    description: str
+    duration_s: float
+    config: Config
+    record_hz: float = 100.0
+    camera: str | None = None
+    video_fps: float = 30.0
+    control_dt_s: float | None = None
+    controller: Mapping[str, Any] = field(default_factory=lambda: {"type": "idle"})
+    metrics: Mapping[str, Any] = field(default_factory=dict)
+    config_data: Mapping[str, Any] = field(default_factory=dict)
+    source: Path | None = None
+
+    @property
+    def kind(self) -> str:
+        """Which metric set applies: ``metrics.kind`` or the name."""
+        return self.metrics.get("kind", self.name)
+
+    def configure(self, overrides=()) -> Config:
+        """The configuration with further ``KEY=VALUE`` overrides on the [config] table."""
+        if not overrides:
+            return self.config
+        data = deep_update(dict(self.config_data), parse_overrides(list(overrides)))
+        cfg = from_dict(data)
+        _check_metrics(self.metrics, self.kind, cfg)
+        return cfg
+
+    def with_overrides(self, overrides=(), duration: float | None = None) -> "Scenario":
+        cfg = self.configure(overrides)
+        data = deep_update(dict(self.config_data), parse_overrides(list(overrides)))
+        dur = self.duration_s if duration is None else _duration(duration)
+        return replace(self, config=cfg, config_data=data, duration_s=dur)
+
+    def make_controller(self, model: mujoco.MjModel, cfg: Config | None = None):
+        return make_controller(self.controller, model, cfg or self.config)
+
+    def simulation(self, seed: int = 0, overrides=(), controller=None,
+                   video: str | os.PathLike | None = None) -> Simulation:
+        """A fresh :class:`Simulation` of this scenario. ``controller`` None builds the
+        scenario's own; ``video`` a path records an MP4 at ``video_fps`` during the run."""
+        if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or seed < 0:
+            raise ConfigError("--seed", seed, "expected an integer >= 0")
+        cfg = self.configure(overrides)
+        from .mjcf_builder import to_xml
+
+        xml = to_xml(cfg)
+        model = mujoco.MjModel.from_xml_string(xml)
+        if self.camera is not None and \
+                mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_CAMERA, self.camera) < 0:
+            names = ", ".join(model.camera(i).name for i in range(model.ncam))
+            raise ConfigError("camera", self.camera, f"expected a model camera: {names}")
+        if controller is None:
+            controller = make_controller(self.controller, model, cfg)
+        sim = Simulation(model, cfg, controller, seed=int(seed), control_dt=self.control_dt_s,
+                         record_hz=self.record_hz, xml=xml)
+        sim.scenario = self
+        if video is not None:
+            attach_video(sim, video, fps=self.video_fps, camera=self.camera)
+        return sim
+
+    def save(self, sim: Simulation, out_dir: str | os.PathLike, video: bool = True,
+             plots: bool = True) -> dict:
+        """Write what ``octomj run`` writes: model.xml, trajectory.npz, metrics.json, the
+        plots and (``video``) video.mp4, which comes from the frames grabbed during the run
+        when :meth:`simulation` was given ``video``, else is rendered from the recorded
+        trajectory. Returns the metrics."""
+        out = Path(out_dir)
+        out.mkdir(parents=True, exist_ok=True)
+        metrics = compute_metrics(self, sim)
+        recorder = getattr(sim, "video_recorder", None)
+        if video:
+            t0 = time.perf_counter()
+            try:
+                if recorder is not None:
+                    path = recorder.close()
+                    if path is not None and Path(path).resolve() != (out / "video.mp4").resolve():
+                        os.replace(path, out / "video.mp4")
+                else:
+                    render_trajectory_video(sim, out / "video.mp4", fps=self.video_fps,
+                                            camera=self.camera)
+            except VideoUnavailable as exc:
+                print(f"octomj: warning: no video: {exc}", file=sys.stderr)
+            metrics["video_wall_time_s"] = time.perf_counter() - t0 + (
+                recorder.render_time if recorder is not None else 0.0)
+        elif recorder is not None:
+            recorder.abort()
+        sim.save(out, metrics)
+        if plots:
+            from . import plots as _plots
+
+            _plots.save_all(sim, out, scenario=self)
+        return metrics
+
+
+def _duration(value) -> float:
+    return _number("--duration", value, gt=0.0, le=1e6)
+
+
+def _check_metrics(metrics: Mapping, kind: str, cfg: Config) -> None:
+    names = [o.name for o in cfg.objects]
+    if "object" in metrics and metrics["object"] not in names:
+        raise ConfigError("metrics.object", metrics["object"],
+                          f"expected the name of an object in [[config.objects]]: {names}")
+    if "arm" in metrics and not 1 <= metrics["arm"] <= cfg.n_arms:
+        raise ConfigError("metrics.arm", metrics["arm"], f"expected 1..{cfg.n_arms}")
+    if kind == "reach" and "target_m" not in metrics:
+        raise ConfigError("metrics.target_m", None, "required for reach: [x, y, z] in metres")
+    if kind in ("fetch", "pick_throw") and not names:
+        raise ConfigError("config.objects", [], f"{kind} needs an object ([[config.objects]])")
+    if kind == "fetch" and cfg.robot == "arm" and "mouth_m" not in metrics:
+        raise ConfigError("metrics.mouth_m", None,
+                          "required for fetch with a single arm: [x, y, z] in metres")
+
+
+def parse_scenario(data: dict, source: Path | None = None, overrides=(),
+                   duration: float | None = None) -> Scenario:
+    """A validated :class:`Scenario` from the tables of a scenario file."""
+    for key, value in data.items():
+        if key not in _TOP_KEYS:
+            raise ConfigError(key, value, "unknown scenario key; allowed: " + ", ".join(_TOP_KEYS))
+    default_name = source.stem if source is not None else "scenario"
+    name = _string("name", data.get("name", default_name))
+    description = _string("description", data.get("description", ""))
+    if "duration_s" not in data and duration is None:
+        raise ConfigError("duration_s", None, "required: simulated seconds > 0")
+    dur = _duration(duration) if duration is not None else \
+        _number("duration_s", data["duration_s"], gt=0.0, le=1e6)
+    record_hz = _number("record_hz", data.get("record_hz", 100.0), gt=0.0, le=1e5)
+    camera = data.get("camera")
+    if camera is not None:
+        camera = _string("camera", camera)
+    video_fps = _number("video_fps", data.get("video_fps", 30.0), gt=0.0, le=240.0)
+    control_dt = data.get("control_dt_s")
+    if control_dt is not None:
+        control_dt = _number("control_dt_s", control_dt, gt=0.0, le=10.0)
+    config_data = _table("config", data.get("config", {}))
+    controller = dict(_table("controller", data.get("controller", {"type": "idle"})))
+    controller.setdefault("type", "idle")
+    _string("controller.type", controller["type"])
+    metrics = dict(_table("metrics", data.get("metrics", {})))
+    for key, value in metrics.items():
+        if key not in _METRIC_KEYS:
+            raise ConfigError(f"metrics.{key}", value,
+                              "unknown metrics key; allowed: " + ", ".join(_METRIC_KEYS))
+    if "kind" in metrics and metrics["kind"] not in KINDS:
+        raise ConfigError("metrics.kind", metrics["kind"], "expected one of " + ", ".join(KINDS))
+    for key in ("target_m", "mouth_m"):
+        if key in metrics:
+            metrics[key] = _vec3(f"metrics.{key}", metrics[key])
+    if "object" in metrics:
+        _string("metrics.object", metrics["object"])
+    if "direction_deg" in metrics:
+        metrics["direction_deg"] = _number("metrics.direction_deg", metrics["direction_deg"])
+    if "arm" in metrics:
+        metrics["arm"] = _number("metrics.arm", metrics["arm"], ge=1, le=8, integer=True)
+    config_data = deep_update(dict(config_data), parse_overrides(list(overrides)))
+    cfg = from_dict(config_data)
+    kind = metrics.get("kind", name)
+    _check_metrics(metrics, kind, cfg)
+    if control_dt is not None:
+        ratio = control_dt / cfg.sim.timestep_s
+        if ratio < 1.0 - 1e-9 or abs(ratio - round(ratio)) > 1e-6:
+            raise ConfigError("control_dt_s", control_dt,
+                              f"expected a whole multiple of sim.timestep_s ({cfg.sim.timestep_s:g})")
+    return Scenario(name=name, description=description, duration_s=dur, config=cfg,
+                    record_hz=record_hz, camera=camera, video_fps=video_fps,
+                    control_dt_s=control_dt, controller=controller, metrics=metrics,
+                    config_data=config_data, source=source)
+
+
+def resolve(name_or_path: str | os.PathLike) -> Path:
+    """The file of a scenario name (``scenarios/{name}.toml``) or path."""
+    text = str(name_or_path)
+    p = Path(text).expanduser()
+    looks_like_path = text.endswith(".toml") or os.sep in text or "/" in text
+    if looks_like_path:
+        if not p.is_file():
+            raise ConfigError("SCENARIO", text, "no such file")
+        return p
+    candidate = scenarios_dir() / f"{text}.toml"
+    if candidate.is_file():
+        return candidate
+    known = available() or list(KINDS)
+    raise ConfigError("SCENARIO", text,
+                      f"expected one of {', '.join(known)} or a path to a .toml file")
+
+
+def load_scenario(name_or_path: str | os.PathLike, overrides=(),
+                  duration: float | None = None) -> Scenario:
+    """Read, validate and configure a scenario; ``overrides`` (``KEY=VALUE``) apply to its
+    [config] table, ``duration`` replaces ``duration_s``. Bad input raises ConfigError."""
+    import tomllib
+
+    path = resolve(name_or_path)
+    try:
+        text = path.read_text()
+    except (OSError, UnicodeDecodeError) as exc:
+        raise ConfigError("SCENARIO", str(path), f"cannot read file ({exc})") from None
+    try:
+        data = tomllib.loads(text)
+    except tomllib.TOMLDecodeError as exc:
+        raise ConfigError("SCENARIO", str(path), f"malformed TOML: {exc}") from None
+    return parse_scenario(data, path, overrides, duration)
+
+
+def make_controller(spec: Mapping[str, Any], model: mujoco.MjModel, cfg: Config):
+    """``{type = "idle"}`` -> Idle; anything else -> octomj.controllers.from_spec."""
+    kind = spec.get("type", "idle")
+    if kind == "idle":
+        from .controllers import Idle
+
+        extra = [k for k in spec if k != "type"]
+        if extra:
+            raise ConfigError(f"controller.{extra[0]}", spec[extra[0]],
+                              "unknown key for controller type 'idle'")
+        return Idle()
+    try:
+        from .controllers import from_spec
+    except ImportError:
+        raise ConfigError("controller.type", kind,
+                          "only 'idle' is available in this version") from None
+    return from_spec(dict(spec), model, cfg)
+
+
+# ----------------------------------------------------------------------------- video
+
+
+class VideoUnavailable(RuntimeError):
+    pass
+
+
+class VideoRecorder:
+    """A hook that renders a frame at ``fps`` simulated frames per second into an MP4."""
+
+    def __init__(self, sim: Simulation, path, fps: float = 30.0, camera=None,
+                 size=VIDEO_SIZE):
+        from .render import Renderer, VideoWriter, gl_unavailable_reason
+
+        reason = gl_unavailable_reason()
+        if reason is not None:
+            raise VideoUnavailable(reason)
+        self.path = Path(path)
+        self.renderer = Renderer(sim.model, size[0], size[1], camera=camera, quality="fast")
+        self.writer = VideoWriter(self.path, fps)
+        self.writer.__enter__()
+        self.render_time = 0.0
+        self._open = True
+
+    def __call__(self, sim: Simulation) -> None:
+        t0 = time.perf_counter()
+        self.writer.append(self.renderer.render(sim.data))
+        self.render_time += time.perf_counter() - t0
+
+    def close(self) -> Path | None:
+        if not self._open:
+            return None
+        self._open = False
+        self.renderer.close()
+        if self.writer.frames == 0:
+            self.writer.abort()
+            return None
+        return self.writer.close()
+
+    def abort(self) -> None:
+        if self._open:
+            self._open = False
+            self.renderer.close()
+            self.writer.abort()
+
+
+def attach_video(sim: Simulation, path, fps: float = 30.0, camera=None) -> VideoRecorder | None:
+    """Grab frames at ``fps`` during the run (a hook); None with a warning if no GL."""
+    try:
+        rec = VideoRecorder(sim, path, fps, camera)
+    except VideoUnavailable as exc:
+        print(f"octomj: warning: no video: {exc}", file=sys.stderr)
+        return None
+    sim.add_hook(rec, hz=fps)
+    sim.video_recorder = rec
+    return rec
+
+
+def render_trajectory_video(sim: Simulation, path, fps: float = 30.0, camera=None) -> Path:
+    """Render an MP4 from the recorded qpos (nearest samples at ``fps``), without stepping."""
+    from .render import Renderer, VideoWriter, gl_unavailable_reason
+
+    reason = gl_unavailable_reason()
+    if reason is not None:
+        raise VideoUnavailable(reason)
+    traj = sim.trajectory()
+    t = traj["time"]
+    if len(t) == 0:
+        raise VideoUnavailable("nothing was recorded")
+    model = sim.model
+    data = mujoco.MjData(model)
+    frames = np.arange(t[0], t[-1] + 0.5 / fps, 1.0 / fps)
+    with Renderer(model, *VIDEO_SIZE, camera=camera, quality="fast") as r, \
+            VideoWriter(path, fps) as w:
+        for tf in frames:
+            k = int(np.clip(np.searchsorted(t, tf - 1e-9), 0, len(t) - 1))
+            data.qpos[:] = traj["qpos"][k]
+            mujoco.mj_kinematics(model, data)
+            w.append(r.render(data))
+    return Path(path)
+
+
+# ----------------------------------------------------------------------------- metrics
+
+
+class _Kin:
+    """Forward kinematics of recorded states on a scratch MjData."""
+
+    def __init__(self, model: mujoco.MjModel):
+        self.model, self.data = model, mujoco.MjData(model)
+
+    def at(self, qpos) -> mujoco.MjData:
+        self.data.qpos[:] = qpos
+        mujoco.mj_kinematics(self.model, self.data)
+        return self.data
+
+
+def body_length_m(cfg: Config) -> float:
+    """Body diameter + 2 arm lengths for the octopus; the arm length for a single arm."""
+    if cfg.robot == "octopus":
+        return 2.0 * cfg.body.radius_m + 2.0 * cfg.arm.length_m
+    return cfg.arm.length_m
+
+
+def _object_name(scenario: Scenario, cfg: Config) -> str | None:
+    if "object" in scenario.metrics:
+        return scenario.metrics["object"]
+    return cfg.objects[0].name if cfg.objects else None
+
+
+def compute_metrics(scenario: Scenario, sim: Simulation) -> dict:
+    """DESIGN §2 metrics: the common ones (:meth:`Simulation.metrics`) plus the scenario's."""
+    out = {"scenario": scenario.name, "kind": scenario.kind}
+    out.update(sim.metrics())
+    cfg, model = sim.cfg, sim.model
+    out["body_length_m"] = body_length_m(cfg)
+    traj = sim.trajectory()
+    qpos, t = traj["qpos"], traj["time"]
+    if len(t) == 0:
+        return out
+    kin = _Kin(model)
+    kind = scenario.kind
+    arm = int(scenario.metrics.get("arm", 1))
+    from .kinematics import ArmIndex, ArmState
+
+    if kind == "reach":
+        tip = model.body(nm.segment(arm, ArmIndex.from_model(model, arm).n)).id
+        d = kin.at(qpos[-1])
+        target = np.asarray(scenario.metrics["target_m"])
+        out["tip_target_distance_m"] = float(np.linalg.norm(d.xpos[tip] - target))
+        out["tip_final_pos_m"] = d.xpos[tip].tolist()
+    elif kind == "fetch":
+        name = _object_name(scenario, cfg)
+        b = model.body(name).id
+        d = kin.at(qpos[-1])
+        mouth_id = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_SITE, nm.MOUTH_SITE)
+        if "mouth_m" in scenario.metrics or mouth_id < 0:
+            mouth = np.asarray(scenario.metrics.get("mouth_m", (np.nan,) * 3))
+        else:
+            mouth = d.site_xpos[mouth_id].copy()
+        out["object_mouth_distance_m"] = float(np.linalg.norm(d.xpos[b] - mouth))
+    elif kind in ("elongate", "shorten"):
+        idx = ArmIndex.from_model(model, arm)
+        l0 = ArmState.from_qpos(idx, qpos[0]).length()
+        l1 = ArmState.from_qpos(idx, qpos[-1]).length()
+        out["arm_length_change"] = (l1 - l0) / l0
+        out["arm_length_initial_m"], out["arm_length_final_m"] = l0, l1
+    elif kind == "pick_throw":
+        out.update(_throw_metrics(scenario, sim, traj, kin))
+    elif kind in ("crawl", "swim"):
+        bid = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, nm.BODY)
+        direction = math.radians(float(scenario.metrics.get("direction_deg", 0.0)))
+        u = np.array([math.cos(direction), math.sin(direction)])
+        if bid >= 0:
+            qa = int(model.jnt_qposadr[model.body_jntadr[bid]])
+            xy = qpos[:, qa:qa + 2]
+        else:
+            xy = np.zeros((len(t), 2))
+        disp = float((xy[-1] - xy[0]) @ u)
+        span = float(t[-1] - t[0])
+        out["body_displacement_m"] = disp
+        out["mean_speed_m_s"] = disp / span if span > 0 else 0.0
+        out["body_lengths_per_s"] = out["mean_speed_m_s"] / out["body_length_m"]
+        out["body_path_length_m"] = float(np.sum(np.linalg.norm(np.diff(xy, axis=0), axis=1)))
+    return out
+
+
+def _throw_metrics(scenario: Scenario, sim: Simulation, traj: dict, kin: _Kin) -> dict:
+    model = sim.model
+    name = _object_name(scenario, sim.cfg)
+    b = model.body(name).id
+    held = (traj["sucker_body"] == b).reshape(len(traj["time"]), -1).any(axis=1)
+    out = {"object_attached": bool(held.any()), "throw_distance_m": 0.0,
+           "release_time_s": None}
+    if not held.any():
+        return out
+    last = int(np.flatnonzero(held)[-1])
+    if last == len(held) - 1:
+        return out  # still held at the end
+    rel = last + 1
+    qa = int(model.jnt_qposadr[model.body_jntadr[b]])
+    pos = traj["qpos"][:, qa:qa + 3]
+    floor = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_GEOM, nm.FLOOR)
+    geoms = [g for g in range(model.ngeom) if model.geom_bodyid[g] == b]
+    end = len(held) - 1
+    if floor >= 0 and geoms:
+        for k in range(rel + 1, len(held)):
+            d = kin.at(traj["qpos"][k])
+            dist = min(mujoco.mj_geomDistance(model, d, g, floor, 0.01, None) for g in geoms)
+            if dist <= 1e-3:
+                end = k
+                break
+    out["release_time_s"] = float(traj["time"][rel])
+    out["landing_time_s"] = float(traj["time"][end])
+    out["throw_distance_m"] = float(np.linalg.norm(pos[end, :2] - pos[rel, :2]))
+    return out
+
+
+HEADLINE = {"reach": "tip_target_distance_m", "fetch": "object_mouth_distance_m",
+            "elongate": "arm_length_change", "shorten": "arm_length_change",
+            "pick_throw": "throw_distance_m", "crawl": "body_displacement_m",
+            "swim": "body_displacement_m"}
+
+
+def _fmt(v) -> str:
+    if isinstance(v, bool) or v is None:
+        return str(v).lower()
+    if isinstance(v, float):
+        return f"{v:.3g}"
+    return str(v)
+
+
+def summary_line(scenario: Scenario, metrics: dict, out_dir) -> str:
+    rtf = metrics.get("realtime_factor")
+    parts = [f"{scenario.name}: {metrics['sim_time_s']:.1f} s simulated in "
+             f"{metrics['wall_time_s']:.1f} s ({_fmt(rtf)}x real time)"]
+    keys = []
+    if scenario.kind == "pick_throw":
+        keys.append("object_attached")
+    if scenario.kind in HEADLINE:
+        keys.append(HEADLINE[scenario.kind])
+    keys.append("max_volume_error")
+    parts += [f"{k}={_fmt(metrics.get(k))}" for k in keys]
+    if metrics.get("diverged"):
+        parts.append("DIVERGED")
+    return ", ".join(parts) + f" -> {out_dir}"
+
+
+# ----------------------------------------------------------------------------- commands
+
+
+def run_cli(args) -> int:
+    """``octomj run SCENARIO [--out DIR] [--duration S] [--seed N] [--set K=V] [--no-video]``."""
+    scenario = load_scenario(args.scenario, getattr(args, "set", None) or (),
+                             getattr(args, "duration", None))
+    out = Path(args.out) if getattr(args, "out", None) else Path("runs") / scenario.name
+    if out.exists() and not out.is_dir():
+        raise ConfigError("--out", str(out), "expected a directory (a file is in the way)")
+    seed = getattr(args, "seed", 0)
+    video = not getattr(args, "no_video", False)
+    out.mkdir(parents=True, exist_ok=True)
+    sim = scenario.simulation(seed=seed, video=out / "video.mp4" if video else None)
+    code = 0
+    try:
+        sim.run(scenario.duration_s, progress=scenario.name)
+    except ControllerError as exc:
+        print(f"octomj: error: {exc}", file=sys.stderr)
+        code = EXIT_CONTROLLER
+    metrics = scenario.save(sim, out, video=video and code == 0)
+    print(summary_line(scenario, metrics, out))
+    if sim.diverged:
+        print(f"octomj: {sim.divergence_message}", file=sys.stderr)
+        return EXIT_DIVERGED
+    return code
+
+
+def demo_cli(args) -> int:
+    """The swim scenario with video and plots into ``args.out`` (default runs/demo); the
+    rendered home pose if there is no swim scenario yet."""
+    out = Path(getattr(args, "out", None) or "runs/demo")
+    if (scenarios_dir() / "swim.toml").is_file():
+        import argparse
+
+        return run_cli(argparse.Namespace(scenario="swim", out=str(out), duration=None,
+                                          seed=0, set=[], no_video=False))
+    from .render import render_home
+
+    result = render_home(Config(), out)
+    print(f"wrote {result['png']} and {result['mp4']} ({result['fps']:.1f} frames/s)")
+    return 0
+
+
+__all__ = ["Scenario", "load_scenario", "parse_scenario", "compute_metrics", "run_cli",
+           "demo_cli", "make_controller", "attach_video", "render_trajectory_video",
+           "body_length_m", "available", "KINDS"]

@@ -91,9 +91,13 @@ def arm_snapshots(model: mujoco.MjModel, time: np.ndarray, qpos: np.ndarray, pat
             ax.add_patch(_circle(p[0], p[2], r, c))
 
     if octopus:
-        cols = len(idx)
-        fig = Figure(figsize=(2.6 * cols, 3.4))
-        axes = fig.subplots(1, cols, sharey=True, squeeze=False)[0]
+        cols = min(3, len(idx))
+        rows = int(math.ceil(len(idx) / cols))
+        aspect = (z_hi - z_lo + 2 * pad) / max(x_hi - x_lo + 2 * pad, 1e-6)
+        fig = Figure(figsize=(3.4 * cols, rows * (3.4 * min(max(aspect, 0.3), 3.0) + 0.5) + 0.6))
+        axes = fig.subplots(rows, cols, sharex=True, sharey=True, squeeze=False).ravel()
+        for ax in axes[len(idx):]:
+            ax.set_visible(False)
         for ax, k in zip(axes, idx):
             draw(ax, k, False)
             ax.set_title(f"t = {time[k]:.2f} s", fontsize=9)
@@ -101,8 +105,11 @@ def arm_snapshots(model: mujoco.MjModel, time: np.ndarray, qpos: np.ndarray, pat
             ax.set_ylim(z_lo - pad, z_hi + pad)
             ax.set_aspect("equal")
             ax.axhline(0.0, color="0.6", lw=0.8)
+            ax.grid(alpha=0.3)
+        for ax in axes[(rows - 1) * cols:]:
             ax.set_xlabel("x (m)")
-        axes[0].set_ylabel("z (m)")
+        for ax in axes[::cols]:
+            ax.set_ylabel("z (m)")
     else:
         fig = Figure(figsize=(6.4, 4.8))
         ax = fig.subplots()

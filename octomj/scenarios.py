@@ -171,7 +171,10 @@ class Scenario:
             raise ConfigError("camera", self.camera, f"expected a model camera: {names}")
         if controller is None:
             controller = make_controller(self.controller, model, cfg)
-        sim = Simulation(model, cfg, controller, seed=int(seed), control_dt=self.control_dt_s,
+        control_dt = self.control_dt_s
+        if control_dt is None:  # a controller may ask for its own control period
+            control_dt = getattr(controller, "control_dt_s", None)
+        sim = Simulation(model, cfg, controller, seed=int(seed), control_dt=control_dt,
                          record_hz=self.record_hz, xml=xml)
         sim.scenario = self
         if video is not None:

@@ -428,6 +428,9 @@ class Simulation:
         """Record and run hooks whose time has come (state before the next step)."""
         t = self.data.time + 0.5 * self.dt
         if t >= self._rec_next:
+            if not (np.isfinite(self.data.qpos).all() and np.isfinite(self.data.qvel).all()):
+                self._diverge(float(self.data.time), nonfinite=True)
+                return
             self._record()
             self._rec_k += 1
             self._rec_next = self._rec_start + self._rec_k * self._rec_period
@@ -513,6 +516,8 @@ class Simulation:
                     self._next_control = self.substeps
                 if d.time + half >= self._next_event:
                     self._events()
+                    if self.diverged:
+                        break
                     if progress:
                         now = _time.perf_counter()
                         if now - wall0 > 2.0 and now - last_print > 0.25:
@@ -527,8 +532,7 @@ class Simulation:
                     self._diverge(t_before)
                     break
             if not self.diverged and d.time + half >= self._next_event:
-                if np.isfinite(d.qpos).all() and np.isfinite(d.qvel).all():
-                    self._events()
+                self._events()
         finally:
             self.wall_time_s += _time.perf_counter() - wall0
             if printed:
@@ -544,13 +548,20 @@ class Simulation:
         print(f"\r{head}[{bar:<30}] {100 * frac:3.0f}%  t = {t:.2f}/{t_end:.2f} s  "
               f"wall {wall:.0f} s, eta {eta:.0f} s ", end="", file=sys.stderr, flush=True)
 
-    def _diverge(self, t: float) -> None:
+    def _diverge(self, t: float, nonfinite: bool = False) -> None:
         d, m = self.data, self.model
         self.diverged = True
         self.divergence_time = float(t)
         suggestion = f"try --set sim.timestep_s={self.dt / 2:g}"
         if self.cfg.sim.integrator == "euler":
             suggestion += " or --set sim.integrator='implicitfast'"
+        if nonfinite:
+            bad = np.flatnonzero(~np.isfinite(np.concatenate([d.qpos, d.qvel])))
+            self.divergence_message = (
+                f"simulation diverged at t = {t:.3f} s: NaN/Inf in the state "
+                f"({len(bad)} entries of qpos/qvel); likely cause: time step too large for "
+                f"the stiffest element or a non-finite force — {suggestion}")
+            return
         for w, (what, text) in _BAD_WARNINGS.items():
             if d.warning.number[w]:
                 dof = int(d.warning.lastinfo[w])

@@ -183,3 +183,12 @@ def test_save_writes_the_compiled_text(tmp_path, arm_cfg5):
     m2 = mujoco.MjModel.from_xml_path(str(tmp_path / "model.xml"))
     assert (m2.nq, m2.nv, m2.nu) == (sim.model.nq, sim.model.nv, sim.model.nu)
     assert not list(tmp_path.glob(".*tmp"))
+
+
+def test_nonfinite_state_is_caught_at_recording(arm_cfg5):
+    sim = Simulation.from_config(arm_cfg5)
+    sim.run(0.05)
+    sim.data.qvel[2] = np.inf  # as if a force had produced it outside MuJoCo's checks
+    sim.run(0.05)
+    assert sim.diverged and "NaN/Inf" in sim.divergence_message
+    assert np.isfinite(sim.trajectory()["qvel"]).all()

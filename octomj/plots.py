@@ -104,14 +104,15 @@ def arm_snapshots(model: mujoco.MjModel, time: np.ndarray, qpos: np.ndarray, pat
             ax.set_xlim(x_lo - pad, x_hi + pad)
             ax.set_ylim(z_lo - pad, z_hi + pad)
             ax.set_aspect("equal")
-            ax.axhline(0.0, color="0.6", lw=0.8)
+            if z_lo <= 0.0:
+                ax.axhline(0.0, color="0.6", lw=0.8)
             ax.grid(alpha=0.3)
         for ax in axes[(rows - 1) * cols:]:
             ax.set_xlabel("x (m)")
         for ax in axes[::cols]:
             ax.set_ylabel("z (m)")
     else:
-        fig = Figure(figsize=(6.4, 4.8))
+        fig = Figure(figsize=(7.4, 4.2))
         ax = fig.subplots()
         for k in idx:
             draw(ax, k, True)
@@ -121,13 +122,14 @@ def arm_snapshots(model: mujoco.MjModel, time: np.ndarray, qpos: np.ndarray, pat
             z_lo, z_hi = min(z_lo, target[2]), max(z_hi, target[2])
         base = bones[int(idx[0])][0][0] if bones else np.zeros(3)
         ax.plot(base[0], base[2], "k^", ms=8, label="base")
-        ax.set_xlim(x_lo - pad, x_hi + pad)
-        ax.set_ylim(z_lo - pad, z_hi + pad)
-        ax.set_aspect("equal")
-        ax.axhline(0.0, color="0.6", lw=0.8)
+        ax.update_datalim([(x_lo - pad, z_lo - pad), (x_hi + pad, z_hi + pad)])
+        ax.autoscale_view()
+        ax.set_aspect("equal", adjustable="datalim")  # widen the limits, keep the box
+        if z_lo <= 0.0:
+            ax.axhline(0.0, color="0.6", lw=0.8)
         ax.set_xlabel("x (m)")
         ax.set_ylabel("z (m)")
-        ax.legend(fontsize=8, loc="best")
+        ax.legend(fontsize=8, loc="upper left", bbox_to_anchor=(1.02, 1.0), borderaxespad=0)
         ax.grid(alpha=0.3)
     fig.suptitle(title or "arm backbones, side view (x-z)", fontsize=10)
     fig.tight_layout()

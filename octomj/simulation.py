@@ -505,6 +505,7 @@ class Simulation:
         half = 0.5 * self.dt
         step = mujoco.mj_step
         label = progress if isinstance(progress, str) else ""
+        every = 0.25 if sys.stderr.isatty() else 2.0  # fewer \r updates into a log file
         wall0 = _time.perf_counter()
         last_print = wall0
         printed = False
@@ -520,7 +521,7 @@ class Simulation:
                         break
                     if progress:
                         now = _time.perf_counter()
-                        if now - wall0 > 2.0 and now - last_print > 0.25:
+                        if now - wall0 > 2.0 and now - last_print > every:
                             self._progress(label, d.time, t_end, now - wall0, duration)
                             last_print, printed = now, True
                 t_before = d.time

@@ -89,13 +89,13 @@ class MusclesConfig:
     longitudinal: ActuatedPistonConfig = field(default_factory=ActuatedPistonConfig)
     strut: PistonConfig = field(default_factory=PistonConfig)
     radial: ActuatedPistonConfig = field(
-        default_factory=lambda: ActuatedPistonConfig(max_stress_pa=4.5e4)
+        default_factory=lambda: ActuatedPistonConfig(max_stress_pa=5.5e4)
     )
     # Range of the universal joint per segment (rad), a guard against folding through itself.
     bend_limit_rad: float = _f(1.2, gt=0.0, le=math.pi)
     # Strut length and platform radius limits, as fractions of their nominal values.
     strut_range: tuple[float, ...] = _f((0.3, 2.5), length=2, gt=0.0)
-    radius_range: tuple[float, ...] = _f((0.4, 2.0), length=2, gt=0.0)
+    radius_range: tuple[float, ...] = _f((0.7, 1.5), length=2, gt=0.0)
 
 
 @dataclass(frozen=True)
@@ -226,8 +226,10 @@ class ObjectConfig:
 class SimConfig:
     integrator: str = _f("implicitfast", choices=("euler", "implicit", "implicitfast", "rk4"))
     timestep_s: float = _f(0.001, gt=0.0, le=0.1)
-    # Spatial tendons follow Eq. 4 exactly; fixed tendons linearise it (faster, see docs).
-    tendon_model: str = _f("spatial", choices=("spatial", "fixed"))
+    # Spatial tendons follow Eq. 4 exactly (at nominal radius); fixed tendons linearise it
+    # about the straight pose: within 1.5% of Eq. 4's length at 0.5 rad per segment and
+    # several times faster with implicit integration (docs/model.md).
+    tendon_model: str = _f("fixed", choices=("spatial", "fixed"))
 
 
 @dataclass(frozen=True)

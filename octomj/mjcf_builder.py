@@ -29,7 +29,10 @@ from .params import SegmentParams, segment_params
 WORLD_BIT, ROBOT_BIT = 1, 2
 VISUAL_GROUP, COLLISION_GROUP = 2, 3
 RING_MASS_FRACTION = 1e-3  # the ring body only carries the radius DOF; its inertia is armature
-SUCKER_SOLREF = (0.005, 1.0)  # overwritten from Eq. 25 gains at run time, see suckers
+SUCKER_SOLREF = (0.005, 1.0)
+# Impedance of the volume equality: near-hard (d = 0.99-0.999) so muscle forces leave little
+# violation (MuJoCo's default 0.9-0.95 leaves ~10% volume error under full activation).
+VOLUME_SOLIMP = (0.99, 0.999, 0.001, 0.5, 2.0)  # overwritten from Eq. 25 gains at run time, see suckers
 
 _INTEGRATORS = {
     "euler": mujoco.mjtIntegrator.mjINT_EULER,
@@ -146,7 +149,10 @@ def _add_arm(spec: mujoco.MjSpec, parent: mujoco.MjsBody, m: int, pos, rot: np.n
     """One arm of n segments rooted at ``parent``, base frame at ``pos`` with rotation ``rot``."""
     mus = cfg.muscles
     angles = [0.5 * math.pi * k for k in range(4)]
-    base = parent.add_body(name=nm.arm_base(m), pos=list(pos), quat=_quat(rot))
+    m_base = 0.5 * float(sp.mass[0])  # half of segment 1 (lumped masses, see below)
+    base = parent.add_body(name=nm.arm_base(m), pos=list(pos), quat=_quat(rot), mass=m_base,
+                           ipos=[0, 0, 0], explicitinertial=True,
+                           inertia=[m_base * sp.radii[0] ** 2 / 2] * 3)
     for i, th in zip(nm.LONGITUDINAL, angles):
         base.add_site(name=nm.ring_site(m, 0, i), default=classes["ring"],
                       pos=[sp.radii[0] * math.cos(th), sp.radii[0] * math.sin(th), 0.0])
@@ -157,13 +163,14 @@ def _add_arm(spec: mujoco.MjSpec, parent: mujoco.MjsBody, m: int, pos, rot: np.n
         k = j - 1
         h, r_b, r_t = sp.h0[k], sp.radii[k], sp.radii[j]
         r_mean = 0.5 * (r_b + r_t)
-        mass = float(sp.mass[k])
-        inertia_r = mass * (3 * r_mean**2 + h**2) / 12.0
+        # lumped masses: platform j carries half of segment j and half of segment j + 1
+        # (the arm base keeps half of segment 1), as a slice of tissue of radius R_t
+        mass = float(0.5 * (sp.mass[k] + (sp.mass[j] if j < sp.n else 0.0)))
+        half_len = 0.5 * float(h + (sp.h0[j] if j < sp.n else 0.0))
+        inertia_r = mass * (3 * r_t**2 + half_len**2) / 12.0
         body = body.add_body(
-            name=nm.segment(m, j), pos=[0.0, 0.0, float(h)], mass=mass,
-            ipos=[0.0, 0.0, -0.5 * float(h)],
-            inertia=[inertia_r, inertia_r, 0.5 * mass * r_mean**2],
-            explicitinertial=True,
+            name=nm.segment(m, j), pos=[0.0, 0.0, float(h)], mass=mass, ipos=[0.0, 0.0, 0.0],
+            inertia=[inertia_r, inertia_r, 0.5 * mass * r_t**2], explicitinertial=True,
         )
         lo, hi = mus.strut_range
         body.add_joint(
@@ -261,33 +268,37 @@ def _add_muscle_actuator(spec, tendon_name: str, max_force: float, mcfg, classes
 
 
 def _add_volume_constraints(spec, m, sp: SegmentParams, cfg: Config) -> None:
-    """Constant volume through the solver: h - h0 = P(s - s0), s = (R_t + R_b)/2.
+    """Constant volume through the solver: a joint equality h - h0 = P(R_t - R_t0) per segment.
 
-    Eq. 20 gives h = 3 V0 / (pi (R_t^2 + R_t R_b + R_b^2)) = V0 / (pi s^2) / (1 + d^2/(12 s^2))
-    with d = R_t - R_b; neighbouring radii differ little (d/s < 0.2 keeps the neglected factor
-    under 0.4%), so h ~ V0/(pi s^2), which a quartic P fits over s in [0.5, 1.8] s0.
+    Eq. 20 with the base radius in its nominal ratio rho = R_b0/R_t0 to the platform radius
+    gives h = 3 V0 / (pi R_t^2 (1 + rho + rho^2)); for the first segment R_b is the fixed arm
+    base radius, h = 3 V0 / (pi (R_t^2 + R_t R_b + R_b^2)). A quartic P fits either within
+    0.4% for R_t in [0.8, 1.25] R_t0 (1.2% at the ends of [0.7, 1.5], the default radius range).
+    Each segment's constraint involves its own radius only: a constraint on R_t and R_b
+    together leaves an alternating (checkerboard) radius mode free along the chain.
+    Where neighbouring radii change unequally the ratio moves and the constraint is off by
+    that change; the reported volume error (from qpos, Eq. 20) measures it honestly.
     """
     timeconst = cfg.volume.constraint_timeconst_s or 2.0 * cfg.sim.timestep_s
+    lo, hi = cfg.muscles.radius_range
     for j in range(1, sp.n + 1):
         k = j - 1
-        s0 = 0.5 * (sp.radii[j] + sp.radii[k])
-        v0 = sp.volume0[k]
-        h_of_s = lambda s: v0 / (math.pi * s**2)  # noqa: E731
-        x = np.linspace(-0.5 * s0, 0.8 * s0, 200)
-        y = h_of_s(s0 + x) - h_of_s(s0)
-        # least squares with zero constant term: y = a1 x + a2 x^2 + a3 x^3 + a4 x^4
+        r0, rb0, v0 = sp.radii[j], sp.radii[k], sp.volume0[k]
+        if j == 1:
+            h_of = lambda r: 3 * v0 / (math.pi * (r * r + r * rb0 + rb0 * rb0))  # noqa: E731
+        else:
+            rho = rb0 / r0
+            h_of = lambda r: 3 * v0 / (math.pi * r * r * (1 + rho + rho * rho))  # noqa: E731
+        x = np.linspace((lo - 1.0) * r0, (hi - 1.0) * r0, 400)
+        y = h_of(r0 + x) - h_of(r0)
         basis = np.column_stack([x**p for p in range(1, 5)])
-        coef, *_ = np.linalg.lstsq(basis, y, rcond=None)
-        th = spec.add_tendon(name=nm.volume(m, j) + "_h")
-        th.wrap_joint(nm.strut(m, j), 1.0)
-        ts = spec.add_tendon(name=nm.volume(m, j) + "_s")
-        ts.wrap_joint(nm.radius(m, j), 0.5)
-        if j > 1:
-            ts.wrap_joint(nm.radius(m, j - 1), 0.5)
+        # relative least squares: weight by 1/h so the fit is uniform in relative error
+        w = 1.0 / h_of(r0 + x)
+        coef, *_ = np.linalg.lstsq(basis * w[:, None], y * w, rcond=None)
         eq = spec.add_equality(
-            name=nm.volume(m, j), type=mujoco.mjtEq.mjEQ_TENDON,
-            objtype=mujoco.mjtObj.mjOBJ_TENDON, name1=th.name, name2=ts.name,
-            solref=[timeconst, 1.0],
+            name=nm.volume(m, j), type=mujoco.mjtEq.mjEQ_JOINT,
+            objtype=mujoco.mjtObj.mjOBJ_JOINT, name1=nm.strut(m, j), name2=nm.radius(m, j),
+            solref=[timeconst, 1.0], solimp=list(VOLUME_SOLIMP),
         )
         data = np.zeros(len(eq.data))
         data[1:5] = coef

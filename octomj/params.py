@@ -7,13 +7,20 @@ The paper does not print its parameter values, so the defaults come from tissue 
 - axial stiffness E*A/h is shared half by the strut and half by the four longitudinal
   muscles; four muscles of E*A/(8h) at radius r give a bending stiffness 2*(E*A/(8h))*r^2
   = E*pi*r^4/(4h) = E*I/h, that of the tissue;
-- radial stiffness of the platform ring: a tenth of the hoop stiffness E*pi*h (relaxed
-  transverse muscle is compliant; the full hoop value makes the radial mode ~5x faster
-  than any other and forces steps below 0.5 ms);
-- damping = stiffness * tissue.damping_time_s (Kelvin-Voigt);
+- radial stiffness of the platform ring: the hoop stiffness E*pi*h. Besides the tissue, it
+  is what holds the radius profile smooth: Eq. 20 on a chain leaves an alternating radius
+  mode (R_j = R + (-1)^j e) free to first order;
+- damping = stiffness * tissue.damping_time_s (Kelvin-Voigt), capped at critical damping
+  2 sqrt(k m) with m the segment mass: the fastest modes (radial, strut) would otherwise be
+  overdamped by factors of 10-20, which changes nothing at implicit steps but makes
+  explicit integrators (RK4, the paper's) unstable at millisecond steps;
 - piston masses: longitudinal and strut 5% of the segment mass; radial piston the segment
   mass (a uniformly expanding cylinder stores m*Rdot^2/4; the surrounding water it pushes,
-  its added mass, roughly doubles that).
+  its added mass, roughly doubles that);
+- the first segment's radial muscles pull against the rigid base ring, which halves how
+  strongly its volume couples radius to strut length; their force is scaled so that full
+  activation strains its radius as much as the second segment's (linear statics along the
+  volume constraint: radial strain = F / (K_axial g^2 + K_radial), g = dh/dR_t).
 """
 
 from __future__ import annotations
@@ -77,9 +84,13 @@ def segment_params(cfg: Config) -> SegmentParams:
     E, tau = t.youngs_modulus_pa, t.damping_time_s
 
     long_rest_d = np.sqrt(h0**2 + (r_top - r_base) ** 2)
+    radial_force = mus.radial.max_stress_pa * 2.0 * r_top * h0
+    def damping(k):
+        return np.minimum(k * tau, 2.0 * np.sqrt(k * mass))
+
     lk = _per_segment(mus.longitudinal.stiffness_n_per_m, k_axial / 8.0)
     sk = _per_segment(mus.strut.stiffness_n_per_m, k_axial / 2.0)
-    rk = _per_segment(mus.radial.stiffness_n_per_m, 0.1 * E * math.pi * h0)
+    rk = _per_segment(mus.radial.stiffness_n_per_m, E * math.pi * h0)
     return SegmentParams(
         n=n,
         h0=h0,
@@ -88,18 +99,47 @@ def segment_params(cfg: Config) -> SegmentParams:
         mass=mass,
         long_rest=_per_segment(mus.longitudinal.rest_length_m, long_rest_d),
         long_stiffness=lk,
-        long_damping=_per_segment(mus.longitudinal.damping_n_s_per_m, lk * tau),
+        long_damping=_per_segment(mus.longitudinal.damping_n_s_per_m, damping(lk)),
         long_mass=_per_segment(mus.longitudinal.mass_kg, 0.05 * mass),
         # each longitudinal muscle pulls over a quarter of the mean cross-section
         long_max_force=mus.longitudinal.max_stress_pa * area / 4.0,
         strut_rest=_per_segment(mus.strut.rest_length_m, h0),
         strut_stiffness=sk,
-        strut_damping=_per_segment(mus.strut.damping_n_s_per_m, sk * tau),
+        strut_damping=_per_segment(mus.strut.damping_n_s_per_m, damping(sk)),
         strut_mass=_per_segment(mus.strut.mass_kg, 0.05 * mass),
         radial_rest=_per_segment(mus.radial.rest_length_m, r_top.copy()),
         radial_stiffness=rk,
-        radial_damping=_per_segment(mus.radial.damping_n_s_per_m, rk * tau),
+        radial_damping=_per_segment(mus.radial.damping_n_s_per_m, damping(rk)),
         radial_mass=_per_segment(mus.radial.mass_kg, 1.0 * mass),
         # radial muscles act over the longitudinal section 2 R h of the segment
-        radial_max_force=mus.radial.max_stress_pa * 2.0 * r_top * h0,
+        radial_max_force=_base_radial_scaled(radial_force, h0, radii, lk, sk, rk),
     )
+
+
+def _base_radial_scaled(force, h0, radii, lk, sk, rk, strain=-0.1) -> np.ndarray:
+    """Radial muscle forces with the first segment's scaled to strain like the second's.
+
+    The force holding radius strain ``strain`` in equilibrium along the volume constraint,
+    F = K_axial (h(R) - h0) |dh/dR| + K_radial |R - R0|, is evaluated for segments 1 and 2
+    (h(R) from Eq. 20: the base ring fixed for segment 1, the nominal taper ratio for 2).
+    """
+    force = force.copy()
+    if len(force) < 2:
+        return force
+    k_axial = sk + 4.0 * lk
+
+    def holding(k, r0, rb0, fixed_base):
+        v0 = frustum_volume(h0[k], r0, rb0)
+
+        def h_of(r):
+            rb = rb0 if fixed_base else r * rb0 / r0
+            return v0 / frustum_volume(1.0, r, rb)
+
+        r = (1.0 + strain) * r0
+        dh = (h_of(r * (1 + 1e-6)) - h_of(r * (1 - 1e-6))) / (2e-6 * r)
+        return k_axial[k] * (h_of(r) - h0[k]) * abs(dh) + rk[k] * abs(r - r0)
+
+    f1 = holding(0, radii[1], radii[0], True)
+    f2 = holding(1, radii[2], radii[1], False)
+    force[0] = force[1] * f1 / f2
+    return force

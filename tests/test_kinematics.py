@@ -75,7 +75,8 @@ def _tendon_lengths(model, data, m, n):
 
 def test_eq4_equals_spatial_tendons_where_geometries_coincide():
     """With radii at their nominal values the tendon sites are Eq. 4's a_i and b_i."""
-    model = build_model(load_config(overrides=["robot='arm'", "arm.n_segments=8"]))
+    model = build_model(load_config(overrides=["robot='arm'", "arm.n_segments=8",
+                                               "sim.tendon_model='spatial'"]))
     data = mujoco.MjData(model)
     qpos = _random_state(model, np.random.default_rng(3), radius_scale=(1.0, 1.0))
     data.qpos[:] = qpos

@@ -79,7 +79,7 @@ def test_held_object_follows_a_fast_arm_then_flies_free():
     seg = model.body(nm.segment(1, holders[0][1])).id
     tip = model.body(nm.segment(1, 20)).id
     attached = _relative(data, seg, data.xpos[food])
-    _curl(model, data, 0.6)
+    _curl(model, data, 0.5)
     worst, tip_speed = 0.0, 0.0
     vel = np.zeros(6)
     for _ in range(int(round(0.4 / model.opt.timestep))):

@@ -72,12 +72,13 @@
       <geom name="body_collision" class="collision" size="0.04"/>
       <site name="mouth" size="0.004" pos="0 0 -0.04" group="4" rgba="0.2 0.1 0.1 1"/>
       <body name="arm1_base" pos="0.0347265 0.0143842 -0.0136808" quat="0.318662 0.455096 0.6811 0.476911">
+        <inertial pos="0 0 0" mass="0.0147187" diaginertia="1.05975e-06 1.05975e-06 1.05975e-06"/>
         <site name="arm1_base_ring1" class="ring" pos="0.012 0 0"/>
         <site name="arm1_base_ring2" class="ring" pos="0 0.012 0"/>
         <site name="arm1_base_ring3" class="ring" pos="-0.012 0 0"/>
         <site name="arm1_base_ring4" class="ring" pos="0 -0.012 0"/>
         <body name="arm1_seg01" pos="0 0 0.0833333">
-          <inertial pos="0 0 -0.0416667" mass="0.0294374" diaginertia="1.78214e-05 1.78214e-05 1.57163e-06"/>
+          <inertial pos="0 0 0" mass="0.0215416" diaginertia="1.28707e-05 1.28707e-05 8.09005e-07"/>
           <joint name="arm1_seg01_strut" type="slide" stiffness="60.905" range="0.025 0.208333" ref="0.0833333" springref="0.0833333" armature="0.00147187" damping="1.2181" limited="true"/>
           <joint name="arm1_seg01_bend_u" range="-1.2 1.2" axis="1 0 0" limited="true"/>
           <joint name="arm1_seg01_bend_v" range="-1.2 1.2" axis="0 1 0" limited="true"/>
@@ -89,11 +90,11 @@
           <site name="arm1_seg01_ring4" class="ring" pos="0 -0.00866667 0"/>
           <site name="arm1_seg01_sucker" size="0.00361667" pos="0 -0.0129167 -0.0416667" group="4" rgba="0.95 0.85 0.8 1"/>
           <body name="arm1_seg01_ring">
-            <inertial pos="0 0 0" mass="2.94374e-05" diaginertia="1.78214e-08 1.78214e-08 1.78214e-08"/>
-            <joint name="arm1_seg01_radius" type="slide" stiffness="785.398" range="0.00346667 0.0173333" ref="0.00866667" springref="0.00866667" armature="0.0294374" damping="15.708" axis="1 0 0" limited="true"/>
+            <inertial pos="0 0 0" mass="2.15416e-05" diaginertia="1.28707e-08 1.28707e-08 1.28707e-08"/>
+            <joint name="arm1_seg01_radius" type="slide" stiffness="7853.98" range="0.00606667 0.013" ref="0.00866667" springref="0.00866667" armature="0.0294374" damping="30.4106" axis="1 0 0" limited="true"/>
           </body>
           <body name="arm1_seg02" pos="0 0 0.0833333">
-            <inertial pos="0 0 -0.0416667" mass="0.0136457" diaginertia="8.06397e-06 8.06397e-06 3.34319e-07"/>
+            <inertial pos="0 0 0" mass="0.00878669" diaginertia="5.14737e-06 5.14737e-06 1.24966e-07"/>
             <joint name="arm1_seg02_strut" type="slide" stiffness="28.2324" range="0.025 0.208333" ref="0.0833333" springref="0.0833333" armature="0.000682284" damping="0.564649" limited="true"/>
             <joint name="arm1_seg02_bend_u" range="-1.2 1.2" axis="1 0 0" limited="true"/>
             <joint name="arm1_seg02_bend_v" range="-1.2 1.2" axis="0 1 0" limited="true"/>
@@ -105,11 +106,11 @@
             <site name="arm1_seg02_ring4" class="ring" pos="0 -0.00533333 0"/>
             <site name="arm1_seg02_sucker" size="0.00245" pos="0 -0.00875 -0.0416667" group="4" rgba="0.95 0.85 0.8 1"/>
             <body name="arm1_seg02_ring">
-              <inertial pos="0 0 0" mass="1.36457e-05" diaginertia="8.06397e-09 8.06397e-09 8.06397e-09"/>
-              <joint name="arm1_seg02_radius" type="slide" stiffness="785.398" range="0.00213333 0.0106667" ref="0.00533333" springref="0.00533333" armature="0.0136457" damping="15.708" axis="1 0 0" limited="true"/>
+              <inertial pos="0 0 0" mass="8.78669e-06" diaginertia="5.14737e-09 5.14737e-09 5.14737e-09"/>
+              <joint name="arm1_seg02_radius" type="slide" stiffness="7853.98" range="0.00373333 0.008" ref="0.00533333" springref="0.00533333" armature="0.0136457" damping="20.7049" axis="1 0 0" limited="true"/>
             </body>
             <body name="arm1_seg03" pos="0 0 0.0833333">
-              <inertial pos="0 0 -0.0416667" mass="0.00392769" diaginertia="2.28617e-06 2.28617e-06 2.64028e-08"/>
+              <inertial pos="0 0 0" mass="0.00196384" diaginertia="2.86085e-07 2.86085e-07 3.92769e-09"/>
               <joint name="arm1_seg03_strut" type="slide" stiffness="8.12625" range="0.025 0.208333" ref="0.0833333" springref="0.0833333" armature="0.000196384" damping="0.162525" limited="true"/>
               <joint name="arm1_seg03_bend_u" range="-1.2 1.2" axis="1 0 0" limited="true"/>
               <joint name="arm1_seg03_bend_v" range="-1.2 1.2" axis="0 1 0" limited="true"/>
@@ -121,20 +122,21 @@
               <site name="arm1_seg03_ring4" class="ring" pos="0 -0.002 0"/>
               <site name="arm1_seg03_sucker" size="0.00128333" pos="0 -0.00458333 -0.0416667" group="4" rgba="0.95 0.85 0.8 1"/>
               <body name="arm1_seg03_ring">
-                <inertial pos="0 0 0" mass="3.92769e-06" diaginertia="2.28617e-09 2.28617e-09 2.28617e-09"/>
-                <joint name="arm1_seg03_radius" type="slide" stiffness="785.398" range="0.0008 0.004" ref="0.002" springref="0.002" armature="0.00392769" damping="15.708" axis="1 0 0" limited="true"/>
+                <inertial pos="0 0 0" mass="1.96384e-06" diaginertia="2.86085e-10 2.86085e-10 2.86085e-10"/>
+                <joint name="arm1_seg03_radius" type="slide" stiffness="7853.98" range="0.0014 0.003" ref="0.002" springref="0.002" armature="0.00392769" damping="11.1082" axis="1 0 0" limited="true"/>
               </body>
             </body>
           </body>
         </body>
       </body>
       <body name="arm2_base" pos="0.0143842 0.0347265 -0.0136808" quat="0.111899 0.159809 0.803412 0.562555">
+        <inertial pos="0 0 0" mass="0.0147187" diaginertia="1.05975e-06 1.05975e-06 1.05975e-06"/>
         <site name="arm2_base_ring1" class="ring" pos="0.012 0 0"/>
         <site name="arm2_base_ring2" class="ring" pos="0 0.012 0"/>
         <site name="arm2_base_ring3" class="ring" pos="-0.012 0 0"/>
         <site name="arm2_base_ring4" class="ring" pos="0 -0.012 0"/>
         <body name="arm2_seg01" pos="0 0 0.0833333">
-          <inertial pos="0 0 -0.0416667" mass="0.0294374" diaginertia="1.78214e-05 1.78214e-05 1.57163e-06"/>
+          <inertial pos="0 0 0" mass="0.0215416" diaginertia="1.28707e-05 1.28707e-05 8.09005e-07"/>
           <joint name="arm2_seg01_strut" type="slide" stiffness="60.905" range="0.025 0.208333" ref="0.0833333" springref="0.0833333" armature="0.00147187" damping="1.2181" limited="true"/>
           <joint name="arm2_seg01_bend_u" range="-1.2 1.2" axis="1 0 0" limited="true"/>
           <joint name="arm2_seg01_bend_v" range="-1.2 1.2" axis="0 1 0" limited="true"/>
@@ -146,11 +148,11 @@
           <site name="arm2_seg01_ring4" class="ring" pos="0 -0.00866667 0"/>
           <site name="arm2_seg01_sucker" size="0.00361667" pos="0 -0.0129167 -0.0416667" group="4" rgba="0.95 0.85 0.8 1"/>
           <body name="arm2_seg01_ring">
-            <inertial pos="0 0 0" mass="2.94374e-05" diaginertia="1.78214e-08 1.78214e-08 1.78214e-08"/>
-            <joint name="arm2_seg01_radius" type="slide" stiffness="785.398" range="0.00346667 0.0173333" ref="0.00866667" springref="0.00866667" armature="0.0294374" damping="15.708" axis="1 0 0" limited="true"/>
+            <inertial pos="0 0 0" mass="2.15416e-05" diaginertia="1.28707e-08 1.28707e-08 1.28707e-08"/>
+            <joint name="arm2_seg01_radius" type="slide" stiffness="7853.98" range="0.00606667 0.013" ref="0.00866667" springref="0.00866667" armature="0.0294374" damping="30.4106" axis="1 0 0" limited="true"/>
           </body>
           <body name="arm2_seg02" pos="0 0 0.0833333">
-            <inertial pos="0 0 -0.0416667" mass="0.0136457" diaginertia="8.06397e-06 8.06397e-06 3.34319e-07"/>
+            <inertial pos="0 0 0" mass="0.00878669" diaginertia="5.14737e-06 5.14737e-06 1.24966e-07"/>
             <joint name="arm2_seg02_strut" type="slide" stiffness="28.2324" range="0.025 0.208333" ref="0.0833333" springref="0.0833333" armature="0.000682284" damping="0.564649" limited="true"/>
             <joint name="arm2_seg02_bend_u" range="-1.2 1.2" axis="1 0 0" limited="true"/>
             <joint name="arm2_seg02_bend_v" range="-1.2 1.2" axis="0 1 0" limited="true"/>
@@ -162,11 +164,11 @@
             <site name="arm2_seg02_ring4" class="ring" pos="0 -0.00533333 0"/>
             <site name="arm2_seg02_sucker" size="0.00245" pos="0 -0.00875 -0.0416667" group="4" rgba="0.95 0.85 0.8 1"/>
             <body name="arm2_seg02_ring">
-              <inertial pos="0 0 0" mass="1.36457e-05" diaginertia="8.06397e-09 8.06397e-09 8.06397e-09"/>
-              <joint name="arm2_seg02_radius" type="slide" stiffness="785.398" range="0.00213333 0.0106667" ref="0.00533333" springref="0.00533333" armature="0.0136457" damping="15.708" axis="1 0 0" limited="true"/>
+              <inertial pos="0 0 0" mass="8.78669e-06" diaginertia="5.14737e-09 5.14737e-09 5.14737e-09"/>
+              <joint name="arm2_seg02_radius" type="slide" stiffness="7853.98" range="0.00373333 0.008" ref="0.00533333" springref="0.00533333" armature="0.0136457" damping="20.7049" axis="1 0 0" limited="true"/>
             </body>
             <body name="arm2_seg03" pos="0 0 0.0833333">
-              <inertial pos="0 0 -0.0416667" mass="0.00392769" diaginertia="2.28617e-06 2.28617e-06 2.64028e-08"/>
+              <inertial pos="0 0 0" mass="0.00196384" diaginertia="2.86085e-07 2.86085e-07 3.92769e-09"/>
               <joint name="arm2_seg03_strut" type="slide" stiffness="8.12625" range="0.025 0.208333" ref="0.0833333" springref="0.0833333" armature="0.000196384" damping="0.162525" limited="true"/>
               <joint name="arm2_seg03_bend_u" range="-1.2 1.2" axis="1 0 0" limited="true"/>
               <joint name="arm2_seg03_bend_v" range="-1.2 1.2" axis="0 1 0" limited="true"/>
@@ -178,8 +180,8 @@
               <site name="arm2_seg03_ring4" class="ring" pos="0 -0.002 0"/>
               <site name="arm2_seg03_sucker" size="0.00128333" pos="0 -0.00458333 -0.0416667" group="4" rgba="0.95 0.85 0.8 1"/>
               <body name="arm2_seg03_ring">
-                <inertial pos="0 0 0" mass="3.92769e-06" diaginertia="2.28617e-09 2.28617e-09 2.28617e-09"/>
-                <joint name="arm2_seg03_radius" type="slide" stiffness="785.398" range="0.0008 0.004" ref="0.002" springref="0.002" armature="0.00392769" damping="15.708" axis="1 0 0" limited="true"/>
+                <inertial pos="0 0 0" mass="1.96384e-06" diaginertia="2.86085e-10 2.86085e-10 2.86085e-10"/>
+                <joint name="arm2_seg03_radius" type="slide" stiffness="7853.98" range="0.0014 0.003" ref="0.002" springref="0.002" armature="0.00392769" damping="11.1082" axis="1 0 0" limited="true"/>
               </body>
             </body>
           </body>
@@ -189,159 +191,143 @@
   </worldbody>
 
   <tendon>
-    <spatial name="arm1_seg01_long1" class="muscle" stiffness="15.2263" damping="0.304525" armature="0.00147187" springlength="0.0834">
-      <site site="arm1_base_ring1"/>
-      <site site="arm1_seg01_ring1"/>
-    </spatial>
-    <spatial name="arm1_seg01_long2" class="muscle" stiffness="15.2263" damping="0.304525" armature="0.00147187" springlength="0.0834">
-      <site site="arm1_base_ring2"/>
-      <site site="arm1_seg01_ring2"/>
-    </spatial>
-    <spatial name="arm1_seg01_long3" class="muscle" stiffness="15.2263" damping="0.304525" armature="0.00147187" springlength="0.0834">
-      <site site="arm1_base_ring3"/>
-      <site site="arm1_seg01_ring3"/>
-    </spatial>
-    <spatial name="arm1_seg01_long4" class="muscle" stiffness="15.2263" damping="0.304525" armature="0.00147187" springlength="0.0834">
-      <site site="arm1_base_ring4"/>
-      <site site="arm1_seg01_ring4"/>
-    </spatial>
+    <fixed name="arm1_seg01_long1" class="muscle" stiffness="15.2263" damping="0.304525" armature="0.00147187" springlength="0.0833333">
+      <joint joint="arm1_seg01_strut" coef="1"/>
+      <joint joint="arm1_seg01_bend_v" coef="-0.00866667"/>
+      <joint joint="arm1_seg01_bend_u" coef="0"/>
+    </fixed>
+    <fixed name="arm1_seg01_long2" class="muscle" stiffness="15.2263" damping="0.304525" armature="0.00147187" springlength="0.0833333">
+      <joint joint="arm1_seg01_strut" coef="1"/>
+      <joint joint="arm1_seg01_bend_v" coef="-5.3068e-19"/>
+      <joint joint="arm1_seg01_bend_u" coef="0.00866667"/>
+    </fixed>
+    <fixed name="arm1_seg01_long3" class="muscle" stiffness="15.2263" damping="0.304525" armature="0.00147187" springlength="0.0833333">
+      <joint joint="arm1_seg01_strut" coef="1"/>
+      <joint joint="arm1_seg01_bend_v" coef="0.00866667"/>
+      <joint joint="arm1_seg01_bend_u" coef="1.06136e-18"/>
+    </fixed>
+    <fixed name="arm1_seg01_long4" class="muscle" stiffness="15.2263" damping="0.304525" armature="0.00147187" springlength="0.0833333">
+      <joint joint="arm1_seg01_strut" coef="1"/>
+      <joint joint="arm1_seg01_bend_v" coef="1.59204e-18"/>
+      <joint joint="arm1_seg01_bend_u" coef="-0.00866667"/>
+    </fixed>
     <fixed name="arm1_seg01_radial" class="muscle" springlength="0.00866667">
       <joint joint="arm1_seg01_radius" coef="1"/>
     </fixed>
-    <spatial name="arm1_seg02_long1" class="muscle" stiffness="7.05811" damping="0.141162" armature="0.000682284" springlength="0.0834">
-      <site site="arm1_seg01_ring1"/>
-      <site site="arm1_seg02_ring1"/>
-    </spatial>
-    <spatial name="arm1_seg02_long2" class="muscle" stiffness="7.05811" damping="0.141162" armature="0.000682284" springlength="0.0834">
-      <site site="arm1_seg01_ring2"/>
-      <site site="arm1_seg02_ring2"/>
-    </spatial>
-    <spatial name="arm1_seg02_long3" class="muscle" stiffness="7.05811" damping="0.141162" armature="0.000682284" springlength="0.0834">
-      <site site="arm1_seg01_ring3"/>
-      <site site="arm1_seg02_ring3"/>
-    </spatial>
-    <spatial name="arm1_seg02_long4" class="muscle" stiffness="7.05811" damping="0.141162" armature="0.000682284" springlength="0.0834">
-      <site site="arm1_seg01_ring4"/>
-      <site site="arm1_seg02_ring4"/>
-    </spatial>
+    <fixed name="arm1_seg02_long1" class="muscle" stiffness="7.05811" damping="0.141162" armature="0.000682284" springlength="0.0833333">
+      <joint joint="arm1_seg02_strut" coef="1"/>
+      <joint joint="arm1_seg02_bend_v" coef="-0.00533333"/>
+      <joint joint="arm1_seg02_bend_u" coef="0"/>
+    </fixed>
+    <fixed name="arm1_seg02_long2" class="muscle" stiffness="7.05811" damping="0.141162" armature="0.000682284" springlength="0.0833333">
+      <joint joint="arm1_seg02_strut" coef="1"/>
+      <joint joint="arm1_seg02_bend_v" coef="-3.26572e-19"/>
+      <joint joint="arm1_seg02_bend_u" coef="0.00533333"/>
+    </fixed>
+    <fixed name="arm1_seg02_long3" class="muscle" stiffness="7.05811" damping="0.141162" armature="0.000682284" springlength="0.0833333">
+      <joint joint="arm1_seg02_strut" coef="1"/>
+      <joint joint="arm1_seg02_bend_v" coef="0.00533333"/>
+      <joint joint="arm1_seg02_bend_u" coef="6.53145e-19"/>
+    </fixed>
+    <fixed name="arm1_seg02_long4" class="muscle" stiffness="7.05811" damping="0.141162" armature="0.000682284" springlength="0.0833333">
+      <joint joint="arm1_seg02_strut" coef="1"/>
+      <joint joint="arm1_seg02_bend_v" coef="9.79717e-19"/>
+      <joint joint="arm1_seg02_bend_u" coef="-0.00533333"/>
+    </fixed>
     <fixed name="arm1_seg02_radial" class="muscle" springlength="0.00533333">
       <joint joint="arm1_seg02_radius" coef="1"/>
     </fixed>
-    <spatial name="arm1_seg03_long1" class="muscle" stiffness="2.03156" damping="0.0406313" armature="0.000196384" springlength="0.0834">
-      <site site="arm1_seg02_ring1"/>
-      <site site="arm1_seg03_ring1"/>
-    </spatial>
-    <spatial name="arm1_seg03_long2" class="muscle" stiffness="2.03156" damping="0.0406313" armature="0.000196384" springlength="0.0834">
-      <site site="arm1_seg02_ring2"/>
-      <site site="arm1_seg03_ring2"/>
-    </spatial>
-    <spatial name="arm1_seg03_long3" class="muscle" stiffness="2.03156" damping="0.0406313" armature="0.000196384" springlength="0.0834">
-      <site site="arm1_seg02_ring3"/>
-      <site site="arm1_seg03_ring3"/>
-    </spatial>
-    <spatial name="arm1_seg03_long4" class="muscle" stiffness="2.03156" damping="0.0406313" armature="0.000196384" springlength="0.0834">
-      <site site="arm1_seg02_ring4"/>
-      <site site="arm1_seg03_ring4"/>
-    </spatial>
+    <fixed name="arm1_seg03_long1" class="muscle" stiffness="2.03156" damping="0.0406313" armature="0.000196384" springlength="0.0833333">
+      <joint joint="arm1_seg03_strut" coef="1"/>
+      <joint joint="arm1_seg03_bend_v" coef="-0.002"/>
+      <joint joint="arm1_seg03_bend_u" coef="0"/>
+    </fixed>
+    <fixed name="arm1_seg03_long2" class="muscle" stiffness="2.03156" damping="0.0406313" armature="0.000196384" springlength="0.0833333">
+      <joint joint="arm1_seg03_strut" coef="1"/>
+      <joint joint="arm1_seg03_bend_v" coef="-1.22465e-19"/>
+      <joint joint="arm1_seg03_bend_u" coef="0.002"/>
+    </fixed>
+    <fixed name="arm1_seg03_long3" class="muscle" stiffness="2.03156" damping="0.0406313" armature="0.000196384" springlength="0.0833333">
+      <joint joint="arm1_seg03_strut" coef="1"/>
+      <joint joint="arm1_seg03_bend_v" coef="0.002"/>
+      <joint joint="arm1_seg03_bend_u" coef="2.44929e-19"/>
+    </fixed>
+    <fixed name="arm1_seg03_long4" class="muscle" stiffness="2.03156" damping="0.0406313" armature="0.000196384" springlength="0.0833333">
+      <joint joint="arm1_seg03_strut" coef="1"/>
+      <joint joint="arm1_seg03_bend_v" coef="3.67394e-19"/>
+      <joint joint="arm1_seg03_bend_u" coef="-0.002"/>
+    </fixed>
     <fixed name="arm1_seg03_radial" class="muscle" springlength="0.002">
       <joint joint="arm1_seg03_radius" coef="1"/>
     </fixed>
-    <spatial name="arm2_seg01_long1" class="muscle" stiffness="15.2263" damping="0.304525" armature="0.00147187" springlength="0.0834">
-      <site site="arm2_base_ring1"/>
-      <site site="arm2_seg01_ring1"/>
-    </spatial>
-    <spatial name="arm2_seg01_long2" class="muscle" stiffness="15.2263" damping="0.304525" armature="0.00147187" springlength="0.0834">
-      <site site="arm2_base_ring2"/>
-      <site site="arm2_seg01_ring2"/>
-    </spatial>
-    <spatial name="arm2_seg01_long3" class="muscle" stiffness="15.2263" damping="0.304525" armature="0.00147187" springlength="0.0834">
-      <site site="arm2_base_ring3"/>
-      <site site="arm2_seg01_ring3"/>
-    </spatial>
-    <spatial name="arm2_seg01_long4" class="muscle" stiffness="15.2263" damping="0.304525" armature="0.00147187" springlength="0.0834">
-      <site site="arm2_base_ring4"/>
-      <site site="arm2_seg01_ring4"/>
-    </spatial>
+    <fixed name="arm2_seg01_long1" class="muscle" stiffness="15.2263" damping="0.304525" armature="0.00147187" springlength="0.0833333">
+      <joint joint="arm2_seg01_strut" coef="1"/>
+      <joint joint="arm2_seg01_bend_v" coef="-0.00866667"/>
+      <joint joint="arm2_seg01_bend_u" coef="0"/>
+    </fixed>
+    <fixed name="arm2_seg01_long2" class="muscle" stiffness="15.2263" damping="0.304525" armature="0.00147187" springlength="0.0833333">
+      <joint joint="arm2_seg01_strut" coef="1"/>
+      <joint joint="arm2_seg01_bend_v" coef="-5.3068e-19"/>
+      <joint joint="arm2_seg01_bend_u" coef="0.00866667"/>
+    </fixed>
+    <fixed name="arm2_seg01_long3" class="muscle" stiffness="15.2263" damping="0.304525" armature="0.00147187" springlength="0.0833333">
+      <joint joint="arm2_seg01_strut" coef="1"/>
+      <joint joint="arm2_seg01_bend_v" coef="0.00866667"/>
+      <joint joint="arm2_seg01_bend_u" coef="1.06136e-18"/>
+    </fixed>
+    <fixed name="arm2_seg01_long4" class="muscle" stiffness="15.2263" damping="0.304525" armature="0.00147187" springlength="0.0833333">
+      <joint joint="arm2_seg01_strut" coef="1"/>
+      <joint joint="arm2_seg01_bend_v" coef="1.59204e-18"/>
+      <joint joint="arm2_seg01_bend_u" coef="-0.00866667"/>
+    </fixed>
     <fixed name="arm2_seg01_radial" class="muscle" springlength="0.00866667">
       <joint joint="arm2_seg01_radius" coef="1"/>
     </fixed>
-    <spatial name="arm2_seg02_long1" class="muscle" stiffness="7.05811" damping="0.141162" armature="0.000682284" springlength="0.0834">
-      <site site="arm2_seg01_ring1"/>
-      <site site="arm2_seg02_ring1"/>
-    </spatial>
-    <spatial name="arm2_seg02_long2" class="muscle" stiffness="7.05811" damping="0.141162" armature="0.000682284" springlength="0.0834">
-      <site site="arm2_seg01_ring2"/>
-      <site site="arm2_seg02_ring2"/>
-    </spatial>
-    <spatial name="arm2_seg02_long3" class="muscle" stiffness="7.05811" damping="0.141162" armature="0.000682284" springlength="0.0834">
-      <site site="arm2_seg01_ring3"/>
-      <site site="arm2_seg02_ring3"/>
-    </spatial>
-    <spatial name="arm2_seg02_long4" class="muscle" stiffness="7.05811" damping="0.141162" armature="0.000682284" springlength="0.0834">
-      <site site="arm2_seg01_ring4"/>
-      <site site="arm2_seg02_ring4"/>
-    </spatial>
+    <fixed name="arm2_seg02_long1" class="muscle" stiffness="7.05811" damping="0.141162" armature="0.000682284" springlength="0.0833333">
+      <joint joint="arm2_seg02_strut" coef="1"/>
+      <joint joint="arm2_seg02_bend_v" coef="-0.00533333"/>
+      <joint joint="arm2_seg02_bend_u" coef="0"/>
+    </fixed>
+    <fixed name="arm2_seg02_long2" class="muscle" stiffness="7.05811" damping="0.141162" armature="0.000682284" springlength="0.0833333">
+      <joint joint="arm2_seg02_strut" coef="1"/>
+      <joint joint="arm2_seg02_bend_v" coef="-3.26572e-19"/>
+      <joint joint="arm2_seg02_bend_u" coef="0.00533333"/>
+    </fixed>
+    <fixed name="arm2_seg02_long3" class="muscle" stiffness="7.05811" damping="0.141162" armature="0.000682284" springlength="0.0833333">
+      <joint joint="arm2_seg02_strut" coef="1"/>
+      <joint joint="arm2_seg02_bend_v" coef="0.00533333"/>
+      <joint joint="arm2_seg02_bend_u" coef="6.53145e-19"/>
+    </fixed>
+    <fixed name="arm2_seg02_long4" class="muscle" stiffness="7.05811" damping="0.141162" armature="0.000682284" springlength="0.0833333">
+      <joint joint="arm2_seg02_strut" coef="1"/>
+      <joint joint="arm2_seg02_bend_v" coef="9.79717e-19"/>
+      <joint joint="arm2_seg02_bend_u" coef="-0.00533333"/>
+    </fixed>
     <fixed name="arm2_seg02_radial" class="muscle" springlength="0.00533333">
       <joint joint="arm2_seg02_radius" coef="1"/>
     </fixed>
-    <spatial name="arm2_seg03_long1" class="muscle" stiffness="2.03156" damping="0.0406313" armature="0.000196384" springlength="0.0834">
-      <site site="arm2_seg02_ring1"/>
-      <site site="arm2_seg03_ring1"/>
-    </spatial>
-    <spatial name="arm2_seg03_long2" class="muscle" stiffness="2.03156" damping="0.0406313" armature="0.000196384" springlength="0.0834">
-      <site site="arm2_seg02_ring2"/>
-      <site site="arm2_seg03_ring2"/>
-    </spatial>
-    <spatial name="arm2_seg03_long3" class="muscle" stiffness="2.03156" damping="0.0406313" armature="0.000196384" springlength="0.0834">
-      <site site="arm2_seg02_ring3"/>
-      <site site="arm2_seg03_ring3"/>
-    </spatial>
-    <spatial name="arm2_seg03_long4" class="muscle" stiffness="2.03156" damping="0.0406313" armature="0.000196384" springlength="0.0834">
-      <site site="arm2_seg02_ring4"/>
-      <site site="arm2_seg03_ring4"/>
-    </spatial>
+    <fixed name="arm2_seg03_long1" class="muscle" stiffness="2.03156" damping="0.0406313" armature="0.000196384" springlength="0.0833333">
+      <joint joint="arm2_seg03_strut" coef="1"/>
+      <joint joint="arm2_seg03_bend_v" coef="-0.002"/>
+      <joint joint="arm2_seg03_bend_u" coef="0"/>
+    </fixed>
+    <fixed name="arm2_seg03_long2" class="muscle" stiffness="2.03156" damping="0.0406313" armature="0.000196384" springlength="0.0833333">
+      <joint joint="arm2_seg03_strut" coef="1"/>
+      <joint joint="arm2_seg03_bend_v" coef="-1.22465e-19"/>
+      <joint joint="arm2_seg03_bend_u" coef="0.002"/>
+    </fixed>
+    <fixed name="arm2_seg03_long3" class="muscle" stiffness="2.03156" damping="0.0406313" armature="0.000196384" springlength="0.0833333">
+      <joint joint="arm2_seg03_strut" coef="1"/>
+      <joint joint="arm2_seg03_bend_v" coef="0.002"/>
+      <joint joint="arm2_seg03_bend_u" coef="2.44929e-19"/>
+    </fixed>
+    <fixed name="arm2_seg03_long4" class="muscle" stiffness="2.03156" damping="0.0406313" armature="0.000196384" springlength="0.0833333">
+      <joint joint="arm2_seg03_strut" coef="1"/>
+      <joint joint="arm2_seg03_bend_v" coef="3.67394e-19"/>
+      <joint joint="arm2_seg03_bend_u" coef="-0.002"/>
+    </fixed>
     <fixed name="arm2_seg03_radial" class="muscle" springlength="0.002">
       <joint joint="arm2_seg03_radius" coef="1"/>
-    </fixed>
-    <fixed name="arm1_seg01_volume_h" springlength="0.0833333">
-      <joint joint="arm1_seg01_strut" coef="1"/>
-    </fixed>
-    <fixed name="arm1_seg01_volume_s" springlength="0.00433333">
-      <joint joint="arm1_seg01_radius" coef="0.5"/>
-    </fixed>
-    <fixed name="arm1_seg02_volume_h" springlength="0.0833333">
-      <joint joint="arm1_seg02_strut" coef="1"/>
-    </fixed>
-    <fixed name="arm1_seg02_volume_s" springlength="0.007">
-      <joint joint="arm1_seg02_radius" coef="0.5"/>
-      <joint joint="arm1_seg01_radius" coef="0.5"/>
-    </fixed>
-    <fixed name="arm1_seg03_volume_h" springlength="0.0833333">
-      <joint joint="arm1_seg03_strut" coef="1"/>
-    </fixed>
-    <fixed name="arm1_seg03_volume_s" springlength="0.00366667">
-      <joint joint="arm1_seg03_radius" coef="0.5"/>
-      <joint joint="arm1_seg02_radius" coef="0.5"/>
-    </fixed>
-    <fixed name="arm2_seg01_volume_h" springlength="0.0833333">
-      <joint joint="arm2_seg01_strut" coef="1"/>
-    </fixed>
-    <fixed name="arm2_seg01_volume_s" springlength="0.00433333">
-      <joint joint="arm2_seg01_radius" coef="0.5"/>
-    </fixed>
-    <fixed name="arm2_seg02_volume_h" springlength="0.0833333">
-      <joint joint="arm2_seg02_strut" coef="1"/>
-    </fixed>
-    <fixed name="arm2_seg02_volume_s" springlength="0.007">
-      <joint joint="arm2_seg02_radius" coef="0.5"/>
-      <joint joint="arm2_seg01_radius" coef="0.5"/>
-    </fixed>
-    <fixed name="arm2_seg03_volume_h" springlength="0.0833333">
-      <joint joint="arm2_seg03_strut" coef="1"/>
-    </fixed>
-    <fixed name="arm2_seg03_volume_s" springlength="0.00366667">
-      <joint joint="arm2_seg03_radius" coef="0.5"/>
-      <joint joint="arm2_seg02_radius" coef="0.5"/>
     </fixed>
   </tendon>
 
@@ -352,18 +338,12 @@
     <weld name="arm2_seg01_sucker" body1="arm2_seg01" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
     <weld name="arm2_seg02_sucker" body1="arm2_seg02" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
     <weld name="arm2_seg03_sucker" body1="arm2_seg03" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-
-    <tendon name="arm1_seg01_volume" tendon1="arm1_seg01_volume_h" tendon2="arm1_seg01_volume_s" polycoef="0 -14.8968 2709.06 -491855 3.49567e+07" solref="0.002"/>
-
-    <tendon name="arm1_seg02_volume" tendon1="arm1_seg02_volume_h" tendon2="arm1_seg02_volume_s" polycoef="0 -22.2134 5963.27 -1.59825e+06 1.6768e+08" solref="0.002"/>
-
-    <tendon name="arm1_seg03_volume" tendon1="arm1_seg03_volume_h" tendon2="arm1_seg03_volume_s" polycoef="0 -44.4874 22799.9 -1.16659e+07 2.33659e+09" solref="0.002"/>
-
-    <tendon name="arm2_seg01_volume" tendon1="arm2_seg01_volume_h" tendon2="arm2_seg01_volume_s" polycoef="0 -14.8968 2709.06 -491855 3.49567e+07" solref="0.002"/>
-
-    <tendon name="arm2_seg02_volume" tendon1="arm2_seg02_volume_h" tendon2="arm2_seg02_volume_s" polycoef="0 -22.2134 5963.27 -1.59825e+06 1.6768e+08" solref="0.002"/>
-
-    <tendon name="arm2_seg03_volume" tendon1="arm2_seg03_volume_h" tendon2="arm2_seg03_volume_s" polycoef="0 -44.4874 22799.9 -1.16659e+07 2.33659e+09" solref="0.002"/>
+    <joint name="arm1_seg01_volume" joint1="arm1_seg01_strut" joint2="arm1_seg01_radius" polycoef="0 -7.56545 428.254 -15312.9 183701" solref="0.002" solimp="0.99 0.999"/>
+    <joint name="arm1_seg02_volume" joint1="arm1_seg02_strut" joint2="arm1_seg02_radius" polycoef="0 -31.4023 9264.49 -2.31452e+06 3.08974e+08" solref="0.002" solimp="0.99 0.999"/>
+    <joint name="arm1_seg03_volume" joint1="arm1_seg03_strut" joint2="arm1_seg03_radius" polycoef="0 -83.7394 65880.8 -4.38901e+07 1.56242e+10" solref="0.002" solimp="0.99 0.999"/>
+    <joint name="arm2_seg01_volume" joint1="arm2_seg01_strut" joint2="arm2_seg01_radius" polycoef="0 -7.56545 428.254 -15312.9 183701" solref="0.002" solimp="0.99 0.999"/>
+    <joint name="arm2_seg02_volume" joint1="arm2_seg02_strut" joint2="arm2_seg02_radius" polycoef="0 -31.4023 9264.49 -2.31452e+06 3.08974e+08" solref="0.002" solimp="0.99 0.999"/>
+    <joint name="arm2_seg03_volume" joint1="arm2_seg03_strut" joint2="arm2_seg03_radius" polycoef="0 -83.7394 65880.8 -4.38901e+07 1.56242e+10" solref="0.002" solimp="0.99 0.999"/>
   </equality>
 
   <actuator>
@@ -371,32 +351,32 @@
     <general name="arm1_seg01_long2" class="muscle" tendon="arm1_seg01_long2" gainprm="-2.11476"/>
     <general name="arm1_seg01_long3" class="muscle" tendon="arm1_seg01_long3" gainprm="-2.11476"/>
     <general name="arm1_seg01_long4" class="muscle" tendon="arm1_seg01_long4" gainprm="-2.11476"/>
-    <general name="arm1_seg01_radial" class="muscle" tendon="arm1_seg01_radial" gainprm="-65"/>
+    <general name="arm1_seg01_radial" class="muscle" tendon="arm1_seg01_radial" gainprm="-13.1076"/>
     <general name="arm1_seg02_long1" class="muscle" tendon="arm1_seg02_long1" gainprm="-0.980293"/>
     <general name="arm1_seg02_long2" class="muscle" tendon="arm1_seg02_long2" gainprm="-0.980293"/>
     <general name="arm1_seg02_long3" class="muscle" tendon="arm1_seg02_long3" gainprm="-0.980293"/>
     <general name="arm1_seg02_long4" class="muscle" tendon="arm1_seg02_long4" gainprm="-0.980293"/>
-    <general name="arm1_seg02_radial" class="muscle" tendon="arm1_seg02_radial" gainprm="-40"/>
+    <general name="arm1_seg02_radial" class="muscle" tendon="arm1_seg02_radial" gainprm="-48.8889"/>
     <general name="arm1_seg03_long1" class="muscle" tendon="arm1_seg03_long1" gainprm="-0.282162"/>
     <general name="arm1_seg03_long2" class="muscle" tendon="arm1_seg03_long2" gainprm="-0.282162"/>
     <general name="arm1_seg03_long3" class="muscle" tendon="arm1_seg03_long3" gainprm="-0.282162"/>
     <general name="arm1_seg03_long4" class="muscle" tendon="arm1_seg03_long4" gainprm="-0.282162"/>
-    <general name="arm1_seg03_radial" class="muscle" tendon="arm1_seg03_radial" gainprm="-15"/>
+    <general name="arm1_seg03_radial" class="muscle" tendon="arm1_seg03_radial" gainprm="-18.3333"/>
     <general name="arm2_seg01_long1" class="muscle" tendon="arm2_seg01_long1" gainprm="-2.11476"/>
     <general name="arm2_seg01_long2" class="muscle" tendon="arm2_seg01_long2" gainprm="-2.11476"/>
     <general name="arm2_seg01_long3" class="muscle" tendon="arm2_seg01_long3" gainprm="-2.11476"/>
     <general name="arm2_seg01_long4" class="muscle" tendon="arm2_seg01_long4" gainprm="-2.11476"/>
-    <general name="arm2_seg01_radial" class="muscle" tendon="arm2_seg01_radial" gainprm="-65"/>
+    <general name="arm2_seg01_radial" class="muscle" tendon="arm2_seg01_radial" gainprm="-13.1076"/>
     <general name="arm2_seg02_long1" class="muscle" tendon="arm2_seg02_long1" gainprm="-0.980293"/>
     <general name="arm2_seg02_long2" class="muscle" tendon="arm2_seg02_long2" gainprm="-0.980293"/>
     <general name="arm2_seg02_long3" class="muscle" tendon="arm2_seg02_long3" gainprm="-0.980293"/>
     <general name="arm2_seg02_long4" class="muscle" tendon="arm2_seg02_long4" gainprm="-0.980293"/>
-    <general name="arm2_seg02_radial" class="muscle" tendon="arm2_seg02_radial" gainprm="-40"/>
+    <general name="arm2_seg02_radial" class="muscle" tendon="arm2_seg02_radial" gainprm="-48.8889"/>
     <general name="arm2_seg03_long1" class="muscle" tendon="arm2_seg03_long1" gainprm="-0.282162"/>
     <general name="arm2_seg03_long2" class="muscle" tendon="arm2_seg03_long2" gainprm="-0.282162"/>
     <general name="arm2_seg03_long3" class="muscle" tendon="arm2_seg03_long3" gainprm="-0.282162"/>
     <general name="arm2_seg03_long4" class="muscle" tendon="arm2_seg03_long4" gainprm="-0.282162"/>
-    <general name="arm2_seg03_radial" class="muscle" tendon="arm2_seg03_radial" gainprm="-15"/>
+    <general name="arm2_seg03_radial" class="muscle" tendon="arm2_seg03_radial" gainprm="-18.3333"/>
   </actuator>
 
   <custom>

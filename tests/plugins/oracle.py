@@ -91,6 +91,13 @@ def apply_force(m, d, qfrc, body, force, point, torque=None):
         qfrc += jr.T @ np.asarray(torque, float)
 
 
+def apply_segment_force(m, d, qfrc, seg, force):
+    """A force at the centroid c = (p0 + p1)/2, which moves as the mean of the two ends:
+    its generalized force is (J_p0 + J_p1)^T F / 2."""
+    apply_force(m, d, qfrc, seg.pbody, 0.5 * force, d.xpos[seg.pbody].copy())
+    apply_force(m, d, qfrc, seg.body, 0.5 * force, d.xpos[seg.body].copy())
+
+
 def coefficients(hyd, sin_t: float, cos_t: float) -> tuple[float, float]:
     if hyd.table_theta_deg:
         th = math.degrees(math.atan2(sin_t, cos_t))
@@ -130,7 +137,7 @@ def hydrodynamics_qfrc(m, d, cfg) -> np.ndarray:
     qfrc = np.zeros(m.nv)
     for seg in topology(m):
         drag, lift, c, *_ = segment_flow_forces(m, d, cfg, seg)
-        apply_force(m, d, qfrc, seg.body, drag + lift, c)
+        apply_segment_force(m, d, qfrc, seg, drag + lift)
     b = _id(m, mujoco.mjtObj.mjOBJ_BODY, "body")
     if b >= 0:
         pc = d.xipos[b].copy()
@@ -148,8 +155,7 @@ def buoyancy_qfrc(m, d, cfg, extra: dict[str, float] | None = None) -> np.ndarra
     rho = cfg.water.density_kg_m3
     g = np.array(m.opt.gravity)
     for seg in topology(m):
-        c = 0.5 * (d.xpos[seg.pbody] + d.xpos[seg.body])
-        apply_force(m, d, qfrc, seg.body, -rho * volume(seg, d.qpos) * g, c)
+        apply_segment_force(m, d, qfrc, seg, -rho * volume(seg, d.qpos) * g)
     for name, vol in (extra or {}).items():
         b = m.body(name).id
         apply_force(m, d, qfrc, b, -rho * vol * g, d.xipos[b].copy())

@@ -134,9 +134,9 @@ def test_wrench_accumulation_equals_mj_applyFT():
     g = np.array(m.opt.gravity)
     rho = cfg.water.density_kg_m3
     for seg in oracle.topology(m):
-        c = 0.5 * (d.xpos[seg.pbody] + d.xpos[seg.body])
         f = -rho * oracle.volume(seg, d.qpos) * g
-        mujoco.mj_applyFT(m, d, f, np.zeros(3), c, seg.body, ref)
+        for b in (seg.pbody, seg.body):  # half at each end of the segment
+            mujoco.mj_applyFT(m, d, 0.5 * f, np.zeros(3), d.xpos[b], b, ref)
     b = m.body("body").id
     mujoco.mj_applyFT(m, d, -rho * body_volume(cfg)["body"] * g, np.zeros(3), d.xipos[b], b, ref)
     assert rel_err(plugin_part(d), ref) < 1e-12

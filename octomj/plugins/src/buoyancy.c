@@ -108,11 +108,15 @@ static void buoy_compute(const mjModel* m, mjData* d, int instance, int capabili
   for (int s = 0; s < t->nseg; s++) {
     const mjtNum* p0 = d->xpos + 3 * t->pbody[s];
     const mjtNum* p1 = d->xpos + 3 * t->body[s];
-    mjtNum c[3] = {0.5 * (p0[0] + p1[0]), 0.5 * (p0[1] + p1[1]), 0.5 * (p0[2] + p1[2])};
     mjtNum V = octomj_segment_volume(m, t, d->qpos, s);
     mjtNum f[3];
     mju_scl3(f, g, -b->rho * V);
-    octomj_acc_force(m, d, acc, t->body[s], f, c);
+    /* c = (p0 + p1)/2 moves as the mean of the segment's two ends, so the power-consistent
+       generalized force of F at c is (J_p0 + J_p1)^T F / 2: half at each end. */
+    mjtNum half[3];
+    mju_scl3(half, f, 0.5);
+    octomj_acc_force(m, d, acc, t->pbody[s], half, p0);
+    octomj_acc_force(m, d, acc, t->body[s], half, p1);
   }
   for (int i = 0; i < b->nextra; i++) {
     int id = b->extra_body[i];

@@ -164,7 +164,12 @@ static void hydro_compute(const mjModel* m, mjData* d, int instance, int capabil
                     ue * e[2] - cs * cs * u[2]};
     mjtNum ln = mju_norm3(lv);
     if (ln > 1e-12) mju_addToScl3(f, lv, q * Cl * Um * Um / ln);
-    octomj_acc_force(m, d, acc, t->body[s], f, c);
+    /* c = (p0 + p1)/2 moves as the mean of the segment's two ends, so the power-consistent
+       generalized force of F at c is (J_p0 + J_p1)^T F / 2: half at each end. */
+    mjtNum half[3];
+    mju_scl3(half, f, 0.5);
+    octomj_acc_force(m, d, acc, t->pbody[s], half, p0);
+    octomj_acc_force(m, d, acc, t->body[s], half, p1);
   }
 
   if (t->central >= 0 && (h->blin != 0 || h->bang != 0)) {

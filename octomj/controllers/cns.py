@@ -1,0 +1,287 @@
+"""The central nervous system: schedules stereotyped commands for each arm's PNS and runs the
+eight-arm gaits (paper §7, Fig. 9; §8.2).
+
+The CNS sends each PNS only what to do and when (command type, region, direction, start and
+completion time); the PNS turns that into muscle activations. Gaits are CNS programs that
+issue such commands periodically for several arms: crawling (§8.2.1) and swimming (§8.2.2).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import mujoco
+import numpy as np
+
+from .. import naming as nm
+from ..kinematics import count_arms
+from ..suckers import SuckerCommand
+from .base import Action, Observation
+from .pns import (MUSCLE_COMMANDS, PNS, SUCKER_COMMANDS, ArmMuscles, Grasp, Release,
+                  direction_weights, smoothstep)
+
+
+def _sucker_gains(events, n: int, t: float) -> np.ndarray | None:
+    """Gain per segment implied by the latest grasp/release events up to t (None: untouched)."""
+    gains = np.full(n, np.nan)
+    for ev in events:
+        if ev.start_s > t:
+            break
+        lo, hi = ev.segments
+        gains[lo - 1:hi] = ev.gain if isinstance(ev, Grasp) else 0.0
+    return None if np.isnan(gains).all() else gains
+
+
+def _commands_for(gains: np.ndarray | None, arm: int) -> list[SuckerCommand]:
+    if gains is None:
+        return []
+    out = []
+    for value in np.unique(gains[~np.isnan(gains)]):
+        segs = tuple(int(j) + 1 for j in np.nonzero(gains == value)[0])
+        out.append(SuckerCommand(arm, segs, float(value)))
+    return out
+
+
+class Schedule:
+    """Open-loop CNS: a fixed list of commands per arm (the paper's controller, Fig. 9)."""
+
+    def __init__(self, commands: dict[int, list]):
+        self.plan = {arm: list(cmds) for arm, cmds in commands.items()}
+        self.pns: list[PNS] = []
+
+    def reset(self, model: mujoco.MjModel, rng: np.random.Generator) -> None:
+        n_arms = count_arms(model)
+        for arm in self.plan:
+            if not 1 <= arm <= n_arms:
+                raise ValueError(f"controller arm = {arm}: expected 1..{n_arms}")
+        self.nu = model.nu
+        self.pns = [PNS(arm, cmds) for arm, cmds in sorted(self.plan.items())]
+        for p in self.pns:
+            p.bind(model)
+
+    def __call__(self, t: float, obs: Observation) -> Action:
+        ctrl = np.zeros(self.nu)
+        suckers: list[SuckerCommand] = []
+        for p in self.pns:
+            p.write(ctrl, t, obs)
+            suckers += _commands_for(_sucker_gains(p.sucker_events, p.muscles.n, t), p.arm)
+        return Action(ctrl, tuple(suckers))
+
+
+# ------------------------------------------------------------------------------- gaits
+
+
+def _arm_frames(model: mujoco.MjModel) -> np.ndarray:
+    """(n_arms, 3, 3): each arm base rotation in the body frame (columns x_a, y_a, z_a)."""
+    out = []
+    for m in range(1, count_arms(model) + 1):
+        mat = np.zeros(9)
+        mujoco.mju_quat2Mat(mat, model.body(nm.arm_base(m)).quat)
+        out.append(mat.reshape(3, 3))
+    return np.array(out)
+
+
+def _world_to_body(obs: Observation, v: np.ndarray) -> np.ndarray:
+    quat = obs.get("body_quat") if obs is not None else None
+    if quat is None:
+        return v
+    mat = np.zeros(9)
+    mujoco.mju_quat2Mat(mat, np.asarray(quat, dtype=float))
+    return mat.reshape(3, 3).T @ v
+
+
+def _heading(direction_deg: float) -> np.ndarray:
+    a = math.radians(direction_deg)
+    return np.array([math.cos(a), math.sin(a), 0.0])
+
+
+@dataclass(frozen=True)
+class SwimGait:
+    """All eight arms bend and return repeatedly (§8.2.2): a fast power stroke that sweeps each
+    arm against the travel direction, and a slower recovery. With drag quadratic in speed,
+    the fast stroke pushes more water than the slow one: net thrust along ``direction_deg``
+    (world frame, horizontal)."""
+
+    direction_deg: float = 0.0
+    period_s: float = 1.0
+    power_fraction: float = 0.3
+    level: float = 1.0
+    start_s: float = 0.0
+    stop_s: float = math.inf
+    segments: tuple[int, int] | None = None
+    radial_level: float = 0.2
+
+    def stroke(self, t: float) -> float:
+        """Bend amount 0..1 over one period: fast rise (power), slow return (recovery)."""
+        if t < self.start_s or t > self.stop_s:
+            return 0.0
+        phase = ((t - self.start_s) / self.period_s) % 1.0
+        p = self.power_fraction
+        if phase < p:
+            return float(smoothstep(phase / p))
+        return float(1.0 - smoothstep((phase - p) / (1.0 - p)))
+
+
+@dataclass(frozen=True)
+class CrawlGait:
+    """The three arms at the rear bend, attach suckers 17-19 to the ground, and straighten to
+    push the body forward (§8.2.1); then they release and bend again. Direction (world frame,
+    horizontal), speed (through the period) and distance (through the number of cycles)
+    are set here."""
+
+    direction_deg: float = 0.0
+    period_s: float = 2.0
+    cycles: int = 1000
+    start_s: float = 0.0
+    bend_level: float = 0.9
+    push_level: float = 0.8
+    sucker_segments: tuple[int, int] = (17, 19)
+    bend_segments: tuple[int, int] = (6, 20)
+    n_push_arms: int = 3
+    # phase boundaries within a cycle: bend (and arm the suckers) / straighten / release
+    bend_until: float = 0.35
+    push_until: float = 0.85
+
+
+class Gait:
+    """CNS program running a gait on every arm (closed over the body heading if observed)."""
+
+    def __init__(self, gait):
+        self.gait = gait
+
+    def reset(self, model: mujoco.MjModel, rng: np.random.Generator) -> None:
+        self.nu = model.nu
+        self.frames = _arm_frames(model)
+        self.arms = [ArmMuscles(model, m) for m in range(1, len(self.frames) + 1)]
+        if not self.arms:
+            raise ValueError("a gait needs the eight-arm robot (robot = 'octopus')")
+
+    def __call__(self, t: float, obs: Observation) -> Action:
+        ctrl = np.zeros(self.nu)
+        heading = _world_to_body(obs, _heading(self.gait.direction_deg))
+        if isinstance(self.gait, SwimGait):
+            return Action(self._swim(ctrl, t, heading))
+        return self._crawl(ctrl, t, heading)
+
+    def _swim(self, ctrl, t, heading) -> np.ndarray:
+        g = self.gait
+        s = g.stroke(t)
+        for muscles, frame in zip(self.arms, self.frames):
+            back = -heading
+            px, py = back @ frame[:, 0], back @ frame[:, 1]
+            weight = math.hypot(px, py)
+            if weight < 1e-6:
+                continue
+            direction = math.degrees(math.atan2(py, px))
+            n = muscles.n
+            mask = np.zeros(n, dtype=bool)
+            lo, hi = g.segments or (1, n)
+            mask[lo - 1:hi] = True
+            ctrl[muscles.long[mask]] = np.clip(
+                g.level * s * weight * direction_weights(direction), 0.0, 1.0)
+            ctrl[muscles.radial[mask]] = g.radial_level * s * weight
+        return ctrl
+
+    def push_arms(self, heading: np.ndarray) -> list[int]:
+        """Indices (0-based) of the arms pointing most against the heading."""
+        axes = self.frames[:, :, 2]
+        along = axes @ heading
+        return list(np.argsort(along)[: self.gait.n_push_arms])
+
+    def _crawl(self, ctrl, t, heading) -> Action:
+        g = self.gait
+        suckers: list[SuckerCommand] = []
+        if t < g.start_s or t >= g.start_s + g.cycles * g.period_s:
+            for m in range(1, len(self.arms) + 1):
+                suckers.append(SuckerCommand(m, tuple(range(1, self.arms[m - 1].n + 1)), 0.0))
+            return Action(ctrl, tuple(suckers))
+        phase = ((t - g.start_s) / g.period_s) % 1.0
+        lo, hi = g.sucker_segments
+        pushers = self.push_arms(heading)
+        for k, muscles in enumerate(self.arms):
+            all_segs = tuple(range(1, muscles.n + 1))
+            if k not in pushers:
+                suckers.append(SuckerCommand(k + 1, all_segs, 0.0))
+                continue
+            n = muscles.n
+            blo, bhi = g.bend_segments
+            region = slice(max(blo, 1) - 1, min(bhi, n))
+            if phase < g.bend_until:  # curl down and under, suckers armed
+                bend = smoothstep(phase / g.bend_until)
+                push = 0.0
+                gain = 1.0
+            elif phase < g.push_until:  # straighten and lengthen: push the body
+                x = (phase - g.bend_until) / (g.push_until - g.bend_until)
+                bend = 1.0 - smoothstep(x)
+                push = smoothstep(x)
+                gain = 1.0
+            else:  # let go
+                bend, push, gain = 0.0, 1.0 - smoothstep((phase - g.push_until)
+                                                         / (1.0 - g.push_until)), 0.0
+            ctrl[muscles.long[region]] = g.bend_level * bend * direction_weights(270.0)
+            ctrl[muscles.radial[:n]] = g.push_level * push
+            suckers.append(SuckerCommand(k + 1, tuple(range(lo, min(hi, n) + 1)), gain))
+            others = tuple(j for j in all_segs if not lo <= j <= hi)
+            if others:
+                suckers.append(SuckerCommand(k + 1, others, 0.0))
+        return Action(ctrl, tuple(suckers))
+
+
+# ----------------------------------------------------------------------- from a scenario
+
+
+def _parse(kind_table: dict, registry: dict, where: str):
+    table = dict(kind_table)
+    kind = table.pop("kind", None)
+    if kind not in registry:
+        raise ValueError(f"{where}.kind = {kind!r}: expected one of "
+                         + ", ".join(sorted(registry)))
+    cls = registry[kind]
+    names = set(cls.__dataclass_fields__)
+    for key in table:
+        if key not in names:
+            raise ValueError(f"{where}.{key}: unknown key for {kind}; allowed: "
+                             + ", ".join(sorted(names)))
+    for key, value in list(table.items()):
+        if isinstance(value, list):
+            table[key] = tuple(value)
+    try:
+        return cls(**table)
+    except TypeError as exc:
+        raise ValueError(f"{where}: {exc}") from None
+
+
+def from_spec(spec: dict, model: mujoco.MjModel, cfg=None):
+    """A controller from a scenario's ``[controller]`` table.
+
+    ``type = "schedule"`` with ``[[controller.commands]]`` entries (``arm``, ``kind`` =
+    elongate | shorten | bend | reach | grasp | release, and the command's fields), or
+    ``type = "swim"`` / ``"crawl"`` with the gait's fields, or ``type = "idle"``.
+    """
+    from .base import Idle
+    from .closed_loop import CLOSED_LOOP
+
+    spec = dict(spec)
+    kind = spec.pop("type", "schedule")
+    if kind == "idle":
+        return Idle()
+    if kind == "schedule":
+        plan: dict[int, list] = {}
+        registry = {**MUSCLE_COMMANDS, **SUCKER_COMMANDS}
+        for i, entry in enumerate(spec.pop("commands", [])):
+            entry = dict(entry)
+            arm = entry.pop("arm", 1)
+            plan.setdefault(int(arm), []).append(
+                _parse(entry, registry, f"controller.commands[{i}]"))
+        if spec:
+            raise ValueError(f"controller.{next(iter(spec))}: unknown key for a schedule")
+        return Schedule(plan)
+    if kind in ("swim", "crawl"):
+        gait = _parse({"kind": kind, **spec}, {"swim": SwimGait, "crawl": CrawlGait},
+                      "controller")
+        return Gait(gait)
+    if kind in CLOSED_LOOP:
+        return CLOSED_LOOP[kind].from_spec(spec)
+    raise ValueError(f"controller.type = {kind!r}: expected one of idle, schedule, swim, "
+                     "crawl, " + ", ".join(sorted(CLOSED_LOOP)))

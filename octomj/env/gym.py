@@ -1,0 +1,154 @@
+"""Gymnasium interface to the octomj dm_control tasks.
+
+``OctoGymEnv(task, action_level="muscle", render_mode=None, seed=None, width=480,
+height=360, camera=None, **load_kwargs)`` wraps :func:`octomj.env.suite.load`.
+
+Spaces
+    ``action_space``: ``Box(float32)`` with the dm_control action spec's bounds ([0, 1] per
+    muscle; the CNS layout of :mod:`octomj.env.suite`). Actions are clipped to the bounds.
+    ``observation_space``: one flat ``Box(float64)``, unbounded: the dm_control observation
+    entries in their order, each flattened (C order), without the ``reward_*`` entries.
+    ``env.observation_slices`` maps each name to its slice of the flat vector and
+    ``env.action_names`` labels each action entry.
+
+Episodes
+    ``reset(seed=s)`` reseeds the task's random state (``numpy.random.RandomState(s)``), so
+    the same seed gives the same episode bit for bit. ``truncated`` is True when the time
+    limit ends an episode, ``terminated`` when the physics diverged (the dm_env discount 0).
+    ``info`` carries the reward terms (``reward_<term>``, summing to the reward), the
+    simulated ``time`` and ``diverged``.
+
+Rendering
+    ``render_mode="rgb_array"``: ``render()`` returns an (height, width, 3) uint8 frame from
+    :class:`octomj.render.Renderer` (headless through EGL or OSMesa, ``quality="fast"``).
+"""
+
+from __future__ import annotations
+
+import gymnasium
+import numpy as np
+from gymnasium import spaces
+
+from .suite import TASKS, load
+
+ENV_IDS = {"reach": "octomj/Reach-v0", "fetch": "octomj/Fetch-v0", "swim": "octomj/Swim-v0",
+           "crawl": "octomj/Crawl-v0"}
+REWARD_PREFIX = "reward_"
+
+
+class OctoGymEnv(gymnasium.Env):
+    """A gymnasium.Env over one octomj dm_control task (see the module docstring)."""
+
+    metadata = {"render_modes": ["rgb_array"], "render_fps": 50}
+
+    def __init__(self, task: str = "reach", action_level: str = "muscle",
+                 render_mode: str | None = None, seed=None, width: int = 480,
+                 height: int = 360, camera=None, **load_kwargs):
+        if task not in TASKS:
+            raise ValueError(f"task = {task!r}: expected one of {', '.join(TASKS)}")
+        if render_mode is not None and render_mode not in self.metadata["render_modes"]:
+            raise ValueError(f"render_mode = {render_mode!r}: expected None or 'rgb_array'")
+        self.task_name = task
+        self.render_mode = render_mode
+        self.width, self.height, self.camera = int(width), int(height), camera
+        self._env = load(task, seed=seed, action_level=action_level, **load_kwargs)
+        self.metadata = dict(self.metadata,
+                             render_fps=int(round(1.0 / self._env.control_timestep())))
+        a = self._env.action_spec()
+        self.action_space = spaces.Box(a.minimum.astype(np.float32),
+                                       a.maximum.astype(np.float32), dtype=np.float32)
+        self._a_lo, self._a_hi = a.minimum.astype(np.float64), a.maximum.astype(np.float64)
+        self.action_names = self._env.task.actions.names(self._env.physics.model.ptr)
+
+        obs = self._env.task.get_observation(self._env.physics)
+        self.obs_keys = [k for k in obs if not k.startswith(REWARD_PREFIX)]
+        self.reward_keys = [k for k in obs if k.startswith(REWARD_PREFIX)]
+        self.observation_slices = {}
+        start = 0
+        for k in self.obs_keys:
+            size = int(np.asarray(obs[k]).size)
+            self.observation_slices[k] = slice(start, start + size)
+            start += size
+        self.observation_space = spaces.Box(-np.inf, np.inf, shape=(start,), dtype=np.float64)
+        self._renderer = None
+        self._time_step = None
+
+    # -- access to the dm_control side
+
+    @property
+    def dm_env(self):
+        """The wrapped ``dm_control.rl.control.Environment``."""
+        return self._env
+
+    @property
+    def physics(self):
+        return self._env.physics
+
+    # -- gymnasium API
+
+    def _flat(self, obs) -> np.ndarray:
+        return np.concatenate([np.asarray(obs[k], dtype=np.float64).ravel()
+                               for k in self.obs_keys])
+
+    def _info(self, obs) -> dict:
+        info = {k: float(obs[k]) for k in self.reward_keys}
+        info["time"] = float(self._env.physics.data.time)
+        info["diverged"] = bool(self._env.diverged)
+        if self._env.diverged:
+            info["divergence_message"] = self._env.divergence_message
+        return info
+
+    def reset(self, *, seed: int | None = None, options: dict | None = None):
+        super().reset(seed=seed)
+        if seed is not None:
+            self._env.task._random = np.random.RandomState(seed)
+        ts = self._env.reset()
+        self._time_step = ts
+        return self._flat(ts.observation), self._info(ts.observation)
+
+    def step(self, action):
+        if self._time_step is None:
+            raise gymnasium.error.ResetNeeded("call reset() before step()")
+        a = np.clip(np.asarray(action, dtype=np.float64).reshape(self._a_lo.shape),
+                    self._a_lo, self._a_hi)
+        ts = self._env.step(a)
+        self._time_step = ts
+        terminated = bool(ts.last() and ts.discount == 0.0)
+        truncated = bool(ts.last() and not terminated)
+        reward = float(ts.reward) if ts.reward is not None else 0.0
+        return self._flat(ts.observation), reward, terminated, truncated, self._info(
+            ts.observation)
+
+    def render(self):
+        if self.render_mode is None:
+            gymnasium.logger.warn("render() called without a render_mode; "
+                                  "pass render_mode='rgb_array'")
+            return None
+        if self._renderer is None:
+            from ..render import Renderer
+
+            self._renderer = Renderer(self._env.physics.model.ptr, self.width, self.height,
+                                      camera=self.camera, quality="fast")
+        return self._renderer.render(self._env.physics.data.ptr)
+
+    def close(self):
+        if self._renderer is not None:
+            self._renderer.close()
+            self._renderer = None
+        super().close()
+
+
+def register_envs() -> list[str]:
+    """Register ``octomj/Reach-v0``, ``Fetch-v0``, ``Swim-v0``, ``Crawl-v0`` (idempotent).
+
+    Keyword arguments given to ``gymnasium.make`` (``action_level``, ``n_segments``,
+    ``overrides``, ``time_limit``, ``render_mode``, ...) reach :class:`OctoGymEnv`.
+    Episodes end by the dm_control time limit (``truncated``), so no TimeLimit wrapper is
+    added."""
+    registered = []
+    for task, env_id in ENV_IDS.items():
+        if env_id not in gymnasium.registry:
+            gymnasium.register(id=env_id, entry_point="octomj.env.gym:OctoGymEnv",
+                               kwargs={"task": task}, disable_env_checker=False)
+        registered.append(env_id)
+    return registered

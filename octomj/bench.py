@@ -1,0 +1,444 @@
+"""``octomj bench``: throughput and accuracy of the default model, measured in one process.
+
+Everything is timed the same way (DESIGN §5): the same plain loop of ``mj_step`` calls, one
+control step every ``control_dt`` (the controller, the sucker commands and
+``Suckers.update`` run there), wall time from ``time.perf_counter``, three repetitions and
+their median. Ratios measured in one run (full over bare, two threads over one) are what
+carries across machines; absolute speeds depend on the CPU and its load.
+
+Measured:
+
+* ``full``: the default eight-arm model (hydrodynamics, buoyancy, volume, every sucker armed
+  with gain 1, free body) swimming (``Gait(SwimGait())``).
+* ``bare``: the same kinematic tree (same joints, their springs and limits, same step and
+  integrator) with no actuators, tendons, equalities or plugins, and no gravity (it floats,
+  like the neutrally buoyant swimmer, instead of falling onto the floor): the floor a MuJoCo
+  model of this shape cannot beat.
+* ``single_arm``: one arm on a fixed base (``robot = 'arm'``) bending at full activation.
+* accuracy: tip positions over a swimming stroke at the chosen step against the same run at
+  1/8 of the step, compared at common (control) times, as a fraction of arm length.
+* ``rollout``: ``mujoco.rollout.rollout`` of the full model with an open-loop control
+  sequence on every core against one thread.
+* RL tasks: ``octomj.env.steps_per_second(task)`` when that module exists.
+"""
+
+from __future__ import annotations
+
+import copy
+import functools
+import json
+import math
+import os
+import platform
+import statistics
+import sys
+import time
+from dataclasses import replace
+
+import mujoco
+import numpy as np
+
+from . import naming as nm
+from .config import Config
+from .controllers.cns import Gait, Schedule, SwimGait
+from .controllers.pns import Bend
+from .mjcf_builder import build_model, build_spec
+from .suckers import SuckerCommand, Suckers
+
+CONTROL_PERIOD_S = 0.01  # 100 Hz control, the rate of a real robot's controller
+REPEATS = 3
+
+_BAD = (int(mujoco.mjtWarning.mjWARN_BADQACC), int(mujoco.mjtWarning.mjWARN_BADQVEL),
+        int(mujoco.mjtWarning.mjWARN_BADQPOS))
+
+
+# ----------------------------------------------------------------------------- models
+
+
+def default_config(robot: str = "octopus", **sim) -> Config:
+    """The default configuration (``robot`` and ``sim`` fields overridden)."""
+    cfg = Config()
+    cfg = replace(cfg, robot=robot)
+    if sim:
+        cfg = replace(cfg, sim=replace(cfg.sim, **sim))
+    return cfg
+
+
+_BARE_GROUPS = ("actuators", "tendons", "equalities", "plugins")
+_BARE_SECTIONS = ("actuator", "tendon", "equality", "extension")
+
+
+def bare_spec(cfg: Config, method: str = "sections") -> mujoco.MjSpec:
+    """The kinematic tree of ``cfg`` alone: actuators, tendons, equalities and plugins removed,
+    gravity off.
+
+    ``method = "delete"`` calls ``spec.delete`` on every such element. In MuJoCo 4.0.1 each
+    call costs ~12 ms on the full model (it walks the whole spec), 25 s for its 1920
+    elements, so the bench uses ``"sections"``: the same spec written out and read back
+    without its actuator, tendon, equality and extension sections (0.4 s). The test suite
+    checks that both give the same model.
+    """
+    spec = build_spec(cfg)
+    if method == "delete":
+        for group in _BARE_GROUPS:
+            for element in list(getattr(spec, group)):
+                spec.delete(element)
+    elif method == "sections":
+        import xml.etree.ElementTree as ET
+
+        spec.compile()
+        root = ET.fromstring(spec.to_xml())
+        for tag in _BARE_SECTIONS:
+            for element in root.findall(tag):
+                root.remove(element)
+        spec = mujoco.MjSpec.from_string(ET.tostring(root, encoding="unicode"))
+    else:
+        raise ValueError(f"method = {method!r}: expected 'sections' or 'delete'")
+    spec.option.gravity = [0.0, 0.0, 0.0]
+    return spec
+
+
+def bare_model(cfg: Config, method: str = "sections") -> mujoco.MjModel:
+    return bare_spec(cfg, method).compile()
+
+
+@functools.lru_cache(maxsize=8)
+def _compiled(cfg: Config) -> mujoco.MjModel:
+    return build_model(cfg)
+
+
+def model_for(cfg: Config) -> mujoco.MjModel:
+    """A private copy of the compiled model of ``cfg`` (compiled once per process)."""
+    return copy.copy(_compiled(cfg))
+
+
+def control_substeps(dt: float) -> int:
+    """Physics steps per control step: the whole number of steps nearest 10 ms (at least 1)."""
+    return max(1, int(round(CONTROL_PERIOD_S / dt)))
+
+
+# ----------------------------------------------------------------------------- loops
+
+
+class _Swimmer:
+    """Swimming stroke plus every sucker armed (gain 1): the control step of the full model."""
+
+    def __init__(self, model: mujoco.MjModel, cfg: Config, gait: SwimGait | None = None):
+        self.model = model
+        self.gait = Gait(gait or SwimGait())
+        self.gait.reset(model, np.random.default_rng(0))
+        self.suckers = Suckers(model, cfg)
+        n = self.suckers.n
+        self.arm_all = [SuckerCommand(m, tuple(range(1, n + 1)), 1.0)
+                        for m in range(1, self.suckers.n_arms + 1)]
+        body = model.body(nm.BODY).id
+        self.qadr = int(model.jnt_qposadr[model.body_jntadr[body]])
+        self.lo = model.actuator_ctrlrange[:, 0]
+        self.hi = model.actuator_ctrlrange[:, 1]
+
+    def __call__(self, data: mujoco.MjData) -> None:
+        obs = {"body_quat": data.qpos[self.qadr + 3:self.qadr + 7]}
+        action = self.gait(data.time, obs)
+        np.clip(action.ctrl, self.lo, self.hi, out=data.ctrl)
+        for cmd in self.arm_all:
+            self.suckers.command(data, cmd)
+        self.suckers.update(data)
+
+
+class _Scheduled:
+    """An open-loop ``Schedule`` (single arm)."""
+
+    def __init__(self, model: mujoco.MjModel, schedule: Schedule):
+        self.schedule = schedule
+        schedule.reset(model, np.random.default_rng(0))
+
+    def __call__(self, data: mujoco.MjData) -> None:
+        action = self.schedule(data.time, {})
+        np.clip(action.ctrl, 0.0, 1.0, out=data.ctrl)
+
+
+def fresh_data(model: mujoco.MjModel) -> mujoco.MjData:
+    data = mujoco.MjData(model)
+    key = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_KEY, nm.HOME_KEY)
+    if key >= 0:
+        mujoco.mj_resetDataKeyframe(model, data, key)
+    mujoco.mj_forward(model, data)
+    data.warning.number[:] = 0
+    return data
+
+
+def run_loop(model, data, n_control: int, substeps: int, control=None, record=None) -> bool:
+    """``n_control`` control periods of ``substeps`` physics steps; False on a MuJoCo
+    instability warning or a non-finite state (the loop stops there)."""
+    step = mujoco.mj_step
+    wn = data.warning.number
+    for _ in range(n_control):
+        if control is not None:
+            control(data)
+        step(model, data, substeps)
+        if wn[_BAD[0]] or wn[_BAD[1]] or wn[_BAD[2]]:
+            return False
+        if record is not None:
+            record(data)
+    return bool(np.isfinite(data.qpos).all() and np.isfinite(data.qvel).all())
+
+
+def time_run(make, duration_s: float, repeats: int = REPEATS) -> dict:
+    """Median wall time of ``duration_s`` simulated seconds; ``make()`` -> (model, data,
+    control or None), called afresh for each repetition so every run starts from t = 0."""
+    walls, ok = [], True
+    for _ in range(repeats):
+        model, data, control = make()
+        dt = float(model.opt.timestep)
+        sub = control_substeps(dt)
+        n_control = max(1, int(round(duration_s / (sub * dt))))
+        t0 = time.perf_counter()
+        ok &= run_loop(model, data, n_control, sub, control)
+        walls.append(time.perf_counter() - t0)
+        sim = n_control * sub * dt
+    wall = statistics.median(walls)
+    return {"sim_s": sim, "wall_s": wall, "realtime_factor": sim / wall,
+            "step_us": 1e6 * wall / (sim / dt), "stable": bool(ok),
+            "warnings": int(np.sum(data.warning.number))}
+
+
+# ----------------------------------------------------------------------------- pieces
+
+
+def full_maker(cfg: Config):
+    model = model_for(cfg)
+
+    def make():
+        m = model
+        return m, fresh_data(m), _Swimmer(m, cfg)
+    return make
+
+
+def bare_maker(cfg: Config):
+    model = bare_model(cfg)
+    return lambda: (model, fresh_data(model), None)
+
+
+def arm_schedule() -> Schedule:
+    """Full activation of one side over 0.3 s: the hardest single-arm case for the step."""
+    return Schedule({1: [Bend(duration_s=0.3, level=1.0, direction_deg=270.0)]})
+
+
+def arm_maker(cfg: Config):
+    model = model_for(cfg)
+    return lambda: (model, fresh_data(model), _Scheduled(model, arm_schedule()))
+
+
+def tip_trajectory(cfg: Config, duration_s: float, control_period_s: float) -> np.ndarray | None:
+    """(T, n_arms, 3) tip positions at every control time over a swimming stroke; None if
+    the run went unstable."""
+    model = model_for(cfg)
+    data = fresh_data(model)
+    dt = float(model.opt.timestep)
+    sub = int(round(control_period_s / dt))
+    ctrl = _Swimmer(model, cfg)
+    tips = [model.body(nm.segment(m, cfg.arm.n_segments)).id for m in range(1, cfg.n_arms + 1)]
+    out = []
+
+    def record(d):
+        mujoco.mj_kinematics(model, d)
+        out.append(d.xpos[tips].copy())
+
+    record(data)
+    ok = run_loop(model, data, int(round(duration_s / control_period_s)), sub, ctrl, record)
+    return np.array(out) if ok else None
+
+
+def tip_deviation(cfg: Config, duration_s: float = 2.0, refine: int = 8) -> float:
+    """Max over arms and control times of |tip(dt) - tip(dt/refine)| / arm length."""
+    dt = cfg.sim.timestep_s
+    period = control_substeps(dt) * dt
+    coarse = tip_trajectory(cfg, duration_s, period)
+    fine_cfg = replace(cfg, sim=replace(cfg.sim, timestep_s=dt / refine))
+    fine = tip_trajectory(fine_cfg, duration_s, period)
+    if coarse is None or fine is None:
+        return math.inf
+    n = min(len(coarse), len(fine))
+    return float(np.max(np.linalg.norm(coarse[:n] - fine[:n], axis=-1)) / cfg.arm.length_m)
+
+
+def rollout_speedup(cfg: Config, nbatch: int, nstep: int, repeats: int = REPEATS) -> dict:
+    """Throughput of ``mujoco.rollout.rollout`` with every core over one thread (full model,
+    an open-loop control sequence: the swimming stroke's activations, sampled per step)."""
+    from mujoco import rollout
+
+    model = model_for(cfg)
+    data = fresh_data(model)
+    dt = float(model.opt.timestep)
+    gait = Gait(SwimGait())
+    gait.reset(model, np.random.default_rng(0))
+    ctrl = np.array([np.clip(gait(k * dt, {}).ctrl, 0.0, 1.0) for k in range(nstep)])
+    spec = mujoco.mjtState.mjSTATE_FULLPHYSICS
+    state0 = np.zeros(mujoco.mj_stateSize(model, spec))
+    mujoco.mj_getState(model, data, state0, spec)
+    init = np.tile(state0, (nbatch, 1))
+    controls = np.tile(ctrl[None], (nbatch, 1, 1))
+    threads = max(1, os.cpu_count() or 1)
+    out = {}
+    for n in sorted({1, threads}):
+        datas = [mujoco.MjData(model) for _ in range(n)]
+        rollout.rollout(model, datas, init[:1], controls[:1, :2])  # warm the pool/caches
+        walls = []
+        for _ in range(repeats):
+            t0 = time.perf_counter()
+            state, _ = rollout.rollout(model, datas, init, controls, nstep=nstep)
+            walls.append(time.perf_counter() - t0)
+        out[n] = nbatch * nstep / statistics.median(walls)  # steps per wall second
+        finite = bool(np.isfinite(state).all())
+    return {"threads": threads, "steps_per_s_1": out[1], "steps_per_s_n": out[threads],
+            "speedup": out[threads] / out[1], "finite": finite}
+
+
+def env_steps_per_second(quick: bool = False) -> dict | None:
+    """{task: steps per second} from ``octomj.env.steps_per_second`` if it exists."""
+    try:
+        from . import env  # type: ignore[attr-defined]
+        sps = env.steps_per_second
+    except (ImportError, AttributeError):
+        return None
+    tasks = getattr(env, "TASKS", None) or getattr(env, "tasks", None)
+    if callable(tasks):
+        tasks = tasks()
+    if not tasks:
+        return None
+    out = {}
+    for task in (tasks if not isinstance(tasks, dict) else tasks.keys()):
+        try:
+            out[str(task)] = float(sps(task))
+        except Exception:  # a task that cannot run here is reported as null
+            out[str(task)] = None
+    return out
+
+
+def machine() -> dict:
+    cpu = platform.processor() or platform.machine()
+    try:
+        with open("/proc/cpuinfo") as f:
+            for line in f:
+                if line.startswith("model name"):
+                    cpu = line.split(":", 1)[1].strip()
+                    break
+    except OSError:
+        pass
+    return {"cpu": cpu, "cores": os.cpu_count(), "python": platform.python_version(),
+            "mujoco": mujoco.__version__, "platform": platform.platform()}
+
+
+# ----------------------------------------------------------------------------- the bench
+
+
+def run_bench(quick: bool = False) -> dict:
+    """All measurements as one flat dict (see the module docstring); ``quick`` uses tiny
+    durations (a smoke test, not a measurement)."""
+    from . import plugins
+
+    plugins.load()
+    cfg = default_config()
+    arm_cfg = default_config("arm")
+    sim = cfg.sim
+    dur = 0.04 if quick else 2.0
+    reps = 1 if quick else REPEATS
+    wall0 = time.perf_counter()
+
+    full = time_run(full_maker(cfg), dur, reps)
+    bare = time_run(bare_maker(cfg), dur, reps)
+    arm = time_run(arm_maker(arm_cfg), dur if quick else 4.0, reps)
+    acc = tip_deviation(cfg, 0.04 if quick else 2.0)
+    roll = rollout_speedup(cfg, nbatch=4 if quick else 16, nstep=4 if quick else 100,
+                           repeats=reps)
+    env = env_steps_per_second(quick)
+    return {
+        "full_realtime_factor": full["realtime_factor"],
+        "bare_realtime_factor": bare["realtime_factor"],
+        "single_arm_realtime_factor": arm["realtime_factor"],
+        "full_over_bare_cost": full["wall_s"] / bare["wall_s"],
+        "accuracy_tip_deviation_frac": acc,
+        "rollout_speedup": roll["speedup"],
+        "rollout_threads": roll["threads"],
+        "rollout_steps_per_s_1_thread": roll["steps_per_s_1"],
+        "rollout_steps_per_s_all_threads": roll["steps_per_s_n"],
+        "full_step_us": full["step_us"],
+        "bare_step_us": bare["step_us"],
+        "single_arm_step_us": arm["step_us"],
+        "full_stable": full["stable"] and roll["finite"],
+        "single_arm_stable": arm["stable"],
+        "env_steps_per_second": env,
+        "timestep_s": sim.timestep_s,
+        "integrator": sim.integrator,
+        "tendon_model": sim.tendon_model,
+        "volume_mode": cfg.volume.mode,
+        "control_period_s": control_substeps(sim.timestep_s) * sim.timestep_s,
+        "simulated_s": full["sim_s"],
+        "repeats": reps,
+        "quick": bool(quick),
+        "bench_wall_s": time.perf_counter() - wall0,
+        "machine": machine(),
+    }
+
+
+def format_table(r: dict) -> str:
+    def f(x, spec):
+        return "n/a" if x is None or (isinstance(x, float) and not math.isfinite(x)) \
+            else format(x, spec)
+
+    m = r["machine"]
+    rows = [
+        f"octomj bench  (dt = {r['timestep_s'] * 1e3:g} ms, {r['integrator']}, "
+        f"{r['tendon_model']} tendons, volume {r['volume_mode']}, "
+        f"control every {r['control_period_s'] * 1e3:g} ms; median of {r['repeats']})",
+        f"machine: {m['cpu']}, {m['cores']} cores, python {m['python']}, "
+        f"mujoco {m['mujoco']}",
+        "",
+        f"{'model':<28}{'x real time':>12}{'us / step':>12}",
+        f"{'full eight-arm, swimming':<28}{f(r['full_realtime_factor'], '12.2f')}"
+        f"{f(r['full_step_us'], '12.0f')}",
+        f"{'bare tree':<28}{f(r['bare_realtime_factor'], '12.2f')}"
+        f"{f(r['bare_step_us'], '12.0f')}",
+        f"{'single arm, bending':<28}{f(r['single_arm_realtime_factor'], '12.2f')}"
+        f"{f(r['single_arm_step_us'], '12.0f')}",
+        "",
+        f"full / bare cost at the same step   {f(r['full_over_bare_cost'], '.2f')}",
+        f"tip deviation vs dt/8 (2 s swim)    {f(100 * r['accuracy_tip_deviation_frac'], '.3f')}"
+        " % of arm length",
+        f"rollout {r['rollout_threads']} threads / 1 thread       "
+        f"{f(r['rollout_speedup'], '.2f')}  ({f(r['rollout_steps_per_s_1_thread'], '.0f')} "
+        f"-> {f(r['rollout_steps_per_s_all_threads'], '.0f')} steps/s)",
+    ]
+    env = r.get("env_steps_per_second")
+    if env:
+        rows.append("")
+        rows += [f"env {task:<24}{f(v, '10.0f')} steps/s" for task, v in env.items()]
+    else:
+        rows.append("RL env steps/s                      n/a (octomj.env not available)")
+    rows.append(f"bench wall time {r['bench_wall_s']:.0f} s")
+    return "\n".join(rows)
+
+
+def _json_safe(value):
+    if isinstance(value, dict):
+        return {str(k): _json_safe(v) for k, v in value.items()}
+    if isinstance(value, (list, tuple)):
+        return [_json_safe(v) for v in value]
+    if isinstance(value, (bool, np.bool_)):
+        return bool(value)
+    if isinstance(value, (int, np.integer)):
+        return int(value)
+    if isinstance(value, (float, np.floating)):
+        v = float(value)
+        return v if math.isfinite(v) else None
+    return value
+
+
+def bench_cli(args) -> int:
+    result = run_bench(quick=bool(getattr(args, "quick", False)))
+    if getattr(args, "json", False):
+        print(json.dumps(_json_safe(result), allow_nan=False))
+    else:
+        print(format_table(result))
+    sys.stdout.flush()
+    return 0

@@ -1,0 +1,81 @@
+"""The bench runs end to end and reports every key as a finite number (no timing checks:
+speed lives in ``octomj bench``, never in timed tests)."""
+
+import json
+import math
+from types import SimpleNamespace
+
+import pytest
+
+from octomj import bench
+
+NUMERIC = ("full_realtime_factor", "bare_realtime_factor", "single_arm_realtime_factor",
+           "full_over_bare_cost", "accuracy_tip_deviation_frac", "rollout_speedup",
+           "timestep_s")
+
+
+@pytest.fixture(scope="module")
+def quick():
+    return bench.run_bench(quick=True)
+
+
+def test_quick_bench_has_all_keys_finite(quick):
+    for key in NUMERIC:
+        assert isinstance(quick[key], float), key
+        assert math.isfinite(quick[key]) and quick[key] >= 0.0, (key, quick[key])
+    assert quick["integrator"] in ("euler", "implicit", "implicitfast", "rk4")
+    assert quick["tendon_model"] in ("fixed", "spatial")
+    m = quick["machine"]
+    assert m["cores"] >= 1 and m["mujoco"] and m["python"] and m["cpu"]
+    assert quick["full_stable"] and quick["single_arm_stable"]
+    env = quick["env_steps_per_second"]
+    assert env is None or isinstance(env, dict)
+
+
+def test_table_mentions_every_model(quick):
+    text = bench.format_table(quick)
+    for word in ("full eight-arm", "bare tree", "single arm", "rollout", "tip deviation"):
+        assert word in text
+
+
+def test_bare_tree_keeps_joints_only():
+    cfg = bench.default_config()
+    full, bare = bench.build_model(cfg), bench.bare_model(cfg)
+    assert bare.nv == full.nv and bare.njnt == full.njnt
+    assert bare.nu == bare.ntendon == bare.neq == bare.nplugin == 0
+
+
+def test_json_cli_prints_one_valid_object(capsys, monkeypatch, quick):
+    result = dict(quick, accuracy_tip_deviation_frac=float("inf"))
+    monkeypatch.setattr(bench, "run_bench", lambda **kw: result)
+    assert bench.bench_cli(SimpleNamespace(json=True)) == 0
+    out = capsys.readouterr().out.strip()
+    obj = json.loads(out)
+    assert obj["accuracy_tip_deviation_frac"] is None  # non-finite -> null, still valid JSON
+    for key in NUMERIC[:-2]:
+        assert key in obj
+    assert bench.bench_cli(SimpleNamespace(json=False)) == 0
+    assert "x real time" in capsys.readouterr().out
+
+
+def test_cli_entry_point_json(capsys, monkeypatch, quick):
+    from octomj import cli
+
+    result = dict(quick)
+    monkeypatch.setattr(bench, "run_bench", lambda **kw: result)
+    assert cli.main(["bench", "--json"]) == 0
+    obj = json.loads(capsys.readouterr().out)
+    assert set(NUMERIC) <= set(obj) and "machine" in obj
+
+
+def test_bare_tree_same_by_delete_and_by_sections(small_cfg):
+    import numpy as np
+
+    a = bench.bare_model(small_cfg, "delete")
+    b = bench.bare_model(small_cfg, "sections")
+    assert a.nu == a.ntendon == a.neq == a.nplugin == 0
+    for attr in ("nq", "nv", "nbody", "njnt", "ngeom"):
+        assert getattr(a, attr) == getattr(b, attr), attr
+    for attr in ("body_mass", "dof_armature", "jnt_stiffness", "dof_damping", "jnt_range",
+                 "qpos0", "qpos_spring"):
+        assert np.allclose(getattr(a, attr), getattr(b, attr), rtol=1e-5), attr

@@ -53,6 +53,30 @@ def _parser() -> argparse.ArgumentParser:
 
     be = sub.add_parser("bench", help="throughput table")
     be.add_argument("--json", action="store_true")
+
+    sw = sub.add_parser(
+        "sweep", help="run a scenario over a grid of --set values",
+        description="Run SCENARIO for every combination of the --grid values, each like "
+        "'octomj run --set KEY=VALUE' into DIR/run_XXXX_<hash>/, then write DIR/results.csv "
+        "and the plot DIR/sweep_<metric>.png. A restarted sweep skips finished runs. "
+        "Videos are off in sweeps unless --video. Exit status 1 if a run failed.")
+    sw.add_argument("scenario", help="scenario name or TOML path")
+    sw.add_argument("--grid", action="append", default=[], metavar="KEY=V1,V2,...",
+                    help="values of one configuration key, as --set values (TOML literals): "
+                    "key=1,2,3; lists as key=[1,2],[3,4] or key=[1,2];[3,4]")
+    sw.add_argument("--out", help="output directory (default runs/sweep_SCENARIO)")
+    sw.add_argument("--workers", type=int, help="local worker processes (default: CPU count)")
+    sw.add_argument("--ray", metavar="ADDRESS",
+                    help="run as Ray tasks on a cluster: auto, an address, or local")
+    sw.add_argument("--duration", type=float, help="simulated seconds")
+    sw.add_argument("--seed", type=int, default=0)
+    sw.add_argument("--metric", help="metric to plot (default: the scenario's main metric)")
+    sw.add_argument("--retry-failed", action="store_true",
+                    help="run failed and diverged runs again")
+    sw.add_argument("--video", action="store_true", help="write video.mp4 for each run")
+    sw.add_argument("--no-video", action="store_false", dest="video",
+                    help="no videos (the default)")
+    sw.add_argument("--no-plots", action="store_true", help="no per-run plots")
     return p
 
 
@@ -102,11 +126,17 @@ def cmd_bench(args) -> int:
     return bench_cli(args)
 
 
+def cmd_sweep(args) -> int:
+    from .sweep import sweep_cli
+
+    return sweep_cli(args)
+
+
 def main(argv: list[str] | None = None) -> int:
     try:
         args = _parser().parse_args(argv)
         return {"build": cmd_build, "run": cmd_run, "demo": cmd_demo,
-                "bench": cmd_bench}[args.command](args)
+                "bench": cmd_bench, "sweep": cmd_sweep}[args.command](args)
     except ConfigError as exc:
         return _fail(str(exc))
     except UsageError as exc:

@@ -94,8 +94,10 @@ _BASE_OVERRIDES = {
     "fetch": ["robot='arm'", "single_arm.base_pos_m=[0.0, 0.0, 0.08]"],
     # Open water: the body starts high so that it does not reach the floor in an episode.
     "swim": ["body.height_m=1.0"],
-    # On the floor: arms level with the body, the body resting just above the sand.
-    "crawl": ["arms.pitch_deg=[0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]", "body.height_m=0.045"],
+    # On the floor: the body resting just above the sand, the arms sloping down 7 deg so that
+    # their distal halves lie within the suckers' reach of the sand.
+    "crawl": ["arms.pitch_deg=[-7.0, -7.0, -7.0, -7.0, -7.0, -7.0, -7.0, -7.0]",
+              "body.height_m=0.042"],
 }
 
 
@@ -727,6 +729,7 @@ def load(task: str, seed=None, action_level: str = "muscle", *, n_segments: int 
     limit = _DEFAULT_TIME_LIMIT[task] if time_limit is None else float(time_limit)
     if not (math.isfinite(limit) and limit > 0):
         raise ValueError(f"time_limit = {time_limit!r}: expected a positive number")
+    task_obj.action_spec(physics)  # binds the action map (task.actions) to this model
     env = Environment(physics, task_obj, time_limit=limit, control_timestep=control_dt,
                       flat_observation=flat_observation)
     env.cfg = cfg

@@ -1,0 +1,93 @@
+"""The Gymnasium wrapper: gymnasium's own env checker on every registered env, spaces,
+seeding, info and rendering."""
+
+import numpy as np
+import pytest
+
+gym = pytest.importorskip("gymnasium", reason="gymnasium is not installed (optional: "
+                          "pip install 'gymnasium>=1.0,<2')")
+
+from gymnasium.utils.env_checker import check_env  # noqa: E402
+
+import octomj.env  # noqa: E402,F401  (registers the envs)
+from octomj.env.gym import ENV_IDS, OctoGymEnv, register_envs  # noqa: E402
+from octomj.render import gl_unavailable_reason  # noqa: E402
+
+SMALL = dict(n_segments=3, time_limit=0.2)
+
+
+def test_registered():
+    assert set(register_envs()) == set(ENV_IDS.values())  # idempotent
+    for env_id in ENV_IDS.values():
+        assert env_id in gym.registry
+        assert gym.registry[env_id].entry_point == "octomj.env.gym:OctoGymEnv"
+
+
+@pytest.mark.parametrize("env_id", list(ENV_IDS.values()))
+def test_check_env(env_id):
+    level = "cns" if env_id.endswith(("Swim-v0", "Fetch-v0")) else "muscle"
+    env = gym.make(env_id, action_level=level, **SMALL)
+    check_env(env.unwrapped, skip_render_check=True)
+    env.close()
+
+
+@pytest.mark.skipif(gl_unavailable_reason() is not None,
+                    reason=f"no headless OpenGL: {gl_unavailable_reason()}")
+def test_check_env_with_rendering():
+    env = gym.make("octomj/Reach-v0", render_mode="rgb_array", width=64, height=48, **SMALL)
+    check_env(env.unwrapped)
+    env.reset(seed=0)
+    frame = env.render()
+    assert frame.shape == (48, 64, 3) and frame.dtype == np.uint8 and frame.std() > 0
+    env.close()
+    env.close()
+
+
+def test_spaces_and_layout():
+    env = OctoGymEnv("crawl", action_level="cns", **SMALL)
+    assert env.action_space.shape == (6 * 8 + 8,)
+    assert env.action_space.dtype == np.float32
+    assert env.observation_space.dtype == np.float64
+    obs, info = env.reset(seed=1)
+    assert obs.dtype == np.float64 and obs.shape == env.observation_space.shape
+    sl = env.observation_slices
+    assert not any(k.startswith("reward_") for k in sl)
+    dm_obs = env.dm_env.task.get_observation(env.physics)
+    for k, s in sl.items():
+        np.testing.assert_array_equal(obs[s], np.ravel(dm_obs[k]))
+    assert list(sl)[0] == "h" and sl["h"] == slice(0, 24)
+    assert len(env.action_names) == env.action_space.shape[0]
+    assert env.action_names[-1] == "arm8_sucker"
+
+
+def test_info_terms_sum_to_reward_and_truncation():
+    env = OctoGymEnv("reach", **SMALL)
+    env.reset(seed=0)
+    rng = np.random.default_rng(0)
+    for k in range(10):
+        obs, reward, terminated, truncated, info = env.step(env.action_space.sample())
+        terms = [v for key, v in info.items() if key.startswith("reward_")]
+        assert reward == pytest.approx(sum(terms), abs=1e-12)
+        assert not terminated and info["diverged"] is False
+        assert truncated == (k == 9)
+    del rng
+
+
+def test_reset_seed_reproduces_episode():
+    env = OctoGymEnv("fetch", action_level="muscle", **SMALL)
+    actions = np.random.default_rng(4).uniform(0, 1, (8,) + env.action_space.shape)
+
+    def run(seed):
+        obs = [env.reset(seed=seed)[0]]
+        obs += [env.step(a)[0] for a in actions]
+        return np.array(obs)
+
+    a, b = run(5), run(5)
+    assert np.array_equal(a, b)
+    assert not np.array_equal(run(6)[0], a[0])
+
+
+def test_render_without_mode_returns_none():
+    env = OctoGymEnv("reach", **SMALL)
+    env.reset(seed=0)
+    assert env.render() is None

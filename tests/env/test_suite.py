@@ -1,0 +1,306 @@
+"""dm_control environments: dm_env's own contract tests, determinism, long random runs,
+action mapping and reward terms. Models are small (few segments) and episodes short."""
+
+import math
+import time
+import unittest
+
+import dm_env
+import numpy as np
+import pytest
+from dm_env import test_utils
+
+from octomj import env as octo_env
+from octomj.controllers.pns import Bend, Elongate, Shorten
+from octomj.env import suite
+
+N_SEG = 4
+TASKS = suite.TASKS
+LEVELS = suite.ACTION_LEVELS
+
+
+def _make(task, level="muscle", seed=0, **kw):
+    kw.setdefault("n_segments", N_SEG)
+    return octo_env.load(task, seed=seed, action_level=level, **kw)
+
+
+# ------------------------------------------------------------------- dm_env contract
+
+
+class _Contract(test_utils.EnvironmentTestMixin):
+    task = "reach"
+    level = "muscle"
+
+    def make_object_under_test(self):
+        # 0.2 s episodes (10 control steps) so that the 20-step sequences cross episode ends
+        return _make(self.task, self.level, seed=3, time_limit=0.2)
+
+    def make_action_sequence(self):
+        spec = self.environment.action_spec()
+        rng = np.random.default_rng(0)
+        for _ in range(25):
+            yield rng.uniform(spec.minimum, spec.maximum).astype(spec.dtype)
+
+
+def _contract_case(task, level):
+    name = f"TestContract_{task}_{level}"
+    cls = type(name, (_Contract, unittest.TestCase), {"task": task, "level": level})
+    globals()[name] = cls
+
+
+for _t in TASKS:
+    _contract_case(_t, "muscle")
+_contract_case("reach", "cns")
+_contract_case("crawl", "cns")
+
+
+def test_time_limit_and_control_step():
+    env = _make("reach", time_limit=0.1, control_dt=0.02)
+    assert env.control_timestep() == pytest.approx(0.02)
+    ts = env.reset()
+    assert ts.first()
+    n = 0
+    while not ts.last():
+        ts = env.step(np.zeros(env.action_spec().shape))
+        n += 1
+    assert n == 5 and ts.discount == 1.0
+    assert env.physics.data.time == pytest.approx(0.1)
+
+
+def test_default_time_limits():
+    assert suite._DEFAULT_TIME_LIMIT == {"reach": 5.0, "fetch": 5.0, "swim": 10.0, "crawl": 10.0}
+
+
+# ------------------------------------------------------------------- determinism and runs
+
+
+def _rollout(task, level, seed, n=50):
+    env = _make(task, level, seed=seed)
+    spec = env.action_spec()
+    rng = np.random.default_rng(seed)
+    obs = [env.reset().observation]
+    for _ in range(n):
+        obs.append(env.step(rng.uniform(spec.minimum, spec.maximum)).observation)
+    return obs
+
+
+@pytest.mark.parametrize("task", TASKS)
+def test_same_seed_same_trajectory(task):
+    level = "cns" if task in ("swim", "fetch") else "muscle"
+    a = _rollout(task, level, seed=7)
+    b = _rollout(task, level, seed=7)
+    for oa, ob in zip(a, b):
+        assert oa.keys() == ob.keys()
+        for k in oa:
+            assert np.array_equal(oa[k], ob[k]), k  # bitwise
+
+
+def test_different_seed_different_episode():
+    a = _make("reach", seed=1).reset().observation["target"]
+    b = _make("reach", seed=2).reset().observation["target"]
+    assert not np.array_equal(a, b)
+
+
+@pytest.mark.parametrize("task,level", [(t, lv) for t in TASKS for lv in LEVELS])
+def test_random_policy_1000_steps_finite(task, level):
+    # 3 segments for the octopus tasks keeps the test affordable on two cores
+    n_seg = 3 if task in ("swim", "crawl") else N_SEG
+    env = _make(task, level, seed=11, n_segments=n_seg)
+    spec = env.action_spec()
+    rng = np.random.default_rng(11)
+    env.reset()
+    for i in range(1000):
+        ts = env.step(rng.uniform(spec.minimum, spec.maximum))
+        assert not env.diverged, env.divergence_message
+        for k, v in ts.observation.items():
+            assert np.isfinite(v).all(), (i, k)
+        if ts.reward is not None:
+            assert math.isfinite(ts.reward)
+
+
+# ------------------------------------------------------------------- tasks and rewards
+
+
+@pytest.mark.parametrize("task", TASKS)
+def test_reward_is_sum_of_terms(task):
+    env = _make(task)
+    spec = env.action_spec()
+    env.reset()
+    ts = env.step(np.full(spec.shape, 0.6))
+    terms = {k: float(v) for k, v in ts.observation.items() if k.startswith("reward_")}
+    assert terms and "reward_control" in terms
+    assert ts.reward == pytest.approx(sum(terms.values()), abs=1e-12)
+
+
+def test_reach_target_within_reach_and_reward_peaks_at_target():
+    env = _make("reach", seed=5)
+    cfg = env.cfg
+    base = np.asarray(cfg.single_arm.base_pos_m)
+    for _ in range(20):
+        obs = env.reset().observation
+        d = np.linalg.norm(obs["target"] - base)
+        assert 0.4 * cfg.arm.length_m - 1e-9 <= d <= 0.9 * cfg.arm.length_m + 1e-9
+        np.testing.assert_allclose(env.physics.data.mocap_pos[0], obs["target"])
+    physics, task = env.physics, env.task
+    task.target = physics.tip_positions()[0].copy()
+    assert task.reward_terms(physics)["reach"] == pytest.approx(1.0)
+    task.target = task.target + np.array([0.0, 0.0, 0.3])
+    assert task.reward_terms(physics)["reach"] < 0.1
+
+
+def test_fetch_observations_and_mouth():
+    env = _make("fetch", seed=2)
+    obs = env.reset().observation
+    for k in ("object_pos", "object_vel", "mouth_pos", "object_to_mouth", "sucker_attached"):
+        assert k in obs
+    np.testing.assert_allclose(obs["mouth_pos"], suite.single_arm_mouth(env.cfg))
+    np.testing.assert_allclose(obs["object_to_mouth"], obs["mouth_pos"] - obs["object_pos"])
+    assert env.physics.model.body_mass[env.physics.model.name2id("object", "body")] == \
+        pytest.approx(0.05)
+
+
+def test_locomotion_speed_reward_and_direction():
+    env = _make("swim", seed=0, direction_deg=90.0, target_speed_m_s=0.1)
+    obs = env.reset().observation
+    np.testing.assert_allclose(obs["direction"], [0.0, 1.0], atol=1e-12)
+    physics, task = env.physics, env.task
+    _, da = physics.observer.body_free
+    physics.data.qvel[da:da + 3] = [0.0, 0.2, 0.0]
+    assert task.reward_terms(physics)["speed"] == pytest.approx(1.0)
+    physics.data.qvel[da:da + 3] = [0.0, 0.05, 0.0]
+    assert task.reward_terms(physics)["speed"] == pytest.approx(0.5)
+    physics.data.qvel[da:da + 3] = [0.3, -0.1, 0.0]
+    assert task.reward_terms(physics)["speed"] == pytest.approx(0.0)
+    # random direction by default, drawn by the task's RNG
+    dirs = {tuple(_make("swim", seed=s).reset().observation["direction"]) for s in (1, 2)}
+    assert len(dirs) == 2
+
+
+def test_crawl_starts_on_the_floor_and_suckers_attach():
+    env = _make("crawl", seed=0, direction_deg=0.0)
+    ts = env.reset()
+    assert ts.observation["body_height"][0] < 0.06
+    n_arms = env.physics.n_arms
+    spec = env.action_spec()
+    a = np.zeros(spec.shape)
+    a[-n_arms:] = 1.0  # arm every sucker; the arms sag onto the sand
+    for _ in range(25):
+        ts = env.step(a)
+    assert ts.observation["sucker_attached"].sum() > 0
+    assert set(env.physics.suckers.holding().values()) == {"ground"}
+    a[-n_arms:] = 0.2  # below the threshold: release
+    ts = env.step(a)
+    assert ts.observation["sucker_attached"].sum() == 0
+
+
+# ------------------------------------------------------------------- action levels
+
+
+def test_muscle_action_is_the_ctrl():
+    env = _make("reach")
+    env.reset()
+    spec = env.action_spec()
+    assert spec.shape == (env.physics.model.nu,)
+    np.testing.assert_array_equal(spec.minimum, 0.0)
+    np.testing.assert_array_equal(spec.maximum, 1.0)
+    a = np.linspace(0, 1, spec.shape[0])
+    env.step(a)
+    np.testing.assert_array_equal(env.physics.data.ctrl, a)
+    env.step(a + 5.0)  # clipped to the bounds
+    np.testing.assert_array_equal(env.physics.data.ctrl, 1.0)
+
+
+def test_cns_action_matches_pns_commands():
+    env = _make("swim", level="cns", n_segments=10)
+    env.reset()
+    amap = env.task.actions
+    n_arms, n = env.physics.n_arms, amap.n
+    assert env.action_spec().shape == (6 * n_arms,)
+    p = np.zeros((n_arms, 6))
+    p[0] = [0.3, 0.2, 0.8, 0.0, -1.0, 0.95]  # arm 1: bend to the sucker side near the tip
+    p[1] = [1.0, 0.0, 0.0, 1.0, 0.0, 0.5]  # arm 2: elongate only
+    env.step(p.ravel())
+    ctrl = env.physics.data.ctrl
+    m1 = amap.pns[0].muscles
+    on = dict(start_s=0.0, duration_s=1e-9)
+    lo, hi = amap.bend_region(0.95)
+    assert (lo, hi) == (8, 10)
+    ref = [Elongate(level=0.3, **on), Shorten(level=0.2, **on),
+           Bend(level=0.8, direction_deg=270.0, segments=(lo, hi), **on)]
+    long = sum(c.activations(1.0, n)[0] for c in ref)
+    radial = sum(c.activations(1.0, n)[1] for c in ref)
+    np.testing.assert_allclose(ctrl[m1.long], np.clip(long, 0, 1), atol=1e-12)
+    np.testing.assert_allclose(ctrl[m1.radial], np.clip(radial, 0, 1), atol=1e-12)
+    m2 = amap.pns[1].muscles
+    np.testing.assert_array_equal(ctrl[m2.long], 0.0)
+    np.testing.assert_array_equal(ctrl[m2.radial], 1.0)
+    # arms with zero parameters are relaxed
+    for pns in amap.pns[2:]:
+        assert not ctrl[pns.muscles.long].any() and not ctrl[pns.muscles.radial].any()
+
+
+def test_cns_bend_direction_is_continuous_through_zero():
+    env = _make("reach", level="cns")
+    amap = env.task.actions
+    cmds = amap.cns_commands(np.array([0.0, 0.0, 1.0, 0.0, 0.0, 0.5]))
+    assert not any(isinstance(c, Bend) for c in cmds)
+    half = amap.cns_commands(np.array([0.0, 0.0, 1.0, 0.5, 0.0, 0.5]))
+    bend = next(c for c in half if isinstance(c, Bend))
+    assert bend.level == pytest.approx(0.5) and bend.direction_deg == pytest.approx(0.0)
+
+
+def test_bend_region_covers_the_arm():
+    env = _make("reach", level="cns", n_segments=20)
+    amap = env.task.actions
+    assert amap.bend_region(0.0) == (1, 6)
+    assert amap.bend_region(1.0) == (15, 20)
+    lo, hi = amap.bend_region(0.5)
+    assert hi - lo + 1 == 6 and lo <= 11 <= hi
+
+
+def test_bad_arguments():
+    with pytest.raises(ValueError, match="task"):
+        octo_env.load("dance")
+    with pytest.raises(ValueError, match="action_level"):
+        octo_env.load("reach", action_level="brain", n_segments=2)
+    with pytest.raises(ValueError, match="robot"):
+        octo_env.load("swim", n_segments=2, overrides=["robot='arm'"])
+    env = _make("reach")
+    env.reset()
+    with pytest.raises(ValueError, match="shape"):
+        env.step(np.zeros(3))
+
+
+def test_overrides_reach_the_model():
+    env = _make("reach", overrides=["arm.length_m=0.3", "gravity=0"])
+    assert env.cfg.arm.length_m == pytest.approx(0.3)
+    assert env.physics.model.opt.gravity[2] == 0.0
+    assert env.physics.n_segments == N_SEG
+
+
+def test_divergence_ends_the_episode_cleanly():
+    env = _make("reach")
+    env.reset()
+    env.physics.data.qvel[:] = 1e30  # force MuJoCo's instability warning
+    ts = env.step(np.zeros(env.action_spec().shape))
+    assert ts.last() and ts.discount == 0.0 and ts.reward == 0.0
+    assert env.diverged and "diverged" in env.divergence_message
+    assert all(np.isfinite(v).all() for v in ts.observation.values())
+    assert env.step(np.zeros(env.action_spec().shape)).first()
+    assert not env.diverged
+
+
+def test_physics_named_queries():
+    env = _make("crawl", n_segments=3)
+    env.reset()
+    ph = env.physics
+    assert ph.h().shape == (8, 3) and ph.alpha_dot().shape == (8, 3)
+    assert ph.tip_positions().shape == (8, 3)
+    assert ph.body_velocity().shape == (6,) and ph.body_quaternion().shape == (4,)
+    assert ph.sucker_attached().shape == (8, 3)
+    np.testing.assert_allclose(ph.radius()[0, -1], ph.named.data.qpos["arm1_seg03_radius"])
+
+
+def test_steps_per_second():
+    sps = octo_env.steps_per_second("reach", n_steps=20, n_segments=3)
+    assert sps > 0 and math.isfinite(sps)

@@ -92,8 +92,9 @@ _BASE_OVERRIDES = {
     "reach": ["robot='arm'"],
     # The arm lies 8 cm above the floor; the object rests on the floor in front of it.
     "fetch": ["robot='arm'", "single_arm.base_pos_m=[0.0, 0.0, 0.08]"],
-    # Open water: the body starts high so that it does not reach the floor in an episode.
-    "swim": ["body.height_m=1.0"],
+    # Open water: the body starts high so that it does not reach the floor in an episode (idle,
+    # the 2 % denser-than-water octopus sinks at ~9 cm/s, its terminal speed in arm drag).
+    "swim": ["body.height_m=1.5"],
     # On the floor: the body resting just above the sand, the arms sloping down 7 deg so that
     # their distal halves lie within the suckers' reach of the sand.
     "crawl": ["arms.pitch_deg=[-7.0, -7.0, -7.0, -7.0, -7.0, -7.0, -7.0, -7.0]",

@@ -508,23 +508,49 @@ def _run_local(tasks: list[dict], workers: int, collect) -> None:
 
     # spawn: a fresh interpreter per worker, nothing inherited from MuJoCo/EGL state here
     pool = ProcessPoolExecutor(max_workers=workers, mp_context=mp.get_context("spawn"))
-    futures = {pool.submit(run_one, t): t for t in tasks}
+    queue = iter(tasks)
+    futures: dict = {}
+
+    def submit() -> None:  # no more in flight than workers: an interruption starts nothing
+        task = next(queue, None)
+        if task is not None:
+            futures[pool.submit(run_one, task)] = task
+
     try:
-        pending = set(futures)
-        while pending:
-            done, pending = wait(pending, return_when=FIRST_COMPLETED)
+        for _ in range(workers):
+            submit()
+        while futures:
+            done, _ = wait(list(futures), return_when=FIRST_COMPLETED)
             for f in done:
+                task = futures.pop(f)
                 try:
                     result = f.result()
                 except BrokenProcessPool as exc:
-                    result = _failed(futures[f], f"worker process died: {exc}")
+                    result = _failed(task, f"worker process died: {exc}")
                 collect(result)
+                submit()
     except BaseException:
+        # stop now: the runs in flight keep status "running" and run again on resume
         for f in futures:
             f.cancel()
-        pool.shutdown(wait=True, cancel_futures=True)
+        _terminate_workers(pool)
+        pool.shutdown(wait=False, cancel_futures=True)
         raise
     pool.shutdown(wait=True)
+
+
+def _terminate_workers(pool) -> None:
+    terminate = getattr(pool, "terminate_workers", None)  # Python >= 3.14
+    if terminate is not None:
+        with contextlib.suppress(Exception):
+            terminate()
+        return
+    for proc in list((getattr(pool, "_processes", None) or {}).values()):
+        with contextlib.suppress(Exception):
+            proc.terminate()
+    for proc in list((getattr(pool, "_processes", None) or {}).values()):
+        with contextlib.suppress(Exception):
+            proc.join(timeout=5)
 
 
 def _import_ray():

@@ -185,6 +185,27 @@ def test_resume_skips_finished_runs(tiny, tmp_path):
         run_sweep(tiny, GRID, out2, workers=1, seed=1, plots=False)
 
 
+def test_interrupted_process_pool_resumes_without_rerunning(tiny, tmp_path):
+    out = tmp_path / "pool"
+    grid = {"arm.n_segments": [3, 4, 5]}
+
+    def stop(row, done, total):
+        raise KeyboardInterrupt
+
+    with pytest.raises(KeyboardInterrupt):
+        run_sweep(tiny, grid, out, workers=2, plots=False, on_result=stop)
+    states = {p.name: _status(p) for p in out.glob("run_*")}
+    finished = {k: v for k, v in states.items() if v["status"] == "ok"}
+    assert finished and len(states) <= 2  # the third run never started
+    executed = []
+    rows = run_sweep(tiny, grid, out, workers=2, plots=False,
+                     on_result=lambda row, done, total: executed.append(row["run"]))
+    assert [r["status"] for r in rows] == ["ok"] * 3
+    assert sorted(executed + list(finished)) == sorted(r["run"] for r in rows)
+    for name, status in finished.items():
+        assert _status(out / name) == status
+
+
 def local_names(grid):
     from octomj.sweep import combinations
 

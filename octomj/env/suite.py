@@ -39,7 +39,8 @@ Actions (``action_level``)
 Observations
     An ordered dict of float64 arrays (see ``Task.get_observation`` of each task):
     ``h, alpha, beta, radius`` and their ``*_dot`` rates, (n_arms, n); ``tip_pos``
-    (n_arms, 3); per task the target, object, mouth, body pose and velocity, commanded
+    (n_arms, 3); ``activation`` (nu,), the muscles' activation states (the tasks use 30 ms
+    first-order activation dynamics, :data:`ACTIVATION_TIME_S`); per task the target, object, mouth, body pose and velocity, commanded
     direction and sucker states. Reward terms are reported as scalar observations named
     ``reward_<term>``; the reward is their sum (dm_env has no ``info``).
 

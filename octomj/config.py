@@ -184,6 +184,9 @@ class VolumeConfig:
     bulk_modulus_pa: float = _f(3.0e4, ge=0.0, le=1e12)
     k_l: float = _f(1.0, ge=0.0, le=1e9)
     k_r: float = _f(1.0, ge=0.0, le=1e9)
+    # "both_radii": each segment's constraint follows R_t and R_b (first-order exact);
+    # "own_radius": R_t only, with R_b in its nominal ratio (exact under uniform scaling).
+    constraint_form: str = _f("both_radii", choices=("both_radii", "own_radius"))
     # Time constant of the soft volume constraint (solref[0]); 0 = twice the time step.
     constraint_timeconst_s: float = _f(0.0, ge=0.0, le=1.0)
 

@@ -30,9 +30,10 @@ WORLD_BIT, ROBOT_BIT = 1, 2
 VISUAL_GROUP, COLLISION_GROUP = 2, 3
 RING_MASS_FRACTION = 1e-3  # the ring body only carries the radius DOF; its inertia is armature
 SUCKER_SOLREF = (0.005, 1.0)
-# Impedance of the volume equality: near-hard (d = 0.99-0.999) so muscle forces leave little
-# violation (MuJoCo's default 0.9-0.95 leaves ~10% volume error under full activation).
-VOLUME_SOLIMP = (0.99, 0.999, 0.001, 0.5, 2.0)  # overwritten from Eq. 25 gains at run time, see suckers
+# Impedance of the volume equality: near-hard (d = 0.9999) so muscle forces leave little
+# violation: in steady state it scales with (1 - d) tau^2 (MuJoCo default 0.9-0.95 leaves
+# ~10% volume error under full activation, 0.999 ~3% at a 2 ms step).
+VOLUME_SOLIMP = (0.9999, 0.9999, 0.001, 0.5, 2.0)
 
 _INTEGRATORS = {
     "euler": mujoco.mjtIntegrator.mjINT_EULER,
@@ -295,11 +296,27 @@ def _add_volume_constraints(spec, m, sp: SegmentParams, cfg: Config) -> None:
         # relative least squares: weight by 1/h so the fit is uniform in relative error
         w = 1.0 / h_of(r0 + x)
         coef, *_ = np.linalg.lstsq(basis * w[:, None], y * w, rcond=None)
-        eq = spec.add_equality(
-            name=nm.volume(m, j), type=mujoco.mjtEq.mjEQ_JOINT,
-            objtype=mujoco.mjtObj.mjOBJ_JOINT, name1=nm.strut(m, j), name2=nm.radius(m, j),
-            solref=[timeconst, 1.0], solimp=list(VOLUME_SOLIMP),
-        )
+        if j == 1 or cfg.volume.constraint_form == "own_radius":
+            eq = spec.add_equality(
+                name=nm.volume(m, j), type=mujoco.mjtEq.mjEQ_JOINT,
+                objtype=mujoco.mjtObj.mjOBJ_JOINT, name1=nm.strut(m, j),
+                name2=nm.radius(m, j), solref=[timeconst, 1.0], solimp=list(VOLUME_SOLIMP),
+            )
+        else:
+            # first-order exact in both radii: s = R_t + c R_b with c = dV/dR_b / dV/dR_t at
+            # the nominal pose; P fitted along uniform scaling (x = s - s0 = (1 + c rho) dR_t)
+            c = (r0 + 2 * rb0) / (2 * r0 + rb0)
+            th = spec.add_tendon(name=nm.volume(m, j) + "_h")
+            th.wrap_joint(nm.strut(m, j), 1.0)
+            ts = spec.add_tendon(name=nm.volume(m, j) + "_s")
+            ts.wrap_joint(nm.radius(m, j), 1.0)
+            ts.wrap_joint(nm.radius(m, j - 1), float(c))
+            coef = coef / (1.0 + c * rb0 / r0) ** np.arange(1, 5)
+            eq = spec.add_equality(
+                name=nm.volume(m, j), type=mujoco.mjtEq.mjEQ_TENDON,
+                objtype=mujoco.mjtObj.mjOBJ_TENDON, name1=th.name, name2=ts.name,
+                solref=[timeconst, 1.0], solimp=list(VOLUME_SOLIMP),
+            )
         data = np.zeros(len(eq.data))
         data[1:5] = coef
         eq.data = data.tolist()

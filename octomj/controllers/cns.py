@@ -91,6 +91,9 @@ def _world_to_body(obs: Observation, v: np.ndarray) -> np.ndarray:
     return mat.reshape(3, 3).T @ v
 
 
+PUSH_CUTOFF = 0.3  # arms more than acos(0.3) = 72.5 deg off the rear direction do not push
+
+
 def _heading(direction_deg: float) -> np.ndarray:
     a = math.radians(direction_deg)
     return np.array([math.cos(a), math.sin(a), 0.0])
@@ -106,10 +109,12 @@ class SwimGait:
     direction_deg: float = 0.0
     period_s: float = 1.0
     power_fraction: float = 0.3
-    level: float = 1.0
+    level: float = 0.6
     start_s: float = 0.0
     stop_s: float = math.inf
-    segments: tuple[int, int] | None = None
+    # the stroke bends the proximal third of each arm (a paddle hinged at the shoulder);
+    # bending the whole arm curls it and pushes far less water backwards
+    segments: tuple[int, int] | None = (1, 6)
     radial_level: float = 0.2
 
     def stroke(self, t: float) -> float:
@@ -126,7 +131,11 @@ class SwimGait:
 @dataclass(frozen=True)
 class CrawlGait:
     """The three arms at the rear bend, attach suckers 17-19 to the ground, and straighten to
-    push the body forward (§8.2.1); then they release and bend again. Direction (world frame,
+    push the body forward (§8.2.1); then they release and bend again. The bend is a
+    contraction of the longitudinal muscles (shortening, biased to the ventral side so the
+    tip presses on the ground); straightening relaxes them and contracts the radial muscles,
+    so the anchored arm lengthens as it straightens. The suckers are armed
+    only once the arm is curled, so that curling never drags the body back. Direction (world frame,
     horizontal), speed (through the period) and distance (through the number of cycles)
     are set here."""
 
@@ -134,11 +143,11 @@ class CrawlGait:
     period_s: float = 2.0
     cycles: int = 1000
     start_s: float = 0.0
-    bend_level: float = 0.9
-    push_level: float = 0.8
+    bend_level: float = 0.8
+    ventral_bias: float = 0.1
+    push_level: float = 1.0
     sucker_segments: tuple[int, int] = (17, 19)
-    bend_segments: tuple[int, int] = (6, 20)
-    n_push_arms: int = 3
+    bend_segments: tuple[int, int] = (1, 20)
     # phase boundaries within a cycle: bend (and arm the suckers) / straighten / release
     bend_until: float = 0.35
     push_until: float = 0.85
@@ -177,17 +186,18 @@ class Gait:
             n = muscles.n
             mask = np.zeros(n, dtype=bool)
             lo, hi = g.segments or (1, n)
-            mask[lo - 1:hi] = True
+            mask[lo - 1:min(hi, n)] = True
             ctrl[muscles.long[mask]] = np.clip(
                 g.level * s * weight * direction_weights(direction), 0.0, 1.0)
             ctrl[muscles.radial[mask]] = g.radial_level * s * weight
         return ctrl
 
-    def push_arms(self, heading: np.ndarray) -> list[int]:
-        """Indices (0-based) of the arms pointing most against the heading."""
-        axes = self.frames[:, :, 2]
-        along = axes @ heading
-        return list(np.argsort(along)[: self.gait.n_push_arms])
+    def push_weights(self, heading: np.ndarray) -> np.ndarray:
+        """(n_arms,) how strongly each arm pushes: 1 for an arm pointing straight against the
+        heading, falling to 0 at 72.5 deg off it; symmetric about the heading, so the rear
+        three arms push (the middle one hardest) when the heading lies along an arm."""
+        along = self.frames[:, :, 2] @ heading
+        return np.clip((-along - PUSH_CUTOFF) / (1.0 - PUSH_CUTOFF), 0.0, 1.0)
 
     def _crawl(self, ctrl, t, heading) -> Action:
         g = self.gait
@@ -198,20 +208,21 @@ class Gait:
             return Action(ctrl, tuple(suckers))
         phase = ((t - g.start_s) / g.period_s) % 1.0
         lo, hi = g.sucker_segments
-        pushers = self.push_arms(heading)
+        weights = self.push_weights(heading)
         for k, muscles in enumerate(self.arms):
             all_segs = tuple(range(1, muscles.n + 1))
-            if k not in pushers:
+            w = float(weights[k])
+            if w <= 0.0:
                 suckers.append(SuckerCommand(k + 1, all_segs, 0.0))
                 continue
             n = muscles.n
             blo, bhi = g.bend_segments
             region = slice(max(blo, 1) - 1, min(bhi, n))
-            if phase < g.bend_until:  # curl down and under, suckers armed
+            if phase < g.bend_until:  # curl down and under (suckers off: no pulling back)
                 bend = smoothstep(phase / g.bend_until)
                 push = 0.0
-                gain = 1.0
-            elif phase < g.push_until:  # straighten and lengthen: push the body
+                gain = 0.0
+            elif phase < g.push_until:  # attach, straighten and lengthen: push the body
                 x = (phase - g.bend_until) / (g.push_until - g.bend_until)
                 bend = 1.0 - smoothstep(x)
                 push = smoothstep(x)
@@ -219,8 +230,10 @@ class Gait:
             else:  # let go
                 bend, push, gain = 0.0, 1.0 - smoothstep((phase - g.push_until)
                                                          / (1.0 - g.push_until)), 0.0
-            ctrl[muscles.long[region]] = g.bend_level * bend * direction_weights(270.0)
-            ctrl[muscles.radial[:n]] = g.push_level * push
+            # contract: shorten (all four muscles) with a ventral bias that presses the tip down
+            pattern = (1.0 - g.ventral_bias) + g.ventral_bias * direction_weights(270.0)
+            ctrl[muscles.long[region]] = w * g.bend_level * bend * pattern
+            ctrl[muscles.radial[:n]] = w * g.push_level * push
             suckers.append(SuckerCommand(k + 1, tuple(range(lo, min(hi, n) + 1)), gain))
             others = tuple(j for j in all_segs if not lo <= j <= hi)
             if others:

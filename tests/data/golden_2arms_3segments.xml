@@ -329,6 +329,34 @@
     <fixed name="arm2_seg03_radial" class="muscle" springlength="0.002">
       <joint joint="arm2_seg03_radius" coef="1"/>
     </fixed>
+    <fixed name="arm1_seg02_volume_h" springlength="0.0833333">
+      <joint joint="arm1_seg02_strut" coef="1"/>
+    </fixed>
+    <fixed name="arm1_seg02_volume_s" springlength="0.0154943">
+      <joint joint="arm1_seg02_radius" coef="1"/>
+      <joint joint="arm1_seg01_radius" coef="1.17241"/>
+    </fixed>
+    <fixed name="arm1_seg03_volume_h" springlength="0.0833333">
+      <joint joint="arm1_seg03_strut" coef="1"/>
+    </fixed>
+    <fixed name="arm1_seg03_volume_s" springlength="0.0092381">
+      <joint joint="arm1_seg03_radius" coef="1"/>
+      <joint joint="arm1_seg02_radius" coef="1.35714"/>
+    </fixed>
+    <fixed name="arm2_seg02_volume_h" springlength="0.0833333">
+      <joint joint="arm2_seg02_strut" coef="1"/>
+    </fixed>
+    <fixed name="arm2_seg02_volume_s" springlength="0.0154943">
+      <joint joint="arm2_seg02_radius" coef="1"/>
+      <joint joint="arm2_seg01_radius" coef="1.17241"/>
+    </fixed>
+    <fixed name="arm2_seg03_volume_h" springlength="0.0833333">
+      <joint joint="arm2_seg03_strut" coef="1"/>
+    </fixed>
+    <fixed name="arm2_seg03_volume_s" springlength="0.0092381">
+      <joint joint="arm2_seg03_radius" coef="1"/>
+      <joint joint="arm2_seg02_radius" coef="1.35714"/>
+    </fixed>
   </tendon>
 
   <equality>
@@ -338,12 +366,16 @@
     <weld name="arm2_seg01_sucker" body1="arm2_seg01" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
     <weld name="arm2_seg02_sucker" body1="arm2_seg02" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
     <weld name="arm2_seg03_sucker" body1="arm2_seg03" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <joint name="arm1_seg01_volume" joint1="arm1_seg01_strut" joint2="arm1_seg01_radius" polycoef="0 -7.56545 428.254 -15312.9 183701" solref="0.002" solimp="0.99 0.999"/>
-    <joint name="arm1_seg02_volume" joint1="arm1_seg02_strut" joint2="arm1_seg02_radius" polycoef="0 -31.4023 9264.49 -2.31452e+06 3.08974e+08" solref="0.002" solimp="0.99 0.999"/>
-    <joint name="arm1_seg03_volume" joint1="arm1_seg03_strut" joint2="arm1_seg03_radius" polycoef="0 -83.7394 65880.8 -4.38901e+07 1.56242e+10" solref="0.002" solimp="0.99 0.999"/>
-    <joint name="arm2_seg01_volume" joint1="arm2_seg01_strut" joint2="arm2_seg01_radius" polycoef="0 -7.56545 428.254 -15312.9 183701" solref="0.002" solimp="0.99 0.999"/>
-    <joint name="arm2_seg02_volume" joint1="arm2_seg02_strut" joint2="arm2_seg02_radius" polycoef="0 -31.4023 9264.49 -2.31452e+06 3.08974e+08" solref="0.002" solimp="0.99 0.999"/>
-    <joint name="arm2_seg03_volume" joint1="arm2_seg03_strut" joint2="arm2_seg03_radius" polycoef="0 -83.7394 65880.8 -4.38901e+07 1.56242e+10" solref="0.002" solimp="0.99 0.999"/>
+    <joint name="arm1_seg01_volume" joint1="arm1_seg01_strut" joint2="arm1_seg01_radius" polycoef="0 -7.56545 428.254 -15312.9 183701" solref="0.002" solimp="0.9999 0.9999"/>
+
+    <tendon name="arm1_seg02_volume" tendon1="arm1_seg02_volume_h" tendon2="arm1_seg02_volume_s" polycoef="0 -10.8091 1097.69 -94394.1 4.33744e+06" solref="0.002" solimp="0.9999 0.9999"/>
+
+    <tendon name="arm1_seg03_volume" tendon1="arm1_seg03_volume_h" tendon2="arm1_seg03_volume_s" polycoef="0 -18.1292 3087.84 -445358 3.43231e+07" solref="0.002" solimp="0.9999 0.9999"/>
+    <joint name="arm2_seg01_volume" joint1="arm2_seg01_strut" joint2="arm2_seg01_radius" polycoef="0 -7.56545 428.254 -15312.9 183701" solref="0.002" solimp="0.9999 0.9999"/>
+
+    <tendon name="arm2_seg02_volume" tendon1="arm2_seg02_volume_h" tendon2="arm2_seg02_volume_s" polycoef="0 -10.8091 1097.69 -94394.1 4.33744e+06" solref="0.002" solimp="0.9999 0.9999"/>
+
+    <tendon name="arm2_seg03_volume" tendon1="arm2_seg03_volume_h" tendon2="arm2_seg03_volume_s" polycoef="0 -18.1292 3087.84 -445358 3.43231e+07" solref="0.002" solimp="0.9999 0.9999"/>
   </equality>
 
   <actuator>

@@ -172,11 +172,16 @@ def run_loop(model, data, n_control: int, substeps: int, control=None, record=No
     instability warning or a non-finite state (the loop stops there)."""
     step = mujoco.mj_step
     wn = data.warning.number
+    period = substeps * float(model.opt.timestep)
+    t_next = float(data.time)
     for _ in range(n_control):
         if control is not None:
             control(data)
         step(model, data, substeps)
-        if wn[_BAD[0]] or wn[_BAD[1]] or wn[_BAD[2]]:
+        t_next += period
+        # MuJoCo resets the state (time included) on a bad qacc; the time check catches a
+        # reset even where the warning counter was not seen
+        if wn[_BAD[0]] or wn[_BAD[1]] or wn[_BAD[2]] or abs(data.time - t_next) > 0.5 * period:
             return False
         if record is not None:
             record(data)
@@ -253,7 +258,11 @@ def tip_deviation(cfg: Config, duration_s: float = 2.0, refine: int = 8) -> floa
     """Max over arms and control times of |tip(dt) - tip(dt/refine)| / arm length."""
     dt = cfg.sim.timestep_s
     period = control_substeps(dt) * dt
+    tc = cfg.volume.constraint_timeconst_s or 2.0 * dt
+    cfg = replace(cfg, volume=replace(cfg.volume, constraint_timeconst_s=tc))
     coarse = tip_trajectory(cfg, duration_s, period)
+    # the same equations at both steps: the volume constraint's time constant defaults to
+    # 2 dt, so it is pinned to the coarse run's value above (else the finer run is stiffer)
     fine_cfg = replace(cfg, sim=replace(cfg.sim, timestep_s=dt / refine))
     fine = tip_trajectory(fine_cfg, duration_s, period)
     if coarse is None or fine is None:
@@ -341,13 +350,13 @@ def run_bench(quick: bool = False) -> dict:
     cfg = default_config()
     arm_cfg = default_config("arm")
     sim = cfg.sim
-    dur = 0.04 if quick else 2.0
+    dur = 0.04 if quick else 1.0
     reps = 1 if quick else REPEATS
     wall0 = time.perf_counter()
 
     full = time_run(full_maker(cfg), dur, reps)
     bare = time_run(bare_maker(cfg), dur, reps)
-    arm = time_run(arm_maker(arm_cfg), dur if quick else 4.0, reps)
+    arm = time_run(arm_maker(arm_cfg), dur if quick else 2.0, reps)
     acc = tip_deviation(cfg, 0.04 if quick else 2.0)
     roll = rollout_speedup(cfg, nbatch=4 if quick else 16, nstep=4 if quick else 100,
                            repeats=reps)

@@ -6,9 +6,10 @@ The renderer is a thin layer over :class:`mujoco.Renderer` that
 * defaults to settings that are fast on a CPU (Mesa): no shadows, reflections,
   haze or multisampling, sites and tendons hidden, only geom groups 0 (scene)
   and 2 (robot visuals) shown; ``quality="pretty"`` turns the eye candy back on;
-* makes the static truncated-cone meshes of the arm segments follow the simulated
-  strut length h and platform radius R_t, by scaling each segment's geom in the
-  :class:`mujoco.MjvScene` after ``update_scene`` (see :class:`ShapeFollower`);
+* draws the static truncated-cone meshes of the arm segments on the simulated arm:
+  each runs from its parent platform's centre to its own, with the current mean
+  radius, posed in the :class:`mujoco.MjvScene` after ``update_scene``, and spheres
+  close the joints (see :class:`ShapeFollower`);
 * frames the robot with a free camera (tracking ``body`` for the eight-arm robot), or
   uses a named model camera.
 
@@ -90,24 +91,42 @@ def gl_unavailable_reason() -> str | None:
 
 
 class ShapeFollower:
-    """Scales the segments' visual meshes in a scene to the simulated h and R_t.
+    """Poses the segments' visual meshes in a scene on the simulated arm.
 
     The mesh of segment j is a truncated cone at nominal geometry: base (radius R_b0) at
-    body z = -h0, platform (R_t0) at z = 0. Its current shape is drawn by scaling it in
-    the segment body's frame about the body origin (the platform centre, which stays
-    put): by h / h0 along the body's z and by (R_t + R_b) / (R_t0 + R_b0) across it,
-    where R_b is the current platform radius of the previous segment (the arm's base
-    radius for the first one). MuJoCo recentres a mesh geom on its centroid and turns it
-    to its principal axes, so the scene geom sits at an offset along the body z with an
-    arbitrary rotation: the scaling is applied in world coordinates as
-    ``M = R_body diag(s_r, s_r, s_z) R_body^T`` to the geom's frame (``mat <- M mat``,
-    ``pos <- x_body + M (pos - x_body)``). The renderer draws meshes with
-    ``glMultMatrix(mat)`` and ``GL_NORMALIZE``, so a non-orthonormal ``mat`` scales the
-    mesh and keeps its shading right.
+    body z = -h0, platform (R_t0) at z = 0, attached to platform body j. Physically the
+    segment spans from its parent's origin p0 (the arm base for j = 1, else platform
+    j - 1) to its own origin p1, while platform j's frame is turned by the universal
+    joint at p1, so drawing the mesh in the platform frame would pivot every cone about
+    its top and open wedge gaps when the arm bends. Instead, after ``update_scene``,
+    every segment's scene geom is posed in a frame with origin p1, z axis
+    u = (p1 - p0) / |p1 - p0| and x axis the platform's x projected normal to u (a stable
+    roll), and scaled in that frame by ``diag(s_r, s_r, |p1 - p0| / h0)`` with
+    s_r = (R_t + R_b) / (R_t0 + R_b0), where R_b is the current platform radius of the
+    previous segment (the arm's base radius for the first one): the cone then runs
+    exactly from p0 to p1. MuJoCo recentres a mesh geom on its centroid and turns it to
+    its principal axes; the model's ``geom_pos`` / ``geom_quat`` (the mesh frame in the
+    nominal segment frame) carry that offset, so with A = R diag(s_r, s_r, s_z) the scene
+    geom gets ``mat = A geom_mat`` and ``pos = p1 + A geom_pos``. The renderer draws
+    meshes with ``glMultMatrix(mat)`` and ``GL_NORMALIZE``, so a non-orthonormal ``mat``
+    scales the mesh and keeps its shading right.
+
+    Where two segments meet, their end faces are normal to different axes; a sphere at
+    each inner platform centre (``joints=True``) fills the wedge between them so the arm
+    reads as one continuous tube. Its radius is the smaller of the two drawn end radii
+    there, times ``JOINT_RADIUS_FACTOR`` (just under the rims of the 24-sided cones, so
+    the surfaces fight little in the depth buffer). A sphere costs about as much to draw as
+    ten segment meshes on a CPU renderer, so joints bent by less than
+    ``JOINT_MIN_ANGLE`` (where the gap is under a hundredth of the radius) get none. The
+    spheres go into the scene's spare geom slots (as many as ``scene.maxgeom`` leaves).
     """
 
-    def __init__(self, model: mujoco.MjModel):
-        geom, body, strut_adr, h0, top_adr, top0, base_adr, base0 = ([] for _ in range(8))
+    JOINT_RADIUS_FACTOR = 0.997  # smaller leaves hairline notches at the rims, larger
+    # pokes through the cone's facets (cos(pi / 24) = 0.991) and fights them in depth
+    JOINT_MIN_ANGLE = 0.005  # rad
+
+    def __init__(self, model: mujoco.MjModel, joints: bool = True):
+        geom, strut_adr, h0, top_adr, top0, base_adr, base0, inner = ([] for _ in range(8))
         obj = mujoco.mjtObj
         for m in range(1, 9):
             prev_adr, prev0 = -1, None
@@ -125,24 +144,36 @@ class ShapeFollower:
                     break
                 s_adr, r_adr = int(model.jnt_qposadr[sj]), int(model.jnt_qposadr[rj])
                 r0 = float(model.qpos0[r_adr])
+                if j > 1:
+                    inner[-1] = True  # the previous segment has a successor
                 geom.append(gid)
-                body.append(int(model.geom_bodyid[gid]))
                 strut_adr.append(s_adr)
                 h0.append(float(model.qpos0[s_adr]))
                 top_adr.append(r_adr)
                 top0.append(r0)
                 base_adr.append(prev_adr)
                 base0.append(prev0 if prev0 is not None else r0)
+                inner.append(False)
                 prev_adr, prev0 = r_adr, r0
                 j += 1
+        self.joints = bool(joints)
         self.geom_ids = np.asarray(geom, dtype=int)
-        self.body_ids = np.asarray(body, dtype=int)
+        self.body_ids = np.asarray(model.geom_bodyid[self.geom_ids], dtype=int)
+        self.parent_ids = np.asarray(model.body_parentid[self.body_ids], dtype=int)
         self._strut_adr = np.asarray(strut_adr, dtype=int)
         self._h0 = np.asarray(h0)
         self._top_adr = np.asarray(top_adr, dtype=int)
         self._base_adr = np.asarray(base_adr, dtype=int)
         self._base0 = np.asarray(base0)
-        self._r0_sum = np.asarray(top0) + self._base0
+        self._top0 = np.asarray(top0)
+        self._r0_sum = self._top0 + self._base0
+        self._inner = np.asarray(inner, dtype=bool)  # segments followed by another one
+        # the mesh frame in the nominal segment frame (origin: platform centre, z: axis)
+        self._mesh_pos = np.asarray(model.geom_pos[self.geom_ids], dtype=float).reshape(-1, 3)
+        mats = np.zeros((len(geom), 9))
+        for k, gid in enumerate(self.geom_ids):
+            mujoco.mju_quat2Mat(mats[k], model.geom_quat[gid])
+        self._mesh_mat = mats.reshape(-1, 3, 3)
         # model geom id -> row in the arrays above (-1: not a segment visual)
         self._row = np.full(model.ngeom, -1, dtype=int)
         self._row[self.geom_ids] = np.arange(len(geom))
@@ -151,38 +182,95 @@ class ShapeFollower:
         return len(self.geom_ids)
 
     def scales(self, data: mujoco.MjData) -> tuple[np.ndarray, np.ndarray]:
-        """(radial, axial) scale factors of every segment visual, from ``data.qpos``."""
+        """(radial, axial) scale factors of every segment visual, from ``data``.
+
+        Radial: current over nominal mean radius (R_t + R_b) / (R_t0 + R_b0); axial: the
+        current segment length |p1 - p0| over h0.
+        """
         q = data.qpos
         has_prev = self._base_adr >= 0
         r_base = np.where(has_prev, q[np.where(has_prev, self._base_adr, 0)], self._base0)
         radial = (q[self._top_adr] + r_base) / self._r0_sum
-        axial = q[self._strut_adr] / self._h0
-        return radial, axial
+        length = np.linalg.norm(data.xpos[self.body_ids] - data.xpos[self.parent_ids], axis=1)
+        return radial, length / self._h0
+
+    def frames(self, data: mujoco.MjData) -> tuple[np.ndarray, np.ndarray]:
+        """(origin p1 (n, 3), rotation (n, 3, 3)) of every segment's drawing frame: z along
+        p1 - p0, x the platform's x axis projected normal to it."""
+        p1 = data.xpos[self.body_ids]
+        axis = p1 - data.xpos[self.parent_ids]
+        length = np.linalg.norm(axis, axis=1)
+        rot = data.xmat[self.body_ids].reshape(-1, 3, 3)
+        z = np.where(length[:, None] > 1e-12, axis / np.maximum(length, 1e-300)[:, None],
+                     rot[:, :, 2])
+        x = rot[:, :, 0]
+        x = x - np.sum(x * z, axis=1)[:, None] * z
+        xn = np.linalg.norm(x, axis=1)
+        bad = xn < 1e-9  # platform x along the segment axis (a > 90 degree bend): use y
+        if bad.any():
+            y_alt = rot[bad, :, 1]
+            x[bad] = np.cross(y_alt, z[bad])
+            xn[bad] = np.linalg.norm(x[bad], axis=1)
+        x /= xn[:, None]
+        y = np.cross(z, x)
+        return p1, np.stack([x, y, z], axis=2)
 
     def apply(self, scene: mujoco.MjvScene, data: mujoco.MjData) -> int:
-        """Rescale the segment geoms of ``scene`` (filled from ``data``); returns how many."""
+        """Pose the segment geoms of ``scene`` (filled from ``data``) and add the joint
+        spheres; returns how many segment geoms were posed."""
         if not len(self):
             return 0
         radial, axial = self.scales(data)
-        rot = data.xmat[self.body_ids].reshape(-1, 3, 3)
-        # M = R diag(s_r, s_r, s_z) R^T = s_r I + (s_z - s_r) z z^T, z = body z axis
-        z = rot[:, :, 2]
-        mats = radial[:, None, None] * np.eye(3) + (axial - radial)[:, None, None] * (
-            z[:, :, None] * z[:, None, :])
-        origin = data.xpos[self.body_ids]
+        p1, rot = self.frames(data)
+        # A = R diag(s_r, s_r, s_z): the nominal segment frame -> world, scaled
+        a = rot * np.stack([radial, radial, axial], axis=1)[:, None, :]
+        mats = a @ self._mesh_mat
+        pos = p1 + np.einsum("nij,nj->ni", a, self._mesh_pos)
         geom_obj = int(mujoco.mjtObj.mjOBJ_GEOM)
-        count = 0
-        for g in scene.geoms[: scene.ngeom]:
+        rows = []
+        ngeom = scene.ngeom
+        geoms = scene.geoms
+        for k in range(ngeom):
+            g = geoms[k]
             if g.objtype != geom_obj:
                 continue
-            row = self._row[g.objid] if 0 <= g.objid < len(self._row) else -1
+            objid = g.objid
+            row = self._row[objid] if 0 <= objid < len(self._row) else -1
             if row < 0:
                 continue
-            mat = mats[row]
-            g.mat[:] = mat @ g.mat
-            g.pos[:] = origin[row] + mat @ (g.pos - origin[row])
-            count += 1
-        return count
+            g.mat[:] = mats[row]
+            g.pos[:] = pos[row]
+            rows.append((row, k))
+        if self.joints:
+            self._add_joints(scene, rows, p1, rot[:, :, 2], radial)
+        return len(rows)
+
+    def _add_joints(self, scene, rows, p1, axis, radial) -> None:
+        """A sphere at each inner platform centre where the arm bends (see the class doc)."""
+        n = len(self)
+        nxt = np.minimum(np.arange(n) + 1, n - 1)  # the next segment (same arm if inner)
+        cos_bend = np.sum(axis * axis[nxt], axis=1)
+        want = self._inner & (cos_bend < math.cos(self.JOINT_MIN_ANGLE))
+        # drawn end radii: top of this cone, base of the next (both nominally R_t0 here)
+        radius = self.JOINT_RADIUS_FACTOR * self._top0 * np.minimum(radial, radial[nxt])
+        sphere = int(mujoco.mjtGeom.mjGEOM_SPHERE)
+        eye = np.eye(3).ravel()
+        size = np.zeros(3)
+        for row, k in rows:
+            if not want[row]:
+                continue
+            if scene.ngeom >= scene.maxgeom:
+                break
+            src = scene.geoms[k]
+            g = scene.geoms[scene.ngeom]
+            size[0] = radius[row]
+            mujoco.mjv_initGeom(g, sphere, size, p1[row], eye, src.rgba)
+            g.emission, g.specular, g.shininess = src.emission, src.specular, src.shininess
+            g.reflectance, g.matid = src.reflectance, src.matid
+            # mjv_initGeom leaves these to the caller: a decoration of no model object
+            g.objtype, g.objid = int(mujoco.mjtObj.mjOBJ_UNKNOWN), -1
+            g.category, g.segid = src.category, scene.ngeom
+            scene.ngeom += 1
 
 
 # ----------------------------------------------------------------------------- renderer
@@ -204,8 +292,9 @@ class Renderer:
     the robot floats free), a model camera's name or id, or an :class:`mujoco.MjvCamera`.
     ``quality``: ``"fast"`` (the default, see the module docstring) or ``"pretty"``
     (model's multisampling, shadows from the lights, reflections, skybox, haze).
-    ``follow_shape``: scale the segment meshes to the current h and R_t (see
-    :class:`ShapeFollower`). ``geomgroups``: the geom groups shown.
+    ``follow_shape``: pose the segment meshes between the platform centres, at the
+    current radii, with spheres at the joints (see :class:`ShapeFollower`).
+    ``geomgroups``: the geom groups shown.
     """
 
     def __init__(self, model: mujoco.MjModel, width: int = 640, height: int = 480,
@@ -302,7 +391,7 @@ class Renderer:
         return self._renderer.scene
 
     def update_scene(self, data: mujoco.MjData) -> None:
-        """Fill the scene from ``data`` (and rescale the segment meshes)."""
+        """Fill the scene from ``data`` (and pose the segment meshes)."""
         if not self._framed:
             self.frame(data)
         self._renderer.update_scene(data, camera=self.camera, scene_option=self.option)

@@ -107,10 +107,23 @@ def test_segment_meshes_follow_strut_and_radius(arm):
     assert abs(static_thin - nominal) < 0.05 * nominal  # without following, the mesh is static
 
 
-def test_scaled_mesh_keeps_platform_at_body_origin(arm):
-    """Geometry of the scaled scene geoms: mesh spans body z in [-h, 0], radius R_b..R_t."""
+def _bent(model, data, bend=0.3, radius=1.0, strut=1.0):
+    """``data`` with every bend_u at ``bend`` (and radii, struts scaled), forwarded."""
+    d = _scaled(model, data, radius=radius, strut=strut)
+    for j in range(1, 100):
+        jid = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_JOINT, nm.bend_u(1, j))
+        if jid < 0:
+            break
+        d.qpos[model.jnt_qposadr[jid]] = bend
+    mujoco.mj_forward(model, d)
+    return d
+
+
+def test_segment_mesh_runs_from_parent_to_platform_centre(arm):
+    """In a bent pose the cone of segment j spans exactly p0 (parent origin) -> p1 (its
+    platform centre), axis along p1 - p0, radius scaled by the mean radius ratio."""
     model, data = arm
-    d = _scaled(model, data, radius=0.7, strut=1.4)
+    d = _bent(model, data, bend=0.3, radius=0.8, strut=1.3)
     with render.Renderer(model, W, H) as r:
         r.update_scene(d)
         scene = r.scene
@@ -122,24 +135,63 @@ def test_scaled_mesh_keeps_platform_at_body_origin(arm):
             mesh = model.geom_dataid[gid]
             adr, n = model.mesh_vertadr[mesh], model.mesh_vertnum[mesh]
             verts = model.mesh_vert[adr:adr + n].astype(float)
-            world = g.pos + verts @ np.asarray(g.mat, float).T
+            world = np.asarray(g.pos, float) + verts @ np.asarray(g.mat, float).reshape(3, 3).T
             bid = model.geom_bodyid[gid]
-            local = (world - d.xpos[bid]) @ d.xmat[bid].reshape(3, 3)  # in the body frame
+            p0, p1 = d.xpos[model.body_parentid[bid]], d.xpos[bid]
+            length = np.linalg.norm(p1 - p0)
+            u = (p1 - p0) / length
+            t = (world - p1) @ u  # along the axis, 0 at p1
+            off = world - p1 - t[:, None] * u
+            radial = np.linalg.norm(off, axis=1)
+            base, top = np.isclose(t, -length, atol=1e-6), np.isclose(t, 0.0, atol=1e-6)
+            assert t.min() > -length - 1e-6 and t.max() < 1e-6
+            assert base.sum() >= 3 and top.sum() >= 3  # the two end faces lie at p0 and p1
+            # the end faces are centred on the axis: their centres are p0 and p1
+            rim_b, rim_t = base & (radial > 1e-4), top & (radial > 1e-4)
+            np.testing.assert_allclose(world[rim_b].mean(axis=0), p0, atol=1e-6)
+            np.testing.assert_allclose(world[rim_t].mean(axis=0), p1, atol=1e-6)
+            # nothing off the axis direction: every vertex is within the scaled radius
             j = int(model.geom(gid).name[len("arm1_seg"):len("arm1_seg") + 2])
-            h = d.qpos[model.jnt_qposadr[model.joint(nm.strut(1, j)).id]]
-            r_t = d.qpos[model.jnt_qposadr[model.joint(nm.radius(1, j)).id]]
-            r_b = (d.qpos[model.jnt_qposadr[model.joint(nm.radius(1, j - 1)).id]] if j > 1
-                   else model.numeric(nm.base_radius(1)).data[0])
-            r_t0 = model.qpos0[model.jnt_qposadr[model.joint(nm.radius(1, j)).id]]
-            r_b0 = (model.qpos0[model.jnt_qposadr[model.joint(nm.radius(1, j - 1)).id]] if j > 1
-                    else r_b)
-            s = (r_t + r_b) / (r_t0 + r_b0)
-            np.testing.assert_allclose(local[:, 2].max(), 0.0, atol=1e-6)
-            np.testing.assert_allclose(local[:, 2].min(), -h, rtol=1e-4)
-            radial = np.hypot(local[:, 0], local[:, 1])
-            np.testing.assert_allclose(radial.max(), s * max(r_t0, r_b0), rtol=1e-3)
+            q = lambda name: d.qpos[model.jnt_qposadr[model.joint(name).id]]  # noqa: E731
+            q0 = lambda name: model.qpos0[model.jnt_qposadr[model.joint(name).id]]  # noqa: E731
+            r_base = model.numeric(nm.base_radius(1)).data[0]
+            r_b, r_b0 = (q(nm.radius(1, j - 1)), q0(nm.radius(1, j - 1))) if j > 1 else (
+                r_base, r_base)
+            s = (q(nm.radius(1, j)) + r_b) / (q0(nm.radius(1, j)) + r_b0)
+            np.testing.assert_allclose(radial[rim_t].max(), s * q0(nm.radius(1, j)), rtol=1e-4)
+            np.testing.assert_allclose(radial[rim_b].max(), s * r_b0, rtol=1e-4)
             seen += 1
     assert seen == 20
+
+
+def _joint_spheres(scene):
+    return [g for g in scene.geoms[: scene.ngeom]
+            if g.type == mujoco.mjtGeom.mjGEOM_SPHERE and g.objtype == mujoco.mjtObj.mjOBJ_UNKNOWN]
+
+
+def test_joint_spheres_close_bent_joints_within_maxgeom(arm):
+    model, data = arm
+    d = _bent(model, data, bend=0.3)
+    with render.Renderer(model, W, H) as r:
+        r.update_scene(d)
+        spheres = _joint_spheres(r.scene)
+        assert len(spheres) == 19  # one per inner joint, none at the tip
+        ids = [model.body(nm.segment(1, j)).id for j in range(1, 20)]
+        centres = np.array([np.asarray(g.pos, float) for g in spheres])
+        np.testing.assert_allclose(centres, d.xpos[ids], atol=1e-6)
+        r_t = d.qpos[r.shape._top_adr[:19]]
+        np.testing.assert_allclose([g.size[0] for g in spheres], r_t, rtol=0.01)
+        r.update_scene(_bent(model, data, bend=0.0))  # straight: no gaps, no spheres
+        assert _joint_spheres(r.scene) == []
+        img = r.render(d)
+        assert img.std() > 5.0
+    # a full scene keeps its size: the spheres only use the spare slots
+    scene = mujoco.MjvScene(model, maxgeom=30)
+    mujoco.mjv_updateScene(model, d, r.option, None, mujoco.MjvCamera(),
+                           mujoco.mjtCatBit.mjCAT_ALL, scene)
+    before = scene.ngeom
+    render.ShapeFollower(model).apply(scene, d)
+    assert scene.ngeom == 30 and len(_joint_spheres(scene)) == 30 - before
 
 
 def test_video_writer_round_trip_and_atomic(tmp_path, arm):

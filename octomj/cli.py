@@ -86,6 +86,8 @@ def cmd_build(args) -> int:
     cfg = load_config(args.config, args.set)
     xml = to_xml(cfg)
     out = Path(args.output)
+    if out.is_dir():
+        raise ConfigError("-o", str(out), "expected a file path (a directory is in the way)")
     if out.parent and not out.parent.exists():
         out.parent.mkdir(parents=True, exist_ok=True)
     tmp = out.with_name(out.name + ".tmp")
@@ -141,6 +143,9 @@ def main(argv: list[str] | None = None) -> int:
         return _fail(str(exc))
     except UsageError as exc:
         return _fail(str(exc))
+    except OSError as exc:  # an output or input path the system refuses
+        where = f" {exc.filename}" if getattr(exc, "filename", None) else ""
+        return _fail(f"cannot access{where}: {exc.strerror or exc}")
     except KeyboardInterrupt:
         return _fail("interrupted")
 

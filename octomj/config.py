@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
+import re
 import tomllib
 import typing
 from dataclasses import dataclass, field, fields, is_dataclass, replace
@@ -66,10 +67,10 @@ class PistonConfig:
     """One piston/cylinder family of Eqs. 7, 11 and 15: M (mass), C_v (damping), K_s (stiffness),
     L_o / h_o / R_o (rest length). ``None`` derives the value from tissue and geometry."""
 
-    mass_kg: PerSegment = _f(None, gt=0.0)
-    damping_n_s_per_m: PerSegment = _f(None, ge=0.0)
-    stiffness_n_per_m: PerSegment = _f(None, ge=0.0)
-    rest_length_m: PerSegment = _f(None, gt=0.0)
+    mass_kg: PerSegment = _f(None, gt=0.0, le=1e4)
+    damping_n_s_per_m: PerSegment = _f(None, ge=0.0, le=1e9)
+    stiffness_n_per_m: PerSegment = _f(None, ge=0.0, le=1e12)
+    rest_length_m: PerSegment = _f(None, gt=0.0, le=10.0)
 
 
 @dataclass(frozen=True)
@@ -94,8 +95,8 @@ class MusclesConfig:
     # Range of the universal joint per segment (rad), a guard against folding through itself.
     bend_limit_rad: float = _f(1.2, gt=0.0, le=math.pi)
     # Strut length and platform radius limits, as fractions of their nominal values.
-    strut_range: tuple[float, ...] = _f((0.3, 2.5), length=2, gt=0.0)
-    radius_range: tuple[float, ...] = _f((0.7, 1.5), length=2, gt=0.0)
+    strut_range: tuple[float, ...] = _f((0.3, 2.5), length=2, gt=0.0, le=100.0)
+    radius_range: tuple[float, ...] = _f((0.7, 1.5), length=2, gt=0.0, le=100.0)
 
 
 @dataclass(frozen=True)
@@ -106,8 +107,8 @@ class BodyConfig:
     radius_m: float = _f(0.04, gt=0.0, le=10.0)
     density_kg_m3: float = _f(1044.0, gt=0.0, le=1e5)
     # None: a solid sphere of the radius and density above.
-    mass_kg: float | None = _f(None, gt=0.0)
-    inertia_kg_m2: float | None = _f(None, gt=0.0)
+    mass_kg: float | None = _f(None, gt=0.0, le=1e6)
+    inertia_kg_m2: float | None = _f(None, gt=0.0, le=1e6)
     # C_b of Eq. 26; Eq. 27 has no angular term, a small one keeps spin bounded.
     linear_damping_n_s_per_m: float = _f(0.05, ge=0.0, le=1e6)
     angular_damping_n_m_s: float = _f(1e-3, ge=0.0, le=1e6)
@@ -122,7 +123,8 @@ class ArmsConfig:
     first arms (small test models); the paper's robot has eight."""
 
     count: int = _f(8, ge=1, le=8)
-    yaw_deg: tuple[float, ...] = _f(tuple(22.5 + 45.0 * k for k in range(8)), length=8)
+    yaw_deg: tuple[float, ...] = _f(tuple(22.5 + 45.0 * k for k in range(8)), length=8,
+                                    ge=-360.0, le=360.0)
     pitch_deg: tuple[float, ...] = _f((-20.0,) * 8, length=8, ge=-90.0, le=90.0)
 
 
@@ -130,7 +132,7 @@ class ArmsConfig:
 class SingleArmConfig:
     """A single arm on a fixed base (paper Figs. 10-13)."""
 
-    base_pos_m: tuple[float, ...] = _f((0.0, 0.0, 0.3), length=3)
+    base_pos_m: tuple[float, ...] = _f((0.0, 0.0, 0.3), length=3, ge=-100.0, le=100.0)
     yaw_deg: float = _f(0.0, ge=-360.0, le=360.0)
     pitch_deg: float = _f(0.0, ge=-90.0, le=90.0)
 
@@ -140,7 +142,7 @@ class WaterConfig:
     # Sea water 1022 kg/m^3 (SophT octopus swimming case).
     density_kg_m3: float = _f(1022.0, ge=0.0, le=1e5)
     # Uniform water current (m/s) in the world frame.
-    current_m_s: tuple[float, ...] = _f((0.0, 0.0, 0.0), length=3)
+    current_m_s: tuple[float, ...] = _f((0.0, 0.0, 0.0), length=3, ge=-100.0, le=100.0)
 
 
 @dataclass(frozen=True)
@@ -156,9 +158,9 @@ class HydrodynamicsConfig:
     cf: float = _f(0.024, ge=0.0, le=100.0)
     # Optional tables C_d(theta), C_l(theta) (theta in degrees, 0..90, increasing); when given
     # they replace the cross-flow formulas.
-    table_theta_deg: tuple[float, ...] = _f(())
-    table_cd: tuple[float, ...] = _f(())
-    table_cl: tuple[float, ...] = _f(())
+    table_theta_deg: tuple[float, ...] = _f((), ge=0.0, le=90.0)
+    table_cd: tuple[float, ...] = _f((), ge=0.0, le=100.0)
+    table_cl: tuple[float, ...] = _f((), ge=-100.0, le=100.0)
 
 
 @dataclass(frozen=True)
@@ -215,10 +217,10 @@ class ObjectConfig:
     shape: str = _f("sphere", choices=("sphere", "box", "cylinder"))
     # sphere: radius; box: half-sizes; cylinder: radius, half-length
     # 22 mm radius: with 0.05 kg a density of ~1120 kg/m^3, like a crab (not a stone)
-    size_m: tuple[float, ...] = _f((0.022,), gt=0.0)
+    size_m: tuple[float, ...] = _f((0.022,), gt=0.0, le=10.0)
     # 0.05 kg, an estimate of an octopus' food item (paper §8.1.3)
     mass_kg: float = _f(0.05, gt=0.0, le=1e4)
-    pos_m: tuple[float, ...] = _f((0.2, 0.0, 0.2), length=3)
+    pos_m: tuple[float, ...] = _f((0.2, 0.0, 0.2), length=3, ge=-100.0, le=100.0)
     # K_o, C_o of Eq. 25
     stiffness_n_per_m: float = _f(2000.0, gt=0.0, le=1e9)
     damping_n_s_per_m: float = _f(30.0, gt=0.0, le=1e9)
@@ -388,11 +390,21 @@ def _merge(base, data: dict, prefix: str):
     return replace(base, **changes) if changes else base
 
 
+_NAME = re.compile(r"[A-Za-z_][A-Za-z0-9_]{0,63}")
+_ROBOT_NAME = re.compile(r"(arm\d|body_|mouth|home)")
+_RESERVED = {"world", "body", "floor"}
+
+
 def _objects(value, key: str) -> tuple:
     if not isinstance(value, (list, tuple)):
         raise ConfigError(key, value, "expected an array of tables ([[objects]] in TOML)")
     out = tuple(_merge(ObjectConfig(), item, f"{key}[{i}].") for i, item in enumerate(value))
     names = [o.name for o in out]
+    for i, name in enumerate(names):
+        if not _NAME.fullmatch(name) or name in _RESERVED or _ROBOT_NAME.match(name):
+            raise ConfigError(f"{key}[{i}].name", name,
+                              "expected a name of letters, digits and _ (not starting with a "
+                              "digit) that is not a robot part (body, floor, world, armN...)")
     if len(set(names)) != len(names):
         raise ConfigError(key, names, "expected distinct object names")
     for i, o in enumerate(out):

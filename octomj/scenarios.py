@@ -170,7 +170,14 @@ class Scenario:
             names = ", ".join(model.camera(i).name for i in range(model.ncam))
             raise ConfigError("camera", self.camera, f"expected a model camera: {names}")
         if controller is None:
-            controller = make_controller(self.controller, model, cfg)
+            _check_segments(self.controller, cfg.arm.n_segments)
+            try:
+                controller = make_controller(self.controller, model, cfg)
+                controller.reset(model, np.random.default_rng(int(seed)))  # checks vs the model
+            except ConfigError:
+                raise
+            except ValueError as exc:
+                raise _ControllerSpecError(exc) from None
         control_dt = self.control_dt_s
         if control_dt is None:  # a controller may ask for its own control period
             control_dt = getattr(controller, "control_dt_s", None)
@@ -260,6 +267,7 @@ def parse_scenario(data: dict, source: Path | None = None, overrides=(),
     controller = dict(_table("controller", data.get("controller", {"type": "idle"})))
     controller.setdefault("type", "idle")
     _string("controller.type", controller["type"])
+    _check_controller_types(controller)
     metrics = dict(_table("metrics", data.get("metrics", {})))
     for key, value in metrics.items():
         if key not in _METRIC_KEYS:
@@ -324,6 +332,81 @@ def load_scenario(name_or_path: str | os.PathLike, overrides=(),
     except tomllib.TOMLDecodeError as exc:
         raise ConfigError("SCENARIO", str(path), f"malformed TOML: {exc}") from None
     return parse_scenario(data, path, overrides, duration)
+
+
+class _ControllerSpecError(ConfigError):
+    """A controller table the controller rejected (its ValueError as one line)."""
+
+    def __init__(self, exc: Exception):
+        text = " ".join(str(exc).split())
+        if not text.startswith("controller"):
+            text = f"controller: {text}"
+        key = text.split(" ", 1)[0].rstrip(":=")
+        self.key, self.value, self.allowed = key, None, text
+        ValueError.__init__(self, f"invalid configuration: {text}")
+
+
+def _check_fields(where: str, table: Mapping, cls) -> None:
+    """Types of a command's or gait's fields, from the dataclass defaults."""
+    import dataclasses
+
+    for f in dataclasses.fields(cls):
+        if f.name not in table:
+            continue
+        key, value, default = f"{where}.{f.name}", table[f.name], f.default
+        if isinstance(default, bool):
+            if not isinstance(value, bool):
+                raise ConfigError(key, value, "expected true or false")
+        elif isinstance(default, int):
+            _number(key, value, integer=True)
+        elif isinstance(default, float):
+            if math.isinf(default) and isinstance(value, (int, float)) \
+                    and not isinstance(value, bool) and value == default:
+                continue  # e.g. end_s = inf: for ever
+            _number(key, value)
+        elif isinstance(default, tuple) or (default is None and "tuple" in str(f.type)):
+            ok = isinstance(value, (list, tuple)) and len(value) == 2 and all(
+                isinstance(v, int) and not isinstance(v, bool) for v in value)
+            if not ok:
+                raise ConfigError(key, value, "expected [first, last] segment numbers (integers)")
+
+
+def _check_controller_types(spec: Mapping) -> None:
+    """Field types of the schedule commands and gaits, before any model is built."""
+    try:
+        from .controllers.cns import CrawlGait, SwimGait
+        from .controllers.pns import MUSCLE_COMMANDS, SUCKER_COMMANDS
+    except ImportError:
+        return
+    kind = spec.get("type")
+    if kind == "schedule":
+        commands = spec.get("commands", [])
+        if not isinstance(commands, list):
+            raise ConfigError("controller.commands", commands,
+                              "expected an array of tables ([[controller.commands]])")
+        registry = {**MUSCLE_COMMANDS, **SUCKER_COMMANDS}
+        for i, entry in enumerate(commands):
+            where = f"controller.commands[{i}]"
+            _table(where, entry)
+            if "arm" in entry:
+                _number(f"{where}.arm", entry["arm"], ge=1, le=8, integer=True)
+            cls = registry.get(entry.get("kind"))
+            if cls is not None:
+                _check_fields(where, entry, cls)
+    elif kind in ("swim", "crawl"):
+        _check_fields("controller", spec, {"swim": SwimGait, "crawl": CrawlGait}[kind])
+
+
+def _check_segments(spec: Mapping, n: int) -> None:
+    """Segment ranges of schedule commands within the arm (known once the config is)."""
+    if spec.get("type") != "schedule":
+        return
+    for i, entry in enumerate(spec.get("commands", [])):
+        seg = entry.get("segments") if isinstance(entry, Mapping) else None
+        if seg is not None and not 1 <= seg[0] <= seg[1] <= n:
+            raise ConfigError(f"controller.commands[{i}].segments", list(seg),
+                              f"expected [first, last] with 1 <= first <= last <= "
+                              f"arm.n_segments ({n})")
 
 
 def make_controller(spec: Mapping[str, Any], model: mujoco.MjModel, cfg: Config):

@@ -448,8 +448,12 @@ class Simulation:
         self.refresh()
         d = self.data
         obs = self.observer(d, self.suckers)
-        action = self.controller(d.time, obs)
         name = type(self.controller).__name__
+        try:
+            action = self.controller(d.time, obs)
+        except (ValueError, ArithmeticError) as exc:  # bad parameters surfacing at run time
+            raise ControllerError(f"controller {name} failed at t = {d.time:.3f} s: "
+                                  f"{' '.join(str(exc).split())}") from None
         if isinstance(action, Action):
             ctrl, cmds = action.ctrl, action.suckers
         elif isinstance(action, (np.ndarray, list, tuple)):

@@ -1,9 +1,11 @@
 """Controllers: the PNS (one per arm), the CNS that schedules it, and eight-arm gaits."""
 
 from .base import Action, Controller, Idle, Observation
-from .cns import CrawlGait, Gait, Schedule, SwimGait, from_spec
+from .closed_loop import ReachTo
+from .cns import CrawlGait, Gait, Phases, Schedule, SwimGait, from_spec
 from .pns import PNS, Bend, Elongate, Grasp, Reach, Release, Shorten
 
 __all__ = ["Action", "Bend", "Controller", "CrawlGait", "Elongate", "Gait", "Grasp", "Idle",
-           "Observation", "PNS", "Reach", "Release", "Schedule", "Shorten", "SwimGait",
+           "Observation", "PNS", "Phases", "Reach", "ReachTo", "Release", "Schedule", "Shorten",
+           "SwimGait",
            "from_spec"]

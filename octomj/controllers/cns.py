@@ -241,6 +241,30 @@ class Gait:
         return Action(ctrl, tuple(suckers))
 
 
+class Phases:
+    """CNS program that hands control to one program after another: ``[(start_s, program)]``.
+
+    Each program sees time from its own start, so a gait can be redirected mid-run:
+    ``Phases([(0.0, Gait(CrawlGait(direction_deg=22.5))), (5.0, Gait(CrawlGait(...)))])``.
+    """
+
+    def __init__(self, phases):
+        self.phases = sorted(phases, key=lambda p: p[0])
+        if not self.phases:
+            raise ValueError("phases: expected at least one (start_s, controller) pair")
+
+    def reset(self, model: mujoco.MjModel, rng: np.random.Generator) -> None:
+        for _, program in self.phases:
+            program.reset(model, rng)
+
+    def __call__(self, t: float, obs: Observation) -> Action:
+        start, program = self.phases[0]
+        for s, p in self.phases:
+            if t >= s:
+                start, program = s, p
+        return program(t - start, obs)
+
+
 # ----------------------------------------------------------------------- from a scenario
 
 

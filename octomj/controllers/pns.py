@@ -157,9 +157,12 @@ class Reach(Command):
     prepare_s: float = 0.5
 
     def front(self, t: float, n: int) -> float:
-        """Position of the stiffening front, in segments from the base (aim_segments .. n)."""
+        """Position of the stiffening front, in segments from the base: from aim_segments to
+        half a curl length past the tip, since the bend point (the sharpest curvature) rides
+        that far ahead of the front; so the bend point too slows down as it nears the tip."""
         x = (t - self.start_s) / max(self.duration_s, 1e-9)
-        return self.aim_segments + (n - self.aim_segments) * float(minimum_jerk(x))
+        end = n + 0.5 * self.curl_decay_segments
+        return self.aim_segments + (end - self.aim_segments) * float(minimum_jerk(x))
 
     def envelope(self, t: float) -> float:
         prep = smoothstep((t - (self.start_s - self.prepare_s)) / max(self.prepare_s, 1e-9))
@@ -180,6 +183,8 @@ class Reach(Command):
         ahead = j - 0.5 > f
         behind = (~ahead) & (j > k)
         curl = self.curl_level * np.exp(-np.maximum(j - 0.5 - f, 0.0) / self.curl_decay_segments)
+        if obs is not None and "bend_scale" in obs:  # equal curvature, not equal activation
+            curl = curl * obs["bend_scale"]
         long[ahead] = curl[ahead, None] * direction_weights(self.curl_direction_deg)[None, :]
         radial[behind] = self.stiffen_level
         radial[:k] = 0.5 * self.stiffen_level
@@ -217,6 +222,15 @@ class ArmMuscles:
                                for i in nm.LONGITUDINAL] for j in range(1, self.n + 1)])
         self.radial = np.array([model.actuator(nm.radial(arm, j)).id
                                 for j in range(1, self.n + 1)])
+        # A muscle at radius r bends a segment of length h by ~ a F_max / (2 k r) with
+        # F_max ~ r^2 and k ~ r^2 / h: by a * h / r. bend_scale (n,) is the activation that
+        # gives each segment the curvature that activation 1 gives the first one.
+        h = np.array([model.qpos0[model.jnt_qposadr[model.joint(nm.strut(arm, j)).id]]
+                      for j in range(1, self.n + 1)])
+        r = np.array([model.qpos0[model.jnt_qposadr[model.joint(nm.radius(arm, j)).id]]
+                      for j in range(1, self.n + 1)])
+        ratio = (h / r)
+        self.bend_scale = ratio[0] / ratio
 
 
 class PNS:
@@ -237,8 +251,9 @@ class PNS:
     def activations(self, t: float, obs=None) -> tuple[np.ndarray, np.ndarray]:
         n = self.muscles.n
         long, radial = np.zeros((n, 4)), np.zeros(n)
+        local = {"bend_scale": self.muscles.bend_scale}
         for c in self.commands:
-            dl, dr = c.activations(t, n, obs)
+            dl, dr = c.activations(t, n, local)
             long += dl
             radial += dr
         return np.clip(long, 0.0, 1.0), np.clip(radial, 0.0, 1.0)

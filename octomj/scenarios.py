@@ -671,11 +671,17 @@ def run_cli(args) -> int:
     out.mkdir(parents=True, exist_ok=True)
     sim = scenario.simulation(seed=seed, video=out / "video.mp4" if video else None)
     code = 0
+    # MuJoCo's own warning print (and MUJOCO_LOG.TXT in the working directory) would only
+    # repeat what the divergence message below says, with less context
+    previous = mujoco.get_mju_user_warning()
+    mujoco.set_mju_user_warning(lambda message: None)
     try:
         sim.run(scenario.duration_s, progress=scenario.name)
     except ControllerError as exc:
         print(f"octomj: error: {exc}", file=sys.stderr)
         code = EXIT_CONTROLLER
+    finally:
+        mujoco.set_mju_user_warning(previous)
     metrics = scenario.save(sim, out, video=video and code == 0)
     print(summary_line(scenario, metrics, out))
     if sim.diverged:

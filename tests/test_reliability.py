@@ -212,17 +212,19 @@ def _complete_outputs(out: Path) -> tuple[dict, dict]:
     return metrics, traj
 
 
-def test_unstable_elongate_reports_divergence_with_partial_trajectory(tmp_path, capsys):
+def test_unstable_elongate_reports_divergence_with_partial_trajectory(tmp_path, capfd):
     """The elongate scenario (control period 0.01 s) at a 0.01 s step: the explicit solver
     part blows up after the radial muscles engage; MuJoCo's QACC warning stops the run."""
     out = tmp_path / "div"
     code = cli.main(["run", "elongate", "--out", str(out), "--no-video",
                      "--set", "sim.timestep_s=0.01"])
-    captured = capsys.readouterr()
+    captured = capfd.readouterr()
     assert code == EXIT_DIVERGED
     assert "Traceback" not in captured.err
-    msg = [ln for ln in captured.err.splitlines() if "diverged at t = " in ln]
-    assert len(msg) == 1 and "likely cause" in msg[0] and "sim.timestep_s=0.005" in msg[0]
+    msg = captured.err.strip().splitlines()  # the message alone, no MuJoCo warning print
+    assert len(msg) == 1 and msg[0].startswith("octomj: simulation diverged at t = ")
+    assert not (tmp_path / "MUJOCO_LOG.TXT").exists()
+    assert "likely cause" in msg[0] and "sim.timestep_s=0.005" in msg[0]
     assert "DIVERGED" in captured.out
     metrics, traj = _complete_outputs(out)
     assert metrics["diverged"] is True and metrics["divergence_message"] in msg[0]

@@ -1,0 +1,64 @@
+"""Each of the paper's simulations, run as a user runs it (``octomj run NAME``), meets its
+bar (crawl and swim shortened where noted)."""
+
+import json
+
+import mujoco
+import numpy as np
+import pytest
+
+import octomj  # noqa: F401
+from octomj.cli import main
+
+
+def _run(tmp_path, name, *args):
+    out = tmp_path / name
+    assert main(["run", name, "--out", str(out), "--no-video", *args]) == 0
+    metrics = json.loads((out / "metrics.json").read_text())
+    assert not metrics["diverged"]
+    for f in ("model.xml", "trajectory.npz", "metrics.json", "arm_snapshots.png",
+              "volume_error.png"):
+        assert (out / f).stat().st_size > 0, f
+    mujoco.MjModel.from_xml_path(str(out / "model.xml"))
+    return metrics
+
+
+def test_reach_tip_within_2cm_of_target(tmp_path):
+    assert _run(tmp_path, "reach")["tip_target_distance_m"] < 0.02
+
+
+def test_fetch_brings_object_within_3cm_of_the_mouth(tmp_path):
+    assert _run(tmp_path, "fetch")["object_mouth_distance_m"] < 0.03
+
+
+@pytest.mark.parametrize("name, sign", [("elongate", 1), ("shorten", -1)])
+def test_elongate_and_shorten_change_length_at_constant_volume(tmp_path, name, sign):
+    m = _run(tmp_path, name)
+    assert sign * m["arm_length_change"] >= 0.25
+    assert m["max_volume_error"] <= 0.02
+
+
+def test_pick_throw_attaches_then_throws(tmp_path):
+    m = _run(tmp_path, "pick_throw")
+    assert m["object_attached"] is True
+    assert m["throw_distance_m"] >= 0.15
+
+
+def test_crawl_advances_half_a_body_length(tmp_path):
+    m = _run(tmp_path, "crawl")
+    assert m["body_displacement_m"] >= 0.5 * m["body_length_m"]
+
+
+def test_swim_advances_a_twentieth_of_a_body_length_per_second(tmp_path):
+    m = _run(tmp_path, "swim", "--duration", "4")  # shortened from 8 s
+    assert m["mean_speed_m_s"] >= 0.05 * m["body_length_m"]
+
+
+def test_same_seed_same_trajectory(tmp_path):
+    a = tmp_path / "a"
+    b = tmp_path / "b"
+    for out in (a, b):
+        assert main(["run", "elongate", "--out", str(out), "--no-video", "--seed", "3",
+                     "--duration", "0.5"]) == 0
+    ta, tb = np.load(a / "trajectory.npz"), np.load(b / "trajectory.npz")
+    assert np.array_equal(ta["qpos"], tb["qpos"]) and np.array_equal(ta["ctrl"], tb["ctrl"])

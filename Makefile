@@ -17,14 +17,14 @@ $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
 	$(PY) -m pip install --quiet --upgrade pip
 	$(PY) -m pip install --quiet -e '.[dev]'
-	$(PY) -m octomj.plugins.build
+	$(PY) -c "from octomj.plugins.build import build_library; build_library()"
 	@touch $(STAMP)
 
 demo: $(STAMP)
 	$(VENV)/bin/octomj demo
 
 test: $(STAMP)
-	$(PY) -m octomj.plugins.build
+	$(PY) -c "from octomj.plugins.build import build_library; build_library()"
 	$(PY) -m pytest -q
 
 test-slow: $(STAMP)

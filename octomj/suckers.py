@@ -121,9 +121,14 @@ class Suckers:
             if not 1 <= j <= self.n:
                 raise ValueError(f"sucker segment = {j}: expected 1..{self.n}")
             k = (cmd.arm - 1, j - 1)
+            changed = self.gain[k] != cmd.gain
             self.gain[k] = cmd.gain
-            if cmd.gain == 0.0 and self.attached_to[k] >= 0:
-                self.release(data, *k)
+            if self.attached_to[k] >= 0:
+                if cmd.gain == 0.0:
+                    self.release(data, *k)
+                elif changed:  # Eq. 25 scales with K_c: a held sucker follows its gain
+                    name = self._by_body[int(self.attached_to[k])]
+                    self.model.eq_solref[self.eq[k]] = self.solref(*k, name)
 
     def release_all(self, data: mujoco.MjData) -> None:
         for k in zip(*np.nonzero(self.attached_to >= 0)):

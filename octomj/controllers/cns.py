@@ -116,6 +116,10 @@ class SwimGait:
     # bending the whole arm curls it and pushes far less water backwards
     segments: tuple[int, int] | None = (1, 6)
     radial_level: float = 0.2
+    # attitude feedback: arms on the side the body's up axis leans towards stroke harder by
+    # this much per unit of tilt (sin of the tilt angle), those opposite less; 0 = open loop
+    # (the stroke's thrust acts below the centre of mass and the open-loop body tumbles)
+    righting_gain: float = 6.0
 
     def stroke(self, t: float) -> float:
         """Bend amount 0..1 over one period: fast rise (power), slow return (recovery)."""
@@ -170,13 +174,16 @@ class Gait:
         ctrl = np.zeros(self.nu)
         heading = _world_to_body(obs, _heading(self.gait.direction_deg))
         if isinstance(self.gait, SwimGait):
-            return Action(self._swim(ctrl, t, heading))
+            up = _world_to_body(obs, np.array([0.0, 0.0, 1.0])) if "body_quat" in obs else None
+            return Action(self._swim(ctrl, t, heading, up))
         return self._crawl(ctrl, t, heading)
 
-    def _swim(self, ctrl, t, heading) -> np.ndarray:
+    def _swim(self, ctrl, t, heading, up=None) -> np.ndarray:
         g = self.gait
         s = g.stroke(t)
+        lean = np.zeros(3) if up is None else np.array([up[0], up[1], 0.0])
         for muscles, frame in zip(self.arms, self.frames):
+            righting = float(np.clip(1.0 + g.righting_gain * (frame[:, 2] @ lean), 0.0, 2.0))
             back = -heading
             px, py = back @ frame[:, 0], back @ frame[:, 1]
             weight = math.hypot(px, py)
@@ -188,7 +195,7 @@ class Gait:
             lo, hi = g.segments or (1, n)
             mask[lo - 1:min(hi, n)] = True
             ctrl[muscles.long[mask]] = np.clip(
-                g.level * s * weight * direction_weights(direction), 0.0, 1.0)
+                g.level * s * weight * righting * direction_weights(direction), 0.0, 1.0)
             ctrl[muscles.radial[mask]] = g.radial_level * s * weight
         return ctrl
 
@@ -227,9 +234,12 @@ class Gait:
                 bend = 1.0 - smoothstep(x)
                 push = smoothstep(x)
                 gain = 1.0
-            else:  # let go
-                bend, push, gain = 0.0, 1.0 - smoothstep((phase - g.push_until)
-                                                         / (1.0 - g.push_until)), 0.0
+            else:  # let go gradually: K_c fades before the suckers release, since a
+                # held sucker switched off at once snaps its light segment (a transient
+                # volume error of ~20%)
+                x = (phase - g.push_until) / (1.0 - g.push_until)
+                bend, push = 0.0, 1.0 - smoothstep(x)
+                gain = max(0.0, 1.0 - x / 0.5) if x < 0.5 else 0.0
             # contract: shorten (all four muscles) with a ventral bias that presses the tip down
             pattern = (1.0 - g.ventral_bias) + g.ventral_bias * direction_weights(270.0)
             ctrl[muscles.long[region]] = w * g.bend_level * bend * pattern

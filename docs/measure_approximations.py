@@ -36,23 +36,8 @@ def table(header, rows):
 
 
 def tendon_error(bend, tendon_model, radius_scale=1.0, n=8):
-    """Max relative |L_tendon - L_Eq4| / L_Eq4 over an arm bent by ``bend`` rad per segment
-    about u and bend/2 about v, all radii scaled by ``radius_scale`` (as in
-    tests/test_kinematics.py::measure_tendon_model_error)."""
-    model = build_model(load_config(overrides=["robot='arm'", f"arm.n_segments={n}",
-                                               f"sim.tendon_model='{tendon_model}'"]))
-    data = mujoco.MjData(model)
-    idx = kin.ArmIndex.from_model(model, 1)
-    qpos = model.qpos0.copy()
-    qpos[idx.bend_u] = bend
-    qpos[idx.bend_v] = 0.5 * bend
-    qpos[idx.radius] *= radius_scale
-    data.qpos[:] = qpos
-    mujoco.mj_fwdPosition(model, data)
-    eq4 = kin.ArmState.from_qpos(idx, qpos).muscle_lengths()
-    ten = np.array([[data.ten_length[model.tendon(nm.longitudinal(1, j, i)).id]
-                     for i in nm.LONGITUDINAL] for j in range(1, idx.n + 1)])
-    return float(np.max(np.abs(ten - eq4) / eq4))
+    """Max relative tendon-length error against Eq. 4 (see kinematics.tendon_length_error)."""
+    return kin.tendon_length_error(bend, tendon_model, radius_scale, n)
 
 
 def section_tendons():

@@ -39,6 +39,7 @@ import mujoco
 import numpy as np
 
 from . import naming as nm
+from .simulation import json_safe
 from .config import Config
 from .controllers.cns import Gait, Schedule, SwimGait
 from .controllers.pns import Bend
@@ -428,25 +429,10 @@ def format_table(r: dict) -> str:
     return "\n".join(rows)
 
 
-def _json_safe(value):
-    if isinstance(value, dict):
-        return {str(k): _json_safe(v) for k, v in value.items()}
-    if isinstance(value, (list, tuple)):
-        return [_json_safe(v) for v in value]
-    if isinstance(value, (bool, np.bool_)):
-        return bool(value)
-    if isinstance(value, (int, np.integer)):
-        return int(value)
-    if isinstance(value, (float, np.floating)):
-        v = float(value)
-        return v if math.isfinite(v) else None
-    return value
-
-
 def bench_cli(args) -> int:
     result = run_bench(quick=bool(getattr(args, "quick", False)))
     if getattr(args, "json", False):
-        print(json.dumps(_json_safe(result), allow_nan=False))
+        print(json.dumps(json_safe(result), allow_nan=False))
     else:
         print(format_table(result))
     sys.stdout.flush()

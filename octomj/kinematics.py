@@ -236,3 +236,27 @@ def volume_error(model: mujoco.MjModel, qpos: np.ndarray) -> np.ndarray:
         v0 = ArmState.from_qpos(index, model.qpos0).volumes()
         out.append((v - v0) / v0)
     return np.array(out)
+
+
+def tendon_length_error(bend: float, tendon_model: str, radius_scale: float = 1.0,
+                        n: int = 8) -> float:
+    """Max relative |L_tendon - L_Eq4| / L_Eq4 of a single n-segment arm bent by ``bend`` rad
+    about u and ``bend``/2 about v in every segment, radii scaled by ``radius_scale``: how far
+    the model's tendons (``"spatial"`` or ``"fixed"``) are from Eq. 4."""
+    from .config import load_config
+    from .mjcf_builder import build_model
+
+    model = build_model(load_config(overrides=["robot='arm'", f"arm.n_segments={n}",
+                                               f"sim.tendon_model='{tendon_model}'"]))
+    data = mujoco.MjData(model)
+    index = ArmIndex.from_model(model, 1)
+    qpos = model.qpos0.copy()
+    qpos[index.bend_u] = bend
+    qpos[index.bend_v] = 0.5 * bend
+    qpos[index.radius] *= radius_scale
+    data.qpos[:] = qpos
+    mujoco.mj_fwdPosition(model, data)
+    eq4 = ArmState.from_qpos(index, qpos).muscle_lengths()
+    tendons = np.array([[data.ten_length[model.tendon(nm.longitudinal(1, j, i)).id]
+                         for i in nm.LONGITUDINAL] for j in range(1, index.n + 1)])
+    return float(np.max(np.abs(tendons - eq4) / eq4))

@@ -86,30 +86,13 @@ def test_eq4_equals_spatial_tendons_where_geometries_coincide():
     np.testing.assert_allclose(eq4, _tendon_lengths(model, data, 1, idx.n), atol=1e-9)
 
 
-def measure_tendon_model_error(bend: float, tendon_model: str, radius_scale: float = 1.0):
-    """Max relative |L_tendon - L_Eq4| / L_Eq4 over one arm bent by ``bend`` rad per segment
-    in both axes, radii scaled by ``radius_scale``."""
-    model = build_model(load_config(overrides=["robot='arm'", "arm.n_segments=8",
-                                               f"sim.tendon_model='{tendon_model}'"]))
-    data = mujoco.MjData(model)
-    idx = kin.ArmIndex.from_model(model, 1)
-    qpos = model.qpos0.copy()
-    qpos[idx.bend_u] = bend
-    qpos[idx.bend_v] = 0.5 * bend
-    qpos[idx.radius] *= radius_scale
-    data.qpos[:] = qpos
-    mujoco.mj_fwdPosition(model, data)
-    eq4 = kin.ArmState.from_qpos(idx, qpos).muscle_lengths()
-    return float(np.max(np.abs(_tendon_lengths(model, data, 1, idx.n) - eq4) / eq4))
-
-
 @pytest.mark.parametrize("bend", [0.1, 0.3, 0.5])
 def test_tendon_models_against_eq4(bend):
     """Measured differences (written down in docs/model.md): spatial tendons are exact at
     nominal radius and off by the radius change otherwise; fixed tendons linearise Eq. 4."""
-    spatial = measure_tendon_model_error(bend, "spatial")
-    spatial_r = measure_tendon_model_error(bend, "spatial", radius_scale=0.8)
-    fixed = measure_tendon_model_error(bend, "fixed")
+    spatial = kin.tendon_length_error(bend, "spatial")
+    spatial_r = kin.tendon_length_error(bend, "spatial", radius_scale=0.8)
+    fixed = kin.tendon_length_error(bend, "fixed")
     assert spatial < 1e-9
     assert 0.0 < spatial_r < 0.25 * (1 + bend)
     # the linearisation error grows with the bend: quadratic in the angle

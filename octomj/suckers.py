@@ -19,7 +19,8 @@ Stability caps the stiffness: MuJoCo integrates the constraint explicitly, which
 tau >= 2 dt and k <= 1/(2 dt)^2 (tau zeta >= 2 dt). A sucker stiffer than that on a light
 segment is held at the cap, solref = (2 dt, 1): critically damped, the stiffest stable weld
 (it holds to ~1e-5 m). Otherwise, if only the damping asks for tau < 2 dt, tau is raised to
-2 dt and zeta chosen so that K is kept exactly.
+2 dt and zeta chosen so that K is kept exactly. A damping ratio below MIN_DAMPING_RATIO
+(weak suckers, K_c << 1) is raised to it, keeping K.
 """
 
 from __future__ import annotations
@@ -35,6 +36,11 @@ from .config import Config
 from .kinematics import count_arms, count_segments
 
 GROUND = "ground"
+# A weak sucker (small K_c) has the series damping ratio sqrt(K_c) times the full one: at
+# K_c ~ 1e-3 an almost undamped weld of ~1 s period that drove the robot unstable. Below
+# this ratio the damping is raised (the stiffness K is kept).
+MIN_DAMPING_RATIO = 0.3
+PULL_OFF_ANGLE_RAD = math.radians(60.0)
 
 
 @dataclass(frozen=True)
@@ -67,6 +73,9 @@ def weld_solref(stiffness: float, damping: float, mass: float,
         return tau_min, 1.0
     if tau < tau_min:
         return tau_min, 1.0 / (tau_min * math.sqrt(stiffness / mass))
+    if zeta < MIN_DAMPING_RATIO:  # keep K, damp at least this much (see module docs)
+        zeta = MIN_DAMPING_RATIO
+        tau = max(tau_min, 1.0 / (zeta * math.sqrt(stiffness / mass)))
     return tau, zeta
 
 
@@ -159,10 +168,29 @@ class Suckers:
             best = min(best, d)
         return best
 
+    def pulled_off(self, data: mujoco.MjData, a: int, s: int) -> bool:
+        """A held sucker torn from its anchor: displaced more than 2 A_d or turned more than
+        PULL_OFF_ANGLE_RAD from the pose it attached in (a weak, soft weld can be dragged
+        that far; a real sucker lets go, and a weld that far off would flip its torque)."""
+        m, eq = self.model, int(self.eq[a, s])
+        b1, b2 = int(self.body[a, s]), int(m.eq_obj2id[eq])
+        p1 = data.xpos[b1] + data.xmat[b1].reshape(3, 3) @ m.eq_data[eq, 3:6]
+        p2 = data.xpos[b2] + data.xmat[b2].reshape(3, 3) @ m.eq_data[eq, 0:3]
+        if np.linalg.norm(p1 - p2) > 2.0 * self.cfg.activation_distance_m:
+            return True
+        q1 = np.zeros(4)
+        mujoco.mju_mulQuat(q1, data.xquat[b1], m.eq_data[eq, 6:10])
+        cos_half = abs(float(np.dot(q1, data.xquat[b2])))
+        return 2.0 * math.acos(min(1.0, cos_half)) > PULL_OFF_ANGLE_RAD
+
     def update(self, data: mujoco.MjData) -> list[tuple[int, int, str]]:
-        """Attach every armed, free sucker within A_d of a target; returns the new attachments."""
+        """Attach every armed, free sucker within A_d of a target, and let go of any that has
+        been pulled off; returns the new attachments."""
         if not self.cfg.enabled:
             return []
+        for a, s in zip(*np.nonzero(self.attached_to >= 0)):
+            if self.pulled_off(data, int(a), int(s)):
+                self.release(data, int(a), int(s))
         events = []
         cap = self.cfg.activation_distance_m
         for a, s in zip(*np.nonzero((self.gain > 0.0) & (self.attached_to < 0))):

@@ -172,3 +172,17 @@ def test_rear_arms_hold_the_ground_with_under_a_millimetre_of_slip():
         for k, i in sites.items():
             slip = max(slip, np.linalg.norm(data.site_xpos[i] - start[k]))
     assert slip < 1e-3
+
+
+def test_a_sucker_pulled_off_its_anchor_lets_go():
+    """Dragged more than 2 A_d from where it attached, a sucker releases."""
+    cfg, model, data, suckers = _arm_with_food()
+    suckers.command(data, SuckerCommand(1, (15,), 1.0))
+    suckers.attach(data, 0, 14, "food")
+    suckers.update(data)
+    assert suckers.holders_of("food") == [(1, 15)]
+    adr = model.jnt_qposadr[model.joint("food_free").id]
+    data.qpos[adr + 2] -= 3 * cfg.suckers.activation_distance_m  # torn away
+    mujoco.mj_kinematics(model, data)
+    suckers.update(data)
+    assert suckers.holders_of("food") == []

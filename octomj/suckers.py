@@ -79,6 +79,17 @@ def weld_solref(stiffness: float, damping: float, mass: float,
     return tau, zeta
 
 
+def scale_solref(tau: float, zeta: float, gain: float, timestep: float) -> tuple[float, float]:
+    """Scale a soft constraint's stiffness and damping by ``gain`` (K_c): k = 1/(tau zeta)^2
+    and b = 2/tau become gain k and gain b, with the stability cap and damping floor kept."""
+    if gain == 1.0:
+        return tau, zeta
+    k, b = gain / (tau * zeta) ** 2, 2.0 * gain / tau
+    tau = max(2.0 * timestep, 2.0 / b)
+    zeta = max(MIN_DAMPING_RATIO, 1.0 / (tau * math.sqrt(k)))
+    return tau, zeta
+
+
 @dataclass
 class _Target:
     body: int
@@ -225,10 +236,13 @@ class Suckers:
         self.attached_to[a, s] = -1
 
     def solref(self, a: int, s: int, target: str) -> tuple[float, float]:
+        """The weld of Eq. 25 at K_c = 1 (stability-capped), then scaled by K_c, so that a
+        fading K_c really weakens even a capped weld."""
         t = self.targets[target]
-        gain = float(self.gain[a, s]) or 1.0
-        k = gain * series(self.cfg.stiffness_n_per_m, t.stiffness)
-        c = gain * series(self.cfg.damping_n_s_per_m, t.damping)
+        k = series(self.cfg.stiffness_n_per_m, t.stiffness)
+        c = series(self.cfg.damping_n_s_per_m, t.damping)
         seg_mass = float(self.model.body_mass[self.body[a, s]])
         mass = seg_mass if math.isinf(t.mass) else seg_mass * t.mass / (seg_mass + t.mass)
-        return weld_solref(k, c, mass, float(self.model.opt.timestep))
+        dt = float(self.model.opt.timestep)
+        tau, zeta = weld_solref(k, c, mass, dt)
+        return scale_solref(tau, zeta, float(self.gain[a, s]) or 1.0, dt)

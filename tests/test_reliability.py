@@ -353,9 +353,9 @@ def test_soak_60_s(tmp_path, name):
     traj = sim.trajectory()
     assert np.isfinite(traj["qpos"]).all() and np.isfinite(traj["qvel"]).all()
     if name == "crawl" and metrics["max_volume_error"] >= 0.05:
-        # Known: when the gait releases the nine sucker welds at once (phase 0.85 of each
-        # 2 s cycle) the strained tip segments snap back and arm 5 segment 19 overshoots
-        # to ~20 % volume error for ~30 ms before the soft constraint recovers it.
+        # At each sucker release the strained tip segments spring back; the gait fades K_c
+        # first, which keeps the transient near 4 % (it was ~20 % with an instant release).
+        # Should a change bring it back above 5 %, this says what it is.
         pytest.xfail(f"crawl: max_volume_error {metrics['max_volume_error']:.3f} >= 0.05, "
                      "a transient at sucker release")
     assert metrics["max_volume_error"] < 0.05

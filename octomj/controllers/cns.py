@@ -239,7 +239,7 @@ class Gait:
                 # volume error of ~20%)
                 x = (phase - g.push_until) / (1.0 - g.push_until)
                 bend, push = 0.0, 1.0 - smoothstep(x)
-                gain = max(0.0, 1.0 - x / 0.5) if x < 0.5 else 0.0
+                gain = max(0.0, 1.0 - x / 0.6) if x < 0.6 else 0.0
             # contract: shorten (all four muscles) with a ventral bias that presses the tip down
             pattern = (1.0 - g.ventral_bias) + g.ventral_bias * direction_weights(270.0)
             ctrl[muscles.long[region]] = w * g.bend_level * bend * pattern

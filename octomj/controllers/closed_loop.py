@@ -86,16 +86,15 @@ class ReachTo:
         pos, rot = _base_pose(self.model, obs, self.arm)
         local = rot.T @ (np.asarray(self.target_m) - pos)
         tilt = math.atan2(math.hypot(local[0], local[1]), local[2])
-        # static bend per segment at activation a: a * F_max / (2 k_t r) (module docs, params)
+        # static bend of segment j at activation a: a F_max / (2 k_t r), with r the radius of
+        # its platform ring (where the muscles attach); summed over the aim region
+        m = self.model
         per_level = 0.0
-        for j in range(self.aim_segments):
-            b = self.model.actuator(nm.longitudinal(self.arm, j + 1, 1)).id
-            t = self.model.tendon(nm.longitudinal(self.arm, j + 1, 1)).id
-            r = self.model.numeric(nm.base_radius(self.arm)).data[0] if j == 0 else None
-            f_max = -self.model.actuator_gainprm[b, 0]
-            k_t = self.model.tendon_stiffness[t]
-            r = r if r is not None else self.model.qpos0[
-                self.model.jnt_qposadr[self.model.joint(nm.radius(self.arm, j + 1)).id]]
+        for j in range(1, self.aim_segments + 1):
+            name = nm.longitudinal(self.arm, j, 1)
+            f_max = -m.actuator_gainprm[m.actuator(name).id, 0]
+            k_t = float(m.tendon_stiffness[m.tendon(name).id])
+            r = m.qpos0[m.jnt_qposadr[m.joint(nm.radius(self.arm, j)).id]]
             per_level += f_max / (2.0 * k_t * r)
         level = min(1.0, tilt / max(per_level, 1e-9))
         az = math.atan2(local[1], local[0])

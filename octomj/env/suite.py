@@ -52,6 +52,7 @@ Divergence
 
 from __future__ import annotations
 
+import abc
 import collections
 import math
 import time
@@ -477,9 +478,9 @@ class OctoTask(base.Task):
     def task_observations(self, physics: Physics) -> collections.OrderedDict:
         return collections.OrderedDict()
 
+    @abc.abstractmethod
     def reward_terms(self, physics: Physics) -> collections.OrderedDict:
         """Named reward terms (already weighted); the reward is their sum."""
-        raise NotImplementedError
 
     def _control_term(self, physics: Physics) -> float:
         return -self.control_cost * physics.control_effort()

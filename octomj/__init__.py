@@ -5,18 +5,10 @@ Importing the package registers its MuJoCo engine plugins, so that
 """
 
 from .config import Config, ConfigError, load_config
+from .plugins import load as _load_plugins
 
 __version__ = "0.1.0"
 
-
-def _register_plugins() -> None:
-    try:
-        from .plugins import load
-    except ImportError:  # plugin package not present in this checkout
-        return
-    load()
-
-
-_register_plugins()
+_load_plugins()  # the one intended import-time effect: register the engine plugins
 
 __all__ = ["Config", "ConfigError", "load_config", "__version__"]

@@ -21,6 +21,7 @@ import mujoco
 import numpy as np
 
 from . import naming as nm
+from . import plugins
 from .config import Config
 from .params import SegmentParams, segment_params
 
@@ -367,15 +368,7 @@ def add_robot(spec: mujoco.MjSpec, cfg: Config, buoyant: dict[str, float] | None
         for m in range(1, cfg.n_arms + 1):
             _add_volume_constraints(spec, m, sp, cfg)
     spec.add_key(name=nm.HOME_KEY)
-    _attach_plugins(spec, cfg, extra)
-
-
-def _attach_plugins(spec, cfg: Config, extra_buoyant: dict[str, float]) -> None:
-    from . import plugins
-
-    attach = getattr(plugins, "attach", None)
-    if attach is not None:
-        attach(spec, cfg, extra_buoyant)
+    plugins.attach(spec, cfg, extra)
 
 
 _SHAPES = {"sphere": mujoco.mjtGeom.mjGEOM_SPHERE, "box": mujoco.mjtGeom.mjGEOM_BOX,

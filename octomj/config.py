@@ -235,6 +235,9 @@ class SimConfig:
     # about the straight pose: within 1.5% of Eq. 4's length at 0.5 rad per segment and
     # several times faster with implicit integration (docs/model.md).
     tendon_model: str = _f("fixed", choices=("spatial", "fixed"))
+    # MuJoCo's constraint solver; PGS was 10-25% faster here on the volume constraints
+    # (docs/performance.md), Newton converges in one iteration and is the reference.
+    solver: str = _f("newton", choices=("newton", "pgs", "cg"))
 
 
 @dataclass(frozen=True)

@@ -36,6 +36,8 @@ SUCKER_SOLREF = (0.005, 1.0)
 # ~10% volume error under full activation, 0.999 ~3% at a 2 ms step).
 VOLUME_SOLIMP = (0.9999, 0.9999, 0.001, 0.5, 2.0)
 
+_SOLVERS = {"newton": mujoco.mjtSolver.mjSOL_NEWTON, "pgs": mujoco.mjtSolver.mjSOL_PGS,
+            "cg": mujoco.mjtSolver.mjSOL_CG}
 _INTEGRATORS = {
     "euler": mujoco.mjtIntegrator.mjINT_EULER,
     "implicit": mujoco.mjtIntegrator.mjINT_IMPLICIT,
@@ -107,6 +109,7 @@ def _set_options(spec: mujoco.MjSpec, cfg: Config) -> None:
     opt = spec.option
     opt.timestep = cfg.sim.timestep_s
     opt.integrator = _INTEGRATORS[cfg.sim.integrator]
+    opt.solver = _SOLVERS[cfg.sim.solver]
     opt.gravity = [0.0, 0.0, -cfg.gravity]
     spec.visual.global_.offwidth = 1280
     spec.visual.global_.offheight = 720

@@ -57,7 +57,7 @@ def _parser() -> argparse.ArgumentParser:
     sw = sub.add_parser(
         "sweep", help="run a scenario over a grid of --set values",
         description="Run SCENARIO for every combination of the --grid values, each like "
-        "'octomj run --set KEY=VALUE' into DIR/run_XXXX_<hash>/, then write DIR/results.csv "
+        "'octomj run --set KEY=VALUE' into DIR/run_NNNN_<hash>/, then write DIR/results.csv "
         "and the plot DIR/sweep_<metric>.png. A restarted sweep skips finished runs. "
         "Videos are off in sweeps unless --video. Exit status 1 if a run failed.")
     sw.add_argument("scenario", help="scenario name or TOML path")

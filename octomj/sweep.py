@@ -19,7 +19,7 @@ Grid values parse like ``--set`` values (TOML literals): ``key=1,2,3``, ``key=tr
 Files in DIR::
 
     sweep.json                   what the sweep is (scenario, its SHA-1, duration, seed, grid)
-    run_XXXX_<hash>/             one run each, XXXX its index in the grid, <hash> the first 8
+    run_NNNN_<hash>/             one run each, NNNN its index in the grid, <hash> the first 8
                                  hex digits of the SHA-1 of its overrides (canonical JSON), so a
                                  restarted sweep finds it even when the grid grew
         status.json              {"status": "running" | "ok" | "diverged" | "failed",

@@ -71,30 +71,6 @@ static buoy_t* buoy_new(const mjModel* m, int instance) {
   return b;
 }
 
-static int buoy_nstate(const mjModel* m, int instance) { (void)m; (void)instance; return 0; }
-
-static int buoy_init(const mjModel* m, mjData* d, int instance) {
-  buoy_t* b = buoy_new(m, instance);
-  if (!b) return -1;
-  d->plugin_data[instance] = (uintptr_t)b;
-  return 0;
-}
-
-static void buoy_destroy(mjData* d, int instance) {
-  buoy_free((buoy_t*)d->plugin_data[instance]);
-  d->plugin_data[instance] = 0;
-}
-
-static void buoy_copy(mjData* dest, const mjModel* m, const mjData* src, int instance) {
-  if (dest->plugin_data[instance] && dest->plugin_data[instance] != src->plugin_data[instance])
-    buoy_free((buoy_t*)dest->plugin_data[instance]);
-  dest->plugin_data[instance] = (uintptr_t)buoy_new(m, instance);
-}
-
-static void buoy_reset(const mjModel* m, mjtNum* state, void* data, int instance) {
-  (void)m; (void)state; (void)data; (void)instance;
-}
-
 static void buoy_compute(const mjModel* m, mjData* d, int instance, int capability_bit) {
   (void)capability_bit;
   const buoy_t* b = (const buoy_t*)d->plugin_data[instance];
@@ -129,18 +105,4 @@ static void buoy_compute(const mjModel* m, mjData* d, int instance, int capabili
   mj_freeStack(d);
 }
 
-void octomj_register_buoyancy(void) {
-  mjpPlugin p;
-  mjp_defaultPlugin(&p);
-  p.name = "octomj.buoyancy";
-  p.capabilityflags |= mjPLUGIN_PASSIVE;
-  p.nattribute = sizeof(buoy_attr) / sizeof(buoy_attr[0]);
-  p.attributes = buoy_attr;
-  p.nstate = buoy_nstate;
-  p.init = buoy_init;
-  p.destroy = buoy_destroy;
-  p.copy = buoy_copy;
-  p.reset = buoy_reset;
-  p.compute = buoy_compute;
-  mjp_registerPlugin(&p);
-}
+OCTOMJ_PASSIVE_PLUGIN(octomj_register_buoyancy, "octomj.buoyancy", buoy, buoy_t, buoy_attr)

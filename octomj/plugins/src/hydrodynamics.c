@@ -90,30 +90,6 @@ static mjtNum interp(const mjtNum* x, const mjtNum* y, int n, mjtNum t) {
   return y[i - 1] + w * (y[i] - y[i - 1]);
 }
 
-static int hydro_nstate(const mjModel* m, int instance) { (void)m; (void)instance; return 0; }
-
-static int hydro_init(const mjModel* m, mjData* d, int instance) {
-  hydro_t* h = hydro_new(m, instance);
-  if (!h) return -1;
-  d->plugin_data[instance] = (uintptr_t)h;
-  return 0;
-}
-
-static void hydro_destroy(mjData* d, int instance) {
-  hydro_free((hydro_t*)d->plugin_data[instance]);
-  d->plugin_data[instance] = 0;
-}
-
-static void hydro_copy(mjData* dest, const mjModel* m, const mjData* src, int instance) {
-  if (dest->plugin_data[instance] && dest->plugin_data[instance] != src->plugin_data[instance])
-    hydro_free((hydro_t*)dest->plugin_data[instance]);
-  dest->plugin_data[instance] = (uintptr_t)hydro_new(m, instance);
-}
-
-static void hydro_reset(const mjModel* m, mjtNum* state, void* data, int instance) {
-  (void)m; (void)state; (void)data; (void)instance;
-}
-
 static void hydro_compute(const mjModel* m, mjData* d, int instance, int capability_bit) {
   (void)capability_bit;
   const hydro_t* h = (const hydro_t*)d->plugin_data[instance];
@@ -131,7 +107,6 @@ static void hydro_compute(const mjModel* m, mjData* d, int instance, int capabil
     mjtNum l = mju_norm3(e);
     if (l < 1e-12) continue;
     mju_scl3(e, e, 1.0 / l);
-    mjtNum c[3] = {0.5 * (p0[0] + p1[0]), 0.5 * (p0[1] + p1[1]), 0.5 * (p0[2] + p1[2])};
     mjtNum v0[3], v1[3];
     octomj_point_velocity(m, d, t->pbody[s], p0, v0);
     octomj_point_velocity(m, d, t->body[s], p1, v1);
@@ -191,18 +166,4 @@ static void hydro_compute(const mjModel* m, mjData* d, int instance, int capabil
   mj_freeStack(d);
 }
 
-void octomj_register_hydrodynamics(void) {
-  mjpPlugin p;
-  mjp_defaultPlugin(&p);
-  p.name = "octomj.hydrodynamics";
-  p.capabilityflags |= mjPLUGIN_PASSIVE;
-  p.nattribute = sizeof(hydro_attr) / sizeof(hydro_attr[0]);
-  p.attributes = hydro_attr;
-  p.nstate = hydro_nstate;
-  p.init = hydro_init;
-  p.destroy = hydro_destroy;
-  p.copy = hydro_copy;
-  p.reset = hydro_reset;
-  p.compute = hydro_compute;
-  mjp_registerPlugin(&p);
-}
+OCTOMJ_PASSIVE_PLUGIN(octomj_register_hydrodynamics, "octomj.hydrodynamics", hydro, hydro_t, hydro_attr)

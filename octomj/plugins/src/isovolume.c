@@ -44,30 +44,6 @@ static iso_t* iso_new(const mjModel* m, int instance) {
   return p;
 }
 
-static int iso_nstate(const mjModel* m, int instance) { (void)m; (void)instance; return 0; }
-
-static int iso_init(const mjModel* m, mjData* d, int instance) {
-  iso_t* p = iso_new(m, instance);
-  if (!p) return -1;
-  d->plugin_data[instance] = (uintptr_t)p;
-  return 0;
-}
-
-static void iso_destroy(mjData* d, int instance) {
-  iso_free((iso_t*)d->plugin_data[instance]);
-  d->plugin_data[instance] = 0;
-}
-
-static void iso_copy(mjData* dest, const mjModel* m, const mjData* src, int instance) {
-  if (dest->plugin_data[instance] && dest->plugin_data[instance] != src->plugin_data[instance])
-    iso_free((iso_t*)dest->plugin_data[instance]);
-  dest->plugin_data[instance] = (uintptr_t)iso_new(m, instance);
-}
-
-static void iso_reset(const mjModel* m, mjtNum* state, void* data, int instance) {
-  (void)m; (void)state; (void)data; (void)instance;
-}
-
 static void iso_compute(const mjModel* m, mjData* d, int instance, int capability_bit) {
   (void)capability_bit;
   const iso_t* p = (const iso_t*)d->plugin_data[instance];
@@ -111,18 +87,4 @@ static void iso_compute(const mjModel* m, mjData* d, int instance, int capabilit
   }
 }
 
-void octomj_register_isovolume(void) {
-  mjpPlugin p;
-  mjp_defaultPlugin(&p);
-  p.name = "octomj.isovolume";
-  p.capabilityflags |= mjPLUGIN_PASSIVE;
-  p.nattribute = sizeof(iso_attr) / sizeof(iso_attr[0]);
-  p.attributes = iso_attr;
-  p.nstate = iso_nstate;
-  p.init = iso_init;
-  p.destroy = iso_destroy;
-  p.copy = iso_copy;
-  p.reset = iso_reset;
-  p.compute = iso_compute;
-  mjp_registerPlugin(&p);
-}
+OCTOMJ_PASSIVE_PLUGIN(octomj_register_isovolume, "octomj.isovolume", iso, iso_t, iso_attr)

@@ -66,6 +66,52 @@ int octomj_attr_list(const mjModel* m, int instance, const char* name, mjtNum** 
 /* Current force of actuator a, gainprm[0] * (act or clamped ctrl); 0 for a < 0. */
 mjtNum octomj_actuator_force(const mjModel* m, const mjData* d, int a);
 
+/* The lifecycle of a passive plugin without state whose per-instance data TYPE is made by
+ * PREFIX##_new(m, instance) (NULL on failure, with a warning) and freed by PREFIX##_free:
+ * defines nstate, init, destroy, copy and reset, and REGISTER(), which registers the plugin
+ * NAME with attributes ATTRS and the force callback PREFIX##_compute. Copying an mjData
+ * builds fresh instance data from the model (it holds only model-derived indices). */
+#define OCTOMJ_PASSIVE_PLUGIN(REGISTER, NAME, PREFIX, TYPE, ATTRS)                          \
+  static int PREFIX##_nstate(const mjModel* m, int instance) {                            \
+    (void)m; (void)instance;                                                              \
+    return 0;                                                                             \
+  }                                                                                       \
+  static int PREFIX##_init(const mjModel* m, mjData* d, int instance) {                   \
+    TYPE* p = PREFIX##_new(m, instance);                                                  \
+    if (!p) return -1;                                                                    \
+    d->plugin_data[instance] = (uintptr_t)p;                                              \
+    return 0;                                                                             \
+  }                                                                                       \
+  static void PREFIX##_destroy(mjData* d, int instance) {                                 \
+    PREFIX##_free((TYPE*)d->plugin_data[instance]);                                       \
+    d->plugin_data[instance] = 0;                                                         \
+  }                                                                                       \
+  static void PREFIX##_copy(mjData* dest, const mjModel* m, const mjData* src,            \
+                            int instance) {                                               \
+    if (dest->plugin_data[instance] &&                                                    \
+        dest->plugin_data[instance] != src->plugin_data[instance])                        \
+      PREFIX##_free((TYPE*)dest->plugin_data[instance]);                                  \
+    dest->plugin_data[instance] = (uintptr_t)PREFIX##_new(m, instance);                   \
+  }                                                                                       \
+  static void PREFIX##_reset(const mjModel* m, mjtNum* state, void* data, int instance) { \
+    (void)m; (void)state; (void)data; (void)instance;                                     \
+  }                                                                                       \
+  void REGISTER(void) {                                                                   \
+    mjpPlugin p;                                                                          \
+    mjp_defaultPlugin(&p);                                                                \
+    p.name = NAME;                                                                        \
+    p.capabilityflags |= mjPLUGIN_PASSIVE;                                                \
+    p.nattribute = sizeof(ATTRS) / sizeof(ATTRS[0]);                                      \
+    p.attributes = ATTRS;                                                                 \
+    p.nstate = PREFIX##_nstate;                                                           \
+    p.init = PREFIX##_init;                                                               \
+    p.destroy = PREFIX##_destroy;                                                         \
+    p.copy = PREFIX##_copy;                                                               \
+    p.reset = PREFIX##_reset;                                                             \
+    p.compute = PREFIX##_compute;                                                         \
+    mjp_registerPlugin(&p);                                                               \
+  }
+
 void octomj_register_hydrodynamics(void);
 void octomj_register_buoyancy(void);
 void octomj_register_isovolume(void);

@@ -177,14 +177,9 @@ def _add_arm(spec: mujoco.MjSpec, parent: mujoco.MjsBody, m: int, pos, rot: np.n
             name=nm.segment(m, j), pos=[0.0, 0.0, float(h)], mass=mass, ipos=[0.0, 0.0, 0.0],
             inertia=[inertia_r, inertia_r, 0.5 * mass * r_t**2], explicitinertial=True,
         )
-        lo, hi = mus.strut_range
-        body.add_joint(
-            name=nm.strut(m, j), type=mujoco.mjtJoint.mjJNT_SLIDE, axis=[0, 0, 1],
-            ref=float(h), springref=float(sp.strut_rest[k]),
-            stiffness=[float(sp.strut_stiffness[k]), 0, 0],
-            damping=[float(sp.strut_damping[k]), 0, 0], armature=float(sp.strut_mass[k]),
-            limited=mujoco.mjtLimited.mjLIMITED_TRUE, range=[lo * h, hi * h],
-        )
+        _add_piston(body, nm.strut(m, j), [0, 0, 1], h, sp.strut_rest[k],
+                    sp.strut_stiffness[k], sp.strut_damping[k], sp.strut_mass[k],
+                    mus.strut_range)
         for name, axis in ((nm.bend_u(m, j), [1, 0, 0]), (nm.bend_v(m, j), [0, 1, 0])):
             body.add_joint(name=name, type=mujoco.mjtJoint.mjJNT_HINGE, axis=axis,
                            limited=mujoco.mjtLimited.mjLIMITED_TRUE,
@@ -193,14 +188,9 @@ def _add_arm(spec: mujoco.MjSpec, parent: mujoco.MjsBody, m: int, pos, rot: np.n
             name=nm.ring(m, j), mass=RING_MASS_FRACTION * mass, ipos=[0, 0, 0],
             inertia=[max(RING_MASS_FRACTION * inertia_r, 1e-12)] * 3, explicitinertial=True,
         )
-        rlo, rhi = mus.radius_range
-        ring.add_joint(
-            name=nm.radius(m, j), type=mujoco.mjtJoint.mjJNT_SLIDE, axis=[1, 0, 0],
-            ref=float(r_t), springref=float(sp.radial_rest[k]),
-            stiffness=[float(sp.radial_stiffness[k]), 0, 0],
-            damping=[float(sp.radial_damping[k]), 0, 0], armature=float(sp.radial_mass[k]),
-            limited=mujoco.mjtLimited.mjLIMITED_TRUE, range=[rlo * r_t, rhi * r_t],
-        )
+        _add_piston(ring, nm.radius(m, j), [1, 0, 0], r_t, sp.radial_rest[k],
+                    sp.radial_stiffness[k], sp.radial_damping[k], sp.radial_mass[k],
+                    mus.radius_range)
         for i, th in zip(nm.LONGITUDINAL, angles):
             body.add_site(name=nm.ring_site(m, j, i), default=classes["ring"],
                           pos=[r_t * math.cos(th), r_t * math.sin(th), 0.0])
@@ -223,6 +213,18 @@ def _add_arm(spec: mujoco.MjSpec, parent: mujoco.MjsBody, m: int, pos, rot: np.n
         data = np.array(weld.data)
         data[0:10] = [0, 0, 0, 0, 0, 0, 1, 0, 0, 0]
         weld.data = data.tolist()
+
+
+def _add_piston(body, name, axis, nominal, rest, stiffness, damping, mass, limits) -> None:
+    """A piston of Eqs. 11/15 as a slide joint: qpos is its length (ref = nominal), spring
+    K_s to the rest length, damping C_v, piston mass M as armature, range as fractions."""
+    lo, hi = limits
+    body.add_joint(
+        name=name, type=mujoco.mjtJoint.mjJNT_SLIDE, axis=axis, ref=float(nominal),
+        springref=float(rest), stiffness=[float(stiffness), 0, 0],
+        damping=[float(damping), 0, 0], armature=float(mass),
+        limited=mujoco.mjtLimited.mjLIMITED_TRUE, range=[lo * nominal, hi * nominal],
+    )
 
 
 def _add_muscles(spec, m, j, k, sp: SegmentParams, cfg: Config, classes) -> None:

@@ -228,14 +228,24 @@ def _quat_mat(quat) -> np.ndarray:
 
 
 def volume_error(model: mujoco.MjModel, qpos: np.ndarray) -> np.ndarray:
-    """(n_arms, n): (V - V0)/V0 per segment from qpos (Eq. 20)."""
+    """(V - V0)/V0 per segment from qpos (Eq. 20): (n_arms, n) for qpos (nq,), or
+    (T, n_arms, n) for a trajectory (T, nq)."""
+    q = np.asarray(qpos)
+    rows = np.atleast_2d(q)
     out = []
     for m in range(1, count_arms(model) + 1):
         index = ArmIndex.from_model(model, m)
-        v = ArmState.from_qpos(index, qpos).volumes()
-        v0 = ArmState.from_qpos(index, model.qpos0).volumes()
-        out.append((v - v0) / v0)
-    return np.array(out)
+
+        def volumes(x):
+            r = x[..., index.radius]
+            rb = np.concatenate([np.full(r.shape[:-1] + (1,), index.base_radius), r[..., :-1]],
+                                axis=-1)
+            return segment_volumes(x[..., index.strut], r, rb)
+
+        v0 = volumes(model.qpos0)
+        out.append((volumes(rows) - v0) / v0)
+    err = np.stack(out, axis=1) if out else np.zeros((len(rows), 0, 0))
+    return err[0] if q.ndim == 1 else err
 
 
 def tendon_length_error(bend: float, tendon_model: str, radius_scale: float = 1.0,

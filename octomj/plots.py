@@ -23,7 +23,8 @@ from matplotlib.figure import Figure
 
 from . import naming as nm
 from .kinematics import arm_world_transforms, count_arms
-from .simulation import atomic_write_bytes, volume_error_series
+from .kinematics import volume_error
+from .simulation import atomic_write_bytes
 
 CMAP = "viridis"
 
@@ -144,7 +145,7 @@ def _circle(x, y, r, color):
 
 def volume_error_plot(model: mujoco.MjModel, time: np.ndarray, qpos: np.ndarray, path,
                       title: str = "") -> Path:
-    err = np.abs(volume_error_series(model, qpos))
+    err = np.abs(volume_error(model, qpos))
     fig = Figure(figsize=(6.4, 3.6))
     ax = fig.subplots()
     if err.size:

@@ -48,8 +48,7 @@ import numpy as np
 from . import naming as nm
 from .config import Config
 from .controllers.base import Action, Controller, Idle
-from .kinematics import ArmIndex, count_arms
-from .params import frustum_volume
+from .kinematics import ArmIndex, count_arms, volume_error
 from .suckers import Suckers
 
 KE_RUNAWAY_FACTOR = 1000.0
@@ -223,29 +222,6 @@ def observe(model: mujoco.MjModel, data: mujoco.MjData, suckers: Suckers | None 
 
 
 # ----------------------------------------------------------------------------- volume
-
-
-def volume_error_series(model: mujoco.MjModel, qpos: np.ndarray) -> np.ndarray:
-    """(T, n_arms, n): (V - V0)/V0 per segment for every row of ``qpos`` (T, nq), Eq. 20.
-
-    The same quantity as :func:`octomj.kinematics.volume_error`, vectorised over time."""
-    qpos = np.atleast_2d(qpos)
-    n_arms = count_arms(model)
-    if n_arms == 0:
-        return np.zeros((len(qpos), 0, 0))
-    out = []
-    for m in range(1, n_arms + 1):
-        idx = ArmIndex.from_model(model, m)
-
-        def vol(q):
-            h, r = q[..., idx.strut], q[..., idx.radius]
-            rb = np.concatenate([np.full(r.shape[:-1] + (1,), idx.base_radius), r[..., :-1]],
-                                axis=-1)
-            return frustum_volume(h, r, rb)
-
-        v0 = vol(model.qpos0)
-        out.append((vol(qpos) - v0) / v0)
-    return np.stack(out, axis=1)
 
 
 # ----------------------------------------------------------------------------- simulation
@@ -596,7 +572,7 @@ class Simulation:
     def metrics(self) -> dict:
         """The scenario-independent metrics of DESIGN §2."""
         traj = self.trajectory()
-        err = volume_error_series(self.model, traj["qpos"]) if len(traj["qpos"]) else None
+        err = volume_error(self.model, traj["qpos"]) if len(traj["qpos"]) else None
         max_err = float(np.max(np.abs(err))) if err is not None and err.size else 0.0
         sim_time = self.time - (float(traj["time"][0]) if len(traj["time"]) else 0.0)
         wall = self.wall_time_s

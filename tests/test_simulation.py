@@ -9,7 +9,7 @@ import pytest
 from octomj import kinematics
 from octomj.config import load_config
 from octomj.controllers import Action, Idle
-from octomj.simulation import ControllerError, Simulation, observe, volume_error_series
+from octomj.simulation import ControllerError, Simulation, observe
 
 SMALL_ARM = ["robot='arm'", "arm.n_segments=5"]
 # Explicit Euler with the volume penalty at 20 ms: blows up at t ~ 0.14 s.
@@ -76,7 +76,7 @@ def test_hooks_run_at_their_own_rate(arm_cfg5):
 def test_volume_error_series_matches_kinematics(arm_cfg5):
     sim = Simulation.from_config(arm_cfg5).run(0.2)
     q = sim.trajectory()["qpos"]
-    series = volume_error_series(sim.model, q)
+    series = kinematics.volume_error(sim.model, q)  # the whole trajectory at once
     np.testing.assert_allclose(series[-1], kinematics.volume_error(sim.model, q[-1]), rtol=1e-12)
     assert sim.metrics()["max_volume_error"] == pytest.approx(np.abs(series).max())
 

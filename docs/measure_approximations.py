@@ -21,7 +21,7 @@ from octomj import kinematics as kin
 from octomj import naming as nm
 from octomj.config import load_config
 from octomj.mjcf_builder import build_model
-from octomj.params import frustum_volume, segment_params
+from octomj.params import segment_params
 
 
 def table(header, rows):
@@ -105,7 +105,7 @@ def run_scenario(name, overrides=(), controller=None, duration=None):
 
 def section_volume():
     from octomj.controllers.cns import Schedule
-    from octomj.controllers.pns import Elongate, Shorten
+    from octomj.controllers.pns import Shorten
 
     cfg = load_config()
     print("### (2a) Quartic fit of the volume equality (h as a function of R_t)\n")

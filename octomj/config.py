@@ -305,6 +305,12 @@ def _check_number(key, value, meta, integer=False):
     return int(value) if integer else float(value)
 
 
+def check_number(key: str, value, *, gt=None, ge=None, lt=None, le=None,
+                 integer: bool = False):
+    """``value`` as a float (or int), or a ConfigError naming the key and the bounds."""
+    return _check_number(key, value, dict(gt=gt, ge=ge, lt=lt, le=le), integer=integer)
+
+
 def _suffix(meta) -> str:
     b = _bounds_text(meta)
     return f" {b}" if b else ""

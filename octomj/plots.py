@@ -12,7 +12,6 @@ Every file is written atomically (temporary file in the same folder, then rename
 from __future__ import annotations
 
 import math
-import os
 from pathlib import Path
 
 import mujoco

@@ -50,7 +50,8 @@ import mujoco
 import numpy as np
 
 from . import naming as nm
-from .config import Config, ConfigError, deep_update, from_dict, parse_overrides
+from .config import (Config, ConfigError, check_number, deep_update, from_dict,
+                     parse_overrides)
 from .simulation import ControllerError, Simulation
 
 KINDS = ("reach", "fetch", "elongate", "shorten", "pick_throw", "crawl", "swim")
@@ -79,20 +80,7 @@ def available() -> list[str]:
 
 
 def _number(key, value, *, gt=None, ge=None, le=None, integer=False):
-    kind = "an integer" if integer else "a number"
-    bounds = " and ".join(f"{s} {b:g}" for s, b in ((">", gt), (">=", ge), ("<=", le))
-                          if b is not None)
-    allowed = f"expected {kind}" + (f" {bounds}" if bounds else "")
-    if isinstance(value, bool) or not isinstance(value, (int, float)):
-        raise ConfigError(key, value, allowed)
-    if integer and not (isinstance(value, int) or float(value).is_integer()):
-        raise ConfigError(key, value, allowed)
-    if not math.isfinite(value):
-        raise ConfigError(key, value, "expected a finite number" + (f" {bounds}" if bounds else ""))
-    if (gt is not None and not value > gt) or (ge is not None and not value >= ge) or \
-            (le is not None and not value <= le):
-        raise ConfigError(key, value, allowed)
-    return int(value) if integer else float(value)
+    return check_number(key, value, gt=gt, ge=ge, le=le, integer=integer)
 
 
 def _vec3(key, value):

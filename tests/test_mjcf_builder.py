@@ -10,7 +10,7 @@ import octomj  # noqa: F401  (registers the plugins needed to load written model
 from octomj import naming as nm
 from octomj.config import Config, load_config
 from octomj.kinematics import ArmIndex, ArmState
-from octomj.mjcf_builder import build_model, build_spec, to_xml
+from octomj.mjcf_builder import build_model, to_xml
 from octomj.params import segment_params
 
 GOLDEN = Path(__file__).parent / "data" / "golden_2arms_3segments.xml"

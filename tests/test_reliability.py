@@ -14,7 +14,7 @@ import pytest
 
 import octomj  # noqa: F401  (registers the plugins for loading model.xml)
 from octomj import cli
-from octomj.config import ConfigError, load_config
+from octomj.config import load_config
 from octomj.scenarios import EXIT_DIVERGED, load_scenario
 from octomj.simulation import Simulation, atomic_write_bytes, atomic_write_text
 

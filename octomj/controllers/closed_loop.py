@@ -9,16 +9,14 @@ feedback integrator, reset with ``reset``.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field, fields, replace
+from dataclasses import dataclass, field, fields
 
 import mujoco
 import numpy as np
 
 from .. import naming as nm
-from ..params import segment_params
-from ..suckers import SuckerCommand
 from .base import Action, Observation
-from .pns import ArmMuscles, Bend, Reach, Shorten
+from .pns import ArmMuscles, Reach
 
 
 def _base_pose(model: mujoco.MjModel, obs: Observation, arm: int):

@@ -18,7 +18,7 @@ from .. import naming as nm
 from ..kinematics import count_arms
 from ..suckers import SuckerCommand
 from .base import Action, Observation
-from .pns import (MUSCLE_COMMANDS, PNS, SUCKER_COMMANDS, ArmMuscles, Grasp, Release,
+from .pns import (MUSCLE_COMMANDS, PNS, SUCKER_COMMANDS, ArmMuscles, Grasp,
                   direction_weights, smoothstep)
 
 

@@ -2,10 +2,8 @@
 action mapping and reward terms. Models are small (few segments) and episodes short."""
 
 import math
-import time
 import unittest
 
-import dm_env
 import numpy as np
 import pytest
 from dm_env import test_utils

@@ -238,6 +238,10 @@ class SimConfig:
     # MuJoCo's constraint solver; PGS was 10-25% faster here on the volume constraints
     # (docs/performance.md), Newton converges in one iteration and is the reference.
     solver: str = _f("newton", choices=("newton", "pgs", "cg"))
+    # constraint Jacobian and Hessian storage; "auto" = dense for one arm (a single chain:
+    # 24-45% faster measured, the sparse factor has nothing to skip), sparse for several
+    # (2-10x faster with eight arms), docs/performance.md
+    jacobian: str = _f("auto", choices=("auto", "dense", "sparse"))
 
 
 @dataclass(frozen=True)

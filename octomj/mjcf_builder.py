@@ -110,6 +110,11 @@ def _set_options(spec: mujoco.MjSpec, cfg: Config) -> None:
     opt.timestep = cfg.sim.timestep_s
     opt.integrator = _INTEGRATORS[cfg.sim.integrator]
     opt.solver = _SOLVERS[cfg.sim.solver]
+    jacobian = cfg.sim.jacobian
+    if jacobian == "auto":
+        jacobian = "dense" if cfg.n_arms == 1 else "sparse"
+    opt.jacobian = (mujoco.mjtJacobian.mjJAC_DENSE if jacobian == "dense"
+                    else mujoco.mjtJacobian.mjJAC_SPARSE)
     opt.gravity = [0.0, 0.0, -cfg.gravity]
     spec.visual.global_.offwidth = 1280
     spec.visual.global_.offheight = 720
@@ -177,13 +182,14 @@ def _add_arm(spec: mujoco.MjSpec, parent: mujoco.MjsBody, m: int, pos, rot: np.n
             name=nm.segment(m, j), pos=[0.0, 0.0, float(h)], mass=mass, ipos=[0.0, 0.0, 0.0],
             inertia=[inertia_r, inertia_r, 0.5 * mass * r_t**2], explicitinertial=True,
         )
-        _add_piston(body, nm.strut(m, j), [0, 0, 1], h, sp.strut_rest[k],
-                    sp.strut_stiffness[k], sp.strut_damping[k], sp.strut_mass[k],
-                    mus.strut_range)
+        strut, bend = _platform_passive(sp, k, j, cfg.sim.tendon_model == "fixed")
+        _add_piston(body, nm.strut(m, j), [0, 0, 1], h, *strut, mus.strut_range)
         for name, axis in ((nm.bend_u(m, j), [1, 0, 0]), (nm.bend_v(m, j), [0, 1, 0])):
             body.add_joint(name=name, type=mujoco.mjtJoint.mjJNT_HINGE, axis=axis,
                            limited=mujoco.mjtLimited.mjLIMITED_TRUE,
-                           range=[-mus.bend_limit_rad, mus.bend_limit_rad])
+                           range=[-mus.bend_limit_rad, mus.bend_limit_rad],
+                           stiffness=[bend[0], 0, 0], damping=[bend[1], 0, 0],
+                           armature=bend[2])
         ring = body.add_body(
             name=nm.ring(m, j), mass=RING_MASS_FRACTION * mass, ipos=[0, 0, 0],
             inertia=[max(RING_MASS_FRACTION * inertia_r, 1e-12)] * 3, explicitinertial=True,
@@ -215,6 +221,37 @@ def _add_arm(spec: mujoco.MjSpec, parent: mujoco.MjsBody, m: int, pos, rot: np.n
         weld.data = data.tolist()
 
 
+def _platform_passive(sp: SegmentParams, k: int, j: int, fold: bool):
+    """Passive values of the strut, (rest, K, C, M), and of each bend hinge, (K, C, M).
+
+    With fixed tendons (Eq. 4 linearised, moment arms R cos(th), R sin(th) at th = 0, 90,
+    180, 270 deg) the four longitudinal muscles' springs, dampers and piston masses sum
+    exactly to diagonal joint terms: 4 K_l on the strut (rest lengths combined) and
+    2 K_l R^2 on each bend hinge (rest 0), the cross terms cancelling; likewise for C_l and
+    M_l. They are put there (the tendons keep only the muscle forces): the same equations,
+    but damping on joints alone is what MuJoCo's integrators treat implicitly at least cost.
+    Spatial tendons are not linear in the joints and keep their own passive terms.
+    """
+    rest, ks, cs, ms = (float(sp.strut_rest[k]), float(sp.strut_stiffness[k]),
+                        float(sp.strut_damping[k]), float(sp.strut_mass[k]))
+    if not fold:
+        return (rest, ks, cs, ms), (0.0, 0.0, 0.0)
+    kl, cl, ml = (float(sp.long_stiffness[k]), float(sp.long_damping[k]),
+                  float(sp.long_mass[k]))
+    k_total = ks + 4.0 * kl
+    if k_total > 0.0:
+        rest = (ks * rest + 4.0 * kl * _fixed_rest_length(sp, k, j)) / k_total
+    r2 = 2.0 * float(sp.radii[j]) ** 2
+    return (rest, k_total, cs + 4.0 * cl, ms + 4.0 * ml), (r2 * kl, r2 * cl, r2 * ml)
+
+
+def _fixed_rest_length(sp: SegmentParams, k: int, j: int) -> float:
+    """Rest length of a fixed (linearised) longitudinal tendon: the straight pose has L = h0
+    there, so L_o shifts by the taper term sqrt(h0^2 + (R_t - R_b)^2) - h0."""
+    taper = math.hypot(sp.h0[k], sp.radii[j] - sp.radii[k]) - sp.h0[k]
+    return float(sp.long_rest[k] - taper)
+
+
 def _add_piston(body, name, axis, nominal, rest, stiffness, damping, mass, limits) -> None:
     """A piston of Eqs. 11/15 as a slide joint: qpos is its length (ref = nominal), spring
     K_s to the rest length, damping C_v, piston mass M as armature, range as fractions."""
@@ -233,21 +270,18 @@ def _add_muscles(spec, m, j, k, sp: SegmentParams, cfg: Config, classes) -> None
     angles = [0.5 * math.pi * q for q in range(4)]
     for i, th in zip(nm.LONGITUDINAL, angles):
         name = nm.longitudinal(m, j, i)
-        tendon = spec.add_tendon(
-            name=name, default=classes["muscle"],
-            stiffness=[float(sp.long_stiffness[k]), 0, 0],
-            damping=[float(sp.long_damping[k]), 0, 0], armature=float(sp.long_mass[k]),
-        )
+        tendon = spec.add_tendon(name=name, default=classes["muscle"])
         if cfg.sim.tendon_model == "spatial":
+            tendon.stiffness = [float(sp.long_stiffness[k]), 0, 0]
+            tendon.damping = [float(sp.long_damping[k]), 0, 0]
+            tendon.armature = float(sp.long_mass[k])
             tendon.springlength = [float(sp.long_rest[k])] * 2
             tendon.wrap_site(nm.ring_site(m, j - 1, i))
             tendon.wrap_site(nm.ring_site(m, j, i))
         else:
-            # Eq. 4 linearised about the straight pose: L_i ~ h - R cos(th) alpha + R sin(th) beta
+            # Eq. 4 linearised about the straight pose: L_i ~ h - R cos(th) alpha + R sin(th) beta;
+            # its spring, damper and mass are on the joints (_platform_passive)
             r = float(sp.radii[j])
-            # the straight pose has L = h0 here, so the rest length shifts by the taper term
-            taper = math.hypot(sp.h0[k], sp.radii[j] - sp.radii[k]) - sp.h0[k]
-            tendon.springlength = [float(sp.long_rest[k] - taper)] * 2
             tendon.wrap_joint(nm.strut(m, j), 1.0)
             tendon.wrap_joint(nm.bend_v(m, j), -r * math.cos(th))
             tendon.wrap_joint(nm.bend_u(m, j), r * math.sin(th))

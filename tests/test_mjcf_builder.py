@@ -125,3 +125,62 @@ def test_collision_and_visual_geoms_in_separate_groups(small_cfg):
     floor = model.geom(nm.FLOOR)
     assert not (col.contype[0] & col.conaffinity[0])
     assert col.contype[0] & floor.conaffinity[0]
+
+
+def test_fixed_tendon_springs_dampers_and_masses_sit_on_the_joints():
+    """With fixed tendons the four longitudinal muscles' K_l, C_l, M_l are folded onto the
+    strut and bend joints; the result must equal the muscles' own spring-dampers (Eq. 7)
+    acting through their tendon moment arms, plus the strut's: checked at a random state,
+    to the 6 significant digits the written MJCF keeps (relative 1e-5)."""
+    cfg = load_config(overrides=["robot='arm'", "arm.n_segments=4", "gravity=0"])
+    model = build_model(cfg)
+    sp = segment_params(cfg)
+    data = mujoco.MjData(model)
+    rng = np.random.default_rng(3)
+    data.qpos[:] = model.qpos0 + rng.uniform(-0.05, 0.05, model.nq) * np.abs(model.qpos0).clip(0.01)
+    data.qvel[:] = rng.normal(0.0, 0.1, model.nv)
+    mujoco.mj_forward(model, data)
+    passive = data.qfrc_spring + data.qfrc_damper
+    expected = np.zeros(model.nv)
+    armature = np.zeros(model.nv)
+    for j in range(1, sp.n + 1):
+        k = j - 1
+        strut = model.jnt_dofadr[model.joint(nm.strut(1, j)).id]
+        h = data.qpos[model.jnt_qposadr[model.joint(nm.strut(1, j)).id]]
+        expected[strut] += (-sp.strut_stiffness[k] * (h - sp.strut_rest[k])
+                            - sp.strut_damping[k] * data.qvel[strut])
+        armature[strut] += sp.strut_mass[k]
+        taper = np.hypot(sp.h0[k], sp.radii[j] - sp.radii[k]) - sp.h0[k]
+        for i in nm.LONGITUDINAL:
+            t = model.tendon(nm.longitudinal(1, j, i)).id
+            assert model.tendon_stiffness[t] == 0.0 and model.tendon_damping[t] == 0.0
+            moment = _tendon_moment(model, data, t)
+            tension = (sp.long_stiffness[k] * (data.ten_length[t] - (sp.long_rest[k] - taper))
+                       + sp.long_damping[k] * data.ten_velocity[t])
+            expected -= moment * tension
+            armature += sp.long_mass[k] * moment**2
+    dofs = [model.jnt_dofadr[model.joint(f(1, j)).id] for j in range(1, sp.n + 1)
+            for f in (nm.strut, nm.bend_u, nm.bend_v)]
+    np.testing.assert_allclose(passive[dofs], expected[dofs], rtol=1e-5,
+                               atol=1e-9 * np.abs(expected).max())
+    np.testing.assert_allclose(model.dof_armature[dofs], armature[dofs], rtol=1e-5)
+
+
+def _tendon_moment(model, data, t):
+    """Row t of the tendon Jacobian (moment arms), dense."""
+    moment = np.zeros(model.nv)
+    adr, nnz = model.ten_J_rowadr[t], model.ten_J_rownnz[t]
+    moment[model.ten_J_colind[adr:adr + nnz]] = data.ten_J[adr:adr + nnz]
+    return moment
+
+
+@pytest.mark.parametrize("overrides, dense", [
+    (["robot='arm'", "arm.n_segments=3"], True),
+    (["arms.count=2", "arm.n_segments=3"], False),
+    (["robot='arm'", "arm.n_segments=3", "sim.jacobian='sparse'"], False),
+    (["arms.count=2", "arm.n_segments=3", "sim.jacobian='dense'"], True),
+])
+def test_constraint_jacobian_dense_for_one_arm_sparse_for_several(overrides, dense):
+    model = build_model(load_config(overrides=overrides))
+    want = mujoco.mjtJacobian.mjJAC_DENSE if dense else mujoco.mjtJacobian.mjJAC_SPARSE
+    assert model.opt.jacobian == want

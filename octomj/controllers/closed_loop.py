@@ -84,16 +84,19 @@ class ReachTo:
         pos, rot = _base_pose(self.model, obs, self.arm)
         local = rot.T @ (np.asarray(self.target_m) - pos)
         tilt = math.atan2(math.hypot(local[0], local[1]), local[2])
-        # static bend of segment j at activation a: a F_max / (2 k_t r), with r the radius of
-        # its platform ring (where the muscles attach); summed over the aim region
+        # static bend of segment j at activation a: a F_max r / K_bend, with r the radius of
+        # its platform ring (where the muscles attach) and K_bend = 2 k_t r^2 from the four
+        # muscles (on the hinge itself with fixed tendons, on the tendons with spatial ones);
+        # summed over the aim region
         m = self.model
         per_level = 0.0
         for j in range(1, self.aim_segments + 1):
             name = nm.longitudinal(self.arm, j, 1)
             f_max = -m.actuator_gainprm[m.actuator(name).id, 0]
-            k_t = float(m.tendon_stiffness[m.tendon(name).id])
             r = m.qpos0[m.jnt_qposadr[m.joint(nm.radius(self.arm, j)).id]]
-            per_level += f_max / (2.0 * k_t * r)
+            k_bend = (float(m.jnt_stiffness[m.joint(nm.bend_u(self.arm, j)).id])
+                      + 2.0 * r * r * float(m.tendon_stiffness[m.tendon(name).id]))
+            per_level += f_max * r / k_bend
         level = min(1.0, tilt / max(per_level, 1e-9))
         az = math.atan2(local[1], local[0])
         return level * np.array([math.cos(az), math.sin(az)])

@@ -1,7 +1,7 @@
 <mujoco model="octomj">
   <compiler angle="radian"/>
 
-  <option timestep="0.001" integrator="implicitfast"/>
+  <option timestep="0.001" integrator="implicitfast" jacobian="sparse"/>
 
   <size nkey="1"/>
 
@@ -79,9 +79,9 @@
         <site name="arm1_base_ring4" class="ring" pos="0 -0.012 0"/>
         <body name="arm1_seg01" pos="0 0 0.0833333">
           <inertial pos="0 0 0" mass="0.0215416" diaginertia="1.28707e-05 1.28707e-05 8.09005e-07"/>
-          <joint name="arm1_seg01_strut" type="slide" stiffness="60.905" range="0.025 0.208333" ref="0.0833333" springref="0.0833333" armature="0.00147187" damping="1.2181" limited="true"/>
-          <joint name="arm1_seg01_bend_u" range="-1.2 1.2" axis="1 0 0" limited="true"/>
-          <joint name="arm1_seg01_bend_v" range="-1.2 1.2" axis="0 1 0" limited="true"/>
+          <joint name="arm1_seg01_strut" type="slide" stiffness="121.81" range="0.025 0.208333" ref="0.0833333" springref="0.0833333" armature="0.00735936" damping="2.4362" limited="true"/>
+          <joint name="arm1_seg01_bend_u" stiffness="0.00228732" range="-1.2 1.2" armature="2.21108e-07" damping="4.57464e-05" axis="1 0 0" limited="true"/>
+          <joint name="arm1_seg01_bend_v" stiffness="0.00228732" range="-1.2 1.2" armature="2.21108e-07" damping="4.57464e-05" axis="0 1 0" limited="true"/>
           <geom name="arm1_seg01_visual" class="visual" type="mesh" mesh="frustum01"/>
           <geom name="arm1_seg01_collision" class="collision" size="0.0103333 0.0416667" pos="0 0 -0.0416667" quat="0 1 0 0" type="capsule"/>
           <site name="arm1_seg01_ring1" class="ring" pos="0.00866667 0 0"/>
@@ -95,9 +95,9 @@
           </body>
           <body name="arm1_seg02" pos="0 0 0.0833333">
             <inertial pos="0 0 0" mass="0.00878669" diaginertia="5.14737e-06 5.14737e-06 1.24966e-07"/>
-            <joint name="arm1_seg02_strut" type="slide" stiffness="28.2324" range="0.025 0.208333" ref="0.0833333" springref="0.0833333" armature="0.000682284" damping="0.564649" limited="true"/>
-            <joint name="arm1_seg02_bend_u" range="-1.2 1.2" axis="1 0 0" limited="true"/>
-            <joint name="arm1_seg02_bend_v" range="-1.2 1.2" axis="0 1 0" limited="true"/>
+            <joint name="arm1_seg02_strut" type="slide" stiffness="56.4649" range="0.025 0.208333" ref="0.0833333" springref="0.0833333" armature="0.00341142" damping="1.1293" limited="true"/>
+            <joint name="arm1_seg02_bend_u" stiffness="0.000401528" range="-1.2 1.2" armature="3.88144e-08" damping="8.03056e-06" axis="1 0 0" limited="true"/>
+            <joint name="arm1_seg02_bend_v" stiffness="0.000401528" range="-1.2 1.2" armature="3.88144e-08" damping="8.03056e-06" axis="0 1 0" limited="true"/>
             <geom name="arm1_seg02_visual" class="visual" type="mesh" mesh="frustum02"/>
             <geom name="arm1_seg02_collision" class="collision" size="0.007 0.0416667" pos="0 0 -0.0416667" quat="0 1 0 0" type="capsule"/>
             <site name="arm1_seg02_ring1" class="ring" pos="0.00533333 0 0"/>
@@ -111,9 +111,9 @@
             </body>
             <body name="arm1_seg03" pos="0 0 0.0833333">
               <inertial pos="0 0 0" mass="0.00196384" diaginertia="2.86085e-07 2.86085e-07 3.92769e-09"/>
-              <joint name="arm1_seg03_strut" type="slide" stiffness="8.12625" range="0.025 0.208333" ref="0.0833333" springref="0.0833333" armature="0.000196384" damping="0.162525" limited="true"/>
-              <joint name="arm1_seg03_bend_u" range="-1.2 1.2" axis="1 0 0" limited="true"/>
-              <joint name="arm1_seg03_bend_v" range="-1.2 1.2" axis="0 1 0" limited="true"/>
+              <joint name="arm1_seg03_strut" type="slide" stiffness="16.2525" range="0.025 0.208333" ref="0.0833333" springref="0.0833333" armature="0.000981922" damping="0.32505" limited="true"/>
+              <joint name="arm1_seg03_bend_u" stiffness="1.62525e-05" range="-1.2 1.2" armature="1.57108e-09" damping="3.2505e-07" axis="1 0 0" limited="true"/>
+              <joint name="arm1_seg03_bend_v" stiffness="1.62525e-05" range="-1.2 1.2" armature="1.57108e-09" damping="3.2505e-07" axis="0 1 0" limited="true"/>
               <geom name="arm1_seg03_visual" class="visual" type="mesh" mesh="frustum03"/>
               <geom name="arm1_seg03_collision" class="collision" size="0.00366667 0.0416667" pos="0 0 -0.0416667" quat="0 1 0 0" type="capsule"/>
               <site name="arm1_seg03_ring1" class="ring" pos="0.002 0 0"/>
@@ -137,9 +137,9 @@
         <site name="arm2_base_ring4" class="ring" pos="0 -0.012 0"/>
         <body name="arm2_seg01" pos="0 0 0.0833333">
           <inertial pos="0 0 0" mass="0.0215416" diaginertia="1.28707e-05 1.28707e-05 8.09005e-07"/>
-          <joint name="arm2_seg01_strut" type="slide" stiffness="60.905" range="0.025 0.208333" ref="0.0833333" springref="0.0833333" armature="0.00147187" damping="1.2181" limited="true"/>
-          <joint name="arm2_seg01_bend_u" range="-1.2 1.2" axis="1 0 0" limited="true"/>
-          <joint name="arm2_seg01_bend_v" range="-1.2 1.2" axis="0 1 0" limited="true"/>
+          <joint name="arm2_seg01_strut" type="slide" stiffness="121.81" range="0.025 0.208333" ref="0.0833333" springref="0.0833333" armature="0.00735936" damping="2.4362" limited="true"/>
+          <joint name="arm2_seg01_bend_u" stiffness="0.00228732" range="-1.2 1.2" armature="2.21108e-07" damping="4.57464e-05" axis="1 0 0" limited="true"/>
+          <joint name="arm2_seg01_bend_v" stiffness="0.00228732" range="-1.2 1.2" armature="2.21108e-07" damping="4.57464e-05" axis="0 1 0" limited="true"/>
           <geom name="arm2_seg01_visual" class="visual" type="mesh" mesh="frustum01"/>
           <geom name="arm2_seg01_collision" class="collision" size="0.0103333 0.0416667" pos="0 0 -0.0416667" quat="0 1 0 0" type="capsule"/>
           <site name="arm2_seg01_ring1" class="ring" pos="0.00866667 0 0"/>
@@ -153,9 +153,9 @@
           </body>
           <body name="arm2_seg02" pos="0 0 0.0833333">
             <inertial pos="0 0 0" mass="0.00878669" diaginertia="5.14737e-06 5.14737e-06 1.24966e-07"/>
-            <joint name="arm2_seg02_strut" type="slide" stiffness="28.2324" range="0.025 0.208333" ref="0.0833333" springref="0.0833333" armature="0.000682284" damping="0.564649" limited="true"/>
-            <joint name="arm2_seg02_bend_u" range="-1.2 1.2" axis="1 0 0" limited="true"/>
-            <joint name="arm2_seg02_bend_v" range="-1.2 1.2" axis="0 1 0" limited="true"/>
+            <joint name="arm2_seg02_strut" type="slide" stiffness="56.4649" range="0.025 0.208333" ref="0.0833333" springref="0.0833333" armature="0.00341142" damping="1.1293" limited="true"/>
+            <joint name="arm2_seg02_bend_u" stiffness="0.000401528" range="-1.2 1.2" armature="3.88144e-08" damping="8.03056e-06" axis="1 0 0" limited="true"/>
+            <joint name="arm2_seg02_bend_v" stiffness="0.000401528" range="-1.2 1.2" armature="3.88144e-08" damping="8.03056e-06" axis="0 1 0" limited="true"/>
             <geom name="arm2_seg02_visual" class="visual" type="mesh" mesh="frustum02"/>
             <geom name="arm2_seg02_collision" class="collision" size="0.007 0.0416667" pos="0 0 -0.0416667" quat="0 1 0 0" type="capsule"/>
             <site name="arm2_seg02_ring1" class="ring" pos="0.00533333 0 0"/>
@@ -169,9 +169,9 @@
             </body>
             <body name="arm2_seg03" pos="0 0 0.0833333">
               <inertial pos="0 0 0" mass="0.00196384" diaginertia="2.86085e-07 2.86085e-07 3.92769e-09"/>
-              <joint name="arm2_seg03_strut" type="slide" stiffness="8.12625" range="0.025 0.208333" ref="0.0833333" springref="0.0833333" armature="0.000196384" damping="0.162525" limited="true"/>
-              <joint name="arm2_seg03_bend_u" range="-1.2 1.2" axis="1 0 0" limited="true"/>
-              <joint name="arm2_seg03_bend_v" range="-1.2 1.2" axis="0 1 0" limited="true"/>
+              <joint name="arm2_seg03_strut" type="slide" stiffness="16.2525" range="0.025 0.208333" ref="0.0833333" springref="0.0833333" armature="0.000981922" damping="0.32505" limited="true"/>
+              <joint name="arm2_seg03_bend_u" stiffness="1.62525e-05" range="-1.2 1.2" armature="1.57108e-09" damping="3.2505e-07" axis="1 0 0" limited="true"/>
+              <joint name="arm2_seg03_bend_v" stiffness="1.62525e-05" range="-1.2 1.2" armature="1.57108e-09" damping="3.2505e-07" axis="0 1 0" limited="true"/>
               <geom name="arm2_seg03_visual" class="visual" type="mesh" mesh="frustum03"/>
               <geom name="arm2_seg03_collision" class="collision" size="0.00366667 0.0416667" pos="0 0 -0.0416667" quat="0 1 0 0" type="capsule"/>
               <site name="arm2_seg03_ring1" class="ring" pos="0.002 0 0"/>
@@ -191,22 +191,22 @@
   </worldbody>
 
   <tendon>
-    <fixed name="arm1_seg01_long1" class="muscle" stiffness="15.2263" damping="0.304525" armature="0.00147187" springlength="0.0833333">
+    <fixed name="arm1_seg01_long1" class="muscle" springlength="0.0833333">
       <joint joint="arm1_seg01_strut" coef="1"/>
       <joint joint="arm1_seg01_bend_v" coef="-0.00866667"/>
       <joint joint="arm1_seg01_bend_u" coef="0"/>
     </fixed>
-    <fixed name="arm1_seg01_long2" class="muscle" stiffness="15.2263" damping="0.304525" armature="0.00147187" springlength="0.0833333">
+    <fixed name="arm1_seg01_long2" class="muscle" springlength="0.0833333">
       <joint joint="arm1_seg01_strut" coef="1"/>
       <joint joint="arm1_seg01_bend_v" coef="-5.3068e-19"/>
       <joint joint="arm1_seg01_bend_u" coef="0.00866667"/>
     </fixed>
-    <fixed name="arm1_seg01_long3" class="muscle" stiffness="15.2263" damping="0.304525" armature="0.00147187" springlength="0.0833333">
+    <fixed name="arm1_seg01_long3" class="muscle" springlength="0.0833333">
       <joint joint="arm1_seg01_strut" coef="1"/>
       <joint joint="arm1_seg01_bend_v" coef="0.00866667"/>
       <joint joint="arm1_seg01_bend_u" coef="1.06136e-18"/>
     </fixed>
-    <fixed name="arm1_seg01_long4" class="muscle" stiffness="15.2263" damping="0.304525" armature="0.00147187" springlength="0.0833333">
+    <fixed name="arm1_seg01_long4" class="muscle" springlength="0.0833333">
       <joint joint="arm1_seg01_strut" coef="1"/>
       <joint joint="arm1_seg01_bend_v" coef="1.59204e-18"/>
       <joint joint="arm1_seg01_bend_u" coef="-0.00866667"/>
@@ -214,22 +214,22 @@
     <fixed name="arm1_seg01_radial" class="muscle" springlength="0.00866667">
       <joint joint="arm1_seg01_radius" coef="1"/>
     </fixed>
-    <fixed name="arm1_seg02_long1" class="muscle" stiffness="7.05811" damping="0.141162" armature="0.000682284" springlength="0.0833333">
+    <fixed name="arm1_seg02_long1" class="muscle" springlength="0.0833333">
       <joint joint="arm1_seg02_strut" coef="1"/>
       <joint joint="arm1_seg02_bend_v" coef="-0.00533333"/>
       <joint joint="arm1_seg02_bend_u" coef="0"/>
     </fixed>
-    <fixed name="arm1_seg02_long2" class="muscle" stiffness="7.05811" damping="0.141162" armature="0.000682284" springlength="0.0833333">
+    <fixed name="arm1_seg02_long2" class="muscle" springlength="0.0833333">
       <joint joint="arm1_seg02_strut" coef="1"/>
       <joint joint="arm1_seg02_bend_v" coef="-3.26572e-19"/>
       <joint joint="arm1_seg02_bend_u" coef="0.00533333"/>
     </fixed>
-    <fixed name="arm1_seg02_long3" class="muscle" stiffness="7.05811" damping="0.141162" armature="0.000682284" springlength="0.0833333">
+    <fixed name="arm1_seg02_long3" class="muscle" springlength="0.0833333">
       <joint joint="arm1_seg02_strut" coef="1"/>
       <joint joint="arm1_seg02_bend_v" coef="0.00533333"/>
       <joint joint="arm1_seg02_bend_u" coef="6.53145e-19"/>
     </fixed>
-    <fixed name="arm1_seg02_long4" class="muscle" stiffness="7.05811" damping="0.141162" armature="0.000682284" springlength="0.0833333">
+    <fixed name="arm1_seg02_long4" class="muscle" springlength="0.0833333">
       <joint joint="arm1_seg02_strut" coef="1"/>
       <joint joint="arm1_seg02_bend_v" coef="9.79717e-19"/>
       <joint joint="arm1_seg02_bend_u" coef="-0.00533333"/>
@@ -237,22 +237,22 @@
     <fixed name="arm1_seg02_radial" class="muscle" springlength="0.00533333">
       <joint joint="arm1_seg02_radius" coef="1"/>
     </fixed>
-    <fixed name="arm1_seg03_long1" class="muscle" stiffness="2.03156" damping="0.0406313" armature="0.000196384" springlength="0.0833333">
+    <fixed name="arm1_seg03_long1" class="muscle" springlength="0.0833333">
       <joint joint="arm1_seg03_strut" coef="1"/>
       <joint joint="arm1_seg03_bend_v" coef="-0.002"/>
       <joint joint="arm1_seg03_bend_u" coef="0"/>
     </fixed>
-    <fixed name="arm1_seg03_long2" class="muscle" stiffness="2.03156" damping="0.0406313" armature="0.000196384" springlength="0.0833333">
+    <fixed name="arm1_seg03_long2" class="muscle" springlength="0.0833333">
       <joint joint="arm1_seg03_strut" coef="1"/>
       <joint joint="arm1_seg03_bend_v" coef="-1.22465e-19"/>
       <joint joint="arm1_seg03_bend_u" coef="0.002"/>
     </fixed>
-    <fixed name="arm1_seg03_long3" class="muscle" stiffness="2.03156" damping="0.0406313" armature="0.000196384" springlength="0.0833333">
+    <fixed name="arm1_seg03_long3" class="muscle" springlength="0.0833333">
       <joint joint="arm1_seg03_strut" coef="1"/>
       <joint joint="arm1_seg03_bend_v" coef="0.002"/>
       <joint joint="arm1_seg03_bend_u" coef="2.44929e-19"/>
     </fixed>
-    <fixed name="arm1_seg03_long4" class="muscle" stiffness="2.03156" damping="0.0406313" armature="0.000196384" springlength="0.0833333">
+    <fixed name="arm1_seg03_long4" class="muscle" springlength="0.0833333">
       <joint joint="arm1_seg03_strut" coef="1"/>
       <joint joint="arm1_seg03_bend_v" coef="3.67394e-19"/>
       <joint joint="arm1_seg03_bend_u" coef="-0.002"/>
@@ -260,22 +260,22 @@
     <fixed name="arm1_seg03_radial" class="muscle" springlength="0.002">
       <joint joint="arm1_seg03_radius" coef="1"/>
     </fixed>
-    <fixed name="arm2_seg01_long1" class="muscle" stiffness="15.2263" damping="0.304525" armature="0.00147187" springlength="0.0833333">
+    <fixed name="arm2_seg01_long1" class="muscle" springlength="0.0833333">
       <joint joint="arm2_seg01_strut" coef="1"/>
       <joint joint="arm2_seg01_bend_v" coef="-0.00866667"/>
       <joint joint="arm2_seg01_bend_u" coef="0"/>
     </fixed>
-    <fixed name="arm2_seg01_long2" class="muscle" stiffness="15.2263" damping="0.304525" armature="0.00147187" springlength="0.0833333">
+    <fixed name="arm2_seg01_long2" class="muscle" springlength="0.0833333">
       <joint joint="arm2_seg01_strut" coef="1"/>
       <joint joint="arm2_seg01_bend_v" coef="-5.3068e-19"/>
       <joint joint="arm2_seg01_bend_u" coef="0.00866667"/>
     </fixed>
-    <fixed name="arm2_seg01_long3" class="muscle" stiffness="15.2263" damping="0.304525" armature="0.00147187" springlength="0.0833333">
+    <fixed name="arm2_seg01_long3" class="muscle" springlength="0.0833333">
       <joint joint="arm2_seg01_strut" coef="1"/>
       <joint joint="arm2_seg01_bend_v" coef="0.00866667"/>
       <joint joint="arm2_seg01_bend_u" coef="1.06136e-18"/>
     </fixed>
-    <fixed name="arm2_seg01_long4" class="muscle" stiffness="15.2263" damping="0.304525" armature="0.00147187" springlength="0.0833333">
+    <fixed name="arm2_seg01_long4" class="muscle" springlength="0.0833333">
       <joint joint="arm2_seg01_strut" coef="1"/>
       <joint joint="arm2_seg01_bend_v" coef="1.59204e-18"/>
       <joint joint="arm2_seg01_bend_u" coef="-0.00866667"/>
@@ -283,22 +283,22 @@
     <fixed name="arm2_seg01_radial" class="muscle" springlength="0.00866667">
       <joint joint="arm2_seg01_radius" coef="1"/>
     </fixed>
-    <fixed name="arm2_seg02_long1" class="muscle" stiffness="7.05811" damping="0.141162" armature="0.000682284" springlength="0.0833333">
+    <fixed name="arm2_seg02_long1" class="muscle" springlength="0.0833333">
       <joint joint="arm2_seg02_strut" coef="1"/>
       <joint joint="arm2_seg02_bend_v" coef="-0.00533333"/>
       <joint joint="arm2_seg02_bend_u" coef="0"/>
     </fixed>
-    <fixed name="arm2_seg02_long2" class="muscle" stiffness="7.05811" damping="0.141162" armature="0.000682284" springlength="0.0833333">
+    <fixed name="arm2_seg02_long2" class="muscle" springlength="0.0833333">
       <joint joint="arm2_seg02_strut" coef="1"/>
       <joint joint="arm2_seg02_bend_v" coef="-3.26572e-19"/>
       <joint joint="arm2_seg02_bend_u" coef="0.00533333"/>
     </fixed>
-    <fixed name="arm2_seg02_long3" class="muscle" stiffness="7.05811" damping="0.141162" armature="0.000682284" springlength="0.0833333">
+    <fixed name="arm2_seg02_long3" class="muscle" springlength="0.0833333">
       <joint joint="arm2_seg02_strut" coef="1"/>
       <joint joint="arm2_seg02_bend_v" coef="0.00533333"/>
       <joint joint="arm2_seg02_bend_u" coef="6.53145e-19"/>
     </fixed>
-    <fixed name="arm2_seg02_long4" class="muscle" stiffness="7.05811" damping="0.141162" armature="0.000682284" springlength="0.0833333">
+    <fixed name="arm2_seg02_long4" class="muscle" springlength="0.0833333">
       <joint joint="arm2_seg02_strut" coef="1"/>
       <joint joint="arm2_seg02_bend_v" coef="9.79717e-19"/>
       <joint joint="arm2_seg02_bend_u" coef="-0.00533333"/>
@@ -306,22 +306,22 @@
     <fixed name="arm2_seg02_radial" class="muscle" springlength="0.00533333">
       <joint joint="arm2_seg02_radius" coef="1"/>
     </fixed>
-    <fixed name="arm2_seg03_long1" class="muscle" stiffness="2.03156" damping="0.0406313" armature="0.000196384" springlength="0.0833333">
+    <fixed name="arm2_seg03_long1" class="muscle" springlength="0.0833333">
       <joint joint="arm2_seg03_strut" coef="1"/>
       <joint joint="arm2_seg03_bend_v" coef="-0.002"/>
       <joint joint="arm2_seg03_bend_u" coef="0"/>
     </fixed>
-    <fixed name="arm2_seg03_long2" class="muscle" stiffness="2.03156" damping="0.0406313" armature="0.000196384" springlength="0.0833333">
+    <fixed name="arm2_seg03_long2" class="muscle" springlength="0.0833333">
       <joint joint="arm2_seg03_strut" coef="1"/>
       <joint joint="arm2_seg03_bend_v" coef="-1.22465e-19"/>
       <joint joint="arm2_seg03_bend_u" coef="0.002"/>
     </fixed>
-    <fixed name="arm2_seg03_long3" class="muscle" stiffness="2.03156" damping="0.0406313" armature="0.000196384" springlength="0.0833333">
+    <fixed name="arm2_seg03_long3" class="muscle" springlength="0.0833333">
       <joint joint="arm2_seg03_strut" coef="1"/>
       <joint joint="arm2_seg03_bend_v" coef="0.002"/>
       <joint joint="arm2_seg03_bend_u" coef="2.44929e-19"/>
     </fixed>
-    <fixed name="arm2_seg03_long4" class="muscle" stiffness="2.03156" damping="0.0406313" armature="0.000196384" springlength="0.0833333">
+    <fixed name="arm2_seg03_long4" class="muscle" springlength="0.0833333">
       <joint joint="arm2_seg03_strut" coef="1"/>
       <joint joint="arm2_seg03_bend_v" coef="3.67394e-19"/>
       <joint joint="arm2_seg03_bend_u" coef="-0.002"/>

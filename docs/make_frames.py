@@ -13,7 +13,7 @@ import octomj  # noqa: F401
 from octomj.render import Renderer, save_png
 from octomj.scenarios import available, load_scenario
 
-AT = {"reach": 0.5, "fetch": 0.9, "elongate": 1.0, "shorten": 1.0, "pick_throw": 0.5,
+AT = {"reach": 0.5, "fetch": 0.9, "elongate": 1.0, "shorten": 1.0, "pick_throw": 0.44,
       "crawl": 0.45, "swim": 0.5}
 OUT = Path(__file__).parent / "frames"
 

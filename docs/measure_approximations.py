@@ -250,20 +250,21 @@ def section_hydro():
           "(rad/s)²:\n")
     table(["segment", "omitted torque (nN·m per (rad/s)²)"], rows)
 
-    # objects: no drag. What a 0.05 kg, 22 mm sphere would feel at 1 m/s
-    o = load_config(overrides=[]).objects
+    # objects: quadratic drag at the centre of mass (hydrodynamics plugin), no added mass
     from octomj.config import ObjectConfig
+    from octomj.mjcf_builder import object_drag_area
     ob = ObjectConfig()
     r = ob.size_m[0]
     vol = 4 / 3 * math.pi * r**3
-    drag = 0.5 * rho * 0.47 * math.pi * r * r * 1.0
+    drag = 0.5 * rho * object_drag_area(ob.shape, ob.size_m) * 1.0
     net_w = (ob.mass_kg - rho * vol) * 9.81
     print(f"Default object (sphere r = {1000 * r:.0f} mm, {ob.mass_kg} kg, V = {vol * 1e6:.1f} cm³): "
-          f"drag it would feel at 1 m/s with C_d = 0.47: {drag:.3f} N; its weight in water "
-          f"{net_w:.4f} N; deceleration {drag / (ob.mass_kg + 0.5 * rho * vol):.1f} m/s² "
-          f"(mass + added mass {ob.mass_kg + 0.5 * rho * vol:.3f} kg, added mass not modelled "
-          "either).\n")
-    del o
+          f"drag at 1 m/s with C_d = 0.47 on pi r²: {drag:.3f} N (modelled); its weight in "
+          f"water {net_w:.4f} N; terminal sinking speed "
+          f"{math.sqrt(2 * net_w / (rho * object_drag_area(ob.shape, ob.size_m))):.3f} m/s. "
+          f"Its added mass, {0.5 * rho * vol:.3f} kg (half the displaced water), is not "
+          f"modelled: a thrown object decelerates {1 + 0.5 * rho * vol / ob.mass_kg:.2f}x "
+          "faster here than it would.\n")
 
 
 # ----------------------------------------------------------------------------- (6) suckers

@@ -221,6 +221,10 @@ class ObjectConfig:
     # 0.05 kg, an estimate of an octopus' food item (paper §8.1.3)
     mass_kg: float = _f(0.05, gt=0.0, le=1e4)
     pos_m: tuple[float, ...] = _f((0.2, 0.0, 0.2), length=3, ge=-100.0, le=100.0)
+    # drag coefficient on the orientation-averaged projected area (surface area / 4, Cauchy);
+    # None: per shape, sphere 0.47, box 1.05, cylinder 0.9 (bluff bodies at Re 1e4-1e5,
+    # Hoerner, Fluid-Dynamic Drag, 1965); 0 turns the object's drag off
+    drag_coefficient: float | None = _f(None, ge=0.0, le=100.0)
     # K_o, C_o of Eq. 25
     stiffness_n_per_m: float = _f(2000.0, gt=0.0, le=1e9)
     damping_n_s_per_m: float = _f(30.0, gt=0.0, le=1e9)

@@ -407,7 +407,9 @@ def add_robot(spec: mujoco.MjSpec, cfg: Config, buoyant: dict[str, float] | None
         for m in range(1, cfg.n_arms + 1):
             _add_volume_constraints(spec, m, sp, cfg)
     spec.add_key(name=nm.HOME_KEY)
-    plugins.attach(spec, cfg, extra)
+    drag = {o.name: object_drag_area(o.shape, o.size_m, o.drag_coefficient)
+            for o in cfg.objects}
+    plugins.attach(spec, cfg, extra, {k: v for k, v in drag.items() if v > 0.0})
 
 
 _SHAPES = {"sphere": mujoco.mjtGeom.mjGEOM_SPHERE, "box": mujoco.mjtGeom.mjGEOM_BOX,
@@ -422,8 +424,27 @@ def object_volume(shape: str, size) -> float:
     return 2.0 * math.pi * size[0] ** 2 * size[1]
 
 
+OBJECT_DRAG_COEFFICIENT = {"sphere": 0.47, "box": 1.05, "cylinder": 0.9}
+
+
+def object_drag_area(shape: str, size, drag_coefficient: float | None = None) -> float:
+    """C_d A (m^2) of a graspable object: A = its orientation-averaged projected area, a
+    quarter of its surface (Cauchy's formula for a convex body; pi r^2 for a sphere)."""
+    if shape == "sphere":
+        area = 4.0 * math.pi * size[0] ** 2
+    elif shape == "box":
+        a, b, c = size[:3]
+        area = 8.0 * (a * b + b * c + c * a)
+    else:
+        r, h = size[:2]
+        area = 2.0 * math.pi * r * r + 4.0 * math.pi * r * h
+    cd = OBJECT_DRAG_COEFFICIENT[shape] if drag_coefficient is None else drag_coefficient
+    return cd * area / 4.0
+
+
 def add_objects(spec: mujoco.MjSpec, cfg: Config) -> dict[str, float]:
-    """Graspable free bodies (paper §8.1.3); returns their volumes for buoyancy."""
+    """Graspable free bodies (paper §8.1.3); returns their volumes for buoyancy (their drag
+    areas come from :func:`object_drag_area`)."""
     volumes = {}
     for obj in cfg.objects:
         body = spec.worldbody.add_body(name=obj.name, pos=list(obj.pos_m))

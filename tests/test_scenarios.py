@@ -39,9 +39,16 @@ def test_elongate_and_shorten_change_length_at_constant_volume(tmp_path, name, s
 
 
 def test_pick_throw_attaches_then_throws(tmp_path):
-    m = _run(tmp_path, "pick_throw")
-    assert m["object_attached"] is True
-    assert m["throw_distance_m"] >= 0.15
+    water = _run(tmp_path, "pick_throw")
+    assert water["object_attached"] is True
+    # thrown, not dropped: it lands more than two of its radii (22 mm) from the release point
+    assert water["throw_distance_m"] >= 0.05
+    # the object's own water drag is what keeps the throw short: without it the same throw
+    # carries more than twice as far (measured 0.375 m against 0.087 m)
+    no_drag = "objects=[{name='food', pos_m=[0.19, 0.0, 0.022], drag_coefficient=0.0}]"
+    dry = _run(tmp_path / "no_drag", "pick_throw", "--set", no_drag)
+    assert dry["object_attached"] is True
+    assert dry["throw_distance_m"] > 2.0 * water["throw_distance_m"]
 
 
 def test_crawl_advances_half_a_body_length(tmp_path):

@@ -84,14 +84,22 @@ def _nums(xs) -> str:
     return " ".join(_num(x) for x in xs)
 
 
+def _check_names(names) -> None:
+    for name in names:
+        if not name or any(c.isspace() or c == "," for c in name):
+            raise ValueError(f"plugin body name {name!r} must be non-empty, no spaces")
+
+
 def plugin_configs(
-    cfg: "Config", extra_buoyant: dict[str, float] | None = None, *, has_body: bool = False
+    cfg: "Config", extra_buoyant: dict[str, float] | None = None,
+    extra_drag: dict[str, float] | None = None, *, has_body: bool = False
 ) -> dict[str, dict[str, str]]:
     """The plugin instances ``cfg`` asks for: ``{plugin name: {attribute: value text}}``.
 
     ``extra_buoyant`` maps body names to volumes (m^3) that feel buoyancy at their centre of
     mass. With ``has_body`` the central body ``body`` is added (a sphere of
-    ``cfg.body.radius_m``) unless ``extra_buoyant`` already names it.
+    ``cfg.body.radius_m``) unless ``extra_buoyant`` already names it. ``extra_drag`` maps
+    body names to C_d A (m^2): quadratic drag at their centre of mass.
     """
     out: dict[str, dict[str, str]] = {}
     rho = cfg.water.density_kg_m3
@@ -109,14 +117,16 @@ def plugin_configs(
             conf["table_theta_deg"] = _nums(hyd.table_theta_deg)
             conf["table_cd"] = _nums(hyd.table_cd)
             conf["table_cl"] = _nums(hyd.table_cl)
+        if extra_drag:
+            _check_names(extra_drag)
+            conf["bodies"] = " ".join(extra_drag)
+            conf["drag_areas"] = _nums(extra_drag.values())
         out[HYDRODYNAMICS] = conf
     if cfg.buoyancy.enabled:
         extra = dict(extra_buoyant or {})
         if has_body and "body" not in extra:
             extra["body"] = 4.0 / 3.0 * math.pi * cfg.body.radius_m**3
-        for name in extra:
-            if not name or any(c.isspace() or c == "," for c in name):
-                raise ValueError(f"buoyant body name {name!r} must be non-empty, no spaces")
+        _check_names(extra)
         conf = {"rho_water": _num(rho)}
         if extra:
             conf["bodies"] = " ".join(extra)
@@ -133,7 +143,8 @@ def plugin_configs(
 
 
 def attach(
-    spec: mujoco.MjSpec, cfg: "Config", extra_buoyant: dict[str, float] | None = None
+    spec: mujoco.MjSpec, cfg: "Config", extra_buoyant: dict[str, float] | None = None,
+    extra_drag: dict[str, float] | None = None,
 ) -> None:
     """Add the plugin instances ``cfg`` asks for to ``spec`` (call after all elements exist).
 
@@ -142,7 +153,8 @@ def attach(
     """
     load()
     has_body = any(b.name == "body" for b in spec.bodies)
-    for plugin_name, conf in plugin_configs(cfg, extra_buoyant, has_body=has_body).items():
+    for plugin_name, conf in plugin_configs(cfg, extra_buoyant, extra_drag,
+                                                  has_body=has_body).items():
         spec.activate_plugin(plugin_name)
         inst = spec.add_plugin(
             name=INSTANCE_NAMES[plugin_name], plugin_name=plugin_name, active=True

@@ -397,3 +397,37 @@ def test_missing_topology_is_a_clear_error():
     with pytest.raises(Exception, match="init failed|arm1_base_radius"):
         m = spec.compile()
         mujoco.MjData(m)
+
+
+@pytest.mark.parametrize("shape, size", [("sphere", (0.022,)), ("box", (0.02, 0.03, 0.01)),
+                                         ("cylinder", (0.015, 0.03))])
+def test_object_sinks_at_its_terminal_speed(shape, size):
+    """A graspable object falling through still water settles at the speed where quadratic
+    drag balances weight minus buoyancy, v_t = sqrt(2 (m - rho V) g / (rho C_d A)), within
+    0.1 % after 8 time constants (the approach is v_t tanh(t/tau) for a body that does not
+    turn; drag at the centre of mass exerts no torque, so it does not)."""
+    from octomj.config import ObjectConfig, load_config
+
+    obj = ObjectConfig(name="food", shape=shape, size_m=size, mass_kg=0.2, pos_m=(1.0, 0.0, 8.0))
+    cfg = replace(load_config(overrides=["robot='arm'", "arm.n_segments=3"]), objects=(obj,))
+    m = mjcf_builder.build_model(cfg)
+    d = mujoco.MjData(m)
+    rho, g = cfg.water.density_kg_m3, cfg.gravity
+    volume = mjcf_builder.object_volume(shape, size)
+    cda = mjcf_builder.object_drag_area(shape, size)
+    net = (obj.mass_kg - rho * volume) * g
+    v_t = math.sqrt(2.0 * net / (rho * cda))
+    tau = v_t / (net / obj.mass_kg)
+    mujoco.mj_step(m, d, int(8 * tau / m.opt.timestep))
+    vel = d.qvel[m.joint("food_free").dofadr[0]:][:3]
+    assert abs(-vel[2] - v_t) < 1e-3 * v_t, (vel, v_t)
+    assert np.hypot(vel[0], vel[1]) < 1e-6 * v_t
+
+
+def test_object_drag_area_is_a_quarter_of_the_surface():
+    """Cauchy: the mean projected area of a convex body is S/4 (pi r^2 for a sphere)."""
+    assert math.isclose(mjcf_builder.object_drag_area("sphere", (0.1,), 1.0), math.pi * 0.01)
+    assert math.isclose(mjcf_builder.object_drag_area("box", (0.1, 0.1, 0.1), 1.0), 0.06)
+    assert mjcf_builder.object_drag_area("box", (0.1, 0.2, 0.3)) == pytest.approx(
+        1.05 * 8 * (0.02 + 0.06 + 0.03) / 4)
+    assert mjcf_builder.object_drag_area("sphere", (0.1,), 0.0) == 0.0

@@ -36,34 +36,13 @@ static buoy_t* buoy_new(const mjModel* m, int instance) {
   int ok = 1;
   b->rho = octomj_attr_num(m, instance, "rho_water", 1000.0, &ok);
   int nv = octomj_attr_list(m, instance, "volumes", &b->extra_vol);
-  const char* names = mj_getPluginConfig(m, instance, "bodies");
-  int nb = 0;
-  if (names && *names) {
-    b->extra_body = malloc(sizeof(int) * (strlen(names) / 2 + 1));
-    const char* p = names;
-    char buf[256];
-    while (*p) {
-      while (*p == ' ' || *p == '\t' || *p == ',') p++;
-      if (!*p) break;
-      size_t k = 0;
-      while (p[k] && p[k] != ' ' && p[k] != '\t' && p[k] != ',') k++;
-      if (k >= sizeof(buf)) k = sizeof(buf) - 1;
-      memcpy(buf, p, k);
-      buf[k] = 0;
-      p += k;
-      int id = mj_name2id(m, mjOBJ_BODY, buf);
-      if (id < 0) {
-        mju_warning("octomj.buoyancy: body '%s' not found", buf);
-        ok = 0;
-      }
-      b->extra_body[nb++] = id;
-    }
-  }
-  if (nv != nb) {
+  int nb = octomj_attr_bodies(m, instance, "bodies", &b->extra_body, "octomj.buoyancy");
+  if (nb < 0) ok = 0;
+  else if (nv != nb) {
     mju_warning("octomj.buoyancy: %d bodies but %d volumes", nb, nv);
     ok = 0;
   }
-  b->nextra = nb;
+  b->nextra = nb > 0 ? nb : 0;
   if (!ok || octomj_topo_init(m, &b->topo, "octomj.buoyancy")) {
     buoy_free(b);
     return NULL;

@@ -200,6 +200,37 @@ int octomj_attr_list(const mjModel* m, int instance, const char* name, mjtNum** 
   return n;
 }
 
+int octomj_attr_bodies(const mjModel* m, int instance, const char* name, int** out,
+                       const char* plugin_name) {
+  *out = NULL;
+  const char* txt = mj_getPluginConfig(m, instance, name);
+  if (!txt || !*txt) return 0;
+  int* ids = malloc(sizeof(int) * (strlen(txt) / 2 + 1));
+  int n = 0, ok = 1;
+  const char* p = txt;
+  char buf[256];
+  for (;;) {
+    while (*p == ' ' || *p == '\t' || *p == ',') p++;
+    if (!*p) break;
+    size_t k = 0;
+    while (p[k] && p[k] != ' ' && p[k] != '\t' && p[k] != ',') k++;
+    size_t kk = k < sizeof(buf) ? k : sizeof(buf) - 1;
+    memcpy(buf, p, kk);
+    buf[kk] = 0;
+    p += k;
+    int id = mj_name2id(m, mjOBJ_BODY, buf);
+    if (id < 0) {
+      mju_warning("%s: body '%s' not found", plugin_name, buf);
+      ok = 0;
+    }
+    ids[n++] = id;
+  }
+  if (!ok) { free(ids); return -1; }
+  if (!n) { free(ids); return 0; }
+  *out = ids;
+  return n;
+}
+
 mjtNum octomj_actuator_force(const mjModel* m, const mjData* d, int a) {
   if (a < 0) return 0;
   mjtNum x;

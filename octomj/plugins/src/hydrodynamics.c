@@ -16,9 +16,12 @@
  * produces no drag torque in this model (only the centroid velocity enters).
  * Central body "body": F = -body_linear_damping (v_com - current) at its centre of mass,
  * T = -body_angular_damping omega.
+ * Named rigid bodies (graspable objects): for each name in `bodies` with the matching entry
+ * of `drag_areas` (C_d A, m^2), F = -1/2 rho C_d A |U| U at the centre of mass,
+ * U = v_com - current (quadratic drag of a bluff body; no lift, no drag torque).
  * Zero when |U| < 1e-12; lift is zero when |lhat| before normalisation is < 1e-12.
  * Attributes: rho_water, cd90, cf, current ("ux uy uz"), table_theta_deg, table_cd,
- * table_cl, body_linear_damping, body_angular_damping.
+ * table_cl, body_linear_damping, body_angular_damping, bodies, drag_areas.
  */
 #include <math.h>
 #include <stdlib.h>
@@ -31,16 +34,20 @@ typedef struct {
   mjtNum rho, cd90, cf, current[3], blin, bang;
   int ntab;
   mjtNum *tth, *tcd, *tcl;
+  int nextra;
+  int* extra_body;
+  mjtNum* extra_cda;
 } hydro_t;
 
 static const char* hydro_attr[] = {"rho_water", "cd90", "cf", "current", "table_theta_deg",
                                    "table_cd", "table_cl", "body_linear_damping",
-                                   "body_angular_damping"};
+                                   "body_angular_damping", "bodies", "drag_areas"};
 
 static void hydro_free(hydro_t* h) {
   if (!h) return;
   octomj_topo_free(&h->topo);
   free(h->tth); free(h->tcd); free(h->tcl);
+  free(h->extra_body); free(h->extra_cda);
   free(h);
 }
 
@@ -74,6 +81,14 @@ static hydro_t* hydro_new(const mjModel* m, int instance) {
     }
   }
   h->ntab = n1 > 0 ? n1 : 0;
+  int nb = octomj_attr_bodies(m, instance, "bodies", &h->extra_body, "octomj.hydrodynamics");
+  int na = octomj_attr_list(m, instance, "drag_areas", &h->extra_cda);
+  if (nb < 0 || na < 0) ok = 0;
+  else if (nb != na) {
+    mju_warning("octomj.hydrodynamics: %d bodies but %d drag_areas", nb, na);
+    ok = 0;
+  }
+  h->nextra = nb > 0 ? nb : 0;
   if (!ok || octomj_topo_init(m, &h->topo, "octomj.hydrodynamics")) {
     hydro_free(h);
     return NULL;
@@ -160,6 +175,18 @@ static void hydro_compute(const mjModel* m, mjData* d, int instance, int capabil
     a[0] -= h->bang * w[0];
     a[1] -= h->bang * w[1];
     a[2] -= h->bang * w[2];
+  }
+
+  for (int i = 0; i < h->nextra; i++) {
+    int b = h->extra_body[i];
+    if (b <= 0) continue;
+    const mjtNum* pc = d->xipos + 3 * b;
+    mjtNum v[3];
+    octomj_point_velocity(m, d, b, pc, v);
+    mjtNum U[3] = {v[0] - cur[0], v[1] - cur[1], v[2] - cur[2]};
+    mjtNum f[3];
+    mju_scl3(f, U, -0.5 * h->rho * h->extra_cda[i] * mju_norm3(U));
+    octomj_acc_force(m, d, acc, b, f, pc);
   }
 
   octomj_acc_apply(m, d, acc, d->qfrc_passive);

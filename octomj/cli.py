@@ -40,8 +40,11 @@ def _parser() -> argparse.ArgumentParser:
                    help="override a configuration value by its dotted key")
     b.add_argument("-o", "--output", required=True, help="output MJCF path")
 
+    from .scenarios import available
+
+    names = ", ".join(available()) or "none found"
     r = sub.add_parser("run", help="run a scenario and write its outputs")
-    r.add_argument("scenario", help="scenario name or TOML path")
+    r.add_argument("scenario", help=f"scenario name ({names}) or TOML path")
     r.add_argument("--out", help="output directory (default runs/SCENARIO)")
     r.add_argument("--duration", type=float, help="simulated seconds")
     r.add_argument("--seed", type=int, default=0)
@@ -59,7 +62,8 @@ def _parser() -> argparse.ArgumentParser:
         description="Run SCENARIO for every combination of the --grid values, each like "
         "'octomj run --set KEY=VALUE' into DIR/run_NNNN_<hash>/, then write DIR/results.csv "
         "and the plot DIR/sweep_<metric>.png. A restarted sweep skips finished runs. "
-        "Videos are off in sweeps unless --video. Exit status 1 if a run failed.")
+        "Videos are off in sweeps unless --video. Exit status 1 if a run failed (an "
+        "error); a run that diverges is a result, recorded with diverged = true.")
     sw.add_argument("scenario", help="scenario name or TOML path")
     sw.add_argument("--grid", action="append", default=[], metavar="KEY=V1,V2,...",
                     help="values of one configuration key, as --set values (TOML literals): "

@@ -481,7 +481,7 @@ def read_toml(path: str | Path) -> dict:
     try:
         return tomllib.loads(text)
     except tomllib.TOMLDecodeError as exc:
-        raise ConfigError(str(path), "<file>", f"malformed TOML: {exc}") from None
+        raise ConfigError("--config", str(path), f"malformed TOML: {exc}") from None
 
 
 def from_dict(data: dict, base: Config | None = None) -> Config:

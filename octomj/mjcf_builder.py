@@ -120,6 +120,15 @@ def _set_options(spec: mujoco.MjSpec, cfg: Config) -> None:
     spec.visual.global_.offheight = 720
     spec.visual.quality.shadowsize = 2048
     spec.stat.extent = cfg.arm.length_m * (2.5 if cfg.robot == "octopus" else 1.5)
+    # where MuJoCo's free camera looks (dm_control's camera_id=-1, the interactive viewer):
+    # the robot at its start, not the mean of the scene's bodies
+    if cfg.robot == "octopus":
+        center = [0.0, 0.0, cfg.body.height_m]
+    else:
+        a = cfg.single_arm
+        axis = arm_base_frame(math.radians(a.yaw_deg), math.radians(a.pitch_deg))[:, 2]
+        center = (np.asarray(a.base_pos_m) + 0.5 * cfg.arm.length_m * axis).tolist()
+    spec.stat.center = center
 
 
 def add_scene(spec: mujoco.MjSpec, cfg: Config) -> None:
@@ -315,10 +324,16 @@ def _add_volume_constraints(spec, m, sp: SegmentParams, cfg: Config) -> None:
     gives h = 3 V0 / (pi R_t^2 (1 + rho + rho^2)); for the first segment R_b is the fixed arm
     base radius, h = 3 V0 / (pi (R_t^2 + R_t R_b + R_b^2)). A quartic P fits either within
     0.4% for R_t in [0.8, 1.25] R_t0 (1.2% at the ends of [0.7, 1.5], the default radius range).
-    Each segment's constraint involves its own radius only: a constraint on R_t and R_b
-    together leaves an alternating (checkerboard) radius mode free along the chain.
-    Where neighbouring radii change unequally the ratio moves and the constraint is off by
-    that change; the reported volume error (from qpos, Eq. 20) measures it honestly.
+    Two forms (``volume.constraint_form``):
+
+    - ``both_radii`` (default, segments 2..n): a tendon equality h = P(R_t + c R_b), first-order
+      exact in both radii. To first order it leaves the alternating radius mode
+      R_j = R + (-1)^j e free along the chain; the radial springs hold it (params.py).
+    - ``own_radius``: a joint equality h = P(R_t), each segment's own radius only (segment 1
+      always, its base ring being fixed). No free mode, but where neighbouring radii change
+      unequally the ratio moves and the volume is off by that change.
+
+    Either way the reported volume error (from qpos, Eq. 20) measures what is left.
     """
     timeconst = cfg.volume.constraint_timeconst_s or 2.0 * cfg.sim.timestep_s
     lo, hi = cfg.muscles.radius_range

@@ -577,7 +577,10 @@ def _run_ray(tasks: list[dict], address: str, collect) -> None:
             ray.init(**kwargs)
         except Exception as exc:
             msg = " ".join(str(exc).split()) or type(exc).__name__
-            raise SweepError(f"cannot connect to a Ray cluster at --ray {address!r}: {msg}") \
+            # Ray's own text speaks of its `ray start --address` flag; say what ours takes
+            raise SweepError(f"cannot connect to a Ray cluster at --ray {address!r}: {msg} "
+                             "(octomj: --ray takes a cluster address such as auto or "
+                             "ray://host:10001, or local for a fresh Ray on this machine)") \
                 from None
         started_here = True
     try:

@@ -184,3 +184,13 @@ def test_constraint_jacobian_dense_for_one_arm_sparse_for_several(overrides, den
     model = build_model(load_config(overrides=overrides))
     want = mujoco.mjtJacobian.mjJAC_DENSE if dense else mujoco.mjtJacobian.mjJAC_SPARSE
     assert model.opt.jacobian == want
+
+
+@pytest.mark.parametrize("overrides, center", [
+    (["body.height_m=1.5", "arm.n_segments=2"], [0.0, 0.0, 1.5]),
+    (["robot='arm'", "arm.n_segments=2", "single_arm.base_pos_m=[0, 0, 0.3]"], [0.125, 0.0, 0.3]),
+])
+def test_free_camera_looks_at_the_robot(overrides, center):
+    """MuJoCo's free camera (dm_control's camera_id=-1, the viewer) centres on stat.center."""
+    model = build_model(load_config(overrides=overrides))
+    np.testing.assert_allclose(model.stat.center, center, atol=1e-9)

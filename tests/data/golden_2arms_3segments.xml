@@ -5,7 +5,7 @@
 
   <size nkey="1"/>
 
-  <statistic extent="0.625"/>
+  <statistic extent="0.625" center="0 0 0.3"/>
 
   <visual>
     <global offwidth="1280" offheight="720"/>

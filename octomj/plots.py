@@ -122,6 +122,8 @@ def arm_snapshots(model: mujoco.MjModel, time: np.ndarray, qpos: np.ndarray, pat
             z_lo, z_hi = min(z_lo, target[2]), max(z_hi, target[2])
         base = bones[int(idx[0])][0][0] if bones else np.zeros(3)
         ax.plot(base[0], base[2], "k^", ms=8, label="base")
+        for name in objects:  # legend entry for the object squares (colour = time, as above)
+            ax.plot([], [], "s", color="0.8", mec="k", ms=6, label=name)
         ax.update_datalim([(x_lo - pad, z_lo - pad), (x_hi + pad, z_hi + pad)])
         ax.autoscale_view()
         ax.set_aspect("equal", adjustable="datalim")  # widen the limits, keep the box

@@ -59,6 +59,9 @@ import time
 
 import mujoco
 import numpy as np
+
+# before dm_control picks its OpenGL backend: headless EGL unless the user chose one
+from .. import render as _render  # noqa: F401  isort: skip
 from dm_control import mujoco as dm_mujoco
 from dm_control.rl import control
 from dm_control.suite import base

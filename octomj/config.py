@@ -239,8 +239,9 @@ class SimConfig:
     # about the straight pose: within 1.5% of Eq. 4's length at 0.5 rad per segment and
     # several times faster with implicit integration (docs/model.md).
     tendon_model: str = _f("fixed", choices=("spatial", "fixed"))
-    # MuJoCo's constraint solver; PGS was 10-25% faster here on the volume constraints
-    # (docs/performance.md), Newton converges in one iteration and is the reference.
+    # MuJoCo's constraint solver: Newton converges in one iteration and is the reference;
+    # PGS costs the same on the eight-arm model and ~1.1x on one arm, CG 3.5-7x
+    # (docs/performance.md)
     solver: str = _f("newton", choices=("newton", "pgs", "cg"))
     # constraint Jacobian and Hessian storage; "auto" = dense for one arm (a single chain:
     # 24-45% faster measured, the sparse factor has nothing to skip), sparse for several

@@ -55,7 +55,10 @@ def _parser() -> argparse.ArgumentParser:
     d.add_argument("--out", default="runs/demo")
 
     be = sub.add_parser("bench", help="throughput table")
-    be.add_argument("--json", action="store_true")
+    be.add_argument("--json", action="store_true", help="one JSON object instead of the table")
+    be.add_argument("--quick", action="store_true",
+                    help="tiny runs (seconds): checks that everything runs, numbers not "
+                    "representative")
 
     sw = sub.add_parser(
         "sweep", help="run a scenario over a grid of --set values",

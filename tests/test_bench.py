@@ -16,7 +16,16 @@ NUMERIC = ("full_realtime_factor", "bare_realtime_factor", "single_arm_realtime_
 
 @pytest.fixture(scope="module")
 def quick():
-    return bench.run_bench(quick=True)
+    """`octomj bench --quick --json`, through the command line, parsed."""
+    import contextlib
+    import io
+
+    from octomj.cli import main
+
+    out = io.StringIO()
+    with contextlib.redirect_stdout(out):
+        assert main(["bench", "--quick", "--json"]) == 0
+    return json.loads(out.getvalue())
 
 
 def test_quick_bench_has_all_keys_finite(quick):

@@ -160,7 +160,7 @@ def static_sag(n, buoyancy=True, duration=6.0, bend_damping=0.003):
     model = build_model(cfg)
     for j in range(1, n + 1):
         for name in (nm.bend_u(1, j), nm.bend_v(1, j)):
-            model.dof_damping[model.jnt_dofadr[model.joint(name).id]] = bend_damping
+            model.dof_damping[model.jnt_dofadr[model.joint(name).id]] += bend_damping
     sim = Simulation(model, cfg)
     tip = model.body(nm.segment(1, n)).id
     base = model.body(nm.arm_base(1)).id

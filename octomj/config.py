@@ -223,7 +223,8 @@ class ObjectConfig:
     pos_m: tuple[float, ...] = _f((0.2, 0.0, 0.2), length=3, ge=-100.0, le=100.0)
     # drag coefficient on the orientation-averaged projected area (surface area / 4, Cauchy);
     # None: per shape, sphere 0.47, box 1.05, cylinder 0.9 (bluff bodies at Re 1e4-1e5,
-    # Hoerner, Fluid-Dynamic Drag, 1965); 0 turns the object's drag off
+    # Hoerner, Fluid-Dynamic Drag, 1965); 0 turns the object's drag off; applied by the
+    # hydrodynamics plugin, so only with hydrodynamics.enabled
     drag_coefficient: float | None = _f(None, ge=0.0, le=100.0)
     # K_o, C_o of Eq. 25
     stiffness_n_per_m: float = _f(2000.0, gt=0.0, le=1e9)
@@ -240,12 +241,12 @@ class SimConfig:
     # several times faster with implicit integration (docs/model.md).
     tendon_model: str = _f("fixed", choices=("spatial", "fixed"))
     # MuJoCo's constraint solver: Newton converges in one iteration and is the reference;
-    # PGS costs the same on the eight-arm model and ~1.1x on one arm, CG 3.5-7x
-    # (docs/performance.md)
+    # PGS costs about the same on the eight-arm model (docs/performance.md), CG several times
+    # more (it needs ~55 iterations)
     solver: str = _f("newton", choices=("newton", "pgs", "cg"))
     # constraint Jacobian and Hessian storage; "auto" = dense for one arm (a single chain:
-    # 24-45% faster measured, the sparse factor has nothing to skip), sparse for several
-    # (2-10x faster with eight arms), docs/performance.md
+    # 16-47% faster measured, the sparse factor has nothing to skip), sparse for several
+    # (about even with two arms, 2x faster with four, 7x with eight), docs/performance.md
     jacobian: str = _f("auto", choices=("auto", "dense", "sparse"))
 
 

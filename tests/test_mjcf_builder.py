@@ -76,7 +76,9 @@ def test_written_xml_loads_in_mujoco_and_dm_control(tmp_path, small_cfg):
     assert (again.nq, again.nv, again.nu, again.ntendon, again.neq) == (
         model.nq, model.nv, model.nu, model.ntendon, model.neq)
     np.testing.assert_array_equal(again.qpos0, model.qpos0)
-    np.testing.assert_array_equal(again.tendon_stiffness, model.tendon_stiffness)
+    for attr in ("tendon_stiffness", "jnt_stiffness", "dof_damping", "dof_armature",
+                 "qpos_spring"):
+        np.testing.assert_array_equal(getattr(again, attr), getattr(model, attr), attr)
     np.testing.assert_array_equal(again.body_mass, model.body_mass)
 
     from dm_control import mjcf
@@ -131,8 +133,12 @@ def test_fixed_tendon_springs_dampers_and_masses_sit_on_the_joints():
     """With fixed tendons the four longitudinal muscles' K_l, C_l, M_l are folded onto the
     strut and bend joints; the result must equal the muscles' own spring-dampers (Eq. 7)
     acting through their tendon moment arms, plus the strut's: checked at a random state,
-    to the 6 significant digits the written MJCF keeps (relative 1e-5)."""
-    cfg = load_config(overrides=["robot='arm'", "arm.n_segments=4", "gravity=0"])
+    to the 6 significant digits the written MJCF keeps."""
+    # rest lengths off their defaults (strut and muscles unequal), so that the combined
+    # rest length of the strut is tested too
+    cfg = load_config(overrides=["robot='arm'", "arm.n_segments=4", "gravity=0",
+                                 "muscles.strut.rest_length_m=0.058",
+                                 "muscles.longitudinal.rest_length_m=0.066"])
     model = build_model(cfg)
     sp = segment_params(cfg)
     data = mujoco.MjData(model)
@@ -142,14 +148,14 @@ def test_fixed_tendon_springs_dampers_and_masses_sit_on_the_joints():
     mujoco.mj_forward(model, data)
     passive = data.qfrc_spring + data.qfrc_damper
     expected = np.zeros(model.nv)
-    armature = np.zeros(model.nv)
+    armature = np.zeros((model.nv, model.nv))  # sum of M J^T J over the muscles, + strut
     for j in range(1, sp.n + 1):
         k = j - 1
         strut = model.jnt_dofadr[model.joint(nm.strut(1, j)).id]
         h = data.qpos[model.jnt_qposadr[model.joint(nm.strut(1, j)).id]]
         expected[strut] += (-sp.strut_stiffness[k] * (h - sp.strut_rest[k])
                             - sp.strut_damping[k] * data.qvel[strut])
-        armature[strut] += sp.strut_mass[k]
+        armature[strut, strut] += sp.strut_mass[k]
         taper = np.hypot(sp.h0[k], sp.radii[j] - sp.radii[k]) - sp.h0[k]
         for i in nm.LONGITUDINAL:
             t = model.tendon(nm.longitudinal(1, j, i)).id
@@ -158,12 +164,18 @@ def test_fixed_tendon_springs_dampers_and_masses_sit_on_the_joints():
             tension = (sp.long_stiffness[k] * (data.ten_length[t] - (sp.long_rest[k] - taper))
                        + sp.long_damping[k] * data.ten_velocity[t])
             expected -= moment * tension
-            armature += sp.long_mass[k] * moment**2
+            armature += sp.long_mass[k] * np.outer(moment, moment)
     dofs = [model.jnt_dofadr[model.joint(f(1, j)).id] for j in range(1, sp.n + 1)
             for f in (nm.strut, nm.bend_u, nm.bend_v)]
+    # atol: the written MJCF keeps 6 digits of the combined rest length, ~1e-4 of the
+    # largest force here; a wrong rest length combination is off by ~1 x that force
     np.testing.assert_allclose(passive[dofs], expected[dofs], rtol=1e-5,
-                               atol=1e-9 * np.abs(expected).max())
-    np.testing.assert_allclose(model.dof_armature[dofs], armature[dofs], rtol=1e-5)
+                               atol=1e-4 * np.abs(expected).max())
+    # diagonal: the joint armature; off-diagonal: the muscles' cross terms cancel
+    block = armature[np.ix_(dofs, dofs)]
+    np.testing.assert_allclose(model.dof_armature[dofs], np.diag(block), rtol=1e-5)
+    off = block - np.diag(np.diag(block))
+    assert np.abs(off).max() < 1e-12 * np.abs(np.diag(block)).max()
 
 
 def _tendon_moment(model, data, t):

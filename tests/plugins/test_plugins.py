@@ -428,6 +428,9 @@ def test_object_drag_area_is_a_quarter_of_the_surface():
     """Cauchy: the mean projected area of a convex body is S/4 (pi r^2 for a sphere)."""
     assert math.isclose(mjcf_builder.object_drag_area("sphere", (0.1,), 1.0), math.pi * 0.01)
     assert math.isclose(mjcf_builder.object_drag_area("box", (0.1, 0.1, 0.1), 1.0), 0.06)
-    assert mjcf_builder.object_drag_area("box", (0.1, 0.2, 0.3)) == pytest.approx(
-        1.05 * 8 * (0.02 + 0.06 + 0.03) / 4)
+    # a 0.2 x 0.4 x 0.6 m box: surface 0.88 m^2; default C_d 1.05
+    assert mjcf_builder.object_drag_area("box", (0.1, 0.2, 0.3)) == pytest.approx(1.05 * 0.22)
+    # cylinder r 0.1, length 0.4: surface 2 pi r^2 + 2 pi r L = 0.1 pi m^2
+    assert mjcf_builder.object_drag_area("cylinder", (0.1, 0.2), 1.0) == pytest.approx(
+        0.025 * math.pi)
     assert mjcf_builder.object_drag_area("sphere", (0.1,), 0.0) == 0.0

@@ -434,3 +434,17 @@ def test_object_drag_area_is_a_quarter_of_the_surface():
     assert mjcf_builder.object_drag_area("cylinder", (0.1, 0.2), 1.0) == pytest.approx(
         0.025 * math.pi)
     assert mjcf_builder.object_drag_area("sphere", (0.1,), 0.0) == 0.0
+
+
+def test_negative_object_drag_area_is_refused():
+    """Hand-written MJCF could give a negative C_d A (a drag that adds energy): init fails."""
+    from octomj.config import ObjectConfig
+
+    cfg = replace(small_config(), robot="arm", objects=(ObjectConfig(name="food"),))
+    spec = mjcf_builder.build_spec(cfg)
+    xml = spec.to_xml()
+    bad = xml.replace('key="drag_areas" value="', 'key="drag_areas" value="-')
+    assert bad != xml
+    with pytest.raises(Exception, match="init failed|drag_areas"):
+        m = mujoco.MjModel.from_xml_string(bad)
+        mujoco.MjData(m)

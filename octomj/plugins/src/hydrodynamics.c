@@ -88,6 +88,12 @@ static hydro_t* hydro_new(const mjModel* m, int instance) {
     mju_warning("octomj.hydrodynamics: %d bodies but %d drag_areas", nb, na);
     ok = 0;
   }
+  for (int i = 0; i < na && i < nb; i++) {
+    if (!(h->extra_cda[i] >= 0)) {
+      mju_warning("octomj.hydrodynamics: drag_areas[%d] = %g must be >= 0", i, h->extra_cda[i]);
+      ok = 0;
+    }
+  }
   h->nextra = nb > 0 ? nb : 0;
   if (!ok || octomj_topo_init(m, &h->topo, "octomj.hydrodynamics")) {
     hydro_free(h);

@@ -35,13 +35,9 @@ static buoy_t* buoy_new(const mjModel* m, int instance) {
   buoy_t* b = calloc(1, sizeof(buoy_t));
   int ok = 1;
   b->rho = octomj_attr_num(m, instance, "rho_water", 1000.0, &ok);
-  int nv = octomj_attr_list(m, instance, "volumes", &b->extra_vol);
-  int nb = octomj_attr_bodies(m, instance, "bodies", &b->extra_body, "octomj.buoyancy");
+  int nb = octomj_attr_body_values(m, instance, "bodies", "volumes", 0, &b->extra_body,
+                                   &b->extra_vol, "octomj.buoyancy");
   if (nb < 0) ok = 0;
-  else if (nv != nb) {
-    mju_warning("octomj.buoyancy: %d bodies but %d volumes", nb, nv);
-    ok = 0;
-  }
   b->nextra = nb > 0 ? nb : 0;
   if (!ok || octomj_topo_init(m, &b->topo, "octomj.buoyancy")) {
     buoy_free(b);

@@ -200,7 +200,7 @@ int octomj_attr_list(const mjModel* m, int instance, const char* name, mjtNum** 
   return n;
 }
 
-int octomj_attr_bodies(const mjModel* m, int instance, const char* name, int** out,
+static int attr_bodies(const mjModel* m, int instance, const char* name, int** out,
                        const char* plugin_name) {
   *out = NULL;
   const char* txt = mj_getPluginConfig(m, instance, name);
@@ -229,6 +229,25 @@ int octomj_attr_bodies(const mjModel* m, int instance, const char* name, int** o
   if (!n) { free(ids); return 0; }
   *out = ids;
   return n;
+}
+
+int octomj_attr_body_values(const mjModel* m, int instance, const char* names_attr,
+                            const char* values_attr, int nonneg, int** ids, mjtNum** values,
+                            const char* plugin_name) {
+  int nb = attr_bodies(m, instance, names_attr, ids, plugin_name);
+  int nv = octomj_attr_list(m, instance, values_attr, values);
+  if (nb < 0 || nv < 0) return -1;
+  if (nb != nv) {
+    mju_warning("%s: %d %s but %d %s", plugin_name, nb, names_attr, nv, values_attr);
+    return -1;
+  }
+  for (int i = 0; nonneg && i < nv; i++) {
+    if (!((*values)[i] >= 0)) {
+      mju_warning("%s: %s[%d] = %g must be >= 0", plugin_name, values_attr, i, (*values)[i]);
+      return -1;
+    }
+  }
+  return nb;
 }
 
 mjtNum octomj_actuator_force(const mjModel* m, const mjData* d, int a) {

@@ -81,19 +81,9 @@ static hydro_t* hydro_new(const mjModel* m, int instance) {
     }
   }
   h->ntab = n1 > 0 ? n1 : 0;
-  int nb = octomj_attr_bodies(m, instance, "bodies", &h->extra_body, "octomj.hydrodynamics");
-  int na = octomj_attr_list(m, instance, "drag_areas", &h->extra_cda);
-  if (nb < 0 || na < 0) ok = 0;
-  else if (nb != na) {
-    mju_warning("octomj.hydrodynamics: %d bodies but %d drag_areas", nb, na);
-    ok = 0;
-  }
-  for (int i = 0; i < na && i < nb; i++) {
-    if (!(h->extra_cda[i] >= 0)) {
-      mju_warning("octomj.hydrodynamics: drag_areas[%d] = %g must be >= 0", i, h->extra_cda[i]);
-      ok = 0;
-    }
-  }
+  int nb = octomj_attr_body_values(m, instance, "bodies", "drag_areas", 1, &h->extra_body,
+                                   &h->extra_cda, "octomj.hydrodynamics");
+  if (nb < 0) ok = 0;
   h->nextra = nb > 0 ? nb : 0;
   if (!ok || octomj_topo_init(m, &h->topo, "octomj.hydrodynamics")) {
     hydro_free(h);

@@ -63,10 +63,13 @@ mjtNum octomj_attr_num(const mjModel* m, int instance, const char* name, mjtNum 
 /* Parse a space-separated list; returns its length (or -1 on bad text); *out is malloc'ed. */
 int octomj_attr_list(const mjModel* m, int instance, const char* name, mjtNum** out);
 
-/* Parse a space-separated list of body names into ids; returns its length, or -1 (with a
- * warning naming the body) when one is not in the model; *out is malloc'ed. */
-int octomj_attr_bodies(const mjModel* m, int instance, const char* name, int** out,
-                       const char* plugin_name);
+/* Named bodies with one number each: the space-separated body names of attribute
+ * names_attr and the equally long list values_attr (each >= 0 when nonneg). Returns the
+ * count (0 when both are absent), or -1 with a warning naming the body, the counts or the
+ * value; *ids and *values are malloc'ed. */
+int octomj_attr_body_values(const mjModel* m, int instance, const char* names_attr,
+                            const char* values_attr, int nonneg, int** ids, mjtNum** values,
+                            const char* plugin_name);
 /* Current force of actuator a, gainprm[0] * (act or clamped ctrl); 0 for a < 0. */
 mjtNum octomj_actuator_force(const mjModel* m, const mjData* d, int a);
 

@@ -172,17 +172,21 @@ class BuoyancyConfig:
 
 @dataclass(frozen=True)
 class VolumeConfig:
-    """The isovolumetric constraint (Eqs. 18-20).
+    """The isovolumetric constraint (Eqs. 18-20) and with it the arm's form.
 
-    ``penalty`` is the paper's form: forces on the strut (the four longitudinal muscles
-    together) and on the radial muscles proportional to the volume error, here with a
-    conservative bulk term (bulk_modulus_pa) plus the paper's activation-scaled gains K_l
-    and K_r. ``constraint`` expresses constant volume through MuJoCo's constraint solver.
-    ``off`` leaves volume free."""
+    ``exact`` (the default, the reduced arm): there is no radius joint; each segment's radii
+    follow from its strut length, R = R0 sqrt(h0 / h), so that its volume is V0 at every
+    state, and the radial muscles, spring and damper act on the strut through dR/dh.
+    The other modes keep the paper's radius-joint form (a radial piston per platform):
+    ``penalty`` is the paper's Eqs. 18-19, forces on the strut (the four longitudinal
+    muscles together) and on the radial muscles proportional to the volume error, here
+    with a conservative bulk term (bulk_modulus_pa) plus the activation-scaled gains K_l and
+    K_r; ``constraint`` holds the volume through MuJoCo's constraint solver; ``both`` uses
+    the two; ``off`` leaves volume free. docs/model.md compares the forms."""
 
-    # "constraint" by default: the penalty is the stiffest term of the model and limits the
-    # stable step (see docs/model.md for the measured trade-off).
-    mode: str = _f("constraint", choices=("penalty", "constraint", "both", "off"))
+    # "exact" by default: 3-4x cheaper per step than the solver-held radius joints and stable
+    # at several times the step (docs/performance.md).
+    mode: str = _f("exact", choices=("exact", "penalty", "constraint", "both", "off"))
     bulk_modulus_pa: float = _f(3.0e4, ge=0.0, le=1e12)
     k_l: float = _f(1.0, ge=0.0, le=1e9)
     k_r: float = _f(1.0, ge=0.0, le=1e9)
@@ -275,6 +279,12 @@ class Config:
     @property
     def n_arms(self) -> int:
         return self.arms.count if self.robot == "octopus" else 1
+
+    @property
+    def radius_joints(self) -> bool:
+        """Whether each platform has a radius joint (the paper's form) or the reduced arm's
+        radii follow from the struts (``volume.mode = 'exact'``)."""
+        return self.volume.mode != "exact"
 
 
 # ----------------------------------------------------------------------------- loading

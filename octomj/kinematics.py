@@ -106,16 +106,21 @@ def world_transforms(body_T: np.ndarray, base_T: np.ndarray, h, alpha, beta) -> 
 
 @dataclass(frozen=True)
 class ArmIndex:
-    """qpos addresses of one arm's joints in a compiled model."""
+    """qpos addresses of one arm's joints in a compiled model, and its nominal geometry.
+
+    ``radius`` holds the radius joints' qpos addresses, or is None in the reduced arm,
+    whose radii follow from the struts (:meth:`radii`)."""
 
     arm: int
     strut: np.ndarray
     bend_u: np.ndarray
     bend_v: np.ndarray
-    radius: np.ndarray
+    radius: np.ndarray | None
     base_radius: float
     base_body: int
     segment_bodies: np.ndarray
+    nominal_radii: np.ndarray  # (n+1,) R_j0, the arm base first
+    nominal_struts: np.ndarray  # (n,) h_j0
 
     @classmethod
     def from_model(cls, model: mujoco.MjModel, m: int) -> "ArmIndex":
@@ -124,20 +129,61 @@ class ArmIndex:
 
         n = count_segments(model, m)
         j = range(1, n + 1)
+        strut = np.array([adr(nm.strut(m, k)) for k in j], dtype=int)
+        base_radius = float(model.numeric(nm.base_radius(m)).data[0])
+        has_radius = n > 0 and mujoco.mj_name2id(
+            model, mujoco.mjtObj.mjOBJ_JOINT, nm.radius(m, 1)) >= 0
+        radius = np.array([adr(nm.radius(m, k)) for k in j], dtype=int) if has_radius else None
+        if has_radius:
+            radii0 = np.concatenate([[base_radius], model.qpos0[radius]])
+            struts0 = model.qpos0[strut].copy()
+        else:
+            radii0 = np.array(model.numeric(nm.nominal_radii(m)).data, dtype=float)
+            struts0 = np.array(model.numeric(nm.nominal_struts(m)).data, dtype=float)
+            if len(radii0) != n + 1 or len(struts0) != n:
+                raise ValueError(f"arm {m}: numerics {nm.nominal_radii(m)} and "
+                                 f"{nm.nominal_struts(m)} need {n + 1} and {n} values")
         return cls(
-            arm=m,
-            strut=np.array([adr(nm.strut(m, k)) for k in j]),
-            bend_u=np.array([adr(nm.bend_u(m, k)) for k in j]),
-            bend_v=np.array([adr(nm.bend_v(m, k)) for k in j]),
-            radius=np.array([adr(nm.radius(m, k)) for k in j]),
-            base_radius=float(model.numeric(nm.base_radius(m)).data[0]),
+            arm=m, strut=strut,
+            bend_u=np.array([adr(nm.bend_u(m, k)) for k in j], dtype=int),
+            bend_v=np.array([adr(nm.bend_v(m, k)) for k in j], dtype=int),
+            radius=radius, base_radius=base_radius,
             base_body=model.body(nm.arm_base(m)).id,
-            segment_bodies=np.array([model.body(nm.segment(m, k)).id for k in j]),
+            segment_bodies=np.array([model.body(nm.segment(m, k)).id for k in j], dtype=int),
+            nominal_radii=radii0, nominal_struts=struts0,
         )
 
     @property
     def n(self) -> int:
         return len(self.strut)
+
+    @property
+    def reduced(self) -> bool:
+        return self.radius is None
+
+    def radii(self, qpos: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """(R_t, R_b) of every segment, each (..., n) for qpos (..., nq).
+
+        Radius joints: R_t from qpos, R_b the previous platform's (the base radius for the
+        first). Reduced arm: both scale with sqrt(h0 / h), the volume-preserving map."""
+        q = np.asarray(qpos)
+        if self.radius is not None:
+            top = q[..., self.radius]
+            base = np.concatenate([np.full(top.shape[:-1] + (1,), self.base_radius),
+                                   top[..., :-1]], axis=-1)
+            return top, base
+        scale = reduced_radius_scale(q[..., self.strut], self.nominal_struts)
+        return self.nominal_radii[1:] * scale, self.nominal_radii[:-1] * scale
+
+    def radius_rates(self, qpos: np.ndarray, qvel_strut: np.ndarray,
+                     qvel_radius: np.ndarray | None = None) -> np.ndarray:
+        """dR_t/dt of every segment: the radius joints' velocities, or (reduced) g(h) hdot
+        with g = dR_t/dh = -R_t / (2h)."""
+        if self.radius is not None:
+            return np.asarray(qvel_radius)
+        h = np.asarray(qpos)[..., self.strut]
+        top, _ = self.radii(qpos)
+        return -0.5 * top / np.maximum(h, 1e-6 * self.nominal_struts) * qvel_strut
 
 
 def count_segments(model: mujoco.MjModel, m: int = 1) -> int:
@@ -154,25 +200,50 @@ def count_arms(model: mujoco.MjModel) -> int:
     return m
 
 
+def reduced_radius_scale(h, h0) -> np.ndarray:
+    """sqrt(h0 / h): the reduced arm's radii over their nominal values (volume exact). A strut
+    pushed through its limit towards zero keeps a finite radius (h clamped at 1e-6 h0, as in
+    the plugins)."""
+    h0 = np.asarray(h0, dtype=float)
+    return np.sqrt(h0 / np.maximum(np.asarray(h, dtype=float), 1e-6 * h0))
+
+
+def segment_radii(model: mujoco.MjModel, qpos: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """(R_t, R_b): the platform (top) and base radius of every segment, each (n_arms, n) for
+    qpos (nq,) or (T, n_arms, n) for a trajectory (T, nq); either arm form."""
+    q = np.asarray(qpos, dtype=float)
+    tops, bases = [], []
+    for m in range(1, count_arms(model) + 1):
+        top, base = ArmIndex.from_model(model, m).radii(q)
+        tops.append(top)
+        bases.append(base)
+    if not tops:
+        empty = np.zeros(q.shape[:-1] + (0, 0))
+        return empty, empty.copy()
+    return np.stack(tops, axis=-2), np.stack(bases, axis=-2)
+
+
 @dataclass(frozen=True)
 class ArmState:
-    """h, alpha, beta and R_t per segment (base first), R_b of the first segment."""
+    """h, alpha, beta, R_t and R_b per segment (base first)."""
 
     h: np.ndarray
     alpha: np.ndarray
     beta: np.ndarray
     radius: np.ndarray
-    base_radius: float
+    base_radii: np.ndarray
 
     @classmethod
     def from_qpos(cls, index: ArmIndex, qpos: np.ndarray) -> "ArmState":
+        top, base = index.radii(qpos)
         return cls(h=qpos[index.strut].copy(), alpha=qpos[index.bend_v].copy(),
-                   beta=qpos[index.bend_u].copy(), radius=qpos[index.radius].copy(),
-                   base_radius=index.base_radius)
+                   beta=qpos[index.bend_u].copy(), radius=np.array(top, dtype=float),
+                   base_radii=np.array(base, dtype=float))
 
     @property
-    def base_radii(self) -> np.ndarray:
-        return np.concatenate([[self.base_radius], self.radius[:-1]])
+    def base_radius(self) -> float:
+        """R_b of the first segment."""
+        return float(self.base_radii[0])
 
     def volumes(self) -> np.ndarray:
         return segment_volumes(self.h, self.radius, self.base_radii)
@@ -237,12 +308,11 @@ def volume_error(model: mujoco.MjModel, qpos: np.ndarray) -> np.ndarray:
         index = ArmIndex.from_model(model, m)
 
         def volumes(x):
-            r = x[..., index.radius]
-            rb = np.concatenate([np.full(r.shape[:-1] + (1,), index.base_radius), r[..., :-1]],
-                                axis=-1)
-            return segment_volumes(x[..., index.strut], r, rb)
+            top, base = index.radii(x)
+            return segment_volumes(x[..., index.strut], top, base)
 
-        v0 = volumes(model.qpos0)
+        v0 = segment_volumes(index.nominal_struts, index.nominal_radii[1:],
+                             index.nominal_radii[:-1])
         out.append((volumes(rows) - v0) / v0)
     err = np.stack(out, axis=1) if out else np.zeros((len(rows), 0, 0))
     return err[0] if q.ndim == 1 else err
@@ -257,7 +327,8 @@ def tendon_length_error(bend: float, tendon_model: str, radius_scale: float = 1.
     from .mjcf_builder import build_model
 
     model = build_model(load_config(overrides=["robot='arm'", f"arm.n_segments={n}",
-                                               f"sim.tendon_model='{tendon_model}'"]))
+                                               f"sim.tendon_model='{tendon_model}'",
+                                               "volume.mode='constraint'"]))
     data = mujoco.MjData(model)
     index = ArmIndex.from_model(model, 1)
     qpos = model.qpos0.copy()

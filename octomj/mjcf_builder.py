@@ -3,10 +3,13 @@
 Each segment j of arm m is the moving platform body ``arm{m}_seg{jj}``, placed at the end of
 the previous one. Its joints, applied in this order, are the strut (slide along the base's z,
 qpos = h), then the universal joint: ``bend_u`` about the platform's u (x) axis (beta) and
-``bend_v`` about its v (y) axis (alpha), so ^{j-1}R_j = R_x(beta) R_y(alpha). A child body
-``..._ring`` slides along x with qpos = R_t: the radial piston. Four spatial tendons
+``bend_v`` about its v (y) axis (alpha), so ^{j-1}R_j = R_x(beta) R_y(alpha). In the
+reduced arm (the default, ``volume.mode = 'exact'``) there is no radius joint: a segment's
+radii follow from its strut, R = R0 sqrt(h0/h), and its radial actuator acts on the strut.
+With radius joints a child body ``..._ring`` slides along x with qpos = R_t (the radial
+piston) and the radial actuator drives a fixed tendon on it. Four tendons
 ``..._long1..4`` join ring sites on the base (radius R_b) and platform (R_t) at 0, 90, 180, 270
-degrees; the radial tendon is a fixed tendon on the radius joint. Masses: the segment's
+degrees. Masses: the segment's
 tissue rides on the platform body, centred half a strut below it.
 
 The robot and the scene (floor, lights, cameras) are built by separate functions into one
@@ -176,6 +179,9 @@ def _add_arm(spec: mujoco.MjSpec, parent: mujoco.MjsBody, m: int, pos, rot: np.n
         base.add_site(name=nm.ring_site(m, 0, i), default=classes["ring"],
                       pos=[sp.radii[0] * math.cos(th), sp.radii[0] * math.sin(th), 0.0])
     spec.add_numeric(name=nm.base_radius(m), data=[float(sp.radii[0])])
+    spec.add_numeric(name=nm.nominal_radii(m), data=[float(r) for r in sp.radii])
+    spec.add_numeric(name=nm.nominal_struts(m), data=[float(h) for h in sp.h0])
+    reduced = not cfg.radius_joints
 
     body = base
     for j in range(1, sp.n + 1):
@@ -191,7 +197,7 @@ def _add_arm(spec: mujoco.MjSpec, parent: mujoco.MjsBody, m: int, pos, rot: np.n
             name=nm.segment(m, j), pos=[0.0, 0.0, float(h)], mass=mass, ipos=[0.0, 0.0, 0.0],
             inertia=[inertia_r, inertia_r, 0.5 * mass * r_t**2], explicitinertial=True,
         )
-        strut, bend = _platform_passive(sp, k, j, cfg.sim.tendon_model == "fixed")
+        strut, bend = _platform_passive(sp, k, j, cfg.sim.tendon_model == "fixed", reduced)
         _add_piston(body, nm.strut(m, j), [0, 0, 1], h, *strut, mus.strut_range)
         for name, axis in ((nm.bend_u(m, j), [1, 0, 0]), (nm.bend_v(m, j), [0, 1, 0])):
             body.add_joint(name=name, type=mujoco.mjtJoint.mjJNT_HINGE, axis=axis,
@@ -199,13 +205,15 @@ def _add_arm(spec: mujoco.MjSpec, parent: mujoco.MjsBody, m: int, pos, rot: np.n
                            range=[-mus.bend_limit_rad, mus.bend_limit_rad],
                            stiffness=[bend[0], 0, 0], damping=[bend[1], 0, 0],
                            armature=bend[2])
-        ring = body.add_body(
-            name=nm.ring(m, j), mass=RING_MASS_FRACTION * mass, ipos=[0, 0, 0],
-            inertia=[max(RING_MASS_FRACTION * inertia_r, 1e-12)] * 3, explicitinertial=True,
-        )
-        _add_piston(ring, nm.radius(m, j), [1, 0, 0], r_t, sp.radial_rest[k],
-                    sp.radial_stiffness[k], sp.radial_damping[k], sp.radial_mass[k],
-                    mus.radius_range)
+        if not reduced:
+            ring = body.add_body(
+                name=nm.ring(m, j), mass=RING_MASS_FRACTION * mass, ipos=[0, 0, 0],
+                inertia=[max(RING_MASS_FRACTION * inertia_r, 1e-12)] * 3,
+                explicitinertial=True,
+            )
+            _add_piston(ring, nm.radius(m, j), [1, 0, 0], r_t, sp.radial_rest[k],
+                        sp.radial_stiffness[k], sp.radial_damping[k], sp.radial_mass[k],
+                        mus.radius_range)
         for i, th in zip(nm.LONGITUDINAL, angles):
             body.add_site(name=nm.ring_site(m, j, i), default=classes["ring"],
                           pos=[r_t * math.cos(th), r_t * math.sin(th), 0.0])
@@ -230,8 +238,17 @@ def _add_arm(spec: mujoco.MjSpec, parent: mujoco.MjsBody, m: int, pos, rot: np.n
         weld.data = data.tolist()
 
 
-def _platform_passive(sp: SegmentParams, k: int, j: int, fold: bool):
+def radius_gradient0(sp: SegmentParams, k: int) -> float:
+    """dR_t/dh of the reduced arm at the nominal pose: R_t = R_t0 sqrt(h0/h) gives -R_t0/(2 h0)."""
+    return -0.5 * float(sp.radii[k + 1]) / float(sp.h0[k])
+
+
+def _platform_passive(sp: SegmentParams, k: int, j: int, fold: bool, reduced: bool = False):
     """Passive values of the strut, (rest, K, C, M), and of each bend hinge, (K, C, M).
+
+    In the reduced arm the radial piston moves with the strut, Rdot = g hdot: its damping
+    and mass at the nominal pose, C_r g0^2 and M_r g0^2, join the strut's (the octomj.radial
+    plugin adds the damping's change with h, and the radial spring).
 
     With fixed tendons (Eq. 4 linearised, moment arms R cos(th), R sin(th) at th = 0, 90,
     180, 270 deg) the four longitudinal muscles' springs, dampers and piston masses sum
@@ -243,6 +260,10 @@ def _platform_passive(sp: SegmentParams, k: int, j: int, fold: bool):
     """
     rest, ks, cs, ms = (float(sp.strut_rest[k]), float(sp.strut_stiffness[k]),
                         float(sp.strut_damping[k]), float(sp.strut_mass[k]))
+    if reduced:
+        g2 = radius_gradient0(sp, k) ** 2
+        cs += g2 * float(sp.radial_damping[k])
+        ms += g2 * float(sp.radial_mass[k])
     if not fold:
         return (rest, ks, cs, ms), (0.0, 0.0, 0.0)
     kl, cl, ml = (float(sp.long_stiffness[k]), float(sp.long_damping[k]),
@@ -295,16 +316,32 @@ def _add_muscles(spec, m, j, k, sp: SegmentParams, cfg: Config, classes) -> None
             tendon.wrap_joint(nm.bend_v(m, j), -r * math.cos(th))
             tendon.wrap_joint(nm.bend_u(m, j), r * math.sin(th))
         _add_muscle_actuator(spec, name, float(sp.long_max_force[k]), act_cfg[0], classes)
-    radial = spec.add_tendon(name=nm.radial(m, j), default=classes["muscle"])
-    radial.wrap_joint(nm.radius(m, j), 1.0)
-    _add_muscle_actuator(spec, nm.radial(m, j), float(sp.radial_max_force[k]), act_cfg[1],
-                         classes)
+    if cfg.radius_joints:
+        radial = spec.add_tendon(name=nm.radial(m, j), default=classes["muscle"])
+        radial.wrap_joint(nm.radius(m, j), 1.0)
+        _add_muscle_actuator(spec, nm.radial(m, j), float(sp.radial_max_force[k]), act_cfg[1],
+                             classes)
+    else:
+        # the reduced arm: the radial force F acts on the strut as F dR_t/dh; MuJoCo applies
+        # the nominal gear dR_t/dh(h0), the octomj.radial plugin the rest
+        _add_muscle_actuator(spec, nm.radial(m, j), float(sp.radial_max_force[k]), act_cfg[1],
+                             classes, joint=nm.strut(m, j), gear=radius_gradient0(sp, k))
 
 
-def _add_muscle_actuator(spec, tendon_name: str, max_force: float, mcfg, classes) -> None:
-    """Contraction only: force = -max_force * activation (negative = tension), ctrl in [0, 1]."""
-    act = spec.add_actuator(name=tendon_name, default=classes["muscle"],
-                            trntype=mujoco.mjtTrn.mjTRN_TENDON, target=tendon_name)
+def _add_muscle_actuator(spec, target: str, max_force: float, mcfg, classes,
+                         joint: str | None = None, gear: float = 1.0) -> None:
+    """Contraction only: force = -max_force * activation (negative = tension), ctrl in [0, 1].
+
+    On the tendon ``target`` (named like the actuator), or on ``joint`` with ``gear``."""
+    if joint is None:
+        act = spec.add_actuator(name=target, default=classes["muscle"],
+                                trntype=mujoco.mjtTrn.mjTRN_TENDON, target=target)
+    else:
+        act = spec.add_actuator(name=target, default=classes["muscle"],
+                                trntype=mujoco.mjtTrn.mjTRN_JOINT, target=joint)
+        g = np.zeros(len(act.gear))
+        g[0] = gear
+        act.gear = g.tolist()
     act.gaintype = mujoco.mjtGain.mjGAIN_FIXED
     act.biastype = mujoco.mjtBias.mjBIAS_NONE
     gain = np.zeros(len(act.gainprm))
@@ -418,7 +455,7 @@ def add_robot(spec: mujoco.MjSpec, cfg: Config, buoyant: dict[str, float] | None
         _add_arm(spec, spec.worldbody, 1, a.base_pos_m, rot, sp, cfg, classes)
         extra = {}
     extra.update(buoyant or {})
-    if cfg.volume.mode in ("constraint", "both"):
+    if cfg.radius_joints and cfg.volume.mode in ("constraint", "both"):
         for m in range(1, cfg.n_arms + 1):
             _add_volume_constraints(spec, m, sp, cfg)
     spec.add_key(name=nm.HOME_KEY)

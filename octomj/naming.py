@@ -29,6 +29,16 @@ def base_radius(m: int) -> str:
     return f"arm{m}_base_radius"
 
 
+def nominal_radii(m: int) -> str:
+    """Custom numeric holding the n + 1 nominal radii of arm m (base first): R_j0."""
+    return f"arm{m}_nominal_radii"
+
+
+def nominal_struts(m: int) -> str:
+    """Custom numeric holding the n nominal strut lengths of arm m (base first): h_j0."""
+    return f"arm{m}_nominal_struts"
+
+
 def segment(m: int, j: int) -> str:
     """Body of the moving platform of segment j of arm m."""
     return f"arm{m}_seg{j:02d}"
@@ -62,7 +72,7 @@ def longitudinal(m: int, j: int, i: int) -> str:
 
 
 def radial(m: int, j: int) -> str:
-    """Tendon and actuator of the radial muscles of a segment."""
+    """Actuator of the radial muscles of a segment (and, with radius joints, its tendon)."""
     return f"{segment(m, j)}_radial"
 
 

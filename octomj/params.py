@@ -17,7 +17,8 @@ The paper does not print its parameter values, so the defaults come from tissue 
 - piston masses: longitudinal and strut 5% of the segment mass; radial piston the segment
   mass (a uniformly expanding cylinder stores m*Rdot^2/4; the surrounding water it pushes,
   its added mass, roughly doubles that);
-- the first segment's radial muscles pull against the rigid base ring, which halves how
+- with radius joints (``volume.mode`` other than ``exact``) the first segment's radial
+  muscles pull against the rigid base ring, which halves how
   strongly its volume couples radius to strut length; their force is scaled so that full
   activation strains its radius as much as the second segment's (linear statics along the
   volume constraint: radial strain = F / (K_axial g^2 + K_radial), g = dh/dR_t).
@@ -111,8 +112,11 @@ def segment_params(cfg: Config) -> SegmentParams:
         radial_stiffness=rk,
         radial_damping=_per_segment(mus.radial.damping_n_s_per_m, damping(rk)),
         radial_mass=_per_segment(mus.radial.mass_kg, 1.0 * mass),
-        # radial muscles act over the longitudinal section 2 R h of the segment
-        radial_max_force=_base_radial_scaled(radial_force, h0, radii, lk, sk, rk),
+        # radial muscles act over the longitudinal section 2 R h of the segment; with radius
+        # joints the first segment's are scaled (see the module docstring), the reduced
+        # arm scales both radii of every segment alike and needs no scaling
+        radial_max_force=(_base_radial_scaled(radial_force, h0, radii, lk, sk, rk)
+                          if cfg.radius_joints else radial_force),
     )
 
 

@@ -34,6 +34,7 @@ import mujoco  # noqa: E402
 import numpy as np  # noqa: E402
 
 from . import naming as nm  # noqa: E402
+from .kinematics import ArmIndex, count_arms  # noqa: E402
 
 VISUAL_GROUP = 2  # mjcf_builder.VISUAL_GROUP: the robot's visual geoms
 SCENE_GROUP = 0  # the floor and other scene geoms
@@ -102,8 +103,8 @@ class ShapeFollower:
     every segment's scene geom is posed in a frame with origin p1, z axis
     u = (p1 - p0) / |p1 - p0| and x axis the platform's x projected normal to u (a stable
     roll), and scaled in that frame by ``diag(s_r, s_r, |p1 - p0| / h0)`` with
-    s_r = (R_t + R_b) / (R_t0 + R_b0), where R_b is the current platform radius of the
-    previous segment (the arm's base radius for the first one): the cone then runs
+    s_r = (R_t + R_b) / (R_t0 + R_b0), the segment's current radii over their nominal ones
+    (:meth:`ArmIndex.radii`, either arm form): the cone then runs
     exactly from p0 to p1. MuJoCo recentres a mesh geom on its centroid and turns it to
     its principal axes; the model's ``geom_pos`` / ``geom_quat`` (the mesh frame in the
     nominal segment frame) carry that offset, so with A = R diag(s_r, s_r, s_z) the scene
@@ -126,48 +127,30 @@ class ShapeFollower:
     JOINT_MIN_ANGLE = 0.005  # rad
 
     def __init__(self, model: mujoco.MjModel, joints: bool = True):
-        geom, strut_adr, h0, top_adr, top0, base_adr, base0, inner = ([] for _ in range(8))
+        geom, top0, base0, inner, arms = ([] for _ in range(5))
         obj = mujoco.mjtObj
-        for m in range(1, 9):
-            prev_adr, prev0 = -1, None
-            num = mujoco.mj_name2id(model, obj.mjOBJ_NUMERIC, nm.base_radius(m))
-            if num >= 0:
-                prev0 = float(model.numeric_data[model.numeric_adr[num]])
-            j = 1
-            while True:
-                gid = mujoco.mj_name2id(model, obj.mjOBJ_GEOM, nm.visual(m, j))
-                if gid < 0:
-                    break
-                sj = mujoco.mj_name2id(model, obj.mjOBJ_JOINT, nm.strut(m, j))
-                rj = mujoco.mj_name2id(model, obj.mjOBJ_JOINT, nm.radius(m, j))
-                if sj < 0 or rj < 0 or model.geom_type[gid] != mujoco.mjtGeom.mjGEOM_MESH:
-                    break
-                s_adr, r_adr = int(model.jnt_qposadr[sj]), int(model.jnt_qposadr[rj])
-                r0 = float(model.qpos0[r_adr])
-                if j > 1:
-                    inner[-1] = True  # the previous segment has a successor
-                geom.append(gid)
-                strut_adr.append(s_adr)
-                h0.append(float(model.qpos0[s_adr]))
-                top_adr.append(r_adr)
-                top0.append(r0)
-                base_adr.append(prev_adr)
-                base0.append(prev0 if prev0 is not None else r0)
-                inner.append(False)
-                prev_adr, prev0 = r_adr, r0
-                j += 1
+        for m in range(1, count_arms(model) + 1):
+            index = ArmIndex.from_model(model, m)
+            ids = [mujoco.mj_name2id(model, obj.mjOBJ_GEOM, nm.visual(m, j))
+                   for j in range(1, index.n + 1)]
+            if not ids or min(ids) < 0 or any(
+                    model.geom_type[g] != mujoco.mjtGeom.mjGEOM_MESH for g in ids):
+                continue
+            arms.append(index)
+            geom.extend(ids)
+            top0.extend(index.nominal_radii[1:])
+            base0.extend(index.nominal_radii[:-1])
+            inner.extend([True] * (index.n - 1) + [False])  # followed by another segment
+        self._arms = arms
+        self._h0 = np.concatenate([a.nominal_struts for a in arms]) if arms else np.zeros(0)
+        self._top0 = np.asarray(top0, dtype=float)
+        self._base0 = np.asarray(base0, dtype=float)
+        self._r0_sum = self._top0 + self._base0
+        self._inner = np.asarray(inner, dtype=bool)
         self.joints = bool(joints)
         self.geom_ids = np.asarray(geom, dtype=int)
         self.body_ids = np.asarray(model.geom_bodyid[self.geom_ids], dtype=int)
         self.parent_ids = np.asarray(model.body_parentid[self.body_ids], dtype=int)
-        self._strut_adr = np.asarray(strut_adr, dtype=int)
-        self._h0 = np.asarray(h0)
-        self._top_adr = np.asarray(top_adr, dtype=int)
-        self._base_adr = np.asarray(base_adr, dtype=int)
-        self._base0 = np.asarray(base0)
-        self._top0 = np.asarray(top0)
-        self._r0_sum = self._top0 + self._base0
-        self._inner = np.asarray(inner, dtype=bool)  # segments followed by another one
         # the mesh frame in the nominal segment frame (origin: platform centre, z: axis)
         self._mesh_pos = np.asarray(model.geom_pos[self.geom_ids], dtype=float).reshape(-1, 3)
         mats = np.zeros((len(geom), 9))
@@ -187,10 +170,9 @@ class ShapeFollower:
         Radial: current over nominal mean radius (R_t + R_b) / (R_t0 + R_b0); axial: the
         current segment length |p1 - p0| over h0.
         """
-        q = data.qpos
-        has_prev = self._base_adr >= 0
-        r_base = np.where(has_prev, q[np.where(has_prev, self._base_adr, 0)], self._base0)
-        radial = (q[self._top_adr] + r_base) / self._r0_sum
+        radii = [a.radii(data.qpos) for a in self._arms]
+        radial = (np.concatenate([t + b for t, b in radii]) if radii else np.zeros(0)) \
+            / self._r0_sum
         length = np.linalg.norm(data.xpos[self.body_ids] - data.xpos[self.parent_ids], axis=1)
         return radial, length / self._h0
 

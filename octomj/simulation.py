@@ -167,8 +167,10 @@ class Observer:
         def stack(attr):
             return np.array([getattr(a, attr) for a in arms], dtype=int).reshape(self.n_arms, n)
 
-        self.q = {"h": stack("strut"), "alpha": stack("bend_v"), "beta": stack("bend_u"),
-                  "radius": stack("radius")}
+        self.q = {"h": stack("strut"), "alpha": stack("bend_v"), "beta": stack("bend_u")}
+        self.reduced = bool(arms) and arms[0].reduced
+        if not self.reduced and arms:
+            self.q["radius"] = stack("radius")
         self.v = {k + "_dot": _dof_of_qpos(model, v) for k, v in self.q.items()}
         self.tip_bodies = np.array([a.segment_bodies[-1] for a in arms], dtype=int)
         body = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, nm.BODY)
@@ -183,10 +185,24 @@ class Observer:
             if b >= 0:
                 self.objects[name] = (b, _free_joint(model, b))
 
+    def radii(self, qpos: np.ndarray, qvel: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Platform radii R_t and their rates, (n_arms, n) each, in either arm form."""
+        if not self.reduced:
+            return qpos[self.q["radius"]], qvel[self.v["radius_dot"]]
+        r = np.empty((self.n_arms, self.n))
+        rdot = np.empty((self.n_arms, self.n))
+        hdot = qvel[self.v["h_dot"]]
+        for k, arm in enumerate(self.arms):
+            r[k] = arm.radii(qpos)[0]
+            rdot[k] = arm.radius_rates(qpos, hdot[k])
+        return r, rdot
+
     def __call__(self, data: mujoco.MjData, suckers: Suckers | None = None) -> dict:
         qpos, qvel = data.qpos, data.qvel
         out: dict[str, np.ndarray] = {k: qpos[i] for k, i in self.q.items()}
         out.update({k: qvel[i] for k, i in self.v.items()})
+        if self.reduced:
+            out["radius"], out["radius_dot"] = self.radii(qpos, qvel)
         if suckers is not None and suckers.n_arms:
             out["sucker_attached"] = suckers.active_mask()
             out["sucker_gain"] = suckers.gain.copy()

@@ -22,7 +22,8 @@ def _random_state(model, rng, bend=0.5, radius_scale=(0.8, 1.2)):
         qpos[idx.strut] *= rng.uniform(0.7, 1.3, idx.n)
         qpos[idx.bend_u] = rng.uniform(-bend, bend, idx.n)
         qpos[idx.bend_v] = rng.uniform(-bend, bend, idx.n)
-        qpos[idx.radius] *= rng.uniform(*radius_scale, idx.n)
+        if idx.radius is not None:
+            qpos[idx.radius] *= rng.uniform(*radius_scale, idx.n)
     return qpos
 
 
@@ -30,9 +31,11 @@ def _has_body(model):  # noqa: D103
     return mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, nm.BODY) >= 0
 
 
-@pytest.fixture(scope="module")
-def octo_model():
-    return build_model(load_config(overrides=["arm.n_segments=6"]))
+@pytest.fixture(scope="module", params=["exact", "constraint"])
+def octo_model(request):
+    """Both arm forms: the reduced arm and the radius joints."""
+    return build_model(load_config(overrides=["arm.n_segments=6",
+                                              f"volume.mode='{request.param}'"]))
 
 
 def test_forward_kinematics_equals_mujoco(octo_model):
@@ -76,7 +79,8 @@ def _tendon_lengths(model, data, m, n):
 def test_eq4_equals_spatial_tendons_where_geometries_coincide():
     """With radii at their nominal values the tendon sites are Eq. 4's a_i and b_i."""
     model = build_model(load_config(overrides=["robot='arm'", "arm.n_segments=8",
-                                               "sim.tendon_model='spatial'"]))
+                                               "sim.tendon_model='spatial'",
+                                               "volume.mode='constraint'"]))
     data = mujoco.MjData(model)
     qpos = _random_state(model, np.random.default_rng(3), radius_scale=(1.0, 1.0))
     data.qpos[:] = qpos
@@ -119,3 +123,22 @@ def test_muscle_lengths_of_a_straight_segment():
     L = kin.muscle_lengths(h, 0.2, 0.0, rb, rt)
     assert L[0] < L[1] < L[2]
     assert L[1] == pytest.approx(L[3])
+
+
+def test_reduced_arm_radii_keep_every_volume_exactly():
+    """The reduced arm's radii (R = R0 sqrt(h0/h)) from a model and a qpos hold each segment
+    at its nominal volume (Eq. 20) to rounding, at random states and over a trajectory."""
+    model = build_model(load_config(overrides=["arm.n_segments=5", "arms.count=3"]))
+    rng = np.random.default_rng(7)
+    states = np.array([_random_state(model, rng) for _ in range(20)])
+    top, base = kin.segment_radii(model, states)
+    assert top.shape == base.shape == (20, 3, 5)
+    assert np.abs(kin.volume_error(model, states)).max() < 1e-12
+    idx = kin.ArmIndex.from_model(model, 2)
+    h = states[:, idx.strut]
+    np.testing.assert_allclose(top[:, 1], idx.nominal_radii[1:] * np.sqrt(idx.nominal_struts / h),
+                               rtol=1e-12)
+    np.testing.assert_allclose(base[:, 1], idx.nominal_radii[:-1] * np.sqrt(idx.nominal_struts / h),
+                               rtol=1e-12)
+    single = kin.segment_radii(model, states[0])  # one state: (n_arms, n)
+    np.testing.assert_array_equal(single[0], top[0])

@@ -32,11 +32,18 @@ def test_default_model_has_every_element_named(default_model):
     for a in range(1, 9):
         assert _id(m, o.mjOBJ_BODY, nm.arm_base(a)) >= 0
         assert _id(m, o.mjOBJ_NUMERIC, nm.base_radius(a)) >= 0
+        assert len(m.numeric(nm.nominal_radii(a)).data) == 21
+        assert len(m.numeric(nm.nominal_struts(a)).data) == 20
         for j in range(1, 21):
             assert _id(m, o.mjOBJ_BODY, nm.segment(a, j)) >= 0
-            for joint in (nm.strut, nm.bend_u, nm.bend_v, nm.radius):
+            for joint in (nm.strut, nm.bend_u, nm.bend_v):
                 assert _id(m, o.mjOBJ_JOINT, joint(a, j)) >= 0, joint(a, j)
-            for name in [nm.longitudinal(a, j, i) for i in nm.LONGITUDINAL] + [nm.radial(a, j)]:
+            # the reduced arm: no radius joint, the radial actuator drives the strut
+            assert _id(m, o.mjOBJ_JOINT, nm.radius(a, j)) < 0
+            radial = _id(m, o.mjOBJ_ACTUATOR, nm.radial(a, j))
+            assert radial >= 0 and m.actuator_trnid[radial, 0] == _id(m, o.mjOBJ_JOINT,
+                                                                       nm.strut(a, j))
+            for name in [nm.longitudinal(a, j, i) for i in nm.LONGITUDINAL]:
                 assert _id(m, o.mjOBJ_TENDON, name) >= 0, name
                 assert _id(m, o.mjOBJ_ACTUATOR, name) >= 0, name
             eq = _id(m, o.mjOBJ_EQUALITY, nm.sucker(a, j))
@@ -46,12 +53,25 @@ def test_default_model_has_every_element_named(default_model):
     assert _id(m, o.mjOBJ_KEY, nm.HOME_KEY) >= 0
 
 
+def test_radius_joint_form_has_its_radius_joints_and_radial_tendons():
+    m = build_model(load_config(overrides=["arm.n_segments=3", "volume.mode='constraint'"]))
+    o = mujoco.mjtObj
+    for a in range(1, 9):
+        for j in range(1, 4):
+            assert _id(m, o.mjOBJ_JOINT, nm.radius(a, j)) >= 0
+            assert _id(m, o.mjOBJ_BODY, nm.ring(a, j)) >= 0
+            assert _id(m, o.mjOBJ_TENDON, nm.radial(a, j)) >= 0
+            assert _id(m, o.mjOBJ_ACTUATOR, nm.radial(a, j)) >= 0
+            assert _id(m, o.mjOBJ_EQUALITY, nm.volume(a, j)) >= 0
+
+
 def test_qpos_means_strut_length_and_platform_radius(default_model):
     m, sp = default_model, segment_params(Config())
     for a in (1, 8):
         idx = ArmIndex.from_model(m, a)
         np.testing.assert_allclose(m.qpos0[idx.strut], sp.h0, rtol=1e-6)  # MJCF keeps 6 digits
-        np.testing.assert_allclose(m.qpos0[idx.radius], sp.radii[1:], rtol=1e-6)
+        np.testing.assert_allclose(idx.nominal_radii, sp.radii, rtol=1e-6)
+        np.testing.assert_allclose(idx.nominal_struts, sp.h0, rtol=1e-6)
         assert idx.base_radius == pytest.approx(sp.radii[0], rel=1e-6)
         v = ArmState.from_qpos(idx, m.qpos0).volumes()
         np.testing.assert_allclose(v, sp.volume0, rtol=1e-5)
@@ -138,7 +158,8 @@ def test_fixed_tendon_springs_dampers_and_masses_sit_on_the_joints():
     # rest length of the strut is tested too
     cfg = load_config(overrides=["robot='arm'", "arm.n_segments=4", "gravity=0",
                                  "muscles.strut.rest_length_m=0.058",
-                                 "muscles.longitudinal.rest_length_m=0.066"])
+                                 "muscles.longitudinal.rest_length_m=0.066",
+                                 "volume.mode='constraint'"])  # radial terms: test_radial
     model = build_model(cfg)
     sp = segment_params(cfg)
     data = mujoco.MjData(model)

@@ -213,11 +213,12 @@ def _complete_outputs(out: Path) -> tuple[dict, dict]:
 
 
 def test_unstable_elongate_reports_divergence_with_partial_trajectory(tmp_path, capfd):
-    """The elongate scenario (control period 0.01 s) at a 0.01 s step: the explicit solver
-    part blows up after the radial muscles engage; MuJoCo's QACC warning stops the run."""
+    """The elongate scenario (control period 0.01 s) with radius joints at a 0.01 s step:
+    the explicit solver part blows up after the radial muscles engage; MuJoCo's QACC
+    warning stops the run. (The reduced arm runs it through at this step.)"""
     out = tmp_path / "div"
     code = cli.main(["run", "elongate", "--out", str(out), "--no-video",
-                     "--set", "sim.timestep_s=0.01"])
+                     "--set", "sim.timestep_s=0.01", "--set", "volume.mode='constraint'"])
     captured = capfd.readouterr()
     assert code == EXIT_DIVERGED
     assert "Traceback" not in captured.err

@@ -9,6 +9,7 @@ import pytest
 from octomj import mjcf_builder, render
 from octomj import naming as nm
 from octomj.config import Config, load_config
+from octomj.kinematics import ArmIndex
 
 _NO_GL = render.gl_unavailable_reason()
 pytestmark = pytest.mark.skipif(_NO_GL is not None, reason=f"rendering tests need GL: {_NO_GL}")
@@ -32,6 +33,14 @@ def octopus():
 @pytest.fixture(scope="module")
 def arm():
     model = mjcf_builder.build_model(load_config(overrides=["robot='arm'"]))
+    return model, _home(model)
+
+
+@pytest.fixture(scope="module")
+def arm_radius_joints():
+    """The paper's form, whose radii can be set apart from the struts."""
+    model = mjcf_builder.build_model(load_config(overrides=["robot='arm'",
+                                                            "volume.mode='constraint'"]))
     return model, _home(model)
 
 
@@ -81,17 +90,18 @@ def test_pretty_quality_renders(arm):
 
 
 def _scaled(model, data, radius=1.0, strut=1.0):
-    shape = render.ShapeFollower(model)
+    idx = ArmIndex.from_model(model, 1)
     d = mujoco.MjData(model)
     d.qpos[:] = data.qpos
-    d.qpos[shape._top_adr] *= radius
-    d.qpos[shape._strut_adr] *= strut
+    if radius != 1.0:
+        d.qpos[idx.radius] *= radius
+    d.qpos[idx.strut] *= strut
     mujoco.mj_forward(model, d)
     return d
 
 
-def test_segment_meshes_follow_strut_and_radius(arm):
-    model, data = arm
+def test_segment_meshes_follow_strut_and_radius(arm_radius_joints):
+    model, data = arm_radius_joints
     cam = _side_camera(model, data)
     with render.Renderer(model, W, H, camera=cam, geomgroups=(0,)) as r:
         background = r.render(data)
@@ -119,11 +129,15 @@ def _bent(model, data, bend=0.3, radius=1.0, strut=1.0):
     return d
 
 
-def test_segment_mesh_runs_from_parent_to_platform_centre(arm):
+@pytest.mark.parametrize("form", ["reduced", "radius_joints"])
+def test_segment_mesh_runs_from_parent_to_platform_centre(arm, arm_radius_joints, form):
     """In a bent pose the cone of segment j spans exactly p0 (parent origin) -> p1 (its
-    platform centre), axis along p1 - p0, radius scaled by the mean radius ratio."""
-    model, data = arm
-    d = _bent(model, data, bend=0.3, radius=0.8, strut=1.3)
+    platform centre), axis along p1 - p0, radius scaled by the mean radius ratio (in the
+    reduced arm: sqrt(h0/h), the strut's own volume-keeping radius)."""
+    model, data = arm if form == "reduced" else arm_radius_joints
+    d = _bent(model, data, bend=0.3, radius=1.0 if form == "reduced" else 0.8, strut=1.3)
+    r_top, r_base = ArmIndex.from_model(model, 1).radii(d.qpos)
+    nominal = ArmIndex.from_model(model, 1).nominal_radii
     with render.Renderer(model, W, H) as r:
         r.update_scene(d)
         scene = r.scene
@@ -152,14 +166,11 @@ def test_segment_mesh_runs_from_parent_to_platform_centre(arm):
             np.testing.assert_allclose(world[rim_t].mean(axis=0), p1, atol=1e-6)
             # nothing off the axis direction: every vertex is within the scaled radius
             j = int(model.geom(gid).name[len("arm1_seg"):len("arm1_seg") + 2])
-            q = lambda name: d.qpos[model.jnt_qposadr[model.joint(name).id]]  # noqa: E731
-            q0 = lambda name: model.qpos0[model.jnt_qposadr[model.joint(name).id]]  # noqa: E731
-            r_base = model.numeric(nm.base_radius(1)).data[0]
-            r_b, r_b0 = (q(nm.radius(1, j - 1)), q0(nm.radius(1, j - 1))) if j > 1 else (
-                r_base, r_base)
-            s = (q(nm.radius(1, j)) + r_b) / (q0(nm.radius(1, j)) + r_b0)
-            np.testing.assert_allclose(radial[rim_t].max(), s * q0(nm.radius(1, j)), rtol=1e-4)
-            np.testing.assert_allclose(radial[rim_b].max(), s * r_b0, rtol=1e-4)
+            s = (r_top[j - 1] + r_base[j - 1]) / (nominal[j] + nominal[j - 1])
+            if form == "reduced":  # each segment scales as a whole, its volume kept
+                assert s == pytest.approx(1.0 / np.sqrt(1.3), rel=1e-6)
+            np.testing.assert_allclose(radial[rim_t].max(), s * nominal[j], rtol=1e-4)
+            np.testing.assert_allclose(radial[rim_b].max(), s * nominal[j - 1], rtol=1e-4)
             seen += 1
     assert seen == 20
 
@@ -179,7 +190,7 @@ def test_joint_spheres_close_bent_joints_within_maxgeom(arm):
         ids = [model.body(nm.segment(1, j)).id for j in range(1, 20)]
         centres = np.array([np.asarray(g.pos, float) for g in spheres])
         np.testing.assert_allclose(centres, d.xpos[ids], atol=1e-6)
-        r_t = d.qpos[r.shape._top_adr[:19]]
+        r_t = ArmIndex.from_model(model, 1).radii(d.qpos)[0][:19]
         np.testing.assert_allclose([g.size[0] for g in spheres], r_t, rtol=0.01)
         r.update_scene(_bent(model, data, bend=0.0))  # straight: no gaps, no spheres
         assert _joint_spheres(r.scene) == []

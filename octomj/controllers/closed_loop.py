@@ -15,6 +15,7 @@ import mujoco
 import numpy as np
 
 from .. import naming as nm
+from ..kinematics import ArmIndex
 from .base import Action, Observation
 from .pns import ArmMuscles, Reach
 
@@ -90,10 +91,11 @@ class ReachTo:
         # summed over the aim region
         m = self.model
         per_level = 0.0
+        radii0 = ArmIndex.from_model(m, self.arm).nominal_radii
         for j in range(1, self.aim_segments + 1):
             name = nm.longitudinal(self.arm, j, 1)
             f_max = -m.actuator_gainprm[m.actuator(name).id, 0]
-            r = m.qpos0[m.jnt_qposadr[m.joint(nm.radius(self.arm, j)).id]]
+            r = radii0[j]
             k_bend = (float(m.jnt_stiffness[m.joint(nm.bend_u(self.arm, j)).id])
                       + 2.0 * r * r * float(m.tendon_stiffness[m.tendon(name).id]))
             per_level += f_max * r / k_bend

@@ -30,7 +30,7 @@ import mujoco
 import numpy as np
 
 from .. import naming as nm
-from ..kinematics import count_segments
+from ..kinematics import ArmIndex, count_segments
 
 RING = np.array([0.0, 90.0, 180.0, 270.0])
 
@@ -227,8 +227,7 @@ class ArmMuscles:
         # gives each segment the curvature that activation 1 gives the first one.
         h = np.array([model.qpos0[model.jnt_qposadr[model.joint(nm.strut(arm, j)).id]]
                       for j in range(1, self.n + 1)])
-        r = np.array([model.qpos0[model.jnt_qposadr[model.joint(nm.radius(arm, j)).id]]
-                      for j in range(1, self.n + 1)])
+        r = ArmIndex.from_model(model, arm).nominal_radii[1:]
         ratio = (h / r)
         self.bend_scale = ratio[0] / ratio
 

@@ -176,8 +176,8 @@ class Physics(dm_mujoco.Physics):
         return self._q("beta")
 
     def radius(self) -> np.ndarray:
-        """Platform radii R_t (m), (n_arms, n)."""
-        return self._q("radius")
+        """Platform radii R_t (m), (n_arms, n), in either arm form."""
+        return self.observer.radii(self.data.qpos, self.data.qvel)[0].copy()
 
     def h_dot(self) -> np.ndarray:
         return self._v("h_dot")
@@ -189,7 +189,7 @@ class Physics(dm_mujoco.Physics):
         return self._v("beta_dot")
 
     def radius_dot(self) -> np.ndarray:
-        return self._v("radius_dot")
+        return self.observer.radii(self.data.qpos, self.data.qvel)[1].copy()
 
     def tip_positions(self) -> np.ndarray:
         """World position of each arm's last segment body, (n_arms, 3)."""

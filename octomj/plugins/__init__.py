@@ -10,6 +10,7 @@ Plugins (all passive-force plugins, adding into ``qfrc_passive``):
 ``octomj.hydrodynamics``  drag and lift of Eq. 24 and the body damping of Eq. 26
 ``octomj.buoyancy``       buoyancy of the segments (current volume) and of named bodies
 ``octomj.isovolume``      the isovolumetric penalty of Eqs. 18-19 plus a bulk-modulus term
+``octomj.radial``         the reduced arm's radial muscles, spring and damper on the struts
 """
 
 from __future__ import annotations
@@ -20,6 +21,9 @@ from pathlib import Path
 from typing import TYPE_CHECKING
 
 import mujoco
+import numpy as np
+
+from octomj.params import segment_params
 
 from .build import PluginBuildError, build_library, library_path
 
@@ -27,18 +31,20 @@ if TYPE_CHECKING:  # pragma: no cover
     from octomj.config import Config
 
 __all__ = [
-    "HYDRODYNAMICS", "BUOYANCY", "ISOVOLUME", "PluginBuildError",
+    "HYDRODYNAMICS", "BUOYANCY", "ISOVOLUME", "RADIAL", "PluginBuildError",
     "load", "attach", "plugin_configs", "library_path",
 ]
 
 HYDRODYNAMICS = "octomj.hydrodynamics"
 BUOYANCY = "octomj.buoyancy"
 ISOVOLUME = "octomj.isovolume"
+RADIAL = "octomj.radial"
 
 INSTANCE_NAMES = {
     HYDRODYNAMICS: "octomj_hydrodynamics",
     BUOYANCY: "octomj_buoyancy",
     ISOVOLUME: "octomj_isovolume",
+    RADIAL: "octomj_radial",
 }
 
 # MuJoCo's plugin registry is process-global, so is this flag.
@@ -132,6 +138,14 @@ def plugin_configs(
             conf["bodies"] = " ".join(extra)
             conf["volumes"] = _nums(extra.values())
         out[BUOYANCY] = conf
+    if not cfg.radius_joints:
+        sp = segment_params(cfg)
+        reps = cfg.n_arms
+        out[RADIAL] = {
+            "stiffness": _nums(np.tile(sp.radial_stiffness, reps)),
+            "damping": _nums(np.tile(sp.radial_damping, reps)),
+            "rest": _nums(np.tile(sp.radial_rest, reps)),
+        }
     if cfg.volume.mode in ("penalty", "both"):
         vol = cfg.volume
         out[ISOVOLUME] = {

@@ -48,6 +48,13 @@
         <config key="volumes" value="0.00026808257310632905"/>
       </instance>
     </plugin>
+    <plugin plugin="octomj.radial">
+      <instance name="octomj_radial">
+        <config key="stiffness" value="7853.981633974483 7853.981633974483 7853.981633974483 7853.981633974483 7853.981633974483 7853.981633974483"/>
+        <config key="damping" value="30.410588038318128 20.70487262155632 11.108194608839081 30.410588038318128 20.70487262155632 11.108194608839081"/>
+        <config key="rest" value="0.008666666666666666 0.005333333333333333 0.002 0.008666666666666666 0.005333333333333333 0.002"/>
+      </instance>
+    </plugin>
   </extension>
 
   <asset>
@@ -79,7 +86,7 @@
         <site name="arm1_base_ring4" class="ring" pos="0 -0.012 0"/>
         <body name="arm1_seg01" pos="0 0 0.0833333">
           <inertial pos="0 0 0" mass="0.0215416" diaginertia="1.28707e-05 1.28707e-05 8.09005e-07"/>
-          <joint name="arm1_seg01_strut" type="slide" stiffness="121.81" range="0.025 0.208333" ref="0.0833333" springref="0.0833333" armature="0.00735936" damping="2.4362" limited="true"/>
+          <joint name="arm1_seg01_strut" type="slide" stiffness="121.81" range="0.025 0.208333" ref="0.0833333" springref="0.0833333" armature="0.00743895" damping="2.51843" limited="true"/>
           <joint name="arm1_seg01_bend_u" stiffness="0.00228732" range="-1.2 1.2" armature="2.21108e-07" damping="4.57464e-05" axis="1 0 0" limited="true"/>
           <joint name="arm1_seg01_bend_v" stiffness="0.00228732" range="-1.2 1.2" armature="2.21108e-07" damping="4.57464e-05" axis="0 1 0" limited="true"/>
           <geom name="arm1_seg01_visual" class="visual" type="mesh" mesh="frustum01"/>
@@ -89,13 +96,9 @@
           <site name="arm1_seg01_ring3" class="ring" pos="-0.00866667 0 0"/>
           <site name="arm1_seg01_ring4" class="ring" pos="0 -0.00866667 0"/>
           <site name="arm1_seg01_sucker" size="0.00361667" pos="0 -0.0129167 -0.0416667" group="4" rgba="0.95 0.85 0.8 1"/>
-          <body name="arm1_seg01_ring">
-            <inertial pos="0 0 0" mass="2.15416e-05" diaginertia="1.28707e-08 1.28707e-08 1.28707e-08"/>
-            <joint name="arm1_seg01_radius" type="slide" stiffness="7853.98" range="0.00606667 0.013" ref="0.00866667" springref="0.00866667" armature="0.0294374" damping="30.4106" axis="1 0 0" limited="true"/>
-          </body>
           <body name="arm1_seg02" pos="0 0 0.0833333">
             <inertial pos="0 0 0" mass="0.00878669" diaginertia="5.14737e-06 5.14737e-06 1.24966e-07"/>
-            <joint name="arm1_seg02_strut" type="slide" stiffness="56.4649" range="0.025 0.208333" ref="0.0833333" springref="0.0833333" armature="0.00341142" damping="1.1293" limited="true"/>
+            <joint name="arm1_seg02_strut" type="slide" stiffness="56.4649" range="0.025 0.208333" ref="0.0833333" springref="0.0833333" armature="0.00342539" damping="1.1505" limited="true"/>
             <joint name="arm1_seg02_bend_u" stiffness="0.000401528" range="-1.2 1.2" armature="3.88144e-08" damping="8.03056e-06" axis="1 0 0" limited="true"/>
             <joint name="arm1_seg02_bend_v" stiffness="0.000401528" range="-1.2 1.2" armature="3.88144e-08" damping="8.03056e-06" axis="0 1 0" limited="true"/>
             <geom name="arm1_seg02_visual" class="visual" type="mesh" mesh="frustum02"/>
@@ -105,13 +108,9 @@
             <site name="arm1_seg02_ring3" class="ring" pos="-0.00533333 0 0"/>
             <site name="arm1_seg02_ring4" class="ring" pos="0 -0.00533333 0"/>
             <site name="arm1_seg02_sucker" size="0.00245" pos="0 -0.00875 -0.0416667" group="4" rgba="0.95 0.85 0.8 1"/>
-            <body name="arm1_seg02_ring">
-              <inertial pos="0 0 0" mass="8.78669e-06" diaginertia="5.14737e-09 5.14737e-09 5.14737e-09"/>
-              <joint name="arm1_seg02_radius" type="slide" stiffness="7853.98" range="0.00373333 0.008" ref="0.00533333" springref="0.00533333" armature="0.0136457" damping="20.7049" axis="1 0 0" limited="true"/>
-            </body>
             <body name="arm1_seg03" pos="0 0 0.0833333">
               <inertial pos="0 0 0" mass="0.00196384" diaginertia="2.86085e-07 2.86085e-07 3.92769e-09"/>
-              <joint name="arm1_seg03_strut" type="slide" stiffness="16.2525" range="0.025 0.208333" ref="0.0833333" springref="0.0833333" armature="0.000981922" damping="0.32505" limited="true"/>
+              <joint name="arm1_seg03_strut" type="slide" stiffness="16.2525" range="0.025 0.208333" ref="0.0833333" springref="0.0833333" armature="0.000982488" damping="0.32665" limited="true"/>
               <joint name="arm1_seg03_bend_u" stiffness="1.62525e-05" range="-1.2 1.2" armature="1.57108e-09" damping="3.2505e-07" axis="1 0 0" limited="true"/>
               <joint name="arm1_seg03_bend_v" stiffness="1.62525e-05" range="-1.2 1.2" armature="1.57108e-09" damping="3.2505e-07" axis="0 1 0" limited="true"/>
               <geom name="arm1_seg03_visual" class="visual" type="mesh" mesh="frustum03"/>
@@ -121,10 +120,6 @@
               <site name="arm1_seg03_ring3" class="ring" pos="-0.002 0 0"/>
               <site name="arm1_seg03_ring4" class="ring" pos="0 -0.002 0"/>
               <site name="arm1_seg03_sucker" size="0.00128333" pos="0 -0.00458333 -0.0416667" group="4" rgba="0.95 0.85 0.8 1"/>
-              <body name="arm1_seg03_ring">
-                <inertial pos="0 0 0" mass="1.96384e-06" diaginertia="2.86085e-10 2.86085e-10 2.86085e-10"/>
-                <joint name="arm1_seg03_radius" type="slide" stiffness="7853.98" range="0.0014 0.003" ref="0.002" springref="0.002" armature="0.00392769" damping="11.1082" axis="1 0 0" limited="true"/>
-              </body>
             </body>
           </body>
         </body>
@@ -137,7 +132,7 @@
         <site name="arm2_base_ring4" class="ring" pos="0 -0.012 0"/>
         <body name="arm2_seg01" pos="0 0 0.0833333">
           <inertial pos="0 0 0" mass="0.0215416" diaginertia="1.28707e-05 1.28707e-05 8.09005e-07"/>
-          <joint name="arm2_seg01_strut" type="slide" stiffness="121.81" range="0.025 0.208333" ref="0.0833333" springref="0.0833333" armature="0.00735936" damping="2.4362" limited="true"/>
+          <joint name="arm2_seg01_strut" type="slide" stiffness="121.81" range="0.025 0.208333" ref="0.0833333" springref="0.0833333" armature="0.00743895" damping="2.51843" limited="true"/>
           <joint name="arm2_seg01_bend_u" stiffness="0.00228732" range="-1.2 1.2" armature="2.21108e-07" damping="4.57464e-05" axis="1 0 0" limited="true"/>
           <joint name="arm2_seg01_bend_v" stiffness="0.00228732" range="-1.2 1.2" armature="2.21108e-07" damping="4.57464e-05" axis="0 1 0" limited="true"/>
           <geom name="arm2_seg01_visual" class="visual" type="mesh" mesh="frustum01"/>
@@ -147,13 +142,9 @@
           <site name="arm2_seg01_ring3" class="ring" pos="-0.00866667 0 0"/>
           <site name="arm2_seg01_ring4" class="ring" pos="0 -0.00866667 0"/>
           <site name="arm2_seg01_sucker" size="0.00361667" pos="0 -0.0129167 -0.0416667" group="4" rgba="0.95 0.85 0.8 1"/>
-          <body name="arm2_seg01_ring">
-            <inertial pos="0 0 0" mass="2.15416e-05" diaginertia="1.28707e-08 1.28707e-08 1.28707e-08"/>
-            <joint name="arm2_seg01_radius" type="slide" stiffness="7853.98" range="0.00606667 0.013" ref="0.00866667" springref="0.00866667" armature="0.0294374" damping="30.4106" axis="1 0 0" limited="true"/>
-          </body>
           <body name="arm2_seg02" pos="0 0 0.0833333">
             <inertial pos="0 0 0" mass="0.00878669" diaginertia="5.14737e-06 5.14737e-06 1.24966e-07"/>
-            <joint name="arm2_seg02_strut" type="slide" stiffness="56.4649" range="0.025 0.208333" ref="0.0833333" springref="0.0833333" armature="0.00341142" damping="1.1293" limited="true"/>
+            <joint name="arm2_seg02_strut" type="slide" stiffness="56.4649" range="0.025 0.208333" ref="0.0833333" springref="0.0833333" armature="0.00342539" damping="1.1505" limited="true"/>
             <joint name="arm2_seg02_bend_u" stiffness="0.000401528" range="-1.2 1.2" armature="3.88144e-08" damping="8.03056e-06" axis="1 0 0" limited="true"/>
             <joint name="arm2_seg02_bend_v" stiffness="0.000401528" range="-1.2 1.2" armature="3.88144e-08" damping="8.03056e-06" axis="0 1 0" limited="true"/>
             <geom name="arm2_seg02_visual" class="visual" type="mesh" mesh="frustum02"/>
@@ -163,13 +154,9 @@
             <site name="arm2_seg02_ring3" class="ring" pos="-0.00533333 0 0"/>
             <site name="arm2_seg02_ring4" class="ring" pos="0 -0.00533333 0"/>
             <site name="arm2_seg02_sucker" size="0.00245" pos="0 -0.00875 -0.0416667" group="4" rgba="0.95 0.85 0.8 1"/>
-            <body name="arm2_seg02_ring">
-              <inertial pos="0 0 0" mass="8.78669e-06" diaginertia="5.14737e-09 5.14737e-09 5.14737e-09"/>
-              <joint name="arm2_seg02_radius" type="slide" stiffness="7853.98" range="0.00373333 0.008" ref="0.00533333" springref="0.00533333" armature="0.0136457" damping="20.7049" axis="1 0 0" limited="true"/>
-            </body>
             <body name="arm2_seg03" pos="0 0 0.0833333">
               <inertial pos="0 0 0" mass="0.00196384" diaginertia="2.86085e-07 2.86085e-07 3.92769e-09"/>
-              <joint name="arm2_seg03_strut" type="slide" stiffness="16.2525" range="0.025 0.208333" ref="0.0833333" springref="0.0833333" armature="0.000981922" damping="0.32505" limited="true"/>
+              <joint name="arm2_seg03_strut" type="slide" stiffness="16.2525" range="0.025 0.208333" ref="0.0833333" springref="0.0833333" armature="0.000982488" damping="0.32665" limited="true"/>
               <joint name="arm2_seg03_bend_u" stiffness="1.62525e-05" range="-1.2 1.2" armature="1.57108e-09" damping="3.2505e-07" axis="1 0 0" limited="true"/>
               <joint name="arm2_seg03_bend_v" stiffness="1.62525e-05" range="-1.2 1.2" armature="1.57108e-09" damping="3.2505e-07" axis="0 1 0" limited="true"/>
               <geom name="arm2_seg03_visual" class="visual" type="mesh" mesh="frustum03"/>
@@ -179,10 +166,6 @@
               <site name="arm2_seg03_ring3" class="ring" pos="-0.002 0 0"/>
               <site name="arm2_seg03_ring4" class="ring" pos="0 -0.002 0"/>
               <site name="arm2_seg03_sucker" size="0.00128333" pos="0 -0.00458333 -0.0416667" group="4" rgba="0.95 0.85 0.8 1"/>
-              <body name="arm2_seg03_ring">
-                <inertial pos="0 0 0" mass="1.96384e-06" diaginertia="2.86085e-10 2.86085e-10 2.86085e-10"/>
-                <joint name="arm2_seg03_radius" type="slide" stiffness="7853.98" range="0.0014 0.003" ref="0.002" springref="0.002" armature="0.00392769" damping="11.1082" axis="1 0 0" limited="true"/>
-              </body>
             </body>
           </body>
         </body>
@@ -211,9 +194,6 @@
       <joint joint="arm1_seg01_bend_v" coef="1.59204e-18"/>
       <joint joint="arm1_seg01_bend_u" coef="-0.00866667"/>
     </fixed>
-    <fixed name="arm1_seg01_radial" class="muscle" springlength="0.00866667">
-      <joint joint="arm1_seg01_radius" coef="1"/>
-    </fixed>
     <fixed name="arm1_seg02_long1" class="muscle" springlength="0.0833333">
       <joint joint="arm1_seg02_strut" coef="1"/>
       <joint joint="arm1_seg02_bend_v" coef="-0.00533333"/>
@@ -233,9 +213,6 @@
       <joint joint="arm1_seg02_strut" coef="1"/>
       <joint joint="arm1_seg02_bend_v" coef="9.79717e-19"/>
       <joint joint="arm1_seg02_bend_u" coef="-0.00533333"/>
-    </fixed>
-    <fixed name="arm1_seg02_radial" class="muscle" springlength="0.00533333">
-      <joint joint="arm1_seg02_radius" coef="1"/>
     </fixed>
     <fixed name="arm1_seg03_long1" class="muscle" springlength="0.0833333">
       <joint joint="arm1_seg03_strut" coef="1"/>
@@ -257,9 +234,6 @@
       <joint joint="arm1_seg03_bend_v" coef="3.67394e-19"/>
       <joint joint="arm1_seg03_bend_u" coef="-0.002"/>
     </fixed>
-    <fixed name="arm1_seg03_radial" class="muscle" springlength="0.002">
-      <joint joint="arm1_seg03_radius" coef="1"/>
-    </fixed>
     <fixed name="arm2_seg01_long1" class="muscle" springlength="0.0833333">
       <joint joint="arm2_seg01_strut" coef="1"/>
       <joint joint="arm2_seg01_bend_v" coef="-0.00866667"/>
@@ -279,9 +253,6 @@
       <joint joint="arm2_seg01_strut" coef="1"/>
       <joint joint="arm2_seg01_bend_v" coef="1.59204e-18"/>
       <joint joint="arm2_seg01_bend_u" coef="-0.00866667"/>
-    </fixed>
-    <fixed name="arm2_seg01_radial" class="muscle" springlength="0.00866667">
-      <joint joint="arm2_seg01_radius" coef="1"/>
     </fixed>
     <fixed name="arm2_seg02_long1" class="muscle" springlength="0.0833333">
       <joint joint="arm2_seg02_strut" coef="1"/>
@@ -303,9 +274,6 @@
       <joint joint="arm2_seg02_bend_v" coef="9.79717e-19"/>
       <joint joint="arm2_seg02_bend_u" coef="-0.00533333"/>
     </fixed>
-    <fixed name="arm2_seg02_radial" class="muscle" springlength="0.00533333">
-      <joint joint="arm2_seg02_radius" coef="1"/>
-    </fixed>
     <fixed name="arm2_seg03_long1" class="muscle" springlength="0.0833333">
       <joint joint="arm2_seg03_strut" coef="1"/>
       <joint joint="arm2_seg03_bend_v" coef="-0.002"/>
@@ -326,37 +294,6 @@
       <joint joint="arm2_seg03_bend_v" coef="3.67394e-19"/>
       <joint joint="arm2_seg03_bend_u" coef="-0.002"/>
     </fixed>
-    <fixed name="arm2_seg03_radial" class="muscle" springlength="0.002">
-      <joint joint="arm2_seg03_radius" coef="1"/>
-    </fixed>
-    <fixed name="arm1_seg02_volume_h" springlength="0.0833333">
-      <joint joint="arm1_seg02_strut" coef="1"/>
-    </fixed>
-    <fixed name="arm1_seg02_volume_s" springlength="0.0154943">
-      <joint joint="arm1_seg02_radius" coef="1"/>
-      <joint joint="arm1_seg01_radius" coef="1.17241"/>
-    </fixed>
-    <fixed name="arm1_seg03_volume_h" springlength="0.0833333">
-      <joint joint="arm1_seg03_strut" coef="1"/>
-    </fixed>
-    <fixed name="arm1_seg03_volume_s" springlength="0.0092381">
-      <joint joint="arm1_seg03_radius" coef="1"/>
-      <joint joint="arm1_seg02_radius" coef="1.35714"/>
-    </fixed>
-    <fixed name="arm2_seg02_volume_h" springlength="0.0833333">
-      <joint joint="arm2_seg02_strut" coef="1"/>
-    </fixed>
-    <fixed name="arm2_seg02_volume_s" springlength="0.0154943">
-      <joint joint="arm2_seg02_radius" coef="1"/>
-      <joint joint="arm2_seg01_radius" coef="1.17241"/>
-    </fixed>
-    <fixed name="arm2_seg03_volume_h" springlength="0.0833333">
-      <joint joint="arm2_seg03_strut" coef="1"/>
-    </fixed>
-    <fixed name="arm2_seg03_volume_s" springlength="0.0092381">
-      <joint joint="arm2_seg03_radius" coef="1"/>
-      <joint joint="arm2_seg02_radius" coef="1.35714"/>
-    </fixed>
   </tendon>
 
   <equality>
@@ -366,16 +303,6 @@
     <weld name="arm2_seg01_sucker" body1="arm2_seg01" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
     <weld name="arm2_seg02_sucker" body1="arm2_seg02" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
     <weld name="arm2_seg03_sucker" body1="arm2_seg03" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <joint name="arm1_seg01_volume" joint1="arm1_seg01_strut" joint2="arm1_seg01_radius" polycoef="0 -7.56545 428.254 -15312.9 183701" solref="0.002" solimp="0.9999 0.9999"/>
-
-    <tendon name="arm1_seg02_volume" tendon1="arm1_seg02_volume_h" tendon2="arm1_seg02_volume_s" polycoef="0 -10.8091 1097.69 -94394.1 4.33744e+06" solref="0.002" solimp="0.9999 0.9999"/>
-
-    <tendon name="arm1_seg03_volume" tendon1="arm1_seg03_volume_h" tendon2="arm1_seg03_volume_s" polycoef="0 -18.1292 3087.84 -445358 3.43231e+07" solref="0.002" solimp="0.9999 0.9999"/>
-    <joint name="arm2_seg01_volume" joint1="arm2_seg01_strut" joint2="arm2_seg01_radius" polycoef="0 -7.56545 428.254 -15312.9 183701" solref="0.002" solimp="0.9999 0.9999"/>
-
-    <tendon name="arm2_seg02_volume" tendon1="arm2_seg02_volume_h" tendon2="arm2_seg02_volume_s" polycoef="0 -10.8091 1097.69 -94394.1 4.33744e+06" solref="0.002" solimp="0.9999 0.9999"/>
-
-    <tendon name="arm2_seg03_volume" tendon1="arm2_seg03_volume_h" tendon2="arm2_seg03_volume_s" polycoef="0 -18.1292 3087.84 -445358 3.43231e+07" solref="0.002" solimp="0.9999 0.9999"/>
   </equality>
 
   <actuator>
@@ -383,37 +310,41 @@
     <general name="arm1_seg01_long2" class="muscle" tendon="arm1_seg01_long2" gainprm="-2.11476"/>
     <general name="arm1_seg01_long3" class="muscle" tendon="arm1_seg01_long3" gainprm="-2.11476"/>
     <general name="arm1_seg01_long4" class="muscle" tendon="arm1_seg01_long4" gainprm="-2.11476"/>
-    <general name="arm1_seg01_radial" class="muscle" tendon="arm1_seg01_radial" gainprm="-13.1076"/>
+    <general name="arm1_seg01_radial" class="muscle" joint="arm1_seg01_strut" gear="-0.052" gainprm="-79.4444"/>
     <general name="arm1_seg02_long1" class="muscle" tendon="arm1_seg02_long1" gainprm="-0.980293"/>
     <general name="arm1_seg02_long2" class="muscle" tendon="arm1_seg02_long2" gainprm="-0.980293"/>
     <general name="arm1_seg02_long3" class="muscle" tendon="arm1_seg02_long3" gainprm="-0.980293"/>
     <general name="arm1_seg02_long4" class="muscle" tendon="arm1_seg02_long4" gainprm="-0.980293"/>
-    <general name="arm1_seg02_radial" class="muscle" tendon="arm1_seg02_radial" gainprm="-48.8889"/>
+    <general name="arm1_seg02_radial" class="muscle" joint="arm1_seg02_strut" gear="-0.032" gainprm="-48.8889"/>
     <general name="arm1_seg03_long1" class="muscle" tendon="arm1_seg03_long1" gainprm="-0.282162"/>
     <general name="arm1_seg03_long2" class="muscle" tendon="arm1_seg03_long2" gainprm="-0.282162"/>
     <general name="arm1_seg03_long3" class="muscle" tendon="arm1_seg03_long3" gainprm="-0.282162"/>
     <general name="arm1_seg03_long4" class="muscle" tendon="arm1_seg03_long4" gainprm="-0.282162"/>
-    <general name="arm1_seg03_radial" class="muscle" tendon="arm1_seg03_radial" gainprm="-18.3333"/>
+    <general name="arm1_seg03_radial" class="muscle" joint="arm1_seg03_strut" gear="-0.012" gainprm="-18.3333"/>
     <general name="arm2_seg01_long1" class="muscle" tendon="arm2_seg01_long1" gainprm="-2.11476"/>
     <general name="arm2_seg01_long2" class="muscle" tendon="arm2_seg01_long2" gainprm="-2.11476"/>
     <general name="arm2_seg01_long3" class="muscle" tendon="arm2_seg01_long3" gainprm="-2.11476"/>
     <general name="arm2_seg01_long4" class="muscle" tendon="arm2_seg01_long4" gainprm="-2.11476"/>
-    <general name="arm2_seg01_radial" class="muscle" tendon="arm2_seg01_radial" gainprm="-13.1076"/>
+    <general name="arm2_seg01_radial" class="muscle" joint="arm2_seg01_strut" gear="-0.052" gainprm="-79.4444"/>
     <general name="arm2_seg02_long1" class="muscle" tendon="arm2_seg02_long1" gainprm="-0.980293"/>
     <general name="arm2_seg02_long2" class="muscle" tendon="arm2_seg02_long2" gainprm="-0.980293"/>
     <general name="arm2_seg02_long3" class="muscle" tendon="arm2_seg02_long3" gainprm="-0.980293"/>
     <general name="arm2_seg02_long4" class="muscle" tendon="arm2_seg02_long4" gainprm="-0.980293"/>
-    <general name="arm2_seg02_radial" class="muscle" tendon="arm2_seg02_radial" gainprm="-48.8889"/>
+    <general name="arm2_seg02_radial" class="muscle" joint="arm2_seg02_strut" gear="-0.032" gainprm="-48.8889"/>
     <general name="arm2_seg03_long1" class="muscle" tendon="arm2_seg03_long1" gainprm="-0.282162"/>
     <general name="arm2_seg03_long2" class="muscle" tendon="arm2_seg03_long2" gainprm="-0.282162"/>
     <general name="arm2_seg03_long3" class="muscle" tendon="arm2_seg03_long3" gainprm="-0.282162"/>
     <general name="arm2_seg03_long4" class="muscle" tendon="arm2_seg03_long4" gainprm="-0.282162"/>
-    <general name="arm2_seg03_radial" class="muscle" tendon="arm2_seg03_radial" gainprm="-18.3333"/>
+    <general name="arm2_seg03_radial" class="muscle" joint="arm2_seg03_strut" gear="-0.012" gainprm="-18.3333"/>
   </actuator>
 
   <custom>
     <numeric name="arm1_base_radius" size="1" data="0.012"/>
+    <numeric name="arm1_nominal_radii" size="4" data="0.012 0.00866667 0.00533333 0.002"/>
+    <numeric name="arm1_nominal_struts" size="3" data="0.0833333 0.0833333 0.0833333"/>
     <numeric name="arm2_base_radius" size="1" data="0.012"/>
+    <numeric name="arm2_nominal_radii" size="4" data="0.012 0.00866667 0.00533333 0.002"/>
+    <numeric name="arm2_nominal_struts" size="3" data="0.0833333 0.0833333 0.0833333"/>
   </custom>
 
   <keyframe>

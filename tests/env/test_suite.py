@@ -11,6 +11,7 @@ from dm_env import test_utils
 from octomj import env as octo_env
 from octomj.controllers.pns import Bend, Elongate, Shorten
 from octomj.env import suite
+from octomj.kinematics import segment_radii
 
 N_SEG = 4
 TASKS = suite.TASKS
@@ -296,7 +297,13 @@ def test_physics_named_queries():
     assert ph.tip_positions().shape == (8, 3)
     assert ph.body_velocity().shape == (6,) and ph.body_quaternion().shape == (4,)
     assert ph.sucker_attached().shape == (8, 3)
-    np.testing.assert_allclose(ph.radius()[0, -1], ph.named.data.qpos["arm1_seg03_radius"])
+    # the reduced arm: each radius follows from its strut, R_t = R_t0 sqrt(h0 / h)
+    top, _ = segment_radii(ph.model.ptr, ph.data.qpos)
+    np.testing.assert_allclose(ph.radius(), top)
+    h0 = ph.model.ptr.numeric("arm1_nominal_struts").data[-1]
+    r0 = ph.model.ptr.numeric("arm1_nominal_radii").data[-1]
+    np.testing.assert_allclose(ph.radius()[0, -1], r0 * np.sqrt(h0 / ph.h()[0, -1]))
+    assert ph.radius_dot().shape == (8, 3)
 
 
 def test_steps_per_second():

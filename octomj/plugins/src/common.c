@@ -18,6 +18,7 @@ void octomj_topo_free(octomj_topo* t) {
   free(t->body); free(t->pbody); free(t->strut_q); free(t->strut_v);
   free(t->rad_q); free(t->rad_v); free(t->rb_q); free(t->rb_v); free(t->rb_const);
   free(t->long_act); free(t->long_ten); free(t->radial_act); free(t->V0);
+  free(t->h0); free(t->rt0); free(t->rb0);
   memset(t, 0, sizeof(*t));
 }
 
@@ -46,6 +47,8 @@ int octomj_topo_init(const mjModel* m, octomj_topo* t, const char* plugin_name) 
   t->rb_const = malloc(sizeof(mjtNum) * k); t->V0 = malloc(sizeof(mjtNum) * k);
   t->long_act = malloc(sizeof(int) * 4 * k); t->long_ten = malloc(sizeof(int) * 4 * k);
   t->radial_act = malloc(sizeof(int) * k);
+  t->h0 = malloc(sizeof(mjtNum) * k); t->rt0 = malloc(sizeof(mjtNum) * k);
+  t->rb0 = malloc(sizeof(mjtNum) * k);
 
   int s = 0;
   for (int a = 1; a <= 8 && s < n; a++) {
@@ -65,6 +68,15 @@ int octomj_topo_init(const mjModel* m, octomj_topo* t, const char* plugin_name) 
       octomj_topo_free(t);
       return -1;
     }
+    /* the reduced arm (no radius joints): nominal radii (n_arm + 1) and struts (n_arm) */
+    const mjtNum *nom_r = NULL, *nom_h = NULL;
+    int nom_rn = 0, nom_hn = 0;
+    snprintf(name, sizeof(name), "arm%d_nominal_radii", a);
+    nid = mj_name2id(m, mjOBJ_NUMERIC, name);
+    if (nid >= 0) { nom_r = m->numeric_data + m->numeric_adr[nid]; nom_rn = m->numeric_size[nid]; }
+    snprintf(name, sizeof(name), "arm%d_nominal_struts", a);
+    nid = mj_name2id(m, mjOBJ_NUMERIC, name);
+    if (nid >= 0) { nom_h = m->numeric_data + m->numeric_adr[nid]; nom_hn = m->numeric_size[nid]; }
     int prev_q = -1, prev_v = -1;
     for (int j = 1; s < n; j++, s++) {
       snprintf(name, sizeof(name), "arm%d_seg%02d", a, j);
@@ -78,7 +90,24 @@ int octomj_topo_init(const mjModel* m, octomj_topo* t, const char* plugin_name) 
       if (jnt(m, full, &t->strut_q[s], &t->strut_v[s])) what = full;
       else {
         snprintf(full, sizeof(full), "%s_radius", name);
-        if (jnt(m, full, &t->rad_q[s], &t->rad_v[s])) what = full;
+        if (jnt(m, full, &t->rad_q[s], &t->rad_v[s])) {
+          t->rad_q[s] = t->rad_v[s] = -1;
+          if (j >= nom_rn || j > nom_hn) {
+            mju_warning("%s: joint '%s' not found, and no arm%d_nominal_radii / "
+                        "arm%d_nominal_struts numerics for arm %d segment %d", plugin_name,
+                        full, a, a, a, j);
+            octomj_topo_free(t);
+            return -1;
+          }
+          t->rt0[s] = nom_r[j];
+          t->rb0[s] = nom_r[j - 1];
+          t->h0[s] = nom_h[j - 1];
+          t->reduced = 1;
+        } else {
+          t->rt0[s] = m->qpos0[t->rad_q[s]];
+          t->rb0[s] = prev_q >= 0 ? m->qpos0[prev_q] : rb_numeric;
+          t->h0[s] = m->qpos0[t->strut_q[s]];
+        }
       }
       if (what) {
         mju_warning("%s: joint '%s' not found", plugin_name, what);
@@ -107,8 +136,20 @@ int octomj_topo_init(const mjModel* m, octomj_topo* t, const char* plugin_name) 
 void octomj_segment_radii(const mjModel* m, const octomj_topo* t, const mjtNum* qpos, int s,
                           mjtNum* Rt, mjtNum* Rb) {
   (void)m;
+  if (t->rad_q[s] < 0) {
+    mjtNum sc = octomj_radius_scale(t, qpos[t->strut_q[s]], s);
+    *Rt = t->rt0[s] * sc;
+    *Rb = t->rb0[s] * sc;
+    return;
+  }
   *Rt = qpos[t->rad_q[s]];
   *Rb = t->rb_q[s] >= 0 ? qpos[t->rb_q[s]] : t->rb_const[s];
+}
+
+mjtNum octomj_radius_scale(const octomj_topo* t, mjtNum h, int s) {
+  /* a strut pushed (softly) through its limit towards zero keeps a finite radius */
+  mjtNum hmin = 1e-6 * t->h0[s];
+  return sqrt(t->h0[s] / (h > hmin ? h : hmin));
 }
 
 mjtNum octomj_segment_volume(const mjModel* m, const octomj_topo* t, const mjtNum* qpos, int s) {

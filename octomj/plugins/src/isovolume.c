@@ -11,6 +11,7 @@
  *     current forces of `_long1..4`.
  * Actuator forces are gainprm[0] * (act if the actuator has dynamics, else the clamped
  * ctrl); d->actuator_force is not yet computed when passive forces are.
+ * Models with radius joints only (the reduced arm holds its volume by construction).
  * Attributes: bulk_modulus, k_l, k_r.
  */
 #include <math.h>
@@ -38,6 +39,12 @@ static iso_t* iso_new(const mjModel* m, int instance) {
   p->kl = octomj_attr_num(m, instance, "k_l", 0.0, &ok);
   p->kr = octomj_attr_num(m, instance, "k_r", 0.0, &ok);
   if (!ok || octomj_topo_init(m, &p->topo, "octomj.isovolume")) {
+    iso_free(p);
+    return NULL;
+  }
+  if (p->topo.reduced) {
+    mju_warning("octomj.isovolume: the penalty acts on radius joints; this model's arms "
+                "have none (their volume is exact by construction)");
     iso_free(p);
     return NULL;
   }

@@ -4,8 +4,12 @@
  *   body  arm{m}_seg{jj}           moving platform of segment j (origin = platform centre)
  *   body  arm{m}_base              origin of segment 1's base
  *   slide arm{m}_seg{jj}_strut     qpos = strut length h (m)
- *   slide arm{m}_seg{jj}_radius    qpos = platform radius R_t (m)
+ *   slide arm{m}_seg{jj}_radius    qpos = platform radius R_t (m); absent in the reduced
+ *                                  arm, whose radii follow from the struts:
+ *                                  R_t = R_t0 sqrt(h0/h), R_b = R_b0 sqrt(h0/h)
  *   numeric arm{m}_base_radius     R_b of segment 1
+ *   numeric arm{m}_nominal_radii   R_j0, j = 0..n (the reduced arm)
+ *   numeric arm{m}_nominal_struts  h_j0, j = 1..n (the reduced arm)
  *   tendon+actuator arm{m}_seg{jj}_long1..4, arm{m}_seg{jj}_radial
  *   body  body                     central body (absent in single-arm models)
  * Arms m = 1..8 and segments jj = 01.. are scanned until the first missing name.
@@ -26,8 +30,8 @@ typedef struct {
   int* pbody;       /* body whose origin is the segment base (arm base / previous platform) */
   int* strut_q;     /* qpos address of the strut joint */
   int* strut_v;     /* dof address of the strut joint */
-  int* rad_q;       /* qpos address of this segment's radius joint */
-  int* rad_v;       /* dof address of this segment's radius joint */
+  int* rad_q;       /* qpos address of this segment's radius joint; -1: reduced arm */
+  int* rad_v;       /* dof address of this segment's radius joint; -1: reduced arm */
   int* rb_q;        /* qpos address of the previous radius joint; -1: use rb_const */
   int* rb_v;        /* dof address of the previous radius joint; -1: none */
   mjtNum* rb_const; /* R_b of segment 1 (custom numeric) */
@@ -35,6 +39,10 @@ typedef struct {
   int* long_ten;    /* 4 per segment; -1: missing */
   int* radial_act;  /* -1: missing */
   mjtNum* V0;       /* volume at qpos0 */
+  mjtNum* h0;       /* nominal strut length */
+  mjtNum* rt0;      /* nominal platform radius R_t0 */
+  mjtNum* rb0;      /* nominal base radius R_b0 */
+  int reduced;      /* some segment has no radius joint */
   int central;      /* body id of "body"; -1: none */
 } octomj_topo;
 
@@ -45,6 +53,8 @@ void octomj_topo_free(octomj_topo* t);
 /* Radii and volume of segment s at the given qpos. */
 void octomj_segment_radii(const mjModel* m, const octomj_topo* t, const mjtNum* qpos, int s,
                           mjtNum* Rt, mjtNum* Rb);
+/* sqrt(h0/h): the reduced arm's radii over their nominal values at strut length h. */
+mjtNum octomj_radius_scale(const octomj_topo* t, mjtNum h, int s);
 mjtNum octomj_segment_volume(const mjModel* m, const octomj_topo* t, const mjtNum* qpos, int s);
 
 /* Velocity of world point p moving with body b (from cvel). */
@@ -122,5 +132,6 @@ mjtNum octomj_actuator_force(const mjModel* m, const mjData* d, int a);
 void octomj_register_hydrodynamics(void);
 void octomj_register_buoyancy(void);
 void octomj_register_isovolume(void);
+void octomj_register_radial(void);
 
 #endif

@@ -6,4 +6,5 @@ mjPLUGIN_LIB_INIT(octomj_plugins) {
   octomj_register_hydrodynamics();
   octomj_register_buoyancy();
   octomj_register_isovolume();
+  octomj_register_radial();
 }

@@ -211,6 +211,10 @@ class SuckersConfig:
     damping_n_s_per_m: float = _f(30.0, gt=0.0, le=1e9)
     # s_j: sucker height above the ventral skin, as a fraction of the local radius.
     height_fraction: float = _f(0.25, ge=0.0, le=1.0)
+    # Floor on the weld's time constant (solref[0]); 0: twice the time step, the stiffest
+    # weld MuJoCo integrates stably (suckers.py). Set it to compare runs at different steps
+    # with the same sucker equations.
+    min_timeconst_s: float = _f(0.0, ge=0.0, le=1.0)
 
 
 @dataclass(frozen=True)

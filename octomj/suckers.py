@@ -243,6 +243,7 @@ class Suckers:
         c = series(self.cfg.damping_n_s_per_m, t.damping)
         seg_mass = float(self.model.body_mass[self.body[a, s]])
         mass = seg_mass if math.isinf(t.mass) else seg_mass * t.mass / (seg_mass + t.mass)
-        dt = float(self.model.opt.timestep)
+        # the cap is tau >= 2 dt; a floor on tau acts as a larger step would
+        dt = max(float(self.model.opt.timestep), 0.5 * self.cfg.min_timeconst_s)
         tau, zeta = weld_solref(k, c, mass, dt)
         return scale_solref(tau, zeta, float(self.gain[a, s]) or 1.0, dt)

@@ -28,6 +28,11 @@ class Segment:
     long_act: list[int] = field(default_factory=list)
     long_ten: list[int] = field(default_factory=list)
     radial_act: int = -1
+    # the reduced arm (rad_q None): nominal strut and radii, R = R0 sqrt(h0 / h)
+    h0: float = 0.0
+    rt0: float = 0.0
+    rb0: float = 0.0
+    index: int = 0  # segment number over all arms, base first (plugin attribute order)
 
 
 def _id(m, obj, name):
@@ -45,11 +50,19 @@ def topology(m: mujoco.MjModel) -> list[Segment]:
         j = 1
         while _id(m, mujoco.mjtObj.mjOBJ_BODY, f"arm{a}_seg{j:02d}") >= 0:
             name = f"arm{a}_seg{j:02d}"
-            js, jr = m.joint(name + "_strut"), m.joint(name + "_radius")
+            js = m.joint(name + "_strut")
+            if _id(m, mujoco.mjtObj.mjOBJ_JOINT, name + "_radius") >= 0:
+                jr = m.joint(name + "_radius")
+                rad_q, rad_v, nominal = int(jr.qposadr[0]), int(jr.dofadr[0]), {}
+            else:
+                r0 = m.numeric(f"arm{a}_nominal_radii").data
+                nominal = dict(h0=float(m.numeric(f"arm{a}_nominal_struts").data[j - 1]),
+                               rt0=float(r0[j]), rb0=float(r0[j - 1]))
+                rad_q = rad_v = None
             seg = Segment(
                 body=m.body(name).id, pbody=prev,
                 strut_q=int(js.qposadr[0]), strut_v=int(js.dofadr[0]),
-                rad_q=int(jr.qposadr[0]), rad_v=int(jr.dofadr[0]),
+                rad_q=rad_q, rad_v=rad_v, index=len(segs), **nominal,
                 rb_q=prev_q, rb_v=prev_v, rb_const=rb,
                 long_act=[_id(m, mujoco.mjtObj.mjOBJ_ACTUATOR, f"{name}_long{i}") for i in range(1, 5)],
                 long_ten=[_id(m, mujoco.mjtObj.mjOBJ_TENDON, f"{name}_long{i}") for i in range(1, 5)],
@@ -62,6 +75,9 @@ def topology(m: mujoco.MjModel) -> list[Segment]:
 
 
 def radii(seg: Segment, qpos) -> tuple[float, float]:
+    if seg.rad_q is None:  # volume-keeping: V = V0 when both radii scale by sqrt(h0 / h)
+        s = math.sqrt(seg.h0 / qpos[seg.strut_q])
+        return seg.rt0 * s, seg.rb0 * s
     rt = qpos[seg.rad_q]
     rb = qpos[seg.rb_q] if seg.rb_q is not None else seg.rb_const
     return float(rt), float(rb)
@@ -206,9 +222,39 @@ def isovolume_qfrc(m, d, cfg) -> np.ndarray:
     return qfrc
 
 
+def radial_qfrc(m, d, cfg) -> np.ndarray:
+    """The reduced arm's radial piston on the strut by virtual work, Q = F dR_t/dh, less
+    the nominal part MuJoCo applies itself (actuator gear and joint damping at h0)."""
+    from octomj.params import segment_params
+
+    sp = segment_params(cfg)
+    qfrc = np.zeros(m.nv)
+    for seg in topology(m):
+        k = seg.index % sp.n
+        h, hdot = d.qpos[seg.strut_q], d.qvel[seg.strut_v]
+        rt, _ = radii(seg, d.qpos)
+        # dR_t/dh by a central difference of the radius map
+        eps = 1e-5 * h  # truncation ~eps^2, rounding ~1e-16/eps: both < 1e-10
+        q = d.qpos.copy()
+        q[seg.strut_q] = h + eps
+        up = radii(seg, q)[0]
+        q[seg.strut_q] = h - eps
+        g = (up - radii(seg, q)[0]) / (2 * eps)
+        g0 = -0.5 * seg.rt0 / seg.h0
+        force = (actuator_force(m, d, seg.radial_act)
+                 - sp.radial_stiffness[k] * (rt - sp.radial_rest[k]) - sp.radial_damping[k] * g * hdot)
+        qfrc[seg.strut_v] += force * g
+        # MuJoCo's part: gear g0 on the actuator, damping C g0^2 on the joint
+        qfrc[seg.strut_v] -= actuator_force(m, d, seg.radial_act) * g0
+        qfrc[seg.strut_v] += sp.radial_damping[k] * g0 * g0 * hdot
+    return qfrc
+
+
 def plugin_qfrc(m, d, cfg, extra: dict[str, float] | None = None) -> np.ndarray:
     """Sum of the forces of every plugin ``cfg`` enables."""
     q = np.zeros(m.nv)
+    if cfg.volume.mode == "exact":
+        q += radial_qfrc(m, d, cfg)
     if cfg.hydrodynamics.enabled:
         q += hydrodynamics_qfrc(m, d, cfg)
     if cfg.buoyancy.enabled:

@@ -81,9 +81,13 @@ def test_attach_declares_the_enabled_instances():
 # ------------------------------------------------------------------------- oracle
 
 
-@pytest.mark.parametrize("variant", ["default", "table", "single_arm", "no_activation_dyn"])
+@pytest.mark.parametrize("variant", ["default", "table", "single_arm", "no_activation_dyn",
+                                     "reduced", "reduced_single_arm"])
 def test_forces_equal_oracle_on_random_states(variant):
     cfg = small_config()
+    if variant.startswith("reduced"):  # radii from the struts, the radial plugin instead
+        cfg = replace(cfg, volume=replace(cfg.volume, mode="exact"))
+        variant = variant.removeprefix("reduced").lstrip("_") or "default"
     if variant == "table":
         cfg = replace(cfg, hydrodynamics=replace(
             cfg.hydrodynamics, table_theta_deg=(0.0, 20.0, 45.0, 70.0, 90.0),
@@ -103,14 +107,15 @@ def test_forces_equal_oracle_on_random_states(variant):
         check_against_oracle(m, d, cfg)
 
 
-@pytest.mark.parametrize("which", ["hydrodynamics", "buoyancy", "isovolume"])
+@pytest.mark.parametrize("which", ["hydrodynamics", "buoyancy", "isovolume", "radial"])
 def test_each_plugin_alone_equals_oracle(which):
     cfg = small_config()
+    mode = {"isovolume": "penalty", "radial": "exact"}.get(which, "off")
     cfg = replace(
         cfg,
         hydrodynamics=replace(cfg.hydrodynamics, enabled=which == "hydrodynamics"),
         buoyancy=replace(cfg.buoyancy, enabled=which == "buoyancy"),
-        volume=replace(cfg.volume, mode="penalty" if which == "isovolume" else "off"),
+        volume=replace(cfg.volume, mode=mode),
     )
     m = mjcf_builder.build_model(cfg)
     assert m.nplugin == 1

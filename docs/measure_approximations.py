@@ -3,7 +3,7 @@
     .venv/bin/python docs/measure_approximations.py            # all sections (~30 s)
     .venv/bin/python docs/measure_approximations.py tendons    # one or more sections
 
-Sections: tendons, volume, mass, hydro, suckers. Prints Markdown tables (pasted into
+Sections: tendons, volume, mass, hydro, suckers, radius, forms. Prints Markdown tables (pasted into
 docs/model.md). Every number comes from the model octomj builds, at the defaults unless a
 row says otherwise.
 """
@@ -98,16 +98,19 @@ def run_scenario(name, overrides=(), controller=None, duration=None):
     l0 = kin.ArmState.from_qpos(idx, qpos[0]).length()
     l1 = kin.ArmState.from_qpos(idx, qpos[-1]).length()
     final = kin.volume_error(sim.model, sim.data.qpos)
+    from octomj.scenarios import compute_metrics
+
     return dict(max_err=met["max_volume_error"], final_err=float(np.abs(final).max()),
                 dl=(l1 - l0) / l0, diverged=met["diverged"], wall=wall,
-                dt=float(sim.model.opt.timestep))
+                dt=float(sim.model.opt.timestep),
+                displacement=compute_metrics(sc, sim).get("body_displacement_m"))
 
 
 def section_volume():
     from octomj.controllers.cns import Schedule
     from octomj.controllers.pns import Shorten
 
-    cfg = load_config()
+    cfg = load_config(overrides=["volume.mode='constraint'"])
     print("### (2a) Quartic fit of the volume equality (h as a function of R_t)\n")
     rows = []
     for j in (1, 2, 10, 20):
@@ -118,12 +121,16 @@ def section_volume():
 
     print("### (2b) Volume error |V - V0|/V0 in the scenarios (single arm, 2.5 s)\n")
     rows = []
+    joints = ("volume.mode='constraint'", "sim.timestep_s=0.001")
     cases = [
-        ("elongate", "scenario (level 1)", (), None),
-        ("shorten", "scenario (level 0.7)", (), None),
-        ("shorten", "level 1.0", (), {1: [Shorten(start_s=0.2, duration_s=1.0, level=1.0)]}),
-        ("elongate", "own_radius form", ("volume.constraint_form='own_radius'",), None),
-        ("shorten", "own_radius form", ("volume.constraint_form='own_radius'",), None),
+        ("elongate", "reduced arm (default)", (), None),
+        ("shorten", "reduced arm (default)", (), None),
+        ("elongate", "radius joints, solver (level 1)", joints, None),
+        ("shorten", "radius joints, solver (level 0.7)", joints, None),
+        ("shorten", "radius joints, solver, level 1.0", joints,
+         {1: [Shorten(start_s=0.2, duration_s=1.0, level=1.0)]}),
+        ("elongate", "own_radius form", joints + ("volume.constraint_form='own_radius'",), None),
+        ("shorten", "own_radius form", joints + ("volume.constraint_form='own_radius'",), None),
         ("elongate", "penalty form, dt 1 ms",
          ("volume.mode='penalty'", "sim.timestep_s=0.001"), None),
         ("shorten", "penalty form, dt 1 ms",
@@ -305,8 +312,92 @@ def section_suckers():
     del ob
 
 
+# ------------------------------------------------------------------- (6) the reduced arm
+
+
+def propagated_radii(sp, h):
+    """The shared-platform map: R_0 fixed, each R_j solved from V_j = V_j0 given R_{j-1} and
+    h_j (Eq. 20 as a quadratic in R_j); NaN from the first segment with no positive root."""
+    r = np.full(sp.n + 1, np.nan)
+    r[0] = sp.radii[0]
+    for j in range(1, sp.n + 1):
+        c = 3.0 * sp.volume0[j - 1] / (math.pi * h[j - 1])  # R^2 + R R_b + R_b^2 = c
+        disc = 4.0 * c - 3.0 * r[j - 1] ** 2
+        if not disc > 0.0:
+            break
+        root = 0.5 * (-r[j - 1] + math.sqrt(disc))
+        if not root > 0.0:
+            break
+        r[j] = root
+    return r
+
+
+def section_radius():
+    from octomj.controllers.cns import Gait, SwimGait  # noqa: F401
+
+    cfg = load_config()
+    sp = segment_params(cfg)
+    print("### (6a) Radius map of the reduced arm: shared platforms against per segment\n")
+    h = sp.h0.copy()
+    h[0] *= 1.1  # segment 1 stretched by 10 %, every other strut at its nominal length
+    prop = propagated_radii(sp, h) / sp.radii
+    own = np.ones(sp.n + 1)
+    own[1] = 1.0 / math.sqrt(1.1)  # per segment: only segment 1's radii change
+    rows = [[j, f"{prop[j]:.4f}", f"{own[j]:.4f}"] for j in (1, 2, 3, 4, 10, 19, 20)]
+    table(["platform j", "R_j/R_j0, shared platforms", "R_t/R_t0 of segment j, per segment"],
+          rows)
+    rng = np.random.default_rng(0)
+    rows = []
+    for spread in (0.05, 0.1, 0.2, 0.3):
+        fail, worst = 0, 0.0
+        for _ in range(2000):
+            r = propagated_radii(sp, sp.h0 * rng.uniform(1 - spread, 1 + spread, sp.n))
+            if np.isnan(r).any():
+                fail += 1
+            else:
+                worst = max(worst, float(np.max(np.abs(r / sp.radii - 1.0))))
+        rows.append([f"±{100 * spread:.0f} %", f"{100 * fail / 2000:.1f} %",
+                     f"{100 * worst:.0f} %", f"{100 * (1 / math.sqrt(1 - spread) - 1):.1f} %"])
+    table(["random strut strains", "shared: states with no radius", "shared: largest |R/R0 - 1|",
+           "per segment: largest |R/R0 - 1|"], rows)
+
+    print("### (6b) The radial piston's mass: kept at the nominal pose (default) or dropped\n")
+    rows = []
+    for label, ov in (("M_r (dR/dh)^2 at h0 as strut armature (default)", ()),
+                      ("dropped (M_r = 1e-9 kg)", ("muscles.radial.mass_kg=1e-9",))):
+        mid = run_scenario("elongate", ov, duration=0.5)  # mid-way through the contraction
+        r = run_scenario("elongate", ov)
+        sw = run_scenario("swim", ov)
+        rows.append([label, f"{100 * mid['dl']:+.4f} %", f"{100 * r['dl']:+.4f} %",
+                     f"{sw['displacement']:.6f} m"])
+    table(["radial piston mass", "elongate at 0.5 s", "elongate at 2.5 s",
+           "swim: body displacement"], rows)
+
+
+def section_forms():
+    from octomj.scenarios import HEADLINE, compute_metrics, load_scenario
+
+    print("### (6c) Every scenario in both arm forms (seed 0, the default 2.5 ms step)\n")
+    rows = []
+    for name in ("reach", "fetch", "elongate", "shorten", "pick_throw", "crawl", "swim"):
+        row = [name, HEADLINE[name]]
+        for mode in ("exact", "constraint"):
+            sc = load_scenario(name, overrides=[f"volume.mode='{mode}'"])
+            sim = sc.simulation(seed=0)
+            t0 = time.perf_counter()
+            sim.run(sc.duration_s)
+            wall = time.perf_counter() - t0
+            met = compute_metrics(sc, sim)
+            value = "diverged" if met["diverged"] else f"{met[HEADLINE[name]]:.4g}"
+            row += [value, f"{100 * met['max_volume_error']:.2g} %", f"{sc.duration_s / wall:.1f}×"]
+        rows.append(row)
+    table(["scenario", "headline", "reduced arm", "max volume error", "real time",
+           "radius joints + solver", "max volume error", "real time"], rows)
+
+
 SECTIONS = {"tendons": section_tendons, "volume": section_volume, "mass": section_mass,
-            "hydro": section_hydro, "suckers": section_suckers}
+            "hydro": section_hydro, "suckers": section_suckers, "radius": section_radius,
+            "forms": section_forms}
 
 if __name__ == "__main__":
     import octomj  # noqa: F401  (loads the plugins)

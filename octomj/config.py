@@ -243,7 +243,11 @@ class ObjectConfig:
 @dataclass(frozen=True)
 class SimConfig:
     integrator: str = _f("implicitfast", choices=("euler", "implicit", "implicitfast", "rk4"))
-    timestep_s: float = _f(0.001, gt=0.0, le=0.1)
+    # 2.5 ms, chosen by measurement (docs/performance.md): the largest step dividing the
+    # scenarios' 10 ms control period at which every scenario's headline result is within
+    # 1 % (distances to a target: 1 mm) of its value at 1/8 of the step and the bench's tip
+    # deviation is at most 2 % of the arm length (1.78 %; 3.6 % at 5 ms)
+    timestep_s: float = _f(0.0025, gt=0.0, le=0.1)
     # Spatial tendons follow Eq. 4 exactly (at nominal radius); fixed tendons linearise it
     # about the straight pose: within 1.5% of Eq. 4's length at 0.5 rad per segment and
     # several times faster with implicit integration (docs/model.md).

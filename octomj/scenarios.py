@@ -572,6 +572,9 @@ def compute_metrics(scenario: Scenario, sim: Simulation) -> dict:
         if bid >= 0:
             qa = int(model.jnt_qposadr[model.body_jntadr[bid]])
             xy = qpos[:, qa:qa + 2]
+            z = qpos[:, qa + 2]
+            # how far the body strayed from its starting height (depth, for a swimmer)
+            out["body_height_change_max_m"] = float(np.max(np.abs(z - z[0])))
         else:
             xy = np.zeros((len(t), 2))
         disp = float((xy[-1] - xy[0]) @ u)

@@ -48,7 +48,7 @@ import numpy as np
 from . import naming as nm
 from .config import Config
 from .controllers.base import Action, Controller, Idle
-from .kinematics import ArmIndex, count_arms, volume_error
+from .kinematics import ArmIndex, count_arms, reduced_radius_scale, volume_error
 from .suckers import Suckers
 
 KE_RUNAWAY_FACTOR = 1000.0
@@ -171,6 +171,9 @@ class Observer:
         self.reduced = bool(arms) and arms[0].reduced
         if not self.reduced and arms:
             self.q["radius"] = stack("radius")
+        if self.reduced:  # (n_arms, n) nominal platform radii and struts, all arms at once
+            self._r0 = np.array([a.nominal_radii[1:] for a in arms])
+            self._h0 = np.array([a.nominal_struts for a in arms])
         self.v = {k + "_dot": _dof_of_qpos(model, v) for k, v in self.q.items()}
         self.tip_bodies = np.array([a.segment_bodies[-1] for a in arms], dtype=int)
         body = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, nm.BODY)
@@ -189,13 +192,9 @@ class Observer:
         """Platform radii R_t and their rates, (n_arms, n) each, in either arm form."""
         if not self.reduced:
             return qpos[self.q["radius"]], qvel[self.v["radius_dot"]]
-        r = np.empty((self.n_arms, self.n))
-        rdot = np.empty((self.n_arms, self.n))
-        hdot = qvel[self.v["h_dot"]]
-        for k, arm in enumerate(self.arms):
-            r[k] = arm.radii(qpos)[0]
-            rdot[k] = arm.radius_rates(qpos, hdot[k])
-        return r, rdot
+        h = np.maximum(qpos[self.q["h"]], 1e-6 * self._h0)
+        r = self._r0 * reduced_radius_scale(h, self._h0)
+        return r, -0.5 * r / h * qvel[self.v["h_dot"]]  # dR/dt = (dR/dh) hdot, dR/dh = -R/2h
 
     def __call__(self, data: mujoco.MjData, suckers: Suckers | None = None) -> dict:
         qpos, qvel = data.qpos, data.qvel

@@ -137,10 +137,17 @@ class Suckers:
     def command(self, data: mujoco.MjData, cmd: SuckerCommand) -> None:
         if not 1 <= cmd.arm <= self.n_arms:
             raise ValueError(f"sucker arm = {cmd.arm}: expected 1..{self.n_arms}")
+        segs = np.asarray(cmd.segments, dtype=int)
+        bad = segs[(segs < 1) | (segs > self.n)]
+        if len(bad):
+            raise ValueError(f"sucker segment = {int(bad[0])}: expected 1..{self.n}")
+        a = cmd.arm - 1
+        held = self.attached_to[a, segs - 1] >= 0
+        if not held.any():  # the common case, vectorised: only gains change
+            self.gain[a, segs - 1] = cmd.gain
+            return
         for j in cmd.segments:
-            if not 1 <= j <= self.n:
-                raise ValueError(f"sucker segment = {j}: expected 1..{self.n}")
-            k = (cmd.arm - 1, j - 1)
+            k = (a, j - 1)
             changed = self.gain[k] != cmd.gain
             self.gain[k] = cmd.gain
             if self.attached_to[k] >= 0:
@@ -204,13 +211,40 @@ class Suckers:
                 self.release(data, int(a), int(s))
         events = []
         cap = self.cfg.activation_distance_m
-        for a, s in zip(*np.nonzero((self.gain > 0.0) & (self.attached_to < 0))):
-            for name in self.targets:
-                if self.distance(data, a, s, name) < cap:
+        arms, segs = np.nonzero((self.gain > 0.0) & (self.attached_to < 0))
+        if not len(arms):
+            return events
+        near = self._maybe_near(data, self.geom[arms, segs], cap)
+        for i in np.nonzero(np.any(list(near.values()), axis=0))[0]:
+            a, s = arms[i], segs[i]
+            for name, close in near.items():
+                if close[i] and self.distance(data, a, s, name) < cap:
                     self.attach(data, int(a), int(s), name)
                     events.append((int(a) + 1, int(s) + 1, name))
                     break
         return events
+
+    def _maybe_near(self, data: mujoco.MjData, geoms: np.ndarray,
+                    cap: float) -> dict[str, np.ndarray]:
+        """{target: (len(geoms),) bool}: False where the segment's bounding sphere is at least
+        ``cap`` from the target (a plane's half-space, or each geom's bounding sphere), so
+        that the exact distance need not be computed; True means "compute it"."""
+        m = self.model
+        centre = data.geom_xpos[geoms]
+        rb = m.geom_rbound[geoms]
+        out = {}
+        for name, t in self.targets.items():
+            close = np.zeros(len(geoms), dtype=bool)
+            for g in t.geoms:
+                if m.geom_type[g] == mujoco.mjtGeom.mjGEOM_PLANE:
+                    normal = data.geom_xmat[g].reshape(3, 3)[:, 2]
+                    gap = (centre - data.geom_xpos[g]) @ normal - rb
+                else:
+                    gap = np.linalg.norm(centre - data.geom_xpos[g], axis=1) - rb \
+                        - m.geom_rbound[g]
+                close |= gap < cap
+            out[name] = close
+        return out
 
     def attach(self, data: mujoco.MjData, a: int, s: int, target: str) -> None:
         """Weld segment (a, s) to ``target`` at their current relative pose."""

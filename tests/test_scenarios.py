@@ -20,6 +20,8 @@ def _run(tmp_path, name, *args):
               "volume_error.png"):
         assert (out / f).stat().st_size > 0, f
     mujoco.MjModel.from_xml_path(str(out / "model.xml"))
+    # the reduced arm: every segment's volume exact at every recorded state, to rounding
+    assert metrics["max_volume_error"] <= 1e-9, metrics["max_volume_error"]
     return metrics
 
 
@@ -35,7 +37,6 @@ def test_fetch_brings_object_within_3cm_of_the_mouth(tmp_path):
 def test_elongate_and_shorten_change_length_at_constant_volume(tmp_path, name, sign):
     m = _run(tmp_path, name)
     assert sign * m["arm_length_change"] >= 0.25
-    assert m["max_volume_error"] <= 0.02
 
 
 def test_pick_throw_attaches_then_throws(tmp_path):
@@ -56,9 +57,12 @@ def test_crawl_advances_half_a_body_length(tmp_path):
     assert m["body_displacement_m"] >= 0.5 * m["body_length_m"]
 
 
-def test_swim_advances_a_twentieth_of_a_body_length_per_second(tmp_path):
-    m = _run(tmp_path, "swim", "--duration", "4")  # shortened from 8 s
-    assert m["mean_speed_m_s"] >= 0.05 * m["body_length_m"]
+def test_swim_advances_and_holds_its_depth(tmp_path):
+    """At least 0.15 body lengths per second over the 8 s, the body within 0.1 m of its
+    starting depth throughout (measured: 0.18 body lengths/s, 3 cm)."""
+    m = _run(tmp_path, "swim")
+    assert m["body_lengths_per_s"] >= 0.15
+    assert m["body_height_change_max_m"] <= 0.1
 
 
 def test_same_seed_same_trajectory(tmp_path):

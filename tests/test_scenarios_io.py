@@ -72,7 +72,7 @@ def test_run_writes_every_file(tmp_path, capsys, video):
     # the written model is the simulated one: replaying 0.01 s from sample 0 gives sample 1
     data = mujoco.MjData(model)
     data.qpos[:], data.qvel[:], data.ctrl[:] = npz["qpos"][0], npz["qvel"][0], npz["ctrl"][0]
-    for _ in range(10):
+    for _ in range(round(0.01 / model.opt.timestep)):
         mujoco.mj_step(model, data)
     np.testing.assert_array_equal(data.qpos, npz["qpos"][1])
     assert not list(out.glob(".*tmp*"))

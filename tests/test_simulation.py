@@ -57,7 +57,7 @@ def test_recording_rate_shapes_and_pairing(arm_cfg5):
     assert tr["ctrl"].shape == (11, m.nu) and tr["eq_active"].shape == (11, m.neq)
     assert tr["sucker_attached"].shape == (11, 1, 5)
     np.testing.assert_array_equal(tr["qpos"][-1], sim.data.qpos)  # last sample = final state
-    assert sim.n_steps == 200 and not sim.diverged
+    assert sim.n_steps == round(0.2 / sim.dt) and not sim.diverged
     # a second run continues the same recording
     sim.run(0.1)
     assert len(sim.trajectory()["time"]) == 16
@@ -70,7 +70,7 @@ def test_hooks_run_at_their_own_rate(arm_cfg5):
     sim.add_hook(lambda s: times.append(s.data.time), hz=30)
     sim.run(1.0)
     assert len(times) == 31
-    np.testing.assert_allclose(np.diff(times), 1 / 30, atol=1.1e-3)
+    np.testing.assert_allclose(np.diff(times), 1 / 30, atol=1.1 * sim.dt)  # on the step grid
 
 
 def test_volume_error_series_matches_kinematics(arm_cfg5):

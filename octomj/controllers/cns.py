@@ -19,7 +19,7 @@ from ..kinematics import count_arms
 from ..suckers import SuckerCommand
 from .base import Action, Observation
 from .pns import (MUSCLE_COMMANDS, PNS, SUCKER_COMMANDS, ArmMuscles, Grasp,
-                  direction_weights, smoothstep)
+                  RING, direction_weights, smoothstep)
 
 
 def _sucker_gains(events, n: int, t: float) -> np.ndarray | None:
@@ -120,6 +120,10 @@ class SwimGait:
     # this much per unit of tilt (sin of the tilt angle), those opposite less; 0 = open loop
     # (the stroke's thrust acts below the centre of mass and the open-loop body tumbles)
     righting_gain: float = 6.0
+    # depth feedback: the stroke direction tilts towards the world's up (down) by this much
+    # per metre that the body is above (below) its starting height, so that the arms push
+    # water up (down) and the body back to its depth (clipped at 1); 0 = no depth hold
+    depth_gain: float = 0.0
 
     def stroke(self, t: float) -> float:
         """Bend amount 0..1 over one period: fast rise (power), slow return (recovery)."""
@@ -167,6 +171,7 @@ class Gait:
         self.nu = model.nu
         self.frames = _arm_frames(model)
         self.arms = [ArmMuscles(model, m) for m in range(1, len(self.frames) + 1)]
+        self._start_height: float | None = None  # the body's height at the first call
         if not self.arms:
             raise ValueError("a gait needs the eight-arm robot (robot = 'octopus')")
 
@@ -175,29 +180,39 @@ class Gait:
         heading = _world_to_body(obs, _heading(self.gait.direction_deg))
         if isinstance(self.gait, SwimGait):
             up = _world_to_body(obs, np.array([0.0, 0.0, 1.0])) if "body_quat" in obs else None
-            return Action(self._swim(ctrl, t, heading, up))
+            rise = 0.0
+            if "body_pos" in obs:
+                z = float(obs["body_pos"][2])
+                if self._start_height is None:
+                    self._start_height = z
+                rise = z - self._start_height
+            return Action(self._swim(ctrl, t, heading, up, rise))
         return self._crawl(ctrl, t, heading)
 
-    def _swim(self, ctrl, t, heading, up=None) -> np.ndarray:
+    def _swim(self, ctrl, t, heading, up=None, rise: float = 0.0) -> np.ndarray:
         g = self.gait
         s = g.stroke(t)
         lean = np.zeros(3) if up is None else np.array([up[0], up[1], 0.0])
-        for muscles, frame in zip(self.arms, self.frames):
-            righting = float(np.clip(1.0 + g.righting_gain * (frame[:, 2] @ lean), 0.0, 2.0))
-            back = -heading
-            px, py = back @ frame[:, 0], back @ frame[:, 1]
-            weight = math.hypot(px, py)
-            if weight < 1e-6:
+        back = -heading
+        if up is not None and g.depth_gain:
+            back = back + float(np.clip(g.depth_gain * rise, -1.0, 1.0)) * up
+        # every arm at once: (n_arms,) righting factors, stroke weights and directions
+        righting = np.clip(1.0 + g.righting_gain * (self.frames[:, :, 2] @ lean), 0.0, 2.0)
+        px, py = self.frames[:, :, 0] @ back, self.frames[:, :, 1] @ back
+        weight = np.hypot(px, py)
+        pulls = np.maximum(0.0, np.cos(np.radians(RING)[None, :] - np.arctan2(py, px)[:, None]))
+        for k, muscles in enumerate(self.arms):
+            if weight[k] < 1e-6:
                 continue
-            direction = math.degrees(math.atan2(py, px))
-            n = muscles.n
-            mask = np.zeros(n, dtype=bool)
-            lo, hi = g.segments or (1, n)
-            mask[lo - 1:min(hi, n)] = True
-            ctrl[muscles.long[mask]] = np.clip(
-                g.level * s * weight * righting * direction_weights(direction), 0.0, 1.0)
-            ctrl[muscles.radial[mask]] = g.radial_level * s * weight
+            rows = self._stroke_rows(muscles)
+            ctrl[muscles.long[rows]] = np.clip(
+                g.level * s * weight[k] * righting[k] * pulls[k], 0.0, 1.0)
+            ctrl[muscles.radial[rows]] = g.radial_level * s * weight[k]
         return ctrl
+
+    def _stroke_rows(self, muscles) -> slice:
+        lo, hi = self.gait.segments or (1, muscles.n)
+        return slice(lo - 1, min(hi, muscles.n))
 
     def push_weights(self, heading: np.ndarray) -> np.ndarray:
         """(n_arms,) how strongly each arm pushes: 1 for an arm pointing straight against the

@@ -99,7 +99,10 @@ _BASE_OVERRIDES = {
     "fetch": ["robot='arm'", "single_arm.base_pos_m=[0.0, 0.0, 0.08]"],
     # Open water: the body starts high so that it does not reach the floor in an episode (idle,
     # the 2 % denser-than-water octopus sinks at ~9 cm/s, its terminal speed in arm drag).
-    "swim": ["body.height_m=1.5"],
+    # PGS: random strokes drive a few bend joints into their limits; Newton's solve of those
+    # few rows factors the whole 486-dof Hessian (swim 137 -> 210 steps/s measured; with
+    # crawl's hundreds of contact and sucker rows Newton is the faster, 92 against 40)
+    "swim": ["body.height_m=1.5", "sim.solver='pgs'"],
     # On the floor: the body resting just above the sand, the arms sloping down 7 deg so that
     # their distal halves lie within the suckers' reach of the sand.
     "crawl": ["arms.pitch_deg=[-7.0, -7.0, -7.0, -7.0, -7.0, -7.0, -7.0, -7.0]",

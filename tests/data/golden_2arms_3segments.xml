@@ -1,7 +1,7 @@
 <mujoco model="octomj">
   <compiler angle="radian"/>
 
-  <option timestep="0.001" integrator="implicitfast" jacobian="sparse"/>
+  <option timestep="0.0025" integrator="implicitfast" jacobian="sparse"/>
 
   <size nkey="1"/>
 

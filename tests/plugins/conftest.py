@@ -31,6 +31,8 @@ def small_config(**changes) -> Config:
         ),
         water=replace(cfg.water, current_m_s=(0.03, -0.02, 0.01)),
         volume=replace(cfg.volume, mode="penalty"),
+        # the penalty form (radius joints) is stable to ~2 ms: step it at 1 ms
+        sim=replace(cfg.sim, timestep_s=0.001),
     )
     return replace(cfg, **changes) if changes else cfg
 

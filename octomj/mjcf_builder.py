@@ -175,7 +175,10 @@ def _add_arm(spec: mujoco.MjSpec, parent: mujoco.MjsBody, m: int, pos, rot: np.n
     base = parent.add_body(name=nm.arm_base(m), pos=list(pos), quat=_quat(rot), mass=m_base,
                            ipos=[0, 0, 0], explicitinertial=True,
                            inertia=[m_base * sp.radii[0] ** 2 / 2] * 3)
-    for i, th in zip(nm.LONGITUDINAL, angles):
+    # attachment sites of the spatial tendons (with fixed tendons they would only cost time:
+    # MuJoCo places every site at every step)
+    spatial = cfg.sim.tendon_model == "spatial"
+    for i, th in zip(nm.LONGITUDINAL, angles if spatial else ()):
         base.add_site(name=nm.ring_site(m, 0, i), default=classes["ring"],
                       pos=[sp.radii[0] * math.cos(th), sp.radii[0] * math.sin(th), 0.0])
     spec.add_numeric(name=nm.base_radius(m), data=[float(sp.radii[0])])
@@ -214,7 +217,7 @@ def _add_arm(spec: mujoco.MjSpec, parent: mujoco.MjsBody, m: int, pos, rot: np.n
             _add_piston(ring, nm.radius(m, j), [1, 0, 0], r_t, sp.radial_rest[k],
                         sp.radial_stiffness[k], sp.radial_damping[k], sp.radial_mass[k],
                         mus.radius_range)
-        for i, th in zip(nm.LONGITUDINAL, angles):
+        for i, th in zip(nm.LONGITUDINAL, angles if spatial else ()):
             body.add_site(name=nm.ring_site(m, j, i), default=classes["ring"],
                           pos=[r_t * math.cos(th), r_t * math.sin(th), 0.0])
         s_height = cfg.suckers.height_fraction * r_mean

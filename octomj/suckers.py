@@ -137,14 +137,12 @@ class Suckers:
     def command(self, data: mujoco.MjData, cmd: SuckerCommand) -> None:
         if not 1 <= cmd.arm <= self.n_arms:
             raise ValueError(f"sucker arm = {cmd.arm}: expected 1..{self.n_arms}")
-        segs = np.asarray(cmd.segments, dtype=int)
-        bad = segs[(segs < 1) | (segs > self.n)]
-        if len(bad):
-            raise ValueError(f"sucker segment = {int(bad[0])}: expected 1..{self.n}")
+        for j in cmd.segments:
+            if not 1 <= j <= self.n:
+                raise ValueError(f"sucker segment = {j}: expected 1..{self.n}")
         a = cmd.arm - 1
-        held = self.attached_to[a, segs - 1] >= 0
-        if not held.any():  # the common case, vectorised: only gains change
-            self.gain[a, segs - 1] = cmd.gain
+        if not (self.attached_to[a] >= 0).any():  # nothing held on this arm: only gains change
+            self.gain[a, [j - 1 for j in cmd.segments]] = cmd.gain
             return
         for j in cmd.segments:
             k = (a, j - 1)

@@ -172,6 +172,7 @@ class Gait:
         self.frames = _arm_frames(model)
         self.arms = [ArmMuscles(model, m) for m in range(1, len(self.frames) + 1)]
         self._start_height: float | None = None  # the body's height at the first call
+        self._stroke_idx = None
         if not self.arms:
             raise ValueError("a gait needs the eight-arm robot (robot = 'octopus')")
 
@@ -201,18 +202,23 @@ class Gait:
         px, py = self.frames[:, :, 0] @ back, self.frames[:, :, 1] @ back
         weight = np.hypot(px, py)
         pulls = np.maximum(0.0, np.cos(np.radians(RING)[None, :] - np.arctan2(py, px)[:, None]))
-        for k, muscles in enumerate(self.arms):
-            if weight[k] < 1e-6:
-                continue
-            rows = self._stroke_rows(muscles)
-            ctrl[muscles.long[rows]] = np.clip(
-                g.level * s * weight[k] * righting[k] * pulls[k], 0.0, 1.0)
-            ctrl[muscles.radial[rows]] = g.radial_level * s * weight[k]
+        weight = np.where(weight < 1e-6, 0.0, weight)  # an arm along the heading rests
+        long_idx, radial_idx = self._stroke_actuators()
+        ctrl[long_idx] = np.clip((g.level * s * weight * righting)[:, None, None]
+                                 * pulls[:, None, :], 0.0, 1.0)
+        ctrl[radial_idx] = (g.radial_level * s * weight)[:, None]
         return ctrl
 
-    def _stroke_rows(self, muscles) -> slice:
-        lo, hi = self.gait.segments or (1, muscles.n)
-        return slice(lo - 1, min(hi, muscles.n))
+    def _stroke_actuators(self) -> tuple[np.ndarray, np.ndarray]:
+        """Actuator ids of the stroke's segments: longitudinal (n_arms, rows, 4), radial
+        (n_arms, rows); computed once."""
+        if getattr(self, "_stroke_idx", None) is None:
+            n = self.arms[0].n
+            lo, hi = self.gait.segments or (1, n)
+            rows = slice(lo - 1, min(hi, n))
+            self._stroke_idx = (np.array([a.long[rows] for a in self.arms]),
+                                np.array([a.radial[rows] for a in self.arms]))
+        return self._stroke_idx
 
     def push_weights(self, heading: np.ndarray) -> np.ndarray:
         """(n_arms,) how strongly each arm pushes: 1 for an arm pointing straight against the

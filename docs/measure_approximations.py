@@ -287,7 +287,7 @@ def section_suckers():
     o = ObjectConfig()
     print("### (6) Sucker weld: Eq. 25 series K, C vs what the weld realises\n")
     rows = []
-    for dt in (0.001, 0.002):
+    for dt in (0.001, 0.0025):
         for target in ("ground", "object"):
             for j in (1, 10, 18, 20):
                 m_seg = float(model.body_mass[model.body(nm.segment(1, j)).id])
@@ -337,7 +337,7 @@ def section_radius():
 
     cfg = load_config()
     sp = segment_params(cfg)
-    print("### (6a) Radius map of the reduced arm: shared platforms against per segment\n")
+    print("### (7a) Radius map of the reduced arm: shared platforms against per segment\n")
     h = sp.h0.copy()
     h[0] *= 1.1  # segment 1 stretched by 10 %, every other strut at its nominal length
     prop = propagated_radii(sp, h) / sp.radii
@@ -361,23 +361,25 @@ def section_radius():
     table(["random strut strains", "shared: states with no radius", "shared: largest |R/R0 - 1|",
            "per segment: largest |R/R0 - 1|"], rows)
 
-    print("### (6b) The radial piston's mass: kept at the nominal pose (default) or dropped\n")
+    print("### (7b) The radial piston's mass: kept at the nominal pose (default) or dropped\n")
+    cases = {"kept": (), "dropped": ("muscles.radial.mass_kg=1e-9",)}
+    res = {k: (run_scenario("elongate", ov, duration=0.5), run_scenario("elongate", ov),
+               run_scenario("swim", ov)) for k, ov in cases.items()}
     rows = []
-    for label, ov in (("M_r (dR/dh)^2 at h0 as strut armature (default)", ()),
-                      ("dropped (M_r = 1e-9 kg)", ("muscles.radial.mass_kg=1e-9",))):
-        mid = run_scenario("elongate", ov, duration=0.5)  # mid-way through the contraction
-        r = run_scenario("elongate", ov)
-        sw = run_scenario("swim", ov)
-        rows.append([label, f"{100 * mid['dl']:+.4f} %", f"{100 * r['dl']:+.4f} %",
-                     f"{sw['displacement']:.6f} m"])
-    table(["radial piston mass", "elongate at 0.5 s", "elongate at 2.5 s",
-           "swim: body displacement"], rows)
+    for i, (what, key, scale, unit) in enumerate((
+            ("elongate, arm length change at 0.5 s", "dl", 100, "%"),
+            ("elongate, arm length change at 2.5 s", "dl", 100, "%"),
+            ("swim, body displacement", "displacement", 1, "m"))):
+        a, b = res["kept"][i][key] * scale, res["dropped"][i][key] * scale
+        rows.append([what, f"{a:.6f} {unit}", f"{b:.6f} {unit}", f"{a - b:.2g} {unit}"])
+    table(["", "M_r (dR/dh)^2 at h0 on the strut (default)", "dropped (M_r = 1e-9 kg)",
+           "difference"], rows)
 
 
 def section_forms():
     from octomj.scenarios import HEADLINE, compute_metrics, load_scenario
 
-    print("### (6c) Every scenario in both arm forms (seed 0, the default 2.5 ms step)\n")
+    print("### (7c) Every scenario in both arm forms (seed 0, the default 2.5 ms step)\n")
     rows = []
     for name in ("reach", "fetch", "elongate", "shorten", "pick_throw", "crawl", "swim"):
         row = [name, HEADLINE[name]]

@@ -1,6 +1,6 @@
 """``octomj bench``: throughput and accuracy of the default model, measured in one process.
 
-Everything is timed the same way (DESIGN §5): the same plain loop of ``mj_step`` calls, one
+Everything is timed the same way (docs/performance.md): one plain loop of ``mj_step`` calls, one
 control step every ``control_dt`` (the controller, the sucker commands and
 ``Suckers.update`` run there), wall time from ``time.perf_counter``, three repetitions and
 their median. Ratios measured in one run (full over bare, two threads over one) are what
@@ -260,10 +260,13 @@ def tip_deviation(cfg: Config, duration_s: float = 2.0, refine: int = 8) -> floa
     dt = cfg.sim.timestep_s
     period = control_substeps(dt) * dt
     tc = cfg.volume.constraint_timeconst_s or 2.0 * dt
-    cfg = replace(cfg, volume=replace(cfg.volume, constraint_timeconst_s=tc))
+    weld = cfg.suckers.min_timeconst_s or 2.0 * dt
+    cfg = replace(cfg, volume=replace(cfg.volume, constraint_timeconst_s=tc),
+                  suckers=replace(cfg.suckers, min_timeconst_s=weld))
     coarse = tip_trajectory(cfg, duration_s, period)
-    # the same equations at both steps: the volume constraint's time constant defaults to
-    # 2 dt, so it is pinned to the coarse run's value above (else the finer run is stiffer)
+    # the same equations at both steps: the time constants of the volume constraint (radius
+    # joints) and of the sucker welds default to 2 dt, so they are pinned to the coarse run's
+    # values above (else the finer run is stiffer)
     fine_cfg = replace(cfg, sim=replace(cfg.sim, timestep_s=dt / refine))
     fine = tip_trajectory(fine_cfg, duration_s, period)
     if coarse is None or fine is None:

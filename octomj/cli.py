@@ -1,4 +1,4 @@
-"""The ``octomj`` command line (DESIGN §2).
+"""The ``octomj`` command line (the contract in README.md).
 
 Every user error ends as one line on stderr naming the key, the value and what is allowed,
 with a non-zero exit status; tracebacks are kept for genuine bugs.

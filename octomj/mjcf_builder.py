@@ -29,7 +29,7 @@ from .config import Config
 from .params import SegmentParams, segment_params
 
 # Collision bits: world things (floor, objects) and the robot. Robot geoms never collide
-# with each other (DESIGN §4), only with the world.
+# with each other, only with the world.
 WORLD_BIT, ROBOT_BIT = 1, 2
 VISUAL_GROUP, COLLISION_GROUP = 2, 3
 RING_MASS_FRACTION = 1e-3  # the ring body only carries the radius DOF; its inertia is armature

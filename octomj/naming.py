@@ -1,4 +1,4 @@
-"""The one place where model element names are formatted (DESIGN §1).
+"""The one place where model element names are formatted (docs/model.md, conventions).
 
 Arms are numbered m = 1..8 and segments jj = 01..n (two digits at least, 01 at the base),
 as the paper numbers them.

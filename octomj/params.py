@@ -1,7 +1,7 @@
 """Per-segment physical parameters derived from a Config.
 
-The paper does not print its parameter values, so the defaults come from tissue properties
-(DESIGN §3) through small-strain elasticity of a tapered tube:
+The paper does not print its parameter values, so the defaults come from published tissue
+properties (sources in config.py) through small-strain elasticity of a tapered tube:
 
 - segment j spans radii R_{j-1} (base) to R_j (platform) over length h_j = L/n;
 - axial stiffness E*A/h is shared half by the strut and half by the four longitudinal

@@ -154,6 +154,9 @@ def volume_error_plot(model: mujoco.MjModel, time: np.ndarray, qpos: np.ndarray,
         ax.plot(time, flat.max(axis=1), label="max over segments")
         ax.plot(time, flat.mean(axis=1), "--", label="mean over segments")
         ax.legend(fontsize=8)
+        if flat.max() < 1e-9:  # the reduced arm: radii follow the struts at constant volume
+            ax.text(0.5, 0.5, f"exact by construction: max {flat.max():.1e} (rounding)",
+                    transform=ax.transAxes, ha="center", fontsize=9, color="0.3")
     ax.set_xlabel("time (s)")
     ax.set_ylabel("|V - V0| / V0")
     ax.set_yscale("symlog", linthresh=1e-6)

@@ -1,4 +1,4 @@
-"""Headless rendering: frames, PNGs and MP4 videos of the robot (DESIGN §4).
+"""Headless rendering (Mesa EGL or OSMesa on a CPU): frames, PNGs and MP4 videos.
 
 The renderer is a thin layer over :class:`mujoco.Renderer` that
 

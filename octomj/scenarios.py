@@ -527,7 +527,7 @@ def _object_name(scenario: Scenario, cfg: Config) -> str | None:
 
 
 def compute_metrics(scenario: Scenario, sim: Simulation) -> dict:
-    """DESIGN §2 metrics: the common ones (:meth:`Simulation.metrics`) plus the scenario's."""
+    """The metrics of metrics.json: the common ones (:meth:`Simulation.metrics`) plus the scenario's."""
     out = {"scenario": scenario.name, "kind": scenario.kind}
     out.update(sim.metrics())
     cfg, model = sim.cfg, sim.model

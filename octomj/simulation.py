@@ -585,7 +585,7 @@ class Simulation:
         return {_WARNING_NAMES.get(i, str(i)): int(num[i]) for i in range(len(num)) if num[i]}
 
     def metrics(self) -> dict:
-        """The scenario-independent metrics of DESIGN §2."""
+        """The scenario-independent metrics (README.md, "Command line")."""
         traj = self.trajectory()
         err = volume_error(self.model, traj["qpos"]) if len(traj["qpos"]) else None
         max_err = float(np.max(np.abs(err))) if err is not None and err.size else 0.0

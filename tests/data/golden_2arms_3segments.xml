@@ -80,10 +80,6 @@
       <site name="mouth" size="0.004" pos="0 0 -0.04" group="4" rgba="0.2 0.1 0.1 1"/>
       <body name="arm1_base" pos="0.0347265 0.0143842 -0.0136808" quat="0.318662 0.455096 0.6811 0.476911">
         <inertial pos="0 0 0" mass="0.0147187" diaginertia="1.05975e-06 1.05975e-06 1.05975e-06"/>
-        <site name="arm1_base_ring1" class="ring" pos="0.012 0 0"/>
-        <site name="arm1_base_ring2" class="ring" pos="0 0.012 0"/>
-        <site name="arm1_base_ring3" class="ring" pos="-0.012 0 0"/>
-        <site name="arm1_base_ring4" class="ring" pos="0 -0.012 0"/>
         <body name="arm1_seg01" pos="0 0 0.0833333">
           <inertial pos="0 0 0" mass="0.0215416" diaginertia="1.28707e-05 1.28707e-05 8.09005e-07"/>
           <joint name="arm1_seg01_strut" type="slide" stiffness="121.81" range="0.025 0.208333" ref="0.0833333" springref="0.0833333" armature="0.00743895" damping="2.51843" limited="true"/>
@@ -91,10 +87,6 @@
           <joint name="arm1_seg01_bend_v" stiffness="0.00228732" range="-1.2 1.2" armature="2.21108e-07" damping="4.57464e-05" axis="0 1 0" limited="true"/>
           <geom name="arm1_seg01_visual" class="visual" type="mesh" mesh="frustum01"/>
           <geom name="arm1_seg01_collision" class="collision" size="0.0103333 0.0416667" pos="0 0 -0.0416667" quat="0 1 0 0" type="capsule"/>
-          <site name="arm1_seg01_ring1" class="ring" pos="0.00866667 0 0"/>
-          <site name="arm1_seg01_ring2" class="ring" pos="0 0.00866667 0"/>
-          <site name="arm1_seg01_ring3" class="ring" pos="-0.00866667 0 0"/>
-          <site name="arm1_seg01_ring4" class="ring" pos="0 -0.00866667 0"/>
           <site name="arm1_seg01_sucker" size="0.00361667" pos="0 -0.0129167 -0.0416667" group="4" rgba="0.95 0.85 0.8 1"/>
           <body name="arm1_seg02" pos="0 0 0.0833333">
             <inertial pos="0 0 0" mass="0.00878669" diaginertia="5.14737e-06 5.14737e-06 1.24966e-07"/>
@@ -103,10 +95,6 @@
             <joint name="arm1_seg02_bend_v" stiffness="0.000401528" range="-1.2 1.2" armature="3.88144e-08" damping="8.03056e-06" axis="0 1 0" limited="true"/>
             <geom name="arm1_seg02_visual" class="visual" type="mesh" mesh="frustum02"/>
             <geom name="arm1_seg02_collision" class="collision" size="0.007 0.0416667" pos="0 0 -0.0416667" quat="0 1 0 0" type="capsule"/>
-            <site name="arm1_seg02_ring1" class="ring" pos="0.00533333 0 0"/>
-            <site name="arm1_seg02_ring2" class="ring" pos="0 0.00533333 0"/>
-            <site name="arm1_seg02_ring3" class="ring" pos="-0.00533333 0 0"/>
-            <site name="arm1_seg02_ring4" class="ring" pos="0 -0.00533333 0"/>
             <site name="arm1_seg02_sucker" size="0.00245" pos="0 -0.00875 -0.0416667" group="4" rgba="0.95 0.85 0.8 1"/>
             <body name="arm1_seg03" pos="0 0 0.0833333">
               <inertial pos="0 0 0" mass="0.00196384" diaginertia="2.86085e-07 2.86085e-07 3.92769e-09"/>
@@ -115,10 +103,6 @@
               <joint name="arm1_seg03_bend_v" stiffness="1.62525e-05" range="-1.2 1.2" armature="1.57108e-09" damping="3.2505e-07" axis="0 1 0" limited="true"/>
               <geom name="arm1_seg03_visual" class="visual" type="mesh" mesh="frustum03"/>
               <geom name="arm1_seg03_collision" class="collision" size="0.00366667 0.0416667" pos="0 0 -0.0416667" quat="0 1 0 0" type="capsule"/>
-              <site name="arm1_seg03_ring1" class="ring" pos="0.002 0 0"/>
-              <site name="arm1_seg03_ring2" class="ring" pos="0 0.002 0"/>
-              <site name="arm1_seg03_ring3" class="ring" pos="-0.002 0 0"/>
-              <site name="arm1_seg03_ring4" class="ring" pos="0 -0.002 0"/>
               <site name="arm1_seg03_sucker" size="0.00128333" pos="0 -0.00458333 -0.0416667" group="4" rgba="0.95 0.85 0.8 1"/>
             </body>
           </body>
@@ -126,10 +110,6 @@
       </body>
       <body name="arm2_base" pos="0.0143842 0.0347265 -0.0136808" quat="0.111899 0.159809 0.803412 0.562555">
         <inertial pos="0 0 0" mass="0.0147187" diaginertia="1.05975e-06 1.05975e-06 1.05975e-06"/>
-        <site name="arm2_base_ring1" class="ring" pos="0.012 0 0"/>
-        <site name="arm2_base_ring2" class="ring" pos="0 0.012 0"/>
-        <site name="arm2_base_ring3" class="ring" pos="-0.012 0 0"/>
-        <site name="arm2_base_ring4" class="ring" pos="0 -0.012 0"/>
         <body name="arm2_seg01" pos="0 0 0.0833333">
           <inertial pos="0 0 0" mass="0.0215416" diaginertia="1.28707e-05 1.28707e-05 8.09005e-07"/>
           <joint name="arm2_seg01_strut" type="slide" stiffness="121.81" range="0.025 0.208333" ref="0.0833333" springref="0.0833333" armature="0.00743895" damping="2.51843" limited="true"/>
@@ -137,10 +117,6 @@
           <joint name="arm2_seg01_bend_v" stiffness="0.00228732" range="-1.2 1.2" armature="2.21108e-07" damping="4.57464e-05" axis="0 1 0" limited="true"/>
           <geom name="arm2_seg01_visual" class="visual" type="mesh" mesh="frustum01"/>
           <geom name="arm2_seg01_collision" class="collision" size="0.0103333 0.0416667" pos="0 0 -0.0416667" quat="0 1 0 0" type="capsule"/>
-          <site name="arm2_seg01_ring1" class="ring" pos="0.00866667 0 0"/>
-          <site name="arm2_seg01_ring2" class="ring" pos="0 0.00866667 0"/>
-          <site name="arm2_seg01_ring3" class="ring" pos="-0.00866667 0 0"/>
-          <site name="arm2_seg01_ring4" class="ring" pos="0 -0.00866667 0"/>
           <site name="arm2_seg01_sucker" size="0.00361667" pos="0 -0.0129167 -0.0416667" group="4" rgba="0.95 0.85 0.8 1"/>
           <body name="arm2_seg02" pos="0 0 0.0833333">
             <inertial pos="0 0 0" mass="0.00878669" diaginertia="5.14737e-06 5.14737e-06 1.24966e-07"/>
@@ -149,10 +125,6 @@
             <joint name="arm2_seg02_bend_v" stiffness="0.000401528" range="-1.2 1.2" armature="3.88144e-08" damping="8.03056e-06" axis="0 1 0" limited="true"/>
             <geom name="arm2_seg02_visual" class="visual" type="mesh" mesh="frustum02"/>
             <geom name="arm2_seg02_collision" class="collision" size="0.007 0.0416667" pos="0 0 -0.0416667" quat="0 1 0 0" type="capsule"/>
-            <site name="arm2_seg02_ring1" class="ring" pos="0.00533333 0 0"/>
-            <site name="arm2_seg02_ring2" class="ring" pos="0 0.00533333 0"/>
-            <site name="arm2_seg02_ring3" class="ring" pos="-0.00533333 0 0"/>
-            <site name="arm2_seg02_ring4" class="ring" pos="0 -0.00533333 0"/>
             <site name="arm2_seg02_sucker" size="0.00245" pos="0 -0.00875 -0.0416667" group="4" rgba="0.95 0.85 0.8 1"/>
             <body name="arm2_seg03" pos="0 0 0.0833333">
               <inertial pos="0 0 0" mass="0.00196384" diaginertia="2.86085e-07 2.86085e-07 3.92769e-09"/>
@@ -161,10 +133,6 @@
               <joint name="arm2_seg03_bend_v" stiffness="1.62525e-05" range="-1.2 1.2" armature="1.57108e-09" damping="3.2505e-07" axis="0 1 0" limited="true"/>
               <geom name="arm2_seg03_visual" class="visual" type="mesh" mesh="frustum03"/>
               <geom name="arm2_seg03_collision" class="collision" size="0.00366667 0.0416667" pos="0 0 -0.0416667" quat="0 1 0 0" type="capsule"/>
-              <site name="arm2_seg03_ring1" class="ring" pos="0.002 0 0"/>
-              <site name="arm2_seg03_ring2" class="ring" pos="0 0.002 0"/>
-              <site name="arm2_seg03_ring3" class="ring" pos="-0.002 0 0"/>
-              <site name="arm2_seg03_ring4" class="ring" pos="0 -0.002 0"/>
               <site name="arm2_seg03_sucker" size="0.00128333" pos="0 -0.00458333 -0.0416667" group="4" rgba="0.95 0.85 0.8 1"/>
             </body>
           </body>

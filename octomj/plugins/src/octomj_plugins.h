@@ -1,6 +1,6 @@
 /* Shared declarations of the octomj MuJoCo engine plugins.
  *
- * The plugins find the arm topology by name (DESIGN.md section 1):
+ * The plugins find the arm topology by name (docs/model.md, "Units and conventions"):
  *   body  arm{m}_seg{jj}           moving platform of segment j (origin = platform centre)
  *   body  arm{m}_base              origin of segment 1's base
  *   slide arm{m}_seg{jj}_strut     qpos = strut length h (m)

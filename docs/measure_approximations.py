@@ -304,7 +304,7 @@ def section_suckers():
                 dmin, dmax = 0.9, 0.95
                 Kr = dmin * me / (dmax**2 * tau**2 * zeta**2)
                 Cr = dmin * me * 2 / (dmax * tau)
-                rows.append([f"{1000 * dt:.0f} ms", target, j, f"{1000 * m_seg:.2f} g",
+                rows.append([f"{1000 * dt:g} ms", target, j, f"{1000 * m_seg:.2f} g",
                              f"{K:.0f}", f"{Kr:.0f}", f"{Kr / K:.3g}", f"{C:.0f}", f"{Cr:.3g}",
                              f"({tau:.4f}, {zeta:.3g})"])
     table(["dt", "target", "segment", "segment mass", "K Eq. 25 (N/m)", "K realised (N/m)",

@@ -8,7 +8,8 @@ import pytest
 
 from octomj import kinematics
 from octomj.config import load_config
-from octomj.controllers import Action, Idle
+from octomj.controllers import Action, Elongate, Idle, Schedule, Shorten
+from octomj.kinematics import segment_radii
 from octomj.simulation import ControllerError, Simulation, observe
 
 SMALL_ARM = ["robot='arm'", "arm.n_segments=5"]
@@ -192,3 +193,24 @@ def test_nonfinite_state_is_caught_at_recording(arm_cfg5):
     sim.run(0.05)
     assert sim.diverged and "NaN/Inf" in sim.divergence_message
     assert np.isfinite(sim.trajectory()["qvel"]).all()
+
+
+@pytest.mark.parametrize("mode", ["exact", "constraint"])
+def test_observed_radii_in_both_arm_forms(mode):
+    """``radius`` and ``radius_dot``: the radius joints' qpos and qvel, or (reduced arm)
+    R_t0 sqrt(h0/h) and its time derivative, checked by differencing along qvel."""
+    cfg = load_config(overrides=["arm.n_segments=4", "arms.count=2", f"volume.mode='{mode}'"])
+    sim = Simulation.from_config(cfg, Schedule({1: [Elongate(duration_s=0.2)],
+                                                2: [Shorten(duration_s=0.2)]}))
+    sim.run(0.1)
+    obs = sim.observe()
+    m, d = sim.model, sim.data
+    top, _ = segment_radii(m, d.qpos)
+    np.testing.assert_allclose(obs["radius"], top, rtol=1e-12)
+    eps = 1e-7
+    ahead, back = d.qpos.copy(), d.qpos.copy()
+    mujoco.mj_integratePos(m, ahead, d.qvel, eps)
+    mujoco.mj_integratePos(m, back, d.qvel, -eps)
+    rate = (segment_radii(m, ahead)[0] - segment_radii(m, back)[0]) / (2 * eps)
+    np.testing.assert_allclose(obs["radius_dot"], rate, rtol=1e-5, atol=1e-9)
+    assert np.abs(obs["radius_dot"]).max() > 1e-5  # the radii do move

@@ -154,12 +154,16 @@ def volume_error_plot(model: mujoco.MjModel, time: np.ndarray, qpos: np.ndarray,
         ax.plot(time, flat.max(axis=1), label="max over segments")
         ax.plot(time, flat.mean(axis=1), "--", label="mean over segments")
         ax.legend(fontsize=8)
-        if flat.max() < 1e-9:  # the reduced arm: radii follow the struts at constant volume
-            ax.text(0.5, 0.5, f"exact by construction: max {flat.max():.1e} (rounding)",
-                    transform=ax.transAxes, ha="center", fontsize=9, color="0.3")
+    exact = err.size and err.max() < 1e-9  # the reduced arm: radii keep every volume
     ax.set_xlabel("time (s)")
     ax.set_ylabel("|V - V0| / V0")
-    ax.set_yscale("symlog", linthresh=1e-6)
+    if exact:
+        ax.set_ylim(0.0, 3.0 * max(float(err.max()), 1e-16))
+        ax.text(0.5, 0.92, f"exact by construction (radii from the struts): max "
+                f"{float(err.max()):.1e}, rounding", transform=ax.transAxes, ha="center",
+                va="top", fontsize=9, color="0.3")
+    else:
+        ax.set_yscale("symlog", linthresh=1e-6)
     ax.grid(alpha=0.3)
     ax.set_title(title or "volume error (Eq. 20, from qpos)", fontsize=10)
     fig.tight_layout()

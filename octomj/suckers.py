@@ -121,6 +121,7 @@ class Suckers:
                 self.geom[k] = model.geom(nm.collision(m, j)).id
         self.gain = np.zeros(shape)
         self.attached_to = np.full(shape, -1, dtype=int)  # target body id, -1 = free
+        self._rows: dict[tuple[int, ...], np.ndarray] = {}  # checked segment tuples -> rows
         self.targets: dict[str, _Target] = {}
         floor = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_GEOM, nm.FLOOR)
         if floor >= 0:
@@ -137,12 +138,15 @@ class Suckers:
     def command(self, data: mujoco.MjData, cmd: SuckerCommand) -> None:
         if not 1 <= cmd.arm <= self.n_arms:
             raise ValueError(f"sucker arm = {cmd.arm}: expected 1..{self.n_arms}")
-        for j in cmd.segments:
-            if not 1 <= j <= self.n:
-                raise ValueError(f"sucker segment = {j}: expected 1..{self.n}")
+        rows = self._rows.get(cmd.segments)
+        if rows is None:
+            for j in cmd.segments:
+                if not 1 <= j <= self.n:
+                    raise ValueError(f"sucker segment = {j}: expected 1..{self.n}")
+            rows = self._rows[cmd.segments] = np.asarray(cmd.segments, dtype=int) - 1
         a = cmd.arm - 1
-        if not (self.attached_to[a] >= 0).any():  # nothing held on this arm: only gains change
-            self.gain[a, [j - 1 for j in cmd.segments]] = cmd.gain
+        if self.attached_to[a].max(initial=-1) < 0:  # nothing held on this arm: gains only
+            self.gain[a, rows] = cmd.gain
             return
         for j in cmd.segments:
             k = (a, j - 1)

@@ -82,13 +82,19 @@ def _arm_frames(model: mujoco.MjModel) -> np.ndarray:
     return np.array(out)
 
 
-def _world_to_body(obs: Observation, v: np.ndarray) -> np.ndarray:
+def _body_rotation(obs: Observation) -> np.ndarray | None:
+    """The body's rotation (body -> world) from an observation's ``body_quat``, or None."""
     quat = obs.get("body_quat") if obs is not None else None
     if quat is None:
-        return v
+        return None
     mat = np.zeros(9)
     mujoco.mju_quat2Mat(mat, np.asarray(quat, dtype=float))
-    return mat.reshape(3, 3).T @ v
+    return mat.reshape(3, 3)
+
+
+def _world_to_body(obs: Observation, v: np.ndarray) -> np.ndarray:
+    rot = _body_rotation(obs)
+    return v if rot is None else rot.T @ v
 
 
 PUSH_CUTOFF = 0.3  # arms more than acos(0.3) = 72.5 deg off the rear direction do not push
@@ -178,9 +184,11 @@ class Gait:
 
     def __call__(self, t: float, obs: Observation) -> Action:
         ctrl = np.zeros(self.nu)
-        heading = _world_to_body(obs, _heading(self.gait.direction_deg))
+        rot = _body_rotation(obs)  # body -> world, or None
+        world_heading = _heading(self.gait.direction_deg)
+        heading = world_heading if rot is None else rot.T @ world_heading
         if isinstance(self.gait, SwimGait):
-            up = _world_to_body(obs, np.array([0.0, 0.0, 1.0])) if "body_quat" in obs else None
+            up = None if rot is None else rot[2].copy()  # the world's up in the body frame
             rise = 0.0
             if "body_pos" in obs:
                 z = float(obs["body_pos"][2])

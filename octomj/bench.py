@@ -2,9 +2,11 @@
 
 Everything is timed the same way (docs/performance.md): one plain loop of ``mj_step`` calls, one
 control step every ``control_dt`` (the controller, the sucker commands and
-``Suckers.update`` run there), wall time from ``time.perf_counter``, three repetitions and
-their median. Ratios measured in one run (full over bare, two threads over one) are what
-carries across machines; absolute speeds depend on the CPU and its load.
+``Suckers.update`` run there), wall time from ``time.perf_counter``, the median of three
+repetitions (seven for the full model and the bare tree, timed in alternation so that
+their ratio is taken over pairs of neighbouring runs). Ratios measured in one run (full
+over bare, two threads over one) are what carries across machines; absolute speeds depend
+on the CPU and its load.
 
 Measured:
 
@@ -189,23 +191,42 @@ def run_loop(model, data, n_control: int, substeps: int, control=None, record=No
     return bool(np.isfinite(data.qpos).all() and np.isfinite(data.qvel).all())
 
 
+def _timed_once(make, duration_s: float) -> tuple[float, float, float, bool, int]:
+    """(wall s, simulated s, dt, stable, warnings) of one run from t = 0."""
+    model, data, control = make()
+    dt = float(model.opt.timestep)
+    sub = control_substeps(dt)
+    n_control = max(1, int(round(duration_s / (sub * dt))))
+    t0 = time.perf_counter()
+    ok = run_loop(model, data, n_control, sub, control)
+    wall = time.perf_counter() - t0
+    return wall, n_control * sub * dt, dt, ok, int(np.sum(data.warning.number))
+
+
+def _summary(runs) -> dict:
+    wall = statistics.median(r[0] for r in runs)
+    sim, dt = runs[0][1], runs[0][2]
+    return {"sim_s": sim, "wall_s": wall, "realtime_factor": sim / wall,
+            "step_us": 1e6 * wall / (sim / dt), "stable": all(r[3] for r in runs),
+            "warnings": runs[-1][4]}
+
+
 def time_run(make, duration_s: float, repeats: int = REPEATS) -> dict:
     """Median wall time of ``duration_s`` simulated seconds; ``make()`` -> (model, data,
     control or None), called afresh for each repetition so every run starts from t = 0."""
-    walls, ok = [], True
+    return _summary([_timed_once(make, duration_s) for _ in range(repeats)])
+
+
+def time_pair(make_a, make_b, duration_s: float, repeats: int = REPEATS) -> tuple[dict, dict, float]:
+    """Both models timed in alternation (a, b, a, b, ...), so that a change in the machine's
+    speed touches both alike; returns their summaries and the median of the paired wall-time
+    ratios a / b."""
+    runs_a, runs_b = [], []
     for _ in range(repeats):
-        model, data, control = make()
-        dt = float(model.opt.timestep)
-        sub = control_substeps(dt)
-        n_control = max(1, int(round(duration_s / (sub * dt))))
-        t0 = time.perf_counter()
-        ok &= run_loop(model, data, n_control, sub, control)
-        walls.append(time.perf_counter() - t0)
-        sim = n_control * sub * dt
-    wall = statistics.median(walls)
-    return {"sim_s": sim, "wall_s": wall, "realtime_factor": sim / wall,
-            "step_us": 1e6 * wall / (sim / dt), "stable": bool(ok),
-            "warnings": int(np.sum(data.warning.number))}
+        runs_a.append(_timed_once(make_a, duration_s))
+        runs_b.append(_timed_once(make_b, duration_s))
+    ratio = statistics.median(a[0] / b[0] for a, b in zip(runs_a, runs_b))
+    return _summary(runs_a), _summary(runs_b), ratio
 
 
 # ----------------------------------------------------------------------------- pieces
@@ -358,8 +379,8 @@ def run_bench(quick: bool = False) -> dict:
     reps = 1 if quick else REPEATS
     wall0 = time.perf_counter()
 
-    full = time_run(full_maker(cfg), dur, reps)
-    bare = time_run(bare_maker(cfg), dur, reps)
+    full, bare, full_over_bare = time_pair(full_maker(cfg), bare_maker(cfg), dur,
+                                           1 if quick else 2 * REPEATS + 1)
     arm = time_run(arm_maker(arm_cfg), dur if quick else 2.0, reps)
     acc = tip_deviation(cfg, 0.04 if quick else 2.0)
     roll = rollout_speedup(cfg, nbatch=4 if quick else 16, nstep=4 if quick else 100,
@@ -369,7 +390,7 @@ def run_bench(quick: bool = False) -> dict:
         "full_realtime_factor": full["realtime_factor"],
         "bare_realtime_factor": bare["realtime_factor"],
         "single_arm_realtime_factor": arm["realtime_factor"],
-        "full_over_bare_cost": full["wall_s"] / bare["wall_s"],
+        "full_over_bare_cost": full_over_bare,
         "accuracy_tip_deviation_frac": acc,
         "rollout_speedup": roll["speedup"],
         "rollout_threads": roll["threads"],

@@ -31,8 +31,11 @@ class _Parser(argparse.ArgumentParser):
 
 
 def _parser() -> argparse.ArgumentParser:
+    from . import __version__
+
     p = _Parser(prog="octomj", description="Octopus-inspired multi-arm robot on MuJoCo.")
-    sub = p.add_subparsers(dest="command", required=True, parser_class=_Parser)
+    p.add_argument("--version", action="version", version=f"octomj {__version__}")
+    sub = p.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)
 
     b = sub.add_parser("build", help="write the MJCF model of a configuration")
     b.add_argument("--config", help="TOML file with configuration values")
@@ -53,6 +56,12 @@ def _parser() -> argparse.ArgumentParser:
 
     d = sub.add_parser("demo", help="the default scenario, for a first look")
     d.add_argument("--out", default="runs/demo")
+
+    sub.add_parser("plugins", help="print the path of octomj's MuJoCo plugin library",
+                   description="Print the absolute path of the engine plugin library that "
+                   "every model octomj writes needs: load it in any MuJoCo host with "
+                   "mujoco.mj_loadPluginLibrary(PATH) (or copy it into the plugin folder "
+                   "of MuJoCo's simulate program) before loading the model.")
 
     be = sub.add_parser("bench", help="throughput table")
     be.add_argument("--json", action="store_true", help="one JSON object instead of the table")
@@ -127,6 +136,13 @@ def cmd_demo(args) -> int:
     return 0
 
 
+def cmd_plugins(args) -> int:
+    from .plugins import library_path
+
+    print(library_path())
+    return 0
+
+
 def cmd_bench(args) -> int:
     try:
         from .bench import bench_cli
@@ -143,8 +159,12 @@ def cmd_sweep(args) -> int:
 
 def main(argv: list[str] | None = None) -> int:
     try:
-        args = _parser().parse_args(argv)
-        return {"build": cmd_build, "run": cmd_run, "demo": cmd_demo,
+        parser = _parser()
+        args = parser.parse_args(argv)
+        if args.command is None:  # `octomj` alone: what it can do
+            parser.print_help()
+            return 0
+        return {"build": cmd_build, "run": cmd_run, "demo": cmd_demo, "plugins": cmd_plugins,
                 "bench": cmd_bench, "sweep": cmd_sweep}[args.command](args)
     except ConfigError as exc:
         return _fail(str(exc))

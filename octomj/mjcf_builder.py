@@ -523,10 +523,31 @@ def build_spec(cfg: Config | None = None) -> mujoco.MjSpec:
 
 
 def to_xml(cfg: Config | None = None) -> str:
-    """The MJCF text of the model (MuJoCo writes 6 significant digits)."""
+    """The MJCF text of the model (MuJoCo writes 6 significant digits), with a comment at
+    its top saying what a MuJoCo host needs to load it."""
     spec = build_spec(cfg)
     spec.compile()  # validates, and resolves derived attributes before writing
-    return spec.to_xml()
+    return spec_xml(spec)
+
+
+def spec_xml(spec: mujoco.MjSpec) -> str:
+    """``spec.to_xml()`` with the :func:`loading_note` in front (compile the spec first)."""
+    return loading_note(spec) + spec.to_xml()
+
+
+def loading_note(spec: mujoco.MjSpec) -> str:
+    """An XML comment: which engine plugins the model uses and how to load them."""
+    from . import __version__
+
+    used = sorted({p.plugin_name for p in spec.plugins})
+    if not used:
+        return (f"<!-- Written by octomj {__version__}. It uses no engine plugins: any "
+                "MuJoCo host loads it as it is. -->\n")
+    return (f"<!-- Written by octomj {__version__}. It uses the MuJoCo engine plugins "
+            f"{', '.join(used)} from octomj's plugin library. Register them before loading "
+            "it: in Python `import octomj`, or in any MuJoCo host "
+            "mujoco.mj_loadPluginLibrary(PATH) with the PATH that `octomj plugins` prints "
+            "(for MuJoCo's simulate program, copy that file into its plugin folder). -->\n")
 
 
 def build_model(cfg: Config | None = None) -> mujoco.MjModel:

@@ -38,6 +38,8 @@ Python API (what the command line uses)::
 
 from __future__ import annotations
 
+import difflib
+
 import math
 import os
 import sys
@@ -296,12 +298,16 @@ def resolve(name_or_path: str | os.PathLike) -> Path:
         if not p.is_file():
             raise ConfigError("SCENARIO", text, "no such file")
         return p
-    candidate = scenarios_dir() / f"{text}.toml"
-    if candidate.is_file():
-        return candidate
-    known = available() or list(KINDS)
+    known = available()
+    by_lower = {name.lower(): name for name in known}
+    name = by_lower.get(text.lower().replace("-", "_"))
+    if name is not None:
+        return scenarios_dir() / f"{name}.toml"
+    known = known or list(KINDS)
+    close = difflib.get_close_matches(text.lower(), known, n=1, cutoff=0.6)
+    hint = f"did you mean {close[0]!r}? " if close else ""
     raise ConfigError("SCENARIO", text,
-                      f"expected one of {', '.join(known)} or a path to a .toml file")
+                      f"{hint}expected one of {', '.join(known)} or a path to a .toml file")
 
 
 def load_scenario(name_or_path: str | os.PathLike, overrides=(),

@@ -1,4 +1,6 @@
 import os
+import subprocess
+import sys
 import warnings
 from pathlib import Path
 
@@ -227,3 +229,43 @@ def test_free_camera_looks_at_the_robot(overrides, center):
     """MuJoCo's free camera (dm_control's camera_id=-1, the viewer) centres on stat.center."""
     model = build_model(load_config(overrides=overrides))
     np.testing.assert_allclose(model.stat.center, center, atol=1e-9)
+
+
+def _fresh_python(code: str) -> subprocess.CompletedProcess:
+    """``code`` in a new interpreter that has not imported octomj."""
+    return subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                          timeout=120)
+
+
+def test_written_model_says_what_it_needs_and_loads_in_a_bare_host(tmp_path):
+    """The comment at the top names the plugins; a fresh interpreter that only calls
+    mujoco.mj_loadPluginLibrary on the library's path loads and steps the model."""
+    from octomj.plugins import library_path
+
+    xml = to_xml(load_config(overrides=["robot='arm'", "arm.n_segments=3"]))
+    head = xml.splitlines()[0]
+    assert head.startswith("<!--") and "octomj.radial" in head and "octomj plugins" in head
+    path = tmp_path / "model.xml"
+    path.write_text(xml)
+    code = (f"import mujoco; mujoco.mj_loadPluginLibrary({str(library_path())!r}); "
+            f"m = mujoco.MjModel.from_xml_path({str(path)!r}); d = mujoco.MjData(m); "
+            "mujoco.mj_step(m, d); print(m.nplugin, m.nv)")
+    out = _fresh_python(code)
+    assert out.returncode == 0, out.stderr
+    assert out.stdout.split() == ["3", "9"]  # three plugins; strut + two hinges per segment
+    bare = _fresh_python(f"import mujoco; mujoco.MjModel.from_xml_path({str(path)!r})")
+    assert bare.returncode != 0 and "octomj" in bare.stderr  # without the library: refused
+
+
+def test_model_without_plugins_loads_in_plain_mujoco(tmp_path):
+    """Radius joints, no water, no buoyancy: no plugin at all, plain MuJoCo loads it."""
+    cfg = load_config(overrides=["robot='arm'", "arm.n_segments=3", "volume.mode='constraint'",
+                                 "hydrodynamics.enabled=false", "buoyancy.enabled=false"])
+    xml = to_xml(cfg)
+    assert "no engine plugins" in xml.splitlines()[0]
+    path = tmp_path / "plain.xml"
+    path.write_text(xml)
+    out = _fresh_python(f"import mujoco; m = mujoco.MjModel.from_xml_path({str(path)!r}); "
+                        "d = mujoco.MjData(m); mujoco.mj_step(m, d); print(m.nplugin)")
+    assert out.returncode == 0, out.stderr
+    assert out.stdout.strip() == "0"

@@ -74,7 +74,7 @@ from .. import naming as nm
 from ..config import Config, load_config
 from ..controllers.pns import PNS, Bend, Elongate, Shorten
 from ..kinematics import count_arms
-from ..mjcf_builder import arm_base_frame, build_spec
+from ..mjcf_builder import arm_base_frame, build_spec, spec_xml
 from ..simulation import Observer
 from ..suckers import SuckerCommand, Suckers
 
@@ -305,7 +305,7 @@ def make_xml(task: str, cfg: Config) -> str:
         world.add_site(name=nm.MOUTH_SITE, pos=single_arm_mouth(cfg).tolist(),
                        size=[0.006, 0, 0], group=0, rgba=[0.2, 0.1, 0.1, 1])
     spec.compile()
-    return spec.to_xml()
+    return spec_xml(spec)
 
 
 def make_physics(task: str, cfg: Config) -> Physics:

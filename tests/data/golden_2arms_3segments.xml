@@ -1,3 +1,4 @@
+<!-- Written by octomj 0.1.0. It uses the MuJoCo engine plugins octomj.buoyancy, octomj.hydrodynamics, octomj.radial from octomj's plugin library. Register them before loading it: in Python `import octomj`, or in any MuJoCo host mujoco.mj_loadPluginLibrary(PATH) with the PATH that `octomj plugins` prints (for MuJoCo's simulate program, copy that file into its plugin folder). -->
 <mujoco model="octomj">
   <compiler angle="radian"/>
 

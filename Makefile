@@ -8,7 +8,7 @@ PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.installed
 export MUJOCO_GL ?= egl
 
-.PHONY: setup demo test test-slow bench clean
+.PHONY: setup demo test test-install test-slow bench clean
 
 setup: $(STAMP)
 
@@ -26,6 +26,10 @@ demo: $(STAMP)
 test: $(STAMP)
 	$(PY) -c "from octomj.plugins.build import build_library; build_library()"
 	$(PY) -m pytest -q
+
+# the wheel as a user installs it: fresh virtual environment, no compiler, another folder
+test-install: $(STAMP)
+	PYTHON=$(abspath $(PY)) bash tools/check-install.sh
 
 test-slow: $(STAMP)
 	$(PY) -m pytest -q -m slow

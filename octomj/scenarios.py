@@ -39,6 +39,7 @@ Python API (what the command line uses)::
 from __future__ import annotations
 
 import difflib
+import importlib.resources
 
 import math
 import os
@@ -67,10 +68,9 @@ _METRIC_KEYS = ("kind", "target_m", "object", "mouth_m", "direction_deg", "arm")
 
 
 def scenarios_dir() -> Path:
-    """The repository's ``scenarios/`` folder."""
-    import octomj
-
-    return Path(octomj.__file__).resolve().parent.parent / "scenarios"
+    """The folder of the paper's scenarios: package data (``octomj/scenario_files``; the
+    repository's ``scenarios/`` points there), so an installed octomj has them too."""
+    return Path(str(importlib.resources.files("octomj") / "scenario_files"))
 
 
 def available() -> list[str]:

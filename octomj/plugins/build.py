@@ -20,6 +20,10 @@ SRC = HERE / "src"
 BUILD_DIR = HERE / "_build"
 LIB_NAME = "liboctomj_plugins.so"
 CFLAGS = ["-O2", "-shared", "-fPIC", "-std=c11", "-Wall", "-Wextra", "-Wno-unused-parameter"]
+# libmujoco by its soname; found through the mujoco package installed beside octomj
+# (site-packages/octomj/plugins/_build -> site-packages/mujoco) or, for a source tree, the
+# one compiled against; a process that imported mujoco has it loaded already
+RPATH_RELATIVE = "-Wl,-rpath,$ORIGIN/../../../mujoco"
 
 
 class PluginBuildError(RuntimeError):
@@ -50,15 +54,15 @@ def _sources() -> list[Path]:
 def source_hash() -> str:
     h = hashlib.sha256()
     h.update(mujoco.__version__.encode())
-    h.update(" ".join(CFLAGS).encode())
+    h.update(" ".join(CFLAGS + [RPATH_RELATIVE]).encode())
     for p in sorted(list(SRC.glob("*.c")) + list(SRC.glob("*.h"))):
         h.update(p.name.encode())
         h.update(p.read_bytes())
     return h.hexdigest()
 
 
-def _hash_file() -> Path:
-    return BUILD_DIR / (LIB_NAME + ".sha256")
+def _hash_file(build_dir: Path = BUILD_DIR) -> Path:
+    return build_dir / (LIB_NAME + ".sha256")
 
 
 def is_up_to_date() -> bool:
@@ -66,10 +70,15 @@ def is_up_to_date() -> bool:
     return lib.exists() and hf.exists() and hf.read_text().strip() == source_hash()
 
 
-def build_library(force: bool = False) -> Path:
-    """Compile the plugin library when needed and return its path."""
-    lib = library_path()
-    if not force and is_up_to_date():
+def build_library(force: bool = False, out_dir: Path | None = None) -> Path:
+    """Compile the plugin library when needed and return its path.
+
+    ``out_dir`` (default: ``_build`` next to this file) is where the library and the hash of
+    what it was built from go; building a wheel puts them into the wheel's copy of the
+    package. An installed wheel carries an up-to-date library, so nothing is compiled."""
+    build_dir = BUILD_DIR if out_dir is None else Path(out_dir)
+    lib = build_dir / LIB_NAME
+    if not force and out_dir is None and is_up_to_date():
         return lib
     cc = os.environ.get("CC", "gcc")
     if shutil.which(cc) is None:
@@ -78,14 +87,14 @@ def build_library(force: bool = False) -> Path:
             "(Debian: apt-get install gcc) or set CC."
         )
     include, libmujoco = _mujoco_paths()
-    BUILD_DIR.mkdir(parents=True, exist_ok=True)
+    build_dir.mkdir(parents=True, exist_ok=True)
     digest = source_hash()
-    tmp = BUILD_DIR / f".{LIB_NAME}.{os.getpid()}.tmp"
+    tmp = build_dir / f".{LIB_NAME}.{os.getpid()}.tmp"
     cmd = [
         cc, *CFLAGS, f"-I{include}", f"-I{SRC}",
         *map(str, _sources()),
         "-o", str(tmp),
-        str(libmujoco), f"-Wl,-rpath,{libmujoco.parent}", "-lm",
+        str(libmujoco), RPATH_RELATIVE, f"-Wl,-rpath,{libmujoco.parent}", "-lm",
     ]
     try:
         proc = subprocess.run(cmd, capture_output=True, text=True)
@@ -100,9 +109,9 @@ def build_library(force: bool = False) -> Path:
             f"compiling {SRC} against mujoco {mujoco.__version__} ({include}): {detail}"
         )
     os.replace(tmp, lib)
-    tmp_hash = _hash_file().with_suffix(f".{os.getpid()}.tmp")
+    tmp_hash = _hash_file(build_dir).with_suffix(f".{os.getpid()}.tmp")
     tmp_hash.write_text(digest + "\n")
-    os.replace(tmp_hash, _hash_file())
+    os.replace(tmp_hash, _hash_file(build_dir))
     return lib
 
 

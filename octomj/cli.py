@@ -57,6 +57,12 @@ def _parser() -> argparse.ArgumentParser:
     d = sub.add_parser("demo", help="the default scenario, for a first look")
     d.add_argument("--out", default="runs/demo")
 
+    a = sub.add_parser("assets", help="write the default robots as ready MJCF (robot + scene)",
+                       description="Write DIR/octopus/ and DIR/arm/, each with the robot, a "
+                       "scene.xml that includes it and a README, from the default "
+                       "configuration.")
+    a.add_argument("--out", default="assets", help="output folder (default assets)")
+
     sub.add_parser("plugins", help="print the path of octomj's MuJoCo plugin library",
                    description="Print the absolute path of the engine plugin library that "
                    "every model octomj writes needs: load it in any MuJoCo host with "
@@ -136,6 +142,14 @@ def cmd_demo(args) -> int:
     return 0
 
 
+def cmd_assets(args) -> int:
+    from .assets import write_assets
+
+    for path in write_assets(args.out):
+        print(f"wrote {path}")
+    return 0
+
+
 def cmd_plugins(args) -> int:
     from .plugins import library_path
 
@@ -165,6 +179,7 @@ def main(argv: list[str] | None = None) -> int:
             parser.print_help()
             return 0
         return {"build": cmd_build, "run": cmd_run, "demo": cmd_demo, "plugins": cmd_plugins,
+                "assets": cmd_assets,
                 "bench": cmd_bench, "sweep": cmd_sweep}[args.command](args)
     except ConfigError as exc:
         return _fail(str(exc))

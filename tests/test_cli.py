@@ -11,7 +11,7 @@ from octomj.cli import main
 def test_no_command_lists_the_commands(capsys):
     assert main([]) == 0
     out = capsys.readouterr().out
-    for command in ("build", "run", "demo", "plugins", "bench", "sweep"):
+    for command in ("build", "run", "demo", "assets", "plugins", "bench", "sweep"):
         assert command in out
 
 

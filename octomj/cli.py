@@ -54,6 +54,17 @@ def _parser() -> argparse.ArgumentParser:
     r.add_argument("--set", action="append", default=[], metavar="KEY=VALUE")
     r.add_argument("--no-video", action="store_true")
 
+    v = sub.add_parser("view", help="watch a scenario in MuJoCo's interactive viewer",
+                       description="MuJoCo's interactive viewer with the scenario's "
+                       "controller in the loop, paced to real time; space pauses. Needs a "
+                       "display.")
+    v.add_argument("scenario", help=f"scenario name ({names}) or TOML path")
+    v.add_argument("--speed", type=float, default=1.0,
+                   help="simulated seconds per wall second (default 1: real time)")
+    v.add_argument("--duration", type=float, help="simulated seconds")
+    v.add_argument("--seed", type=int, default=0)
+    v.add_argument("--set", action="append", default=[], metavar="KEY=VALUE")
+
     d = sub.add_parser("demo", help="the default scenario, for a first look")
     d.add_argument("--out", default="runs/demo")
 
@@ -142,6 +153,12 @@ def cmd_demo(args) -> int:
     return 0
 
 
+def cmd_view(args) -> int:
+    from .viewer import view_cli
+
+    return view_cli(args)
+
+
 def cmd_assets(args) -> int:
     from .assets import write_assets
 
@@ -179,7 +196,7 @@ def main(argv: list[str] | None = None) -> int:
             parser.print_help()
             return 0
         return {"build": cmd_build, "run": cmd_run, "demo": cmd_demo, "plugins": cmd_plugins,
-                "assets": cmd_assets,
+                "assets": cmd_assets, "view": cmd_view,
                 "bench": cmd_bench, "sweep": cmd_sweep}[args.command](args)
     except ConfigError as exc:
         return _fail(str(exc))

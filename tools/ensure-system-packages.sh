@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
-# Installs the Debian packages headless (Mesa EGL) rendering and the plugin build need,
-# only when some are missing. Needs root or sudo when it has something to install.
+# Installs the Debian packages that headless (Mesa EGL) rendering, the plugin build and the
+# viewer test need, only when some are missing. Needs root or sudo when it has something
+# to install.
 set -euo pipefail
-pkgs=(libegl1 libegl-mesa0 libgl1-mesa-dri libgbm1 gcc)
+# xvfb and x11-apps: a virtual display (and its screenshots) to test `octomj view`
+pkgs=(libegl1 libegl-mesa0 libgl1-mesa-dri libgbm1 gcc xvfb x11-apps)
 missing=()
 for p in "${pkgs[@]}"; do
   dpkg -s "$p" >/dev/null 2>&1 || missing+=("$p")

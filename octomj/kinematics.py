@@ -175,16 +175,6 @@ class ArmIndex:
         scale = reduced_radius_scale(q[..., self.strut], self.nominal_struts)
         return self.nominal_radii[1:] * scale, self.nominal_radii[:-1] * scale
 
-    def radius_rates(self, qpos: np.ndarray, qvel_strut: np.ndarray,
-                     qvel_radius: np.ndarray | None = None) -> np.ndarray:
-        """dR_t/dt of every segment: the radius joints' velocities, or (reduced) g(h) hdot
-        with g = dR_t/dh = -R_t / (2h)."""
-        if self.radius is not None:
-            return np.asarray(qvel_radius)
-        h = np.asarray(qpos)[..., self.strut]
-        top, _ = self.radii(qpos)
-        return -0.5 * top / np.maximum(h, 1e-6 * self.nominal_struts) * qvel_strut
-
 
 def count_segments(model: mujoco.MjModel, m: int = 1) -> int:
     n = 0

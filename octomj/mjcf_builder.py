@@ -7,10 +7,10 @@ qpos = h), then the universal joint: ``bend_u`` about the platform's u (x) axis 
 reduced arm (the default, ``volume.mode = 'exact'``) there is no radius joint: a segment's
 radii follow from its strut, R = R0 sqrt(h0/h), and its radial actuator acts on the strut.
 With radius joints a child body ``..._ring`` slides along x with qpos = R_t (the radial
-piston) and the radial actuator drives a fixed tendon on it. Four tendons
-``..._long1..4`` join ring sites on the base (radius R_b) and platform (R_t) at 0, 90, 180, 270
-degrees. Masses: the segment's
-tissue rides on the platform body, centred half a strut below it.
+piston) and the radial actuator drives a fixed tendon on it. The four longitudinal muscles
+``..._long1..4`` sit at 0, 90, 180, 270 degrees: fixed tendons, Eq. 4 linearised in h,
+alpha and beta (default), or spatial tendons between ring sites on the base (radius R_b)
+and the platform (R_t). Masses: the segment's tissue rides on the platform body.
 
 The robot and the scene (floor, lights, cameras) are built by separate functions into one
 spec; static parts are declared once in default classes, only what repeats is looped.

@@ -190,6 +190,11 @@ class VolumeConfig:
     bulk_modulus_pa: float = _f(3.0e4, ge=0.0, le=1e12)
     k_l: float = _f(1.0, ge=0.0, le=1e9)
     k_r: float = _f(1.0, ge=0.0, le=1e9)
+    # The reduced arm's radial muscles, spring and damper on the struts: "exact" (by virtual
+    # work at the current strut length, the octomj.radial plugin) or "linear" (linearised at
+    # the nominal pose, plain MuJoCo joint terms: no plugin, so that a model without water
+    # and buoyancy loads in any MuJoCo host; approximate at large strains, docs/model.md)
+    radial_forces: str = _f("exact", choices=("exact", "linear"))
     # "both_radii": each segment's constraint follows R_t and R_b (first-order exact);
     # "own_radius": R_t only, with R_b in its nominal ratio (exact under uniform scaling).
     constraint_form: str = _f("both_radii", choices=("both_radii", "own_radius"))

@@ -200,7 +200,8 @@ def _add_arm(spec: mujoco.MjSpec, parent: mujoco.MjsBody, m: int, pos, rot: np.n
             name=nm.segment(m, j), pos=[0.0, 0.0, float(h)], mass=mass, ipos=[0.0, 0.0, 0.0],
             inertia=[inertia_r, inertia_r, 0.5 * mass * r_t**2], explicitinertial=True,
         )
-        strut, bend = _platform_passive(sp, k, j, cfg.sim.tendon_model == "fixed", reduced)
+        strut, bend = _platform_passive(sp, k, j, cfg.sim.tendon_model == "fixed", reduced,
+                                        cfg.volume.radial_forces == "linear")
         _add_piston(body, nm.strut(m, j), [0, 0, 1], h, *strut, mus.strut_range)
         for name, axis in ((nm.bend_u(m, j), [1, 0, 0]), (nm.bend_v(m, j), [0, 1, 0])):
             body.add_joint(name=name, type=mujoco.mjtJoint.mjJNT_HINGE, axis=axis,
@@ -246,12 +247,15 @@ def radius_gradient0(sp: SegmentParams, k: int) -> float:
     return -0.5 * float(sp.radii[k + 1]) / float(sp.h0[k])
 
 
-def _platform_passive(sp: SegmentParams, k: int, j: int, fold: bool, reduced: bool = False):
+def _platform_passive(sp: SegmentParams, k: int, j: int, fold: bool, reduced: bool = False,
+                      linear_radial: bool = False):
     """Passive values of the strut, (rest, K, C, M), and of each bend hinge, (K, C, M).
 
     In the reduced arm the radial piston moves with the strut, Rdot = g hdot: its damping
     and mass at the nominal pose, C_r g0^2 and M_r g0^2, join the strut's (the octomj.radial
-    plugin adds the damping's change with h, and the radial spring).
+    plugin adds the damping's change with h, and the radial spring). With
+    ``linear_radial`` (no plugin) the radial spring joins too, linearised at the nominal
+    pose: K_r g0^2 about the strut length where g0 (h - h0) = R_o - R_t0.
 
     With fixed tendons (Eq. 4 linearised, moment arms R cos(th), R sin(th) at th = 0, 90,
     180, 270 deg) the four longitudinal muscles' springs, dampers and piston masses sum
@@ -264,9 +268,15 @@ def _platform_passive(sp: SegmentParams, k: int, j: int, fold: bool, reduced: bo
     rest, ks, cs, ms = (float(sp.strut_rest[k]), float(sp.strut_stiffness[k]),
                         float(sp.strut_damping[k]), float(sp.strut_mass[k]))
     if reduced:
-        g2 = radius_gradient0(sp, k) ** 2
-        cs += g2 * float(sp.radial_damping[k])
-        ms += g2 * float(sp.radial_mass[k])
+        g0 = radius_gradient0(sp, k)
+        cs += g0 * g0 * float(sp.radial_damping[k])
+        ms += g0 * g0 * float(sp.radial_mass[k])
+        if linear_radial:
+            kr = g0 * g0 * float(sp.radial_stiffness[k])
+            h_rest = float(sp.h0[k]) + (float(sp.radial_rest[k]) - float(sp.radii[j])) / g0
+            if ks + kr > 0.0:
+                rest = (ks * rest + kr * h_rest) / (ks + kr)
+            ks += kr
     if not fold:
         return (rest, ks, cs, ms), (0.0, 0.0, 0.0)
     kl, cl, ml = (float(sp.long_stiffness[k]), float(sp.long_damping[k]),
@@ -326,7 +336,7 @@ def _add_muscles(spec, m, j, k, sp: SegmentParams, cfg: Config, classes) -> None
                              classes)
     else:
         # the reduced arm: the radial force F acts on the strut as F dR_t/dh; MuJoCo applies
-        # the nominal gear dR_t/dh(h0), the octomj.radial plugin the rest
+        # the nominal gear dR_t/dh(h0), the octomj.radial plugin the rest (if exact)
         _add_muscle_actuator(spec, nm.radial(m, j), float(sp.radial_max_force[k]), act_cfg[1],
                              classes, joint=nm.strut(m, j), gear=radius_gradient0(sp, k))
 

@@ -257,9 +257,11 @@ def test_written_model_says_what_it_needs_and_loads_in_a_bare_host(tmp_path):
     assert bare.returncode != 0 and "octomj" in bare.stderr  # without the library: refused
 
 
-def test_model_without_plugins_loads_in_plain_mujoco(tmp_path):
-    """Radius joints, no water, no buoyancy: no plugin at all, plain MuJoCo loads it."""
-    cfg = load_config(overrides=["robot='arm'", "arm.n_segments=3", "volume.mode='constraint'",
+@pytest.mark.parametrize("form", ["volume.radial_forces='linear'", "volume.mode='constraint'"])
+def test_model_without_plugins_loads_in_plain_mujoco(tmp_path, form):
+    """No water, no buoyancy, and the reduced arm's radial forces linearised (or radius
+    joints): no plugin at all, plain MuJoCo loads it."""
+    cfg = load_config(overrides=["robot='arm'", "arm.n_segments=3", form,
                                  "hydrodynamics.enabled=false", "buoyancy.enabled=false"])
     xml = to_xml(cfg)
     assert "no engine plugins" in xml.splitlines()[0]

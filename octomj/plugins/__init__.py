@@ -138,7 +138,7 @@ def plugin_configs(
             conf["bodies"] = " ".join(extra)
             conf["volumes"] = _nums(extra.values())
         out[BUOYANCY] = conf
-    if not cfg.radius_joints:
+    if not cfg.radius_joints and cfg.volume.radial_forces == "exact":
         sp = segment_params(cfg)
         reps = cfg.n_arms
         out[RADIAL] = {

@@ -172,3 +172,24 @@ def test_both_forms_agree_on_a_slow_elongation():
         nominal = float(np.sum(idx.nominal_struts))
     assert lengths["exact"] > 1.1 * nominal  # it does elongate
     assert abs(lengths["exact"] - lengths["constraint"]) < 0.01 * nominal, lengths
+
+
+def test_linear_radial_forces_need_no_plugin_and_agree_at_small_strains():
+    """``volume.radial_forces = 'linear'``: the radial terms as joint terms at the nominal
+    pose, no plugin. At the nominal pose both forms give the same strut force; a small
+    radial activation (0.05) elongates both alike within 3 % of the elongation (measured
+    +14.8 / +17.3 % at activation 0.4, +31.4 / +43.3 % at full: linear is approximate)."""
+    results = {}
+    for rf in ("exact", "linear"):
+        cfg = load_config(overrides=DRY + [f"volume.radial_forces='{rf}'"])
+        model = build_model(cfg)
+        assert model.nplugin == (1 if rf == "exact" else 0)
+        data = mujoco.MjData(model)
+        for j in range(1, 6):
+            data.ctrl[model.actuator(nm.radial(1, j)).id] = 0.05
+        for _ in range(1200):
+            mujoco.mj_step(model, data)
+        idx = kin.ArmIndex.from_model(model, 1)
+        results[rf] = float(np.sum(data.qpos[idx.strut]) / np.sum(idx.nominal_struts) - 1)
+    assert results["exact"] > 0.005
+    assert results["linear"] == pytest.approx(results["exact"], rel=0.03)

@@ -14,6 +14,7 @@ import re
 import tomllib
 import typing
 from dataclasses import dataclass, field, fields, is_dataclass, replace
+from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
 
@@ -467,9 +468,25 @@ def _parse_literal(key: str, text: str) -> Any:
         raise ConfigError(key, text, "expected a TOML value (number, true/false, string or list)")
 
 
-def parse_overrides(items: list[str] | tuple[str, ...]) -> dict:
-    """``["a.b=1", "c=x"]`` -> nested dict ``{"a": {"b": 1}, "c": "x"}``."""
+def parse_overrides(items) -> dict:
+    """``["a.b=1", "c=x"]`` -> nested dict ``{"a": {"b": 1}, "c": "x"}``; a mapping
+    ``{"a.b": 1, "c": "x"}`` (values as Python values, dotted or nested keys) gives the same."""
     out: dict = {}
+    if isinstance(items, Mapping):
+        for key, value in items.items():
+            if not isinstance(key, str) or not key or any(not p for p in key.split(".")):
+                raise ConfigError(str(key), value, "expected a dotted key, e.g. arm.n_segments")
+            node = out
+            parts = key.split(".")
+            for part in parts[:-1]:
+                node = node.setdefault(part, {})
+                if not isinstance(node, dict):
+                    raise ConfigError(key, value, "conflicts with an earlier override of its parent")
+            node[parts[-1]] = deep_update(node.get(parts[-1], {}), value) \
+                if isinstance(value, Mapping) and isinstance(node.get(parts[-1]), dict) else value
+        return out
+    if isinstance(items, str):
+        items = [items]
     for item in items:
         if "=" not in item:
             raise ConfigError(item, item, "expected KEY=VALUE, e.g. arm.n_segments=12")
@@ -517,15 +534,28 @@ def from_dict(data: dict, base: Config | None = None) -> Config:
 
 
 def load_config(path: str | Path | None = None, overrides=()) -> Config:
-    """Config from an optional TOML file, then dotted ``KEY=VALUE`` overrides."""
+    """Config from an optional TOML file, then overrides: dotted ``KEY=VALUE`` strings or a
+    mapping of dotted keys to values."""
     data = read_toml(path) if path else {}
-    data = deep_update(data, parse_overrides(list(overrides)))
+    data = deep_update(data, parse_overrides(overrides))
     return from_dict(data)
+
+
+# Segments in all arms together. MuJoCo's compile time grows about with the cube of the
+# DOF count (measured, eight arms: 20 segments 0.6 s, 40: 0.7 s, 60: 2.1 s, 80: 5.6 s,
+# 100: 10 s; one arm of 200: 1.9 s): the bound keeps every allowed model within ~2 s.
+MAX_TOTAL_SEGMENTS = 480
 
 
 def validate(cfg: Config) -> None:
     """Cross-field checks that single-field bounds cannot express."""
     n = cfg.arm.n_segments
+    if n * cfg.n_arms > MAX_TOTAL_SEGMENTS:
+        raise ConfigError(
+            "arm.n_segments", n,
+            f"expected at most {min(200, MAX_TOTAL_SEGMENTS // cfg.n_arms)} with "
+            f"{cfg.n_arms} arm(s): more than {MAX_TOTAL_SEGMENTS} segments in all take "
+            "MuJoCo tens of seconds to compile (8 x 100: 10 s)")
     if cfg.arm.tip_radius_m > cfg.arm.base_radius_m:
         raise ConfigError(
             "arm.tip_radius_m", cfg.arm.tip_radius_m,

@@ -39,6 +39,7 @@ Python API (what the command line uses)::
 from __future__ import annotations
 
 import difflib
+import signal
 import importlib.resources
 
 import math
@@ -55,6 +56,7 @@ import numpy as np
 from . import naming as nm
 from .config import (Config, ConfigError, check_number, deep_update, from_dict,
                      parse_overrides)
+from .outputs import OutputLock, SignalCatcher
 from .simulation import ControllerError, Simulation
 
 KINDS = ("reach", "fetch", "elongate", "shorten", "pick_throw", "crawl", "swim")
@@ -130,14 +132,14 @@ class Scenario:
         """The configuration with further ``KEY=VALUE`` overrides on the [config] table."""
         if not overrides:
             return self.config
-        data = deep_update(dict(self.config_data), parse_overrides(list(overrides)))
+        data = deep_update(dict(self.config_data), parse_overrides(overrides))
         cfg = from_dict(data)
         _check_metrics(self.metrics, self.kind, cfg)
         return cfg
 
     def with_overrides(self, overrides=(), duration: float | None = None) -> "Scenario":
         cfg = self.configure(overrides)
-        data = deep_update(dict(self.config_data), parse_overrides(list(overrides)))
+        data = deep_update(dict(self.config_data), parse_overrides(overrides))
         dur = self.duration_s if duration is None else _duration(duration)
         return replace(self, config=cfg, config_data=data, duration_s=dur)
 
@@ -204,11 +206,13 @@ class Scenario:
                 recorder.render_time if recorder is not None else 0.0)
         elif recorder is not None:
             recorder.abort()
-        sim.save(out, metrics)
         if plots:
             from . import plots as _plots
 
+            t0 = time.perf_counter()
             _plots.save_all(sim, out, scenario=self)
+            metrics["plots_wall_time_s"] = time.perf_counter() - t0
+        sim.save(out, metrics)
         return metrics
 
 
@@ -274,7 +278,7 @@ def parse_scenario(data: dict, source: Path | None = None, overrides=(),
         metrics["direction_deg"] = _number("metrics.direction_deg", metrics["direction_deg"])
     if "arm" in metrics:
         metrics["arm"] = _number("metrics.arm", metrics["arm"], ge=1, le=8, integer=True)
-    config_data = deep_update(dict(config_data), parse_overrides(list(overrides)))
+    config_data = deep_update(dict(config_data), parse_overrides(overrides))
     cfg = from_dict(config_data)
     kind = metrics.get("kind", name)
     _check_metrics(metrics, kind, cfg)
@@ -639,8 +643,14 @@ def _fmt(v) -> str:
 
 def summary_line(scenario: Scenario, metrics: dict, out_dir) -> str:
     rtf = metrics.get("realtime_factor")
+    extra = "".join(f", {what} {metrics[key]:.1f} s" for what, key in
+                    (("video", "video_wall_time_s"), ("plots", "plots_wall_time_s"))
+                    if metrics.get(key) is not None)
     parts = [f"{scenario.name}: {metrics['sim_time_s']:.1f} s simulated in "
-             f"{metrics['wall_time_s']:.1f} s ({_fmt(rtf)}x real time)"]
+             f"{metrics['wall_time_s']:.1f} s of physics and control ({_fmt(rtf)}x real "
+             f"time{extra})"]
+    if metrics.get("interrupted"):
+        parts.append("INTERRUPTED")
     keys = []
     if scenario.kind == "pick_throw":
         keys.append("object_attached")
@@ -665,25 +675,35 @@ def run_cli(args) -> int:
         raise ConfigError("--out", str(out), "expected a directory (a file is in the way)")
     seed = getattr(args, "seed", 0)
     video = not getattr(args, "no_video", False)
-    out.mkdir(parents=True, exist_ok=True)
-    sim = scenario.simulation(seed=seed, video=out / "video.mp4" if video else None)
-    code = 0
-    # MuJoCo's own warning print (and MUJOCO_LOG.TXT in the working directory) would only
-    # repeat what the divergence message below says, with less context
-    previous = mujoco.get_mju_user_warning()
-    mujoco.set_mju_user_warning(lambda message: None)
-    try:
-        sim.run(scenario.duration_s, progress=scenario.name)
-    except ControllerError as exc:
-        print(f"octomj: error: {exc}", file=sys.stderr)
-        code = EXIT_CONTROLLER
-    finally:
-        mujoco.set_mju_user_warning(previous)
-    metrics = scenario.save(sim, out, video=video and code == 0)
+    # one writer per folder; SIGINT / SIGTERM stop the run at its next control step (also
+    # when they come during the build) and it is saved as a finished one would be
+    with OutputLock(out), SignalCatcher() as caught:
+        sim = scenario.simulation(seed=seed, video=out / "video.mp4" if video else None)
+        caught.callback = sim.request_stop
+        if caught.signum is not None:
+            sim.request_stop()
+        code = 0
+        # MuJoCo's own warning print (and MUJOCO_LOG.TXT in the working directory) would
+        # only repeat what the divergence message below says, with less context
+        previous = mujoco.get_mju_user_warning()
+        mujoco.set_mju_user_warning(lambda message: None)
+        try:
+            sim.run(scenario.duration_s, progress=scenario.name)
+        except ControllerError as exc:
+            print(f"octomj: error: {exc}", file=sys.stderr)
+            code = EXIT_CONTROLLER
+        finally:
+            mujoco.set_mju_user_warning(previous)
+        metrics = scenario.save(sim, out, video=video and code == 0)
     print(summary_line(scenario, metrics, out))
     if sim.diverged:
         print(f"octomj: {sim.divergence_message}", file=sys.stderr)
         return EXIT_DIVERGED
+    if caught.signum is not None:
+        name = signal.Signals(caught.signum).name
+        print(f"octomj: interrupted by {name} at t = {sim.time:.3f} s; outputs written",
+              file=sys.stderr)
+        return caught.exit_status
     return code
 
 

@@ -308,6 +308,9 @@ class Simulation:
         self.ke_bound = KE_RUNAWAY_FACTOR * self.total_mass * KE_REFERENCE_SPEED_M_S**2 / 2.0
 
         self.n_steps = 0
+        self.hooks_wall_time_s = 0.0  # of wall_time_s: spent in hooks (video frames, ...)
+        self.interrupted = False
+        self._stop_requested = False
         self.diverged = False
         self.divergence_message = ""
         self.divergence_time: float | None = None
@@ -427,10 +430,12 @@ class Simulation:
             self._rec_next = self._rec_start + self._rec_k * self._rec_period
         for h in self.hooks:
             if t >= h.next_t:
+                t0 = _time.perf_counter()
                 self.refresh()
                 h.fn(self)
                 h.k += 1
                 h.next_t = h.start + h.k * h.period
+                self.hooks_wall_time_s += _time.perf_counter() - t0
         self._next_event = min([self._rec_next] + [h.next_t for h in self.hooks])
 
     # ------------------------------------------------------------------ control
@@ -508,6 +513,9 @@ class Simulation:
         try:
             for _ in range(n_total):
                 if self._next_control == 0:
+                    if self._stop_requested:  # an interrupt: stop at this control step
+                        self.interrupted = True
+                        break
                     self._control()
                     self._next_control = self.substeps
                 if d.time + half >= self._next_event:
@@ -535,6 +543,11 @@ class Simulation:
                 self._progress(label, self.time, t_end, _time.perf_counter() - wall0, duration)
                 print(file=sys.stderr, flush=True)
         return self
+
+    def request_stop(self) -> None:
+        """Stop :meth:`run` at the next control step (safe to call from a signal handler);
+        the run keeps what it recorded and :attr:`interrupted` becomes True."""
+        self._stop_requested = True
 
     def _progress(self, label, t, t_end, wall, duration) -> None:
         frac = 1.0 if duration <= 0 else min(1.0, max(0.0, 1.0 - (t_end - t) / duration))
@@ -590,11 +603,13 @@ class Simulation:
         err = volume_error(self.model, traj["qpos"]) if len(traj["qpos"]) else None
         max_err = float(np.max(np.abs(err))) if err is not None and err.size else 0.0
         sim_time = self.time - (float(traj["time"][0]) if len(traj["time"]) else 0.0)
-        wall = self.wall_time_s
+        wall = self.wall_time_s - self.hooks_wall_time_s  # physics, control and recording
         out = {
             "sim_time_s": sim_time,
             "wall_time_s": wall,
             "realtime_factor": sim_time / wall if wall > 0 else None,
+            "hooks_wall_time_s": self.hooks_wall_time_s,  # video frames and other hooks
+            "interrupted": bool(self.interrupted),
             "max_volume_error": max_err,
             "diverged": bool(self.diverged),
             "seed": self.seed,

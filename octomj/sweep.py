@@ -69,7 +69,8 @@ MAIN_METRIC = {"reach": "tip_target_distance_m", "fetch": "object_mouth_distance
                "swim": "mean_speed_m_s"}
 FALLBACK_METRIC = "max_volume_error"
 #: metrics that depend on the machine, not on the physics
-WALL_TIME_KEYS = ("wall_time_s", "realtime_factor", "video_wall_time_s")
+WALL_TIME_KEYS = ("wall_time_s", "realtime_factor", "video_wall_time_s", "hooks_wall_time_s",
+                  "plots_wall_time_s")
 MAX_PANELS = 16
 
 

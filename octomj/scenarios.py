@@ -57,7 +57,7 @@ from . import naming as nm
 from .config import (Config, ConfigError, check_number, deep_update, from_dict,
                      parse_overrides)
 from .outputs import OutputLock, SignalCatcher
-from .simulation import ControllerError, Simulation
+from .simulation import ControllerError, Simulation, _suggest
 
 KINDS = ("reach", "fetch", "elongate", "shorten", "pick_throw", "crawl", "swim")
 EXIT_DIVERGED = 3
@@ -694,6 +694,10 @@ def run_cli(args) -> int:
             code = EXIT_CONTROLLER
         finally:
             mujoco.set_mju_user_warning(previous)
+        if sim.diverged and caught.signum is None:
+            step = probe_stable_step(scenario, seed, sim.dt, sim.time)
+            if step is not None:
+                sim.advise(_suggest(step[0], sim.cfg, f" (probed: runs to t = {step[1]:.2f} s)"))
         metrics = scenario.save(sim, out, video=video and code == 0)
     print(summary_line(scenario, metrics, out))
     if sim.diverged:
@@ -705,6 +709,33 @@ def run_cli(args) -> int:
               file=sys.stderr)
         return caught.exit_status
     return code
+
+
+PROBE_WALL_S = 30.0  # at most this long spent looking for a step that runs
+
+
+def probe_stable_step(scenario: Scenario, seed: int, dt: float, t_fail: float,
+                      margin_s: float = 0.5) -> tuple[float, float] | None:
+    """The largest of dt/2, dt/4, ... with which ``scenario`` runs without diverging past
+    ``t_fail + margin_s`` (or to its end), as (step, time reached); None if none does within
+    :data:`PROBE_WALL_S` of wall time. Every candidate divides the control period, as dt
+    does."""
+    horizon = min(scenario.duration_s, t_fail + margin_s)
+    t0 = time.perf_counter()
+    step = dt / 2
+    previous = mujoco.get_mju_user_warning()
+    mujoco.set_mju_user_warning(lambda message: None)  # the trials' own warnings are noise
+    try:
+        while time.perf_counter() - t0 < PROBE_WALL_S and step >= dt / 64:
+            trial = scenario.with_overrides([f"sim.timestep_s={step!r}"])
+            sim = trial.simulation(seed=seed)
+            sim.run(horizon)
+            if not sim.diverged:
+                return step, sim.time
+            step /= 2
+    finally:
+        mujoco.set_mju_user_warning(previous)
+    return None
 
 
 def demo_cli(args) -> int:

@@ -138,6 +138,14 @@ def _free_joint(model: mujoco.MjModel, body: int) -> tuple[int, int] | None:
     return int(model.jnt_qposadr[j]), int(model.jnt_dofadr[j])
 
 
+def _suggest(timestep: float, cfg: Config, note: str = "") -> str:
+    """The advice at the end of a divergence message."""
+    text = f"try --set sim.timestep_s={timestep:g}{note}"
+    if cfg.sim.integrator == "euler":
+        text += " or --set sim.integrator='implicitfast'"
+    return text
+
+
 class Observer:
     """Index arrays computed once; ``observer(data, suckers)`` returns named arrays.
 
@@ -313,6 +321,7 @@ class Simulation:
         self._stop_requested = False
         self.diverged = False
         self.divergence_message = ""
+        self.divergence_suggestion = ""
         self.divergence_time: float | None = None
         self.wall_time_s = 0.0
         self.hooks: list[_Hook] = []
@@ -561,9 +570,7 @@ class Simulation:
         d, m = self.data, self.model
         self.diverged = True
         self.divergence_time = float(t)
-        suggestion = f"try --set sim.timestep_s={self.dt / 2:g}"
-        if self.cfg.sim.integrator == "euler":
-            suggestion += " or --set sim.integrator='implicitfast'"
+        suggestion = self.divergence_suggestion = _suggest(self.dt / 2, self.cfg)
         if nonfinite:
             bad = np.flatnonzero(~np.isfinite(np.concatenate([d.qpos, d.qvel])))
             self.divergence_message = (
@@ -589,6 +596,13 @@ class Simulation:
             f"{self.total_mass:.3g} kg x ({KE_REFERENCE_SPEED_M_S:g} m/s)^2 / 2); likely cause: "
             f"forces too strong for the time step (an actuator, a sucker weld or a plugin "
             f"term) — {suggestion}")
+
+    def advise(self, suggestion: str) -> None:
+        """Replace the divergence message's suggestion (e.g. by a step probed to run)."""
+        if self.diverged and self.divergence_suggestion:
+            self.divergence_message = self.divergence_message.replace(
+                self.divergence_suggestion, suggestion)
+            self.divergence_suggestion = suggestion
 
     # ------------------------------------------------------------------ outputs
 

@@ -225,7 +225,11 @@ def test_unstable_elongate_reports_divergence_with_partial_trajectory(tmp_path, 
     msg = captured.err.strip().splitlines()  # the message alone, no MuJoCo warning print
     assert len(msg) == 1 and msg[0].startswith("octomj: simulation diverged at t = ")
     assert not (tmp_path / "MUJOCO_LOG.TXT").exists()
-    assert "likely cause" in msg[0] and "sim.timestep_s=0.005" in msg[0]
+    # the advice was probed: 0.005 diverges the same way, 0.0025 runs past the failure
+    assert "likely cause" in msg[0] and "sim.timestep_s=0.0025 (probed: runs to t = " in msg[0]
+    follow = tmp_path / "advised"
+    assert cli.main(["run", "elongate", "--out", str(follow), "--no-video",
+                     "--set", "sim.timestep_s=0.0025", "--set", "volume.mode='constraint'"]) == 0
     assert "DIVERGED" in captured.out
     metrics, traj = _complete_outputs(out)
     assert metrics["diverged"] is True and metrics["divergence_message"] in msg[0]

@@ -14,6 +14,7 @@ from pathlib import Path
 from .config import ConfigError, load_config
 
 EXIT_USAGE = 2
+EXIT_INTERRUPTED = 130  # 128 + SIGINT
 
 
 class UsageError(Exception):
@@ -205,8 +206,9 @@ def main(argv: list[str] | None = None) -> int:
     except OSError as exc:  # an output or input path the system refuses
         where = f" {exc.filename}" if getattr(exc, "filename", None) else ""
         return _fail(f"cannot access{where}: {exc.strerror or exc}")
-    except KeyboardInterrupt:
-        return _fail("interrupted")
+    except KeyboardInterrupt:  # Ctrl-C outside a run: the shell's status for SIGINT
+        print("octomj: interrupted", file=sys.stderr)
+        return EXIT_INTERRUPTED
 
 
 if __name__ == "__main__":

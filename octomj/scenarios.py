@@ -677,7 +677,7 @@ def run_cli(args) -> int:
     video = not getattr(args, "no_video", False)
     # one writer per folder; SIGINT / SIGTERM stop the run at its next control step (also
     # when they come during the build) and it is saved as a finished one would be
-    with OutputLock(out), SignalCatcher() as caught:
+    with SignalCatcher() as caught, OutputLock(out):
         sim = scenario.simulation(seed=seed, video=out / "video.mp4" if video else None)
         caught.callback = sim.request_stop
         if caught.signum is not None:
@@ -699,16 +699,17 @@ def run_cli(args) -> int:
             if step is not None:
                 sim.advise(_suggest(step[0], sim.cfg, f" (probed: runs to t = {step[1]:.2f} s)"))
         metrics = scenario.save(sim, out, video=video and code == 0)
-    print(summary_line(scenario, metrics, out))
-    if sim.diverged:
-        print(f"octomj: {sim.divergence_message}", file=sys.stderr)
-        return EXIT_DIVERGED
-    if caught.signum is not None:
-        name = signal.Signals(caught.signum).name
-        print(f"octomj: interrupted by {name} at t = {sim.time:.3f} s; outputs written",
-              file=sys.stderr)
-        return caught.exit_status
-    return code
+    with SignalCatcher() as late:  # the outputs are complete: a signal now only ends it
+        print(summary_line(scenario, metrics, out))
+        if sim.diverged:
+            print(f"octomj: {sim.divergence_message}", file=sys.stderr)
+            return EXIT_DIVERGED
+        signum = caught.signum or late.signum
+        if signum is not None:
+            print(f"octomj: interrupted by {signal.Signals(signum).name} at "
+                  f"t = {sim.time:.3f} s; outputs written", file=sys.stderr)
+            return 128 + signum
+        return code
 
 
 PROBE_WALL_S = 30.0  # at most this long spent looking for a step that runs

@@ -45,6 +45,7 @@ import hashlib
 import io
 import itertools
 import json
+import signal
 import math
 import os
 import socket
@@ -59,6 +60,7 @@ from .config import ConfigError, _parse_literal, deep_update
 from .simulation import atomic_write_text, json_safe
 
 STATUS_OK, STATUS_DIVERGED, STATUS_FAILED, STATUS_RUNNING = "ok", "diverged", "failed", "running"
+STATUS_INTERRUPTED = "interrupted"  # stopped by SIGINT / SIGTERM: runs again on resume
 DONE = (STATUS_OK, STATUS_DIVERGED, STATUS_FAILED)
 EXIT_FAILED_RUNS = 1
 
@@ -288,6 +290,12 @@ def run_one(task: Mapping[str, Any]) -> dict:
                     print(f"octomj: warning: plots failed: {exc!r}", file=log)
         except ConfigError as exc:
             error = str(exc)
+        except KeyboardInterrupt:
+            print("octomj: interrupted", file=log)
+            _write_json(run_dir / "status.json",
+                        {**base, "status": STATUS_INTERRUPTED, "error": "interrupted",
+                         "finished": time.time()})
+            raise
         except Exception as exc:
             error = f"{type(exc).__name__}: {exc}"
             traceback.print_exc(file=log)
@@ -333,6 +341,23 @@ def _check_sweep_file(out: Path, info: dict) -> None:
             raise SweepError(
                 f"{out} holds a sweep of another {what} ({shown[0]!r}, now {shown[1]!r}); "
                 f"use another --out or remove the folder")
+    old_grid = old.get("grid")
+    if isinstance(old_grid, dict) and not _grid_contains(info["grid"], old_grid):
+        raise SweepError(
+            f"{out} holds a sweep of another grid ({_grid_text(old_grid)}; now "
+            f"{_grid_text(info['grid'])}): its runs would be left out of the new results.csv; "
+            "use another --out, or a grid that contains the old one")
+
+
+def _grid_contains(new: dict, old: dict) -> bool:
+    """Whether every combination of ``old`` is one of ``new`` (same keys, more values)."""
+    if set(new) != set(old):
+        return False
+    return all({_canonical(v) for v in old[k]} <= {_canonical(v) for v in new[k]} for k in old)
+
+
+def _grid_text(grid: dict) -> str:
+    return " ".join(f"{k}={','.join(json.dumps(v) for v in vals)}" for k, vals in grid.items())
 
 
 def _prevalidate(text: str, path: str, grid: dict, combos: list[dict], duration) -> dict:
@@ -801,6 +826,13 @@ def sweep_cli(args) -> int:
         from .scenarios import load_scenario
 
         metric_name[0] = default_metric(load_scenario(args.scenario, (), args.duration).kind)
+    caught = [signal.SIGINT]
+
+    def on_term(signum, frame):  # SIGTERM ends a sweep as Ctrl-C does
+        caught[0] = signal.SIGTERM
+        raise KeyboardInterrupt
+
+    previous = signal.signal(signal.SIGTERM, on_term)
     try:
         rows = run_sweep(args.scenario, grid, args.out, workers=args.workers,
                          ray_address=args.ray, duration=args.duration, seed=args.seed,
@@ -808,6 +840,13 @@ def sweep_cli(args) -> int:
                          retry_failed=args.retry_failed, on_result=report)
     except SweepError as exc:
         raise UsageError(str(exc)) from None
+    except KeyboardInterrupt:
+        print(f"octomj: sweep interrupted by {caught[0].name}: finished runs are kept and "
+              "listed in results.csv, the interrupted one is marked and runs again when the "
+              "sweep is restarted", file=sys.stderr)
+        return 128 + int(caught[0])
+    finally:
+        signal.signal(signal.SIGTERM, previous)
     counts = {s: sum(r["status"] == s for r in rows) for s in DONE}
     resumed = sum(r["resumed"] for r in rows)
     out = Path(rows[0]["run_dir"]).parent if rows else Path(args.out or ".")

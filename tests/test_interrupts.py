@@ -130,3 +130,28 @@ def test_realtime_factor_counts_physics_and_control_only(tmp_path):
     assert m["hooks_wall_time_s"] > 0.0 and m["video_wall_time_s"] >= m["hooks_wall_time_s"]
     assert m["realtime_factor"] == pytest.approx(m["sim_time_s"] / m["wall_time_s"])
     assert m["plots_wall_time_s"] > 0.0
+
+
+def test_an_interrupted_sweep_keeps_finished_runs_and_marks_the_running_one(tmp_path):
+    scenario = tmp_path / "long.toml"
+    scenario.write_text('name = "long"\nduration_s = 30.0\ncontrol_dt_s = 0.01\n[config]\n'
+                        'robot = "arm"\narm.n_segments = 6\n[controller]\ntype = "schedule"\n'
+                        '[[controller.commands]]\narm = 1\nkind = "elongate"\n')
+    out = tmp_path / "sweep"
+    proc = subprocess.Popen(
+        [sys.executable, "-m", "octomj.cli", "sweep", str(scenario), "--grid",
+         "sim.timestep_s=0.005,0.0025,0.00005", "--workers", "1", "--no-plots", "--out",
+         str(out)], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+        env=dict(os.environ, PYTHONUNBUFFERED="1"))
+    t0 = time.perf_counter()
+    while len(list(out.glob("run_*/metrics.json"))) < 2:  # the two quick runs are done
+        assert proc.poll() is None and time.perf_counter() - t0 < 120, proc.communicate()
+        time.sleep(0.1)
+    time.sleep(1.0)
+    proc.send_signal(signal.SIGTERM)
+    stdout, stderr = proc.communicate(timeout=60)
+    assert proc.returncode == 143 and "sweep interrupted by SIGTERM" in stderr, stderr
+    statuses = sorted(json.loads(p.read_text())["status"] for p in out.glob("run_*/status.json"))
+    assert statuses == ["interrupted", "ok", "ok"]
+    rows = (out / "results.csv").read_text().strip().splitlines()
+    assert len(rows) == 3  # header + the two finished runs

@@ -289,3 +289,17 @@ def test_cli_unknown_scenario(capsys, tmp_path):
     assert main(["sweep", "no_such_scenario", "--grid", "arm.n_segments=3",
                  "--out", str(tmp_path / "x")]) == 2
     assert "SCENARIO" in capsys.readouterr().err
+
+
+def test_a_folder_of_another_grid_is_refused(tiny, tmp_path):
+    """A grid that does not contain the folder's old one would leave its runs out of the
+    new table: refused before anything runs; a grid that contains it resumes (above)."""
+    out = tmp_path / "sweep"
+    run_sweep(tiny, {"arm.n_segments": [3], "sim.timestep_s": [0.002]}, out, workers=1,
+              plots=False)
+    with pytest.raises(SweepError, match="holds a sweep of another grid"):
+        run_sweep(tiny, {"arm.n_segments": [4], "sim.timestep_s": [0.002]}, out, workers=1,
+                  plots=False)
+    with pytest.raises(SweepError, match="another grid"):
+        run_sweep(tiny, {"arm.n_segments": [3]}, out, workers=1, plots=False)
+    assert len(_csv(out / "results.csv")) == 1  # the old table stands

@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import argparse
 import os
+import signal
 import sys
 from pathlib import Path
 
@@ -189,7 +190,27 @@ def cmd_sweep(args) -> int:
     return sweep_cli(args)
 
 
+class _Terminated(KeyboardInterrupt):
+    """SIGTERM outside a run's own handling: ends the command as Ctrl-C does."""
+
+
+def _on_sigterm(signum, frame):
+    raise _Terminated
+
+
 def main(argv: list[str] | None = None) -> int:
+    try:
+        previous_term = signal.signal(signal.SIGTERM, _on_sigterm)
+    except ValueError:  # not the main thread
+        previous_term = None
+    try:
+        return _main(argv)
+    finally:
+        if previous_term is not None:
+            signal.signal(signal.SIGTERM, previous_term)
+
+
+def _main(argv: list[str] | None) -> int:
     try:
         parser = _parser()
         args = parser.parse_args(argv)
@@ -206,9 +227,9 @@ def main(argv: list[str] | None = None) -> int:
     except OSError as exc:  # an output or input path the system refuses
         where = f" {exc.filename}" if getattr(exc, "filename", None) else ""
         return _fail(f"cannot access{where}: {exc.strerror or exc}")
-    except KeyboardInterrupt:  # Ctrl-C outside a run: the shell's status for SIGINT
+    except KeyboardInterrupt as exc:  # outside a run: the shell's status for the signal
         print("octomj: interrupted", file=sys.stderr)
-        return EXIT_INTERRUPTED
+        return 128 + int(signal.SIGTERM) if isinstance(exc, _Terminated) else EXIT_INTERRUPTED
 
 
 if __name__ == "__main__":

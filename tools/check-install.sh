@@ -13,10 +13,13 @@ echo "octomj: building the wheel"
 "$PYTHON" -m pip wheel --quiet --no-deps --wheel-dir "$work/dist" . \
   2> >(grep -v "^WARNING: Location" >&2)
 wheel=$(ls "$work"/dist/octomj-*.whl)
-unzip -l "$wheel" | grep -q "octomj/plugins/_build/liboctomj_plugins.so" \
-  || { echo "octomj: the wheel has no plugin library" >&2; exit 1; }
-unzip -l "$wheel" | grep -q "octomj/scenario_files/swim.toml" \
-  || { echo "octomj: the wheel has no scenarios" >&2; exit 1; }
+"$PYTHON" - "$wheel" <<'PY'
+import sys, zipfile
+names = set(zipfile.ZipFile(sys.argv[1]).namelist())
+for need in ("octomj/plugins/_build/liboctomj_plugins.so", "octomj/scenario_files/swim.toml"):
+    if need not in names:
+        sys.exit(f"octomj: the wheel lacks {need}")
+PY
 
 echo "octomj: installing it into a fresh virtual environment"
 "$PYTHON" -m venv "$work/venv"

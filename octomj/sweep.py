@@ -56,6 +56,7 @@ import traceback
 from pathlib import Path
 from typing import Any, Callable, Iterable, Mapping
 
+from .outputs import OutputLock
 from .config import ConfigError, _parse_literal, deep_update
 from .simulation import atomic_write_text, json_safe
 
@@ -447,71 +448,76 @@ def run_sweep(scenario: str | os.PathLike, grid: Mapping[str, list],
             "duration_s": base.duration_s, "seed": seed, "grid": grid, "metric": metric,
             "video": bool(video)}
     _check_sweep_file(out, info)
-    out.mkdir(parents=True, exist_ok=True)
-    _write_json(out / "sweep.json", {**info, "updated": time.time()})
+    # one writer: a second sweep (or run) into this folder fails at once
+    lock = OutputLock(out).__enter__()
+    try:
+        out.mkdir(parents=True, exist_ok=True)
+        _write_json(out / "sweep.json", {**info, "updated": time.time()})
 
-    rows: list[dict | None] = [None] * len(combos)
-    tasks = []
-    for i, combo in enumerate(combos):
-        h = run_hash(combo)
-        run_dir = _find_run_dir(out, i, h)
-        row = {"run": run_dir.name, "index": i, "run_dir": str(run_dir), "overrides": combo,
-               "status": None, "error": None, "metrics": {}, "resumed": False}
-        st = _read_json(run_dir / "status.json")
-        if isinstance(st, dict) and st.get("status") in DONE and \
-                _canonical(st.get("overrides")) == _canonical(combo):
-            metrics = _read_json(run_dir / "metrics.json")
-            done = st["status"] == STATUS_FAILED or isinstance(metrics, dict)
-            if done and not (retry_failed and st["status"] != STATUS_OK):
-                row.update(status=st["status"], error=st.get("error"),
-                           metrics=metrics if isinstance(metrics, dict) else {}, resumed=True)
+        rows: list[dict | None] = [None] * len(combos)
+        tasks = []
+        for i, combo in enumerate(combos):
+            h = run_hash(combo)
+            run_dir = _find_run_dir(out, i, h)
+            row = {"run": run_dir.name, "index": i, "run_dir": str(run_dir), "overrides": combo,
+                   "status": None, "error": None, "metrics": {}, "resumed": False}
+            st = _read_json(run_dir / "status.json")
+            if isinstance(st, dict) and st.get("status") in DONE and \
+                    _canonical(st.get("overrides")) == _canonical(combo):
+                metrics = _read_json(run_dir / "metrics.json")
+                done = st["status"] == STATUS_FAILED or isinstance(metrics, dict)
+                if done and not (retry_failed and st["status"] != STATUS_OK):
+                    row.update(status=st["status"], error=st.get("error"),
+                               metrics=metrics if isinstance(metrics, dict) else {}, resumed=True)
+                    rows[i] = row
+                    continue
+            if i in pre_errors:  # this combination is not a valid configuration
+                now = time.time()
+                doc = {"run": run_dir.name, "overrides": combo, "set": set_args(combo),
+                       "seed": seed, "duration_s": base.duration_s, "status": STATUS_FAILED,
+                       "error": pre_errors[i], "started": now, "finished": now, "elapsed_s": 0.0}
+                _write_json(run_dir / "status.json", doc)
+                row.update(status=STATUS_FAILED, error=pre_errors[i])
                 rows[i] = row
                 continue
-        if i in pre_errors:  # this combination is not a valid configuration
-            now = time.time()
-            doc = {"run": run_dir.name, "overrides": combo, "set": set_args(combo),
-                   "seed": seed, "duration_s": base.duration_s, "status": STATUS_FAILED,
-                   "error": pre_errors[i], "started": now, "finished": now, "elapsed_s": 0.0}
-            _write_json(run_dir / "status.json", doc)
-            row.update(status=STATUS_FAILED, error=pre_errors[i])
             rows[i] = row
-            continue
-        rows[i] = row
-        tasks.append({"index": i, "run_dir": str(run_dir), "overrides": combo,
-                      "scenario_text": text, "scenario_path": str(path),
-                      "duration_s": base.duration_s, "seed": seed, "video": bool(video),
-                      "plots": bool(plots)})
+            tasks.append({"index": i, "run_dir": str(run_dir), "overrides": combo,
+                          "scenario_text": text, "scenario_path": str(path),
+                          "duration_s": base.duration_s, "seed": seed, "video": bool(video),
+                          "plots": bool(plots)})
 
-    total = len(combos)
-    counter = [total - len(tasks)]
+        total = len(combos)
+        counter = [total - len(tasks)]
 
-    def collect(result: dict) -> None:
-        i = result["index"]
-        row = rows[i]
-        doc, metrics = result["status"], result["metrics"]
-        run_dir = Path(row["run_dir"])
-        # a Ray worker on another node wrote its files there: keep status and metrics here
-        if metrics is not None and not (run_dir / "metrics.json").is_file():
-            _write_json(run_dir / "metrics.json", metrics)
-        _write_json(run_dir / "status.json", doc)
-        row.update(status=doc["status"], error=doc.get("error"), metrics=metrics or {})
-        counter[0] += 1
-        if on_result is not None:
-            on_result(row, counter[0], total)
+        def collect(result: dict) -> None:
+            i = result["index"]
+            row = rows[i]
+            doc, metrics = result["status"], result["metrics"]
+            run_dir = Path(row["run_dir"])
+            # a Ray worker on another node wrote its files there: keep status and metrics here
+            if metrics is not None and not (run_dir / "metrics.json").is_file():
+                _write_json(run_dir / "metrics.json", metrics)
+            _write_json(run_dir / "status.json", doc)
+            row.update(status=doc["status"], error=doc.get("error"), metrics=metrics or {})
+            counter[0] += 1
+            if on_result is not None:
+                on_result(row, counter[0], total)
 
-    try:
-        if tasks:
-            if ray_address is not None:
-                _run_ray(tasks, ray_address, collect)
-            else:
-                n = min(workers or os.cpu_count() or 1, len(tasks))
-                _run_local(tasks, n, collect)
+        try:
+            if tasks:
+                if ray_address is not None:
+                    _run_ray(tasks, ray_address, collect)
+                else:
+                    n = min(workers or os.cpu_count() or 1, len(tasks))
+                    _run_local(tasks, n, collect)
+        finally:
+            done_rows = [r for r in rows if r is not None and r["status"] is not None]
+            write_results(out, done_rows, list(grid))
+        if grid:
+            plot_sweep(out, rows, grid, metric)
+        return rows
     finally:
-        done_rows = [r for r in rows if r is not None and r["status"] is not None]
-        write_results(out, done_rows, list(grid))
-    if grid:
-        plot_sweep(out, rows, grid, metric)
-    return rows
+        lock.__exit__(None, None, None)
 
 
 def _failed(task: Mapping, message: str) -> dict:

@@ -155,3 +155,16 @@ def test_an_interrupted_sweep_keeps_finished_runs_and_marks_the_running_one(tmp_
     assert statuses == ["interrupted", "ok", "ok"]
     rows = (out / "results.csv").read_text().strip().splitlines()
     assert len(rows) == 3  # header + the two finished runs
+
+
+def test_a_sweep_into_a_folder_in_use_is_refused(tmp_path):
+    from octomj.config import ConfigError
+    from octomj.sweep import run_sweep
+
+    out = tmp_path / "busy"
+    first = _start(out, "crawl", "--no-video", "--duration", "3")
+    _wait_for_progress(first, out)
+    with pytest.raises(ConfigError, match="in use by another octomj run"):
+        run_sweep("elongate", {"arm.n_segments": [3]}, out, workers=1, plots=False)
+    first.communicate(timeout=90)
+    assert first.returncode == 0

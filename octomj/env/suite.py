@@ -457,13 +457,26 @@ class OctoTask(base.Task):
         physics.data.qpos[bends] += self.random.uniform(
             -self.joint_noise_rad, self.joint_noise_rad, size=bends.size)
         self.randomize(physics)
+        self._terms = None
         super().initialize_episode(physics)
 
     def randomize(self, physics: Physics) -> None:
         """Task-specific initial conditions (positions before the first forward pass)."""
 
     def before_step(self, action, physics):
+        self._terms = None
         self._actions(physics).apply(action, physics)
+
+    def after_step(self, physics):
+        self._terms = None  # a new state: the reward terms are computed once for it
+        super().after_step(physics)
+
+    def _reward_terms_now(self, physics: Physics) -> collections.OrderedDict:
+        """:meth:`reward_terms` of the current state, computed once per step (the reward and
+        the observation both report them)."""
+        if getattr(self, "_terms", None) is None:
+            self._terms = self.reward_terms(physics)
+        return self._terms
 
     # -- observations and rewards
 
@@ -494,14 +507,14 @@ class OctoTask(base.Task):
     def get_observation(self, physics):
         obs = self.arm_observations(physics)
         obs.update(self.task_observations(physics))
-        for k, v in self.reward_terms(physics).items():
+        for k, v in self._reward_terms_now(physics).items():
             obs[f"reward_{k}"] = np.array(v, dtype=np.float64)
         for k, v in obs.items():
             obs[k] = np.asarray(v, dtype=np.float64)
         return obs
 
     def get_reward(self, physics):
-        return float(sum(self.reward_terms(physics).values()))
+        return float(sum(self._reward_terms_now(physics).values()))
 
 
 class Reach(OctoTask):

@@ -468,22 +468,28 @@ def _parse_literal(key: str, text: str) -> Any:
         raise ConfigError(key, text, "expected a TOML value (number, true/false, string or list)")
 
 
+def _set_dotted(out: dict, key, value, what: str) -> None:
+    """``out[a][b] = value`` for ``key = "a.b"``; ``what`` names the override in errors."""
+    if not isinstance(key, str) or not key or any(not part for part in key.split(".")):
+        raise ConfigError(str(key), value, "expected a dotted key, e.g. arm.n_segments")
+    node = out
+    parts = key.split(".")
+    for part in parts[:-1]:
+        node = node.setdefault(part, {})
+        if not isinstance(node, dict):
+            raise ConfigError(key, value, f"conflicts with an earlier {what} of its parent")
+    old = node.get(parts[-1])
+    node[parts[-1]] = deep_update(old, value) \
+        if isinstance(value, Mapping) and isinstance(old, dict) else value
+
+
 def parse_overrides(items) -> dict:
     """``["a.b=1", "c=x"]`` -> nested dict ``{"a": {"b": 1}, "c": "x"}``; a mapping
     ``{"a.b": 1, "c": "x"}`` (values as Python values, dotted or nested keys) gives the same."""
     out: dict = {}
     if isinstance(items, Mapping):
         for key, value in items.items():
-            if not isinstance(key, str) or not key or any(not p for p in key.split(".")):
-                raise ConfigError(str(key), value, "expected a dotted key, e.g. arm.n_segments")
-            node = out
-            parts = key.split(".")
-            for part in parts[:-1]:
-                node = node.setdefault(part, {})
-                if not isinstance(node, dict):
-                    raise ConfigError(key, value, "conflicts with an earlier override of its parent")
-            node[parts[-1]] = deep_update(node.get(parts[-1], {}), value) \
-                if isinstance(value, Mapping) and isinstance(node.get(parts[-1]), dict) else value
+            _set_dotted(out, key, value, "override")
         return out
     if isinstance(items, str):
         items = [items]
@@ -494,13 +500,7 @@ def parse_overrides(items) -> dict:
         key = key.strip()
         if not key or any(not part for part in key.split(".")):
             raise ConfigError(key, text, "expected a dotted key, e.g. hydrodynamics.enabled")
-        node = out
-        parts = key.split(".")
-        for part in parts[:-1]:
-            node = node.setdefault(part, {})
-            if not isinstance(node, dict):
-                raise ConfigError(key, text, "conflicts with an earlier --set of its parent")
-        node[parts[-1]] = _parse_literal(key, text)
+        _set_dotted(out, key, _parse_literal(key, text), "--set")
     return out
 
 

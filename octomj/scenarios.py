@@ -675,40 +675,40 @@ def run_cli(args) -> int:
         raise ConfigError("--out", str(out), "expected a directory (a file is in the way)")
     seed = getattr(args, "seed", 0)
     video = not getattr(args, "no_video", False)
-    # one writer per folder; SIGINT / SIGTERM stop the run at its next control step (also
-    # when they come during the build) and it is saved as a finished one would be
-    with SignalCatcher() as caught, OutputLock(out):
-        sim = scenario.simulation(seed=seed, video=out / "video.mp4" if video else None)
-        caught.callback = sim.request_stop
-        if caught.signum is not None:
-            sim.request_stop()
-        code = 0
-        # MuJoCo's own warning print (and MUJOCO_LOG.TXT in the working directory) would
-        # only repeat what the divergence message below says, with less context
-        previous = mujoco.get_mju_user_warning()
-        mujoco.set_mju_user_warning(lambda message: None)
-        try:
-            sim.run(scenario.duration_s, progress=scenario.name)
-        except ControllerError as exc:
-            print(f"octomj: error: {exc}", file=sys.stderr)
-            code = EXIT_CONTROLLER
-        finally:
-            mujoco.set_mju_user_warning(previous)
-        if sim.diverged and caught.signum is None:
-            step = probe_stable_step(scenario, seed, sim.dt, sim.time)
-            if step is not None:
-                sim.advise(_suggest(step[0], sim.cfg, f" (probed: runs to t = {step[1]:.2f} s)"))
-        metrics = scenario.save(sim, out, video=video and code == 0)
-    with SignalCatcher() as late:  # the outputs are complete: a signal now only ends it
+    # SIGINT / SIGTERM stop the run at its next control step (also when they come during
+    # the build) and it is saved as a finished one would be; one writer per folder
+    with SignalCatcher() as caught:
+        with OutputLock(out):
+            sim = scenario.simulation(seed=seed, video=out / "video.mp4" if video else None)
+            caught.callback = sim.request_stop
+            if caught.signum is not None:
+                sim.request_stop()
+            code = 0
+            # MuJoCo's own warning print (and MUJOCO_LOG.TXT in the working directory) would
+            # only repeat what the divergence message below says, with less context
+            previous = mujoco.get_mju_user_warning()
+            mujoco.set_mju_user_warning(lambda message: None)
+            try:
+                sim.run(scenario.duration_s, progress=scenario.name)
+            except ControllerError as exc:
+                print(f"octomj: error: {exc}", file=sys.stderr)
+                code = EXIT_CONTROLLER
+            finally:
+                mujoco.set_mju_user_warning(previous)
+            if sim.diverged and caught.signum is None:
+                step = probe_stable_step(scenario, seed, sim.dt, sim.time)
+                if step is not None:
+                    sim.advise(_suggest(step[0], sim.cfg,
+                                        f" (probed: runs to t = {step[1]:.2f} s)"))
+            metrics = scenario.save(sim, out, video=video and code == 0)
         print(summary_line(scenario, metrics, out))
         if sim.diverged:
             print(f"octomj: {sim.divergence_message}", file=sys.stderr)
             return EXIT_DIVERGED
-        signum = caught.signum or late.signum
-        if signum is not None:
-            print(f"octomj: interrupted by {signal.Signals(signum).name} at "
+        if caught.signum is not None:
+            print(f"octomj: interrupted by {signal.Signals(caught.signum).name} at "
                   f"t = {sim.time:.3f} s; outputs written", file=sys.stderr)
-            return 128 + signum
+            return caught.exit_status
         return code
 
 

@@ -78,7 +78,9 @@ def test_interrupts_at_random_times_always_leave_complete_outputs(tmp_path):
         if proc.poll() is None:
             proc.send_signal(signal.SIGINT)
         stdout, stderr = proc.communicate(timeout=90)
-        assert proc.returncode in (0, 130), stderr
+        # a signal in the last instant, after main() returned, ends the interpreter by the
+        # signal itself: a shell reports that as 130 too
+        assert proc.returncode in (0, 130, -signal.SIGINT), stderr
         assert "Traceback" not in stderr
         metrics = _complete(out)
         assert metrics["interrupted"] == (metrics["sim_time_s"] < 1.5 - 1e-9)

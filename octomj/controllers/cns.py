@@ -92,11 +92,6 @@ def _body_rotation(obs: Observation) -> np.ndarray | None:
     return mat.reshape(3, 3)
 
 
-def _world_to_body(obs: Observation, v: np.ndarray) -> np.ndarray:
-    rot = _body_rotation(obs)
-    return v if rot is None else rot.T @ v
-
-
 PUSH_CUTOFF = 0.3  # arms more than acos(0.3) = 72.5 deg off the rear direction do not push
 
 
@@ -172,6 +167,7 @@ class Gait:
 
     def __init__(self, gait):
         self.gait = gait
+        self._stroke_idx = None
 
     def reset(self, model: mujoco.MjModel, rng: np.random.Generator) -> None:
         self.nu = model.nu
@@ -220,7 +216,7 @@ class Gait:
     def _stroke_actuators(self) -> tuple[np.ndarray, np.ndarray]:
         """Actuator ids of the stroke's segments: longitudinal (n_arms, rows, 4), radial
         (n_arms, rows); computed once."""
-        if getattr(self, "_stroke_idx", None) is None:
+        if self._stroke_idx is None:
             n = self.arms[0].n
             lo, hi = self.gait.segments or (1, n)
             rows = slice(lo - 1, min(hi, n))

@@ -437,6 +437,7 @@ class OctoTask(base.Task):
         self.control_cost = float(control_cost)
         self._bend_width, self._sucker_threshold = bend_width, sucker_threshold
         self.actions: ActionMap | None = None
+        self._terms: collections.OrderedDict | None = None  # this state's reward terms
 
     def _actions(self, physics: Physics) -> ActionMap:
         if self.actions is None:
@@ -474,7 +475,7 @@ class OctoTask(base.Task):
     def _reward_terms_now(self, physics: Physics) -> collections.OrderedDict:
         """:meth:`reward_terms` of the current state, computed once per step (the reward and
         the observation both report them)."""
-        if getattr(self, "_terms", None) is None:
+        if self._terms is None:
             self._terms = self.reward_terms(physics)
         return self._terms
 

@@ -154,24 +154,29 @@ def test_passive_arm_energy_only_decreases():
     assert e[-1] < 0.5 * e[0]
 
 
+def _elongation(overrides, level: float, steps: int, plugins: int | None = None) -> float:
+    """Relative arm length change of a dry arm after ``steps`` steps at radial activation
+    ``level`` on every segment (``plugins``: the plugin count the model must have)."""
+    model = build_model(load_config(overrides=DRY + list(overrides)))
+    if plugins is not None:
+        assert model.nplugin == plugins
+    data = mujoco.MjData(model)
+    idx = kin.ArmIndex.from_model(model, 1)
+    for j in range(1, idx.n + 1):
+        data.ctrl[model.actuator(nm.radial(1, j)).id] = level
+    for _ in range(steps):
+        mujoco.mj_step(model, data)
+    return float(np.sum(data.qpos[idx.strut]) / np.sum(idx.nominal_struts) - 1.0)
+
+
 def test_both_forms_agree_on_a_slow_elongation():
     """Constant radial activation 0.4 on every segment, in air without gravity, settled for
     3 s: the reduced arm's length against the paper's radius-joint form (volume held by the
     solver) within 1 % of the nominal length (measured: 0.35 %, docs/model.md)."""
-    lengths = {}
-    for form in ("exact", "constraint"):
-        cfg = load_config(overrides=DRY + [f"volume.mode='{form}'", "arm.n_segments=10"])
-        model = build_model(cfg)
-        data = mujoco.MjData(model)
-        for j in range(1, 11):
-            data.ctrl[model.actuator(nm.radial(1, j)).id] = 0.4
-        for _ in range(3000):
-            mujoco.mj_step(model, data)
-        idx = kin.ArmIndex.from_model(model, 1)
-        lengths[form] = float(np.sum(data.qpos[idx.strut]))
-        nominal = float(np.sum(idx.nominal_struts))
-    assert lengths["exact"] > 1.1 * nominal  # it does elongate
-    assert abs(lengths["exact"] - lengths["constraint"]) < 0.01 * nominal, lengths
+    lengths = {form: _elongation([f"volume.mode='{form}'", "arm.n_segments=10"], 0.4, 3000)
+               for form in ("exact", "constraint")}
+    assert lengths["exact"] > 0.1  # it does elongate
+    assert abs(lengths["exact"] - lengths["constraint"]) < 0.01, lengths  # of the nominal
 
 
 def test_linear_radial_forces_need_no_plugin_and_agree_at_small_strains():
@@ -179,17 +184,7 @@ def test_linear_radial_forces_need_no_plugin_and_agree_at_small_strains():
     pose, no plugin. At the nominal pose both forms give the same strut force; a small
     radial activation (0.05) elongates both alike within 3 % of the elongation (measured
     +14.8 / +17.3 % at activation 0.4, +31.4 / +43.3 % at full: linear is approximate)."""
-    results = {}
-    for rf in ("exact", "linear"):
-        cfg = load_config(overrides=DRY + [f"volume.radial_forces='{rf}'"])
-        model = build_model(cfg)
-        assert model.nplugin == (1 if rf == "exact" else 0)
-        data = mujoco.MjData(model)
-        for j in range(1, 6):
-            data.ctrl[model.actuator(nm.radial(1, j)).id] = 0.05
-        for _ in range(1200):
-            mujoco.mj_step(model, data)
-        idx = kin.ArmIndex.from_model(model, 1)
-        results[rf] = float(np.sum(data.qpos[idx.strut]) / np.sum(idx.nominal_struts) - 1)
+    results = {rf: _elongation([f"volume.radial_forces='{rf}'"], 0.05, 1200,
+                               plugins=1 if rf == "exact" else 0) for rf in ("exact", "linear")}
     assert results["exact"] > 0.005
     assert results["linear"] == pytest.approx(results["exact"], rel=0.03)

@@ -1,0 +1,78 @@
+"""Print a SHA-256 digest of every scenario's recorded trajectory (seed 0, full duration).
+
+Two checkouts that print the same digests simulate bit-identical trajectories: the check
+that a change which should not alter the physics did not. Usage::
+
+    .venv/bin/python tools/trajectory-digests.py > before.json   # on one checkout
+    .venv/bin/python tools/trajectory-digests.py --compare before.json   # on the other
+"""
+
+from __future__ import annotations
+
+import argparse
+import hashlib
+import json
+import sys
+
+import numpy as np
+
+
+def digest(name: str, seed: int = 0) -> str:
+    from octomj.scenarios import load_scenario
+
+    scenario = load_scenario(name)
+    sim = scenario.simulation(seed=seed)
+    sim.run(scenario.duration_s)
+    h = hashlib.sha256()
+    for key, value in sorted(sim.trajectory().items()):
+        h.update(key.encode())
+        h.update(np.ascontiguousarray(value).tobytes())
+    return h.hexdigest()
+
+
+def env_digest(task: str, seed: int = 0, n_steps: int = 50) -> str:
+    """Digest of ``n_steps`` environment steps under seeded uniform random actions."""
+    from octomj.env import load
+
+    env = load(task, seed=seed)
+    spec = env.action_spec()
+    rng = np.random.default_rng(seed)
+    h = hashlib.sha256()
+    ts = env.reset()
+    for _ in range(n_steps):
+        for key, value in sorted(ts.observation.items()):
+            h.update(key.encode())
+            h.update(np.ascontiguousarray(value, dtype=np.float64).tobytes())
+        h.update(np.float64(ts.reward or 0.0).tobytes())
+        ts = env.step(rng.uniform(spec.minimum, spec.maximum, size=spec.shape))
+    h.update(np.ascontiguousarray(env.physics.data.qpos).tobytes())
+    return h.hexdigest()
+
+
+def main(argv=None) -> int:
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("--compare", help="a JSON file of digests printed before")
+    p.add_argument("names", nargs="*", help="scenarios (default: all)")
+    p.add_argument("--env", action="store_true",
+                   help="also digest 50 steps of every environment task")
+    args = p.parse_args(argv)
+    from octomj.scenarios import available
+
+    names = args.names or available()
+    out = {name: digest(name) for name in names}
+    if args.env:
+        from octomj.env import TASKS
+
+        out.update({f"env:{task}": env_digest(task) for task in TASKS})
+    print(json.dumps(out, indent=1))
+    if args.compare:
+        with open(args.compare) as f:
+            before = json.load(f)
+        diff = [n for n in out if before.get(n) != out[n]]
+        print("identical" if not diff else "DIFFERENT: " + ", ".join(diff), file=sys.stderr)
+        return 1 if diff else 0
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -28,25 +28,26 @@ from __future__ import annotations
 
 import copy
 import functools
-import json
 import math
 import os
 import platform
 import statistics
-import sys
 import time
 from dataclasses import replace
 
 import mujoco
 import numpy as np
+from mujoco import rollout
 
+from . import env as envs
 from . import naming as nm
-from .simulation import json_safe
+from . import plugins
 from .config import Config
 from .controllers.cns import Gait, Schedule, SwimGait
 from .controllers.pns import Bend
 from .mjcf_builder import build_model, build_spec
 from .suckers import SuckerCommand, Suckers
+from .tasks import ENV_TASKS
 
 CONTROL_PERIOD_S = 0.01  # 100 Hz control, the rate of a real robot's controller
 REPEATS = 3
@@ -299,8 +300,6 @@ def tip_deviation(cfg: Config, duration_s: float = 2.0, refine: int = 8) -> floa
 def rollout_speedup(cfg: Config, nbatch: int, nstep: int, repeats: int = REPEATS) -> dict:
     """Throughput of ``mujoco.rollout.rollout`` with every core over one thread (full model,
     an open-loop control sequence: the swimming stroke's activations, sampled per step)."""
-    from mujoco import rollout
-
     model = model_for(cfg)
     data = fresh_data(model)
     dt = float(model.opt.timestep)
@@ -328,24 +327,15 @@ def rollout_speedup(cfg: Config, nbatch: int, nstep: int, repeats: int = REPEATS
             "speedup": out[threads] / out[1], "finite": finite}
 
 
-def env_steps_per_second(quick: bool = False) -> dict | None:
-    """{task: steps per second} from ``octomj.env.steps_per_second`` if it exists."""
-    try:
-        from . import env  # type: ignore[attr-defined]
-        sps = env.steps_per_second
-    except (ImportError, AttributeError):
-        return None
-    tasks = getattr(env, "TASKS", None) or getattr(env, "tasks", None)
-    if callable(tasks):
-        tasks = tasks()
-    if not tasks:
-        return None
+def env_steps_per_second(tasks=ENV_TASKS) -> dict:
+    """{task: environment steps per second} (:func:`octomj.env.steps_per_second`); a task
+    that cannot run here is reported as None."""
     out = {}
-    for task in (tasks if not isinstance(tasks, dict) else tasks.keys()):
+    for task in tasks:
         try:
-            out[str(task)] = float(sps(task))
-        except Exception:  # a task that cannot run here is reported as null
-            out[str(task)] = None
+            out[task] = float(envs.steps_per_second(task))
+        except Exception:  # noqa: BLE001 - reported as null, the rest of the bench goes on
+            out[task] = None
     return out
 
 
@@ -369,8 +359,6 @@ def machine() -> dict:
 def run_bench(quick: bool = False) -> dict:
     """All measurements as one flat dict (see the module docstring); ``quick`` uses tiny
     durations (a smoke test, not a measurement)."""
-    from . import plugins
-
     plugins.load()
     cfg = default_config()
     arm_cfg = default_config("arm")
@@ -385,7 +373,7 @@ def run_bench(quick: bool = False) -> dict:
     acc = tip_deviation(cfg, 0.04 if quick else 2.0)
     roll = rollout_speedup(cfg, nbatch=4 if quick else 16, nstep=4 if quick else 100,
                            repeats=reps)
-    env = env_steps_per_second(quick)
+    env = env_steps_per_second()
     return {
         "full_realtime_factor": full["realtime_factor"],
         "bare_realtime_factor": bare["realtime_factor"],
@@ -451,13 +439,3 @@ def format_table(r: dict) -> str:
         rows.append("RL env steps/s                      n/a (octomj.env not available)")
     rows.append(f"bench wall time {r['bench_wall_s']:.0f} s")
     return "\n".join(rows)
-
-
-def bench_cli(args) -> int:
-    result = run_bench(quick=bool(getattr(args, "quick", False)))
-    if getattr(args, "json", False):
-        print(json.dumps(json_safe(result), allow_nan=False))
-    else:
-        print(format_table(result))
-    sys.stdout.flush()
-    return 0

@@ -1,4 +1,5 @@
-"""The ``octomj`` command line (the contract in README.md).
+"""The ``octomj`` command line (docs/contract.md, "Command line"): argument parsing and
+printing only; every command calls a plain library function.
 
 Every user error ends as one line on stderr naming the key, the value and what is allowed,
 with a non-zero exit status; tracebacks are kept for genuine bugs.
@@ -7,19 +8,33 @@ with a non-zero exit status; tracebacks are kept for genuine bugs.
 from __future__ import annotations
 
 import argparse
+import json
 import os
 import signal
 import sys
 from pathlib import Path
 
-from .config import ConfigError, load_config
+import mujoco
+
+from . import __version__
+from .assets import write_assets
+from .bench import format_table, run_bench
+from .config import Config, load_config
+from .errors import ConfigError, SweepError, UsageError
+from .io import json_safe
+from .mjcf_builder import to_xml
+from .plugins import library_path
+from .render import render_home
+from .scenarios import (EXIT_DIVERGED, Scenario, available, load_scenario, run_scenario,
+                        scenarios_dir)
+from .sweep import parse_grid, run_sweep, set_args
+from .sweep.results import DONE, STATUS_FAILED
+from .tasks import TASKS, headline_metric
+from .viewer import view
 
 EXIT_USAGE = 2
 EXIT_INTERRUPTED = 130  # 128 + SIGINT
-
-
-class UsageError(Exception):
-    """A user-facing error that is not about a configuration key."""
+EXIT_FAILED_RUNS = 1  # octomj sweep: a run failed (an error, not a divergence)
 
 
 def _fail(message: str) -> int:
@@ -33,8 +48,6 @@ class _Parser(argparse.ArgumentParser):
 
 
 def _parser() -> argparse.ArgumentParser:
-    from . import __version__
-
     p = _Parser(prog="octomj", description="Octopus-inspired multi-arm robot on MuJoCo.")
     p.add_argument("--version", action="version", version=f"octomj {__version__}")
     sub = p.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)
@@ -44,8 +57,6 @@ def _parser() -> argparse.ArgumentParser:
     b.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
                    help="override a configuration value by its dotted key")
     b.add_argument("-o", "--output", required=True, help="output MJCF path")
-
-    from .scenarios import available
 
     names = ", ".join(available()) or "none found"
     r = sub.add_parser("run", help="run a scenario and write its outputs")
@@ -116,8 +127,6 @@ def _parser() -> argparse.ArgumentParser:
 
 
 def cmd_build(args) -> int:
-    from .mjcf_builder import to_xml
-
     cfg = load_config(args.config, args.set)
     xml = to_xml(cfg)
     out = Path(args.output)
@@ -132,62 +141,148 @@ def cmd_build(args) -> int:
     return 0
 
 
+def _fmt(v) -> str:
+    if isinstance(v, bool) or v is None:
+        return str(v).lower()
+    if isinstance(v, float):
+        return f"{v:.3g}"
+    return str(v)
+
+
+def summary_line(scenario: Scenario, metrics: dict, out_dir) -> str:
+    """One line: simulated and wall time, the task's headline metric, the volume error."""
+    rtf = metrics.get("realtime_factor")
+    extra = "".join(f", {what} {metrics[key]:.1f} s" for what, key in
+                    (("video", "video_wall_time_s"), ("plots", "plots_wall_time_s"))
+                    if metrics.get(key) is not None)
+    parts = [f"{scenario.name}: {metrics['sim_time_s']:.1f} s simulated in "
+             f"{metrics['wall_time_s']:.1f} s of physics and control ({_fmt(rtf)}x real "
+             f"time{extra})"]
+    if metrics.get("interrupted"):
+        parts.append("INTERRUPTED")
+    task = TASKS.get(scenario.kind)
+    keys = [*task.summary, task.headline] if task is not None else []
+    keys.append("max_volume_error")
+    parts += [f"{k}={_fmt(metrics.get(k))}" for k in keys]
+    if metrics.get("diverged"):
+        parts.append("DIVERGED")
+    return ", ".join(parts) + f" -> {out_dir}"
+
+
+def _run(scenario: Scenario, out: Path, seed: int, video: bool) -> int:
+    result = run_scenario(scenario, out, seed=seed, video=video)
+    if result.controller_error:
+        print(f"octomj: error: {result.controller_error}", file=sys.stderr)
+    print(summary_line(scenario, result.metrics, out))
+    sim = result.sim
+    if sim.diverged:
+        print(f"octomj: {sim.divergence_message}", file=sys.stderr)
+    elif result.signum is not None:
+        print(f"octomj: interrupted by {signal.Signals(result.signum).name} at "
+              f"t = {sim.time:.3f} s; outputs written", file=sys.stderr)
+    return result.exit_status
+
+
 def cmd_run(args) -> int:
-    try:
-        from .scenarios import run_cli
-    except ImportError:
-        raise UsageError("scenarios are not available in this version") from None
-    return run_cli(args)
+    """``octomj run SCENARIO [--out DIR] [--duration S] [--seed N] [--set K=V] [--no-video]``."""
+    scenario = load_scenario(args.scenario, args.set, args.duration)
+    out = Path(args.out) if args.out else Path("runs") / scenario.name
+    return _run(scenario, out, args.seed, not args.no_video)
 
 
 def cmd_demo(args) -> int:
-    try:
-        from .scenarios import demo_cli
-    except ImportError:
-        demo_cli = None
-    if demo_cli is not None:
-        return demo_cli(args)
-    from .config import Config
-    from .render import render_home
-
+    """The swim scenario with video and plots into ``--out``; the rendered home pose if
+    there is no swim scenario."""
+    if (scenarios_dir() / "swim.toml").is_file():
+        return _run(load_scenario("swim"), Path(args.out), 0, True)
     result = render_home(Config(), Path(args.out))
     print(f"wrote {result['png']} and {result['mp4']} ({result['fps']:.1f} frames/s)")
     return 0
 
 
 def cmd_view(args) -> int:
-    from .viewer import view_cli
-
-    return view_cli(args)
+    """``octomj view SCENARIO [--speed X] [--duration S] [--seed N] [--set K=V]``."""
+    scenario = load_scenario(args.scenario, args.set)
+    previous = mujoco.get_mju_user_warning()
+    mujoco.set_mju_user_warning(lambda message: None)
+    try:
+        result = view(scenario, seed=args.seed, speed=args.speed, duration=args.duration)
+    finally:
+        mujoco.set_mju_user_warning(previous)
+    how = "window closed" if result["closed"] else "done"
+    print(f"{scenario.name}: viewed {result['sim_time_s']:.2f} s simulated ({how})")
+    if result["diverged"]:
+        print(f"octomj: {result['divergence_message']}", file=sys.stderr)
+        return EXIT_DIVERGED
+    return 0
 
 
 def cmd_assets(args) -> int:
-    from .assets import write_assets
-
     for path in write_assets(args.out):
         print(f"wrote {path}")
     return 0
 
 
 def cmd_plugins(args) -> int:
-    from .plugins import library_path
-
     print(library_path())
     return 0
 
 
 def cmd_bench(args) -> int:
-    try:
-        from .bench import bench_cli
-    except ImportError:
-        raise UsageError("bench is not available in this version") from None
-    return bench_cli(args)
+    result = run_bench(quick=args.quick)
+    if args.json:
+        print(json.dumps(json_safe(result), allow_nan=False))
+    else:
+        print(format_table(result))
+    sys.stdout.flush()
+    return 0
 
 
 def cmd_sweep(args) -> int:
-    from .sweep import sweep_cli
+    """``octomj sweep``: run the grid, print one line per run and a summary."""
+    grid = parse_grid(args.grid or [])
+    if not grid:
+        raise UsageError("sweep needs at least one --grid KEY=V1,V2,...")
+    metric = args.metric
+    if metric is None:  # what run_sweep plots by default, for the progress lines
+        metric = headline_metric(load_scenario(args.scenario, (), args.duration).kind)
 
-    return sweep_cli(args)
+    def report(row, done, total):
+        extra = f": {row['error']}" if row.get("error") else ""
+        sets = " ".join(set_args(row["overrides"]))
+        value = (row.get("metrics") or {}).get(metric)
+        shown = f" {metric}={value:.4g}" if isinstance(value, float) else ""
+        print(f"[{done}/{total}] {row['run']} {sets}: {row['status']}{shown}{extra[:200]}",
+              flush=True)
+
+    caught = [signal.SIGINT]
+
+    def on_term(signum, frame):  # SIGTERM ends a sweep as Ctrl-C does
+        caught[0] = signal.SIGTERM
+        raise KeyboardInterrupt
+
+    previous = signal.signal(signal.SIGTERM, on_term)
+    try:
+        rows = run_sweep(args.scenario, grid, args.out, workers=args.workers,
+                         ray_address=args.ray, duration=args.duration, seed=args.seed,
+                         metric=args.metric, video=bool(args.video), plots=not args.no_plots,
+                         retry_failed=args.retry_failed, on_result=report)
+    except SweepError as exc:
+        raise UsageError(str(exc)) from None
+    except KeyboardInterrupt:
+        print(f"octomj: sweep interrupted by {caught[0].name}: finished runs are kept and "
+              "listed in results.csv, the interrupted one is marked and runs again when the "
+              "sweep is restarted", file=sys.stderr)
+        return 128 + int(caught[0])
+    finally:
+        signal.signal(signal.SIGTERM, previous)
+    counts = {s: sum(r["status"] == s for r in rows) for s in DONE}
+    resumed = sum(r["resumed"] for r in rows)
+    out = Path(rows[0]["run_dir"]).parent if rows else Path(args.out or ".")
+    print(f"sweep: {len(rows)} runs ({counts['ok']} ok, {counts['diverged']} diverged, "
+          f"{counts['failed']} failed; {resumed} done before) -> {out / 'results.csv'}, "
+          f"{out / ('sweep_' + metric + '.png')}")
+    return EXIT_FAILED_RUNS if counts[STATUS_FAILED] else 0
 
 
 class _Terminated(KeyboardInterrupt):

@@ -18,13 +18,8 @@ from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
 
-
-class ConfigError(ValueError):
-    """Bad configuration input; ``str()`` is one line naming key, value and what is allowed."""
-
-    def __init__(self, key: str, value: Any, allowed: str):
-        self.key, self.value, self.allowed = key, value, allowed
-        super().__init__(f"invalid configuration: {key} = {value!r}: {allowed}")
+from .errors import ConfigError
+from .io import read_toml
 
 
 def _f(default, *, gt=None, ge=None, le=None, lt=None, choices=None, length=None, doc=""):
@@ -512,18 +507,6 @@ def deep_update(base: dict, extra: dict) -> dict:
         else:
             out[k] = v
     return out
-
-
-def read_toml(path: str | Path) -> dict:
-    path = Path(path)
-    try:
-        text = path.read_text()
-    except OSError as exc:
-        raise ConfigError("--config", str(path), f"cannot read file ({exc.strerror})") from None
-    try:
-        return tomllib.loads(text)
-    except tomllib.TOMLDecodeError as exc:
-        raise ConfigError("--config", str(path), f"malformed TOML: {exc}") from None
 
 
 def from_dict(data: dict, base: Config | None = None) -> Config:

@@ -5,14 +5,18 @@
   snapshots on one axes. The octopus: one panel per time with all arms and the body.
 * ``volume_error.png``: max over segments of |V - V0|/V0 against time (Eq. 20 from qpos).
 * ``body_path.png``: the body's path in the xy plane (top view), octopus runs only.
+* ``sweep_<metric>.png`` (:func:`plot_sweep`): a metric over the grid of an ``octomj sweep``.
 
 Every file is written atomically (temporary file in the same folder, then renamed).
 """
 
 from __future__ import annotations
 
+import itertools
 import math
+import warnings
 from pathlib import Path
+from typing import Mapping
 
 import mujoco
 import numpy as np
@@ -24,13 +28,14 @@ from . import naming as nm
 from .kinematics import arm_world_transforms, count_arms
 from .kinematics import volume_error
 from .simulation import atomic_write_bytes
+from .sweep.results import STATUS_DIVERGED, STATUS_FAILED, STATUS_OK, cell
 
 CMAP = "viridis"
 
 
-def _save(fig: Figure, path) -> Path:
+def _save(fig: Figure, path, dpi: int = 110) -> Path:
     FigureCanvasAgg(fig)
-    return atomic_write_bytes(path, lambda f: fig.savefig(f, format="png", dpi=110))
+    return atomic_write_bytes(path, lambda f: fig.savefig(f, format="png", dpi=dpi))
 
 
 def snapshot_indices(n_samples: int, n: int = 6) -> np.ndarray:
@@ -230,5 +235,127 @@ def save_all(sim, out_dir, scenario=None) -> list[Path]:
     return written
 
 
+# ----------------------------------------------------------------------------- sweeps
+
+#: more panels than this (grids of more than two keys) are averaged into one heatmap
+MAX_PANELS = 16
+
+
+def _number(value) -> float:
+    if isinstance(value, bool):
+        return float(value)
+    if isinstance(value, (int, float)) and value is not None:
+        return float(value)
+    return float("nan")
+
+
+def _label(value) -> str:
+    if isinstance(value, float):
+        return f"{value:g}"
+    return cell(value)
+
+
+def plot_sweep(out: Path, rows: list[dict], grid: Mapping[str, list], metric: str) -> Path | None:
+    """``sweep_<metric>.png`` in ``out``: the metric over the grid of a sweep (failed and
+    diverged runs marked); ``rows`` as :func:`octomj.sweep.run_sweep` returns them."""
+    full_shape = tuple(len(v) for v in grid.values())
+    # the plot's axes: the keys with more than one value (the first key if none has)
+    keys = [k for k in grid if len(grid[k]) > 1] or list(grid)[:1]
+    axes_of = [i for i, k in enumerate(grid) if k in keys]
+    shape = tuple(len(grid[k]) for k in keys)
+    values = np.full(shape, np.nan)
+    status = np.full(shape, "", dtype=object)
+    for row in rows:
+        if row is None or row["status"] is None:
+            continue
+        full = np.unravel_index(row["index"], full_shape)
+        idx = tuple(int(full[i]) for i in axes_of)
+        status[idx] = row["status"]
+        if row["status"] == STATUS_OK:  # a diverged run's metrics are not worth a scale
+            values[idx] = _number((row.get("metrics") or {}).get(metric))
+    path = Path(out) / f"sweep_{metric}.png"
+    fixed = [f"{k}={_label(v[0])}" for k, v in grid.items() if k not in keys]
+    title = f"{metric} over the grid" + (f" ({', '.join(fixed)})" if fixed else "")
+
+    def numeric(vals):
+        return all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in vals)
+
+    if len(keys) == 1:
+        fig = Figure(figsize=(6.4, 4.2), layout="constrained")
+        ax = fig.subplots()
+        xs = grid[keys[0]]
+        x = np.asarray(xs, float) if numeric(xs) else np.arange(len(xs))
+        ax.plot(x, values, "o-", color="C0", label=metric)
+        finite = np.isfinite(values)
+        y_bad = float(np.nanmin(values)) if finite.any() else 0.0
+        for j in range(len(xs)):
+            if status[j] in (STATUS_FAILED, STATUS_DIVERGED):
+                ax.plot(x[j], y_bad, "x", color="C3", ms=10, mew=2)
+                ax.annotate(status[j], (x[j], y_bad), textcoords="offset points",
+                            xytext=(4, 4), color="C3", fontsize=8)
+        if not numeric(xs):
+            ax.set_xticks(x, [_label(v) for v in xs])
+        elif len(xs) > 2 and min(x) > 0 and max(x) / min(x) >= 20:
+            ax.set_xscale("log")
+        ax.set_xlabel(keys[0])
+        ax.set_ylabel(metric)
+        ax.ticklabel_format(axis="y", useOffset=False)
+        ax.grid(alpha=0.3)
+        ax.set_title(title, fontsize=10, wrap=True)
+    else:
+        rest = keys[2:]
+        rest_shape = shape[2:]
+        n_panels = int(np.prod(rest_shape)) if rest else 1
+        averaged = n_panels > MAX_PANELS
+        if averaged:
+            with np.errstate(all="ignore"), warnings.catch_warnings():
+                warnings.simplefilter("ignore", RuntimeWarning)  # all-NaN cells stay NaN
+                panels = [np.nanmean(values.reshape(shape[0], shape[1], -1), axis=2)]
+            labels = [f"mean over {', '.join(rest)}"]
+            stats = [np.full(shape[:2], "", dtype=object)]
+        else:
+            panels, labels, stats = [], [], []
+            for sub in itertools.product(*(range(n) for n in rest_shape)):
+                panels.append(values[(slice(None), slice(None), *sub)])
+                stats.append(status[(slice(None), slice(None), *sub)])
+                labels.append(", ".join(f"{k}={_label(grid[k][s])}" for k, s in zip(rest, sub)))
+        ncol = min(len(panels), 4)
+        nrow = math.ceil(len(panels) / ncol)
+        fig = Figure(figsize=(1.0 + 4.2 * ncol, 0.6 + 3.6 * nrow), layout="constrained")
+        axes = fig.subplots(nrow, ncol, squeeze=False)
+        finite = np.isfinite(values)
+        vmin = float(np.nanmin(values)) if finite.any() else 0.0
+        vmax = float(np.nanmax(values)) if finite.any() else 1.0
+        im = None
+        for p, ax in enumerate(axes.flat):
+            if p >= len(panels):
+                ax.axis("off")
+                continue
+            z = np.ma.masked_invalid(panels[p])
+            cmap = colormaps["viridis"].with_extremes(bad="0.85")
+            im = ax.imshow(z.T, origin="lower", aspect="auto", cmap=cmap, vmin=vmin, vmax=vmax)
+            for a in range(shape[0]):
+                for b in range(shape[1]):
+                    st = stats[p][a, b]
+                    txt = f"{panels[p][a, b]:.3g}" if np.isfinite(panels[p][a, b]) else ""
+                    if st in (STATUS_FAILED, STATUS_DIVERGED):
+                        txt = (txt + "\n" if txt else "") + st
+                    bright = np.isfinite(panels[p][a, b]) and vmax > vmin and \
+                        (panels[p][a, b] - vmin) / (vmax - vmin) > 0.6
+                    color = "C3" if st in (STATUS_FAILED, STATUS_DIVERGED) else \
+                        ("k" if bright else "w")
+                    ax.text(a, b, txt, ha="center", va="center", fontsize=7, color=color)
+            ax.set_xticks(range(shape[0]), [_label(v) for v in grid[keys[0]]])
+            ax.set_yticks(range(shape[1]), [_label(v) for v in grid[keys[1]]])
+            ax.set_xlabel(keys[0])
+            ax.set_ylabel(keys[1])
+            if labels[p]:
+                ax.set_title(labels[p], fontsize=9)
+        if im is not None:
+            fig.colorbar(im, ax=axes.ravel().tolist(), label=metric, shrink=0.9)
+        fig.suptitle(title, fontsize=10, wrap=True)
+    return _save(fig, path, dpi=100)
+
+
 __all__ = ["arm_snapshots", "volume_error_plot", "body_path_plot", "save_all",
-           "world_backbones", "snapshot_indices"]
+           "world_backbones", "snapshot_indices", "plot_sweep"]

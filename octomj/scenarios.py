@@ -39,7 +39,6 @@ Python API (what the command line uses)::
 from __future__ import annotations
 
 import difflib
-import signal
 import importlib.resources
 
 import math
@@ -53,16 +52,18 @@ from typing import Any, Mapping
 import mujoco
 import numpy as np
 
-from . import naming as nm
 from .config import (Config, ConfigError, check_number, deep_update, from_dict,
                      parse_overrides)
+from . import tasks
+from .errors import VideoUnavailable
 from .outputs import OutputLock, SignalCatcher
+from .render.video import attach_video, recorder_of, render_trajectory_video
+from .tasks.base import Recorded, body_length_m
 from .simulation import ControllerError, Simulation, _suggest
 
-KINDS = ("reach", "fetch", "elongate", "shorten", "pick_throw", "crawl", "swim")
+KINDS = tasks.NAMES
 EXIT_DIVERGED = 3
 EXIT_CONTROLLER = 1
-VIDEO_SIZE = (640, 480)
 
 _TOP_KEYS = ("name", "description", "duration_s", "record_hz", "camera", "video_fps",
              "control_dt_s", "config", "controller", "metrics")
@@ -175,7 +176,6 @@ class Scenario:
             control_dt = getattr(controller, "control_dt_s", None)
         sim = Simulation(model, cfg, controller, seed=int(seed), control_dt=control_dt,
                          record_hz=self.record_hz, xml=xml)
-        sim.scenario = self
         if video is not None:
             attach_video(sim, video, fps=self.video_fps, camera=self.camera)
         return sim
@@ -189,7 +189,7 @@ class Scenario:
         out = Path(out_dir)
         out.mkdir(parents=True, exist_ok=True)
         metrics = compute_metrics(self, sim)
-        recorder = getattr(sim, "video_recorder", None)
+        recorder = recorder_of(sim)
         if video:
             t0 = time.perf_counter()
             try:
@@ -227,13 +227,9 @@ def _check_metrics(metrics: Mapping, kind: str, cfg: Config) -> None:
                           f"expected the name of an object in [[config.objects]]: {names}")
     if "arm" in metrics and not 1 <= metrics["arm"] <= cfg.n_arms:
         raise ConfigError("metrics.arm", metrics["arm"], f"expected 1..{cfg.n_arms}")
-    if kind == "reach" and "target_m" not in metrics:
-        raise ConfigError("metrics.target_m", None, "required for reach: [x, y, z] in metres")
-    if kind in ("fetch", "pick_throw") and not names:
-        raise ConfigError("config.objects", [], f"{kind} needs an object ([[config.objects]])")
-    if kind == "fetch" and cfg.robot == "arm" and "mouth_m" not in metrics:
-        raise ConfigError("metrics.mouth_m", None,
-                          "required for fetch with a single arm: [x, y, z] in metres")
+    task = tasks.TASKS.get(kind)
+    if task is not None:
+        task.check(metrics, cfg)
 
 
 def parse_scenario(data: dict, source: Path | None = None, overrides=(),
@@ -426,273 +422,71 @@ def make_controller(spec: Mapping[str, Any], model: mujoco.MjModel, cfg: Config)
     return from_spec(dict(spec), model, cfg)
 
 
-# ----------------------------------------------------------------------------- video
-
-
-class VideoUnavailable(RuntimeError):
-    pass
-
-
-class VideoRecorder:
-    """A hook that renders a frame at ``fps`` simulated frames per second into an MP4."""
-
-    def __init__(self, sim: Simulation, path, fps: float = 30.0, camera=None,
-                 size=VIDEO_SIZE):
-        from .render import Renderer, VideoWriter, gl_unavailable_reason
-
-        reason = gl_unavailable_reason()
-        if reason is not None:
-            raise VideoUnavailable(reason)
-        self.path = Path(path)
-        self.renderer = Renderer(sim.model, size[0], size[1], camera=camera, quality="fast")
-        self.writer = VideoWriter(self.path, fps)
-        self.writer.__enter__()
-        self.render_time = 0.0
-        self._open = True
-
-    def __call__(self, sim: Simulation) -> None:
-        t0 = time.perf_counter()
-        self.writer.append(self.renderer.render(sim.data))
-        self.render_time += time.perf_counter() - t0
-
-    def close(self) -> Path | None:
-        if not self._open:
-            return None
-        self._open = False
-        self.renderer.close()
-        if self.writer.frames == 0:
-            self.writer.abort()
-            return None
-        return self.writer.close()
-
-    def abort(self) -> None:
-        if self._open:
-            self._open = False
-            self.renderer.close()
-            self.writer.abort()
-
-
-def attach_video(sim: Simulation, path, fps: float = 30.0, camera=None) -> VideoRecorder | None:
-    """Grab frames at ``fps`` during the run (a hook); None with a warning if no GL."""
-    try:
-        rec = VideoRecorder(sim, path, fps, camera)
-    except VideoUnavailable as exc:
-        print(f"octomj: warning: no video: {exc}", file=sys.stderr)
-        return None
-    sim.add_hook(rec, hz=fps)
-    sim.video_recorder = rec
-    return rec
-
-
-def render_trajectory_video(sim: Simulation, path, fps: float = 30.0, camera=None) -> Path:
-    """Render an MP4 from the recorded qpos (nearest samples at ``fps``), without stepping."""
-    from .render import Renderer, VideoWriter, gl_unavailable_reason
-
-    reason = gl_unavailable_reason()
-    if reason is not None:
-        raise VideoUnavailable(reason)
-    traj = sim.trajectory()
-    t = traj["time"]
-    if len(t) == 0:
-        raise VideoUnavailable("nothing was recorded")
-    model = sim.model
-    data = mujoco.MjData(model)
-    frames = np.arange(t[0], t[-1] + 0.5 / fps, 1.0 / fps)
-    with Renderer(model, *VIDEO_SIZE, camera=camera, quality="fast") as r, \
-            VideoWriter(path, fps) as w:
-        for tf in frames:
-            k = int(np.clip(np.searchsorted(t, tf - 1e-9), 0, len(t) - 1))
-            data.qpos[:] = traj["qpos"][k]
-            mujoco.mj_kinematics(model, data)
-            w.append(r.render(data))
-    return Path(path)
-
-
 # ----------------------------------------------------------------------------- metrics
 
 
-class _Kin:
-    """Forward kinematics of recorded states on a scratch MjData."""
-
-    def __init__(self, model: mujoco.MjModel):
-        self.model, self.data = model, mujoco.MjData(model)
-
-    def at(self, qpos) -> mujoco.MjData:
-        self.data.qpos[:] = qpos
-        mujoco.mj_kinematics(self.model, self.data)
-        return self.data
-
-
-def body_length_m(cfg: Config) -> float:
-    """Body diameter + 2 arm lengths for the octopus; the arm length for a single arm."""
-    if cfg.robot == "octopus":
-        return 2.0 * cfg.body.radius_m + 2.0 * cfg.arm.length_m
-    return cfg.arm.length_m
-
-
-def _object_name(scenario: Scenario, cfg: Config) -> str | None:
-    if "object" in scenario.metrics:
-        return scenario.metrics["object"]
-    return cfg.objects[0].name if cfg.objects else None
-
-
 def compute_metrics(scenario: Scenario, sim: Simulation) -> dict:
-    """The metrics of metrics.json: the common ones (:meth:`Simulation.metrics`) plus the scenario's."""
+    """The metrics of metrics.json: the common ones (:meth:`Simulation.metrics`) plus those of
+    the scenario's task (:mod:`octomj.tasks`)."""
     out = {"scenario": scenario.name, "kind": scenario.kind}
     out.update(sim.metrics())
-    cfg, model = sim.cfg, sim.model
-    out["body_length_m"] = body_length_m(cfg)
+    out["body_length_m"] = body_length_m(sim.cfg)
     traj = sim.trajectory()
-    qpos, t = traj["qpos"], traj["time"]
-    if len(t) == 0:
+    task = tasks.TASKS.get(scenario.kind)
+    if len(traj["time"]) == 0 or task is None:
         return out
-    kin = _Kin(model)
-    kind = scenario.kind
-    arm = int(scenario.metrics.get("arm", 1))
-    from .kinematics import ArmIndex, ArmState
-
-    if kind == "reach":
-        tip = model.body(nm.segment(arm, ArmIndex.from_model(model, arm).n)).id
-        d = kin.at(qpos[-1])
-        target = np.asarray(scenario.metrics["target_m"])
-        out["tip_target_distance_m"] = float(np.linalg.norm(d.xpos[tip] - target))
-        out["tip_final_pos_m"] = d.xpos[tip].tolist()
-    elif kind == "fetch":
-        name = _object_name(scenario, cfg)
-        b = model.body(name).id
-        d = kin.at(qpos[-1])
-        mouth_id = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_SITE, nm.MOUTH_SITE)
-        if "mouth_m" in scenario.metrics or mouth_id < 0:
-            mouth = np.asarray(scenario.metrics.get("mouth_m", (np.nan,) * 3))
-        else:
-            mouth = d.site_xpos[mouth_id].copy()
-        out["object_mouth_distance_m"] = float(np.linalg.norm(d.xpos[b] - mouth))
-    elif kind in ("elongate", "shorten"):
-        idx = ArmIndex.from_model(model, arm)
-        l0 = ArmState.from_qpos(idx, qpos[0]).length()
-        l1 = ArmState.from_qpos(idx, qpos[-1]).length()
-        out["arm_length_change"] = (l1 - l0) / l0
-        out["arm_length_initial_m"], out["arm_length_final_m"] = l0, l1
-    elif kind == "pick_throw":
-        out.update(_throw_metrics(scenario, sim, traj, kin))
-    elif kind in ("crawl", "swim"):
-        bid = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, nm.BODY)
-        direction = math.radians(float(scenario.metrics.get("direction_deg", 0.0)))
-        u = np.array([math.cos(direction), math.sin(direction)])
-        if bid >= 0:
-            qa = int(model.jnt_qposadr[model.body_jntadr[bid]])
-            xy = qpos[:, qa:qa + 2]
-            z = qpos[:, qa + 2]
-            # how far the body strayed from its starting height (depth, for a swimmer)
-            out["body_height_change_max_m"] = float(np.max(np.abs(z - z[0])))
-        else:
-            xy = np.zeros((len(t), 2))
-        disp = float((xy[-1] - xy[0]) @ u)
-        span = float(t[-1] - t[0])
-        out["body_displacement_m"] = disp
-        out["mean_speed_m_s"] = disp / span if span > 0 else 0.0
-        out["body_lengths_per_s"] = out["mean_speed_m_s"] / out["body_length_m"]
-        out["body_path_length_m"] = float(np.sum(np.linalg.norm(np.diff(xy, axis=0), axis=1)))
+    out.update(task.metrics(Recorded(sim.model, sim.cfg, traj, scenario.metrics)))
     return out
 
 
-def _throw_metrics(scenario: Scenario, sim: Simulation, traj: dict, kin: _Kin) -> dict:
-    model = sim.model
-    name = _object_name(scenario, sim.cfg)
-    b = model.body(name).id
-    held = (traj["sucker_body"] == b).reshape(len(traj["time"]), -1).any(axis=1)
-    out = {"object_attached": bool(held.any()), "throw_distance_m": 0.0,
-           "release_time_s": None}
-    if not held.any():
-        return out
-    last = int(np.flatnonzero(held)[-1])
-    if last == len(held) - 1:
-        return out  # still held at the end
-    rel = last + 1
-    qa = int(model.jnt_qposadr[model.body_jntadr[b]])
-    pos = traj["qpos"][:, qa:qa + 3]
-    floor = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_GEOM, nm.FLOOR)
-    geoms = [g for g in range(model.ngeom) if model.geom_bodyid[g] == b]
-    end = len(held) - 1
-    if floor >= 0 and geoms:
-        for k in range(rel + 1, len(held)):
-            d = kin.at(traj["qpos"][k])
-            dist = min(mujoco.mj_geomDistance(model, d, g, floor, 0.01, None) for g in geoms)
-            if dist <= 1e-3:
-                end = k
-                break
-    out["release_time_s"] = float(traj["time"][rel])
-    out["landing_time_s"] = float(traj["time"][end])
-    out["throw_distance_m"] = float(np.linalg.norm(pos[end, :2] - pos[rel, :2]))
-    return out
+@dataclass
+class RunResult:
+    """What :func:`run_scenario` did: the simulation (its state, ``diverged`` and its
+    message), the metrics written, and how the run ended."""
+
+    scenario: Scenario
+    sim: Simulation
+    metrics: dict
+    out: Path
+    controller_error: str | None = None  # the controller's failure, if it failed
+    signum: int | None = None            # the signal that stopped the run, if one did
+
+    @property
+    def exit_status(self) -> int:
+        """The command line's exit status: 3 diverged, 128 + signal, 1 controller error."""
+        if self.sim.diverged:
+            return EXIT_DIVERGED
+        if self.signum is not None:
+            return 128 + int(self.signum)
+        return EXIT_CONTROLLER if self.controller_error else 0
 
 
-HEADLINE = {"reach": "tip_target_distance_m", "fetch": "object_mouth_distance_m",
-            "elongate": "arm_length_change", "shorten": "arm_length_change",
-            "pick_throw": "throw_distance_m", "crawl": "body_displacement_m",
-            "swim": "body_displacement_m"}
+def run_scenario(scenario: Scenario, out: str | os.PathLike, *, seed: int = 0,
+                 video: bool = True, progress: bool = True) -> RunResult:
+    """Run ``scenario`` and write its outputs into ``out`` (what ``octomj run`` does).
 
-
-def _fmt(v) -> str:
-    if isinstance(v, bool) or v is None:
-        return str(v).lower()
-    if isinstance(v, float):
-        return f"{v:.3g}"
-    return str(v)
-
-
-def summary_line(scenario: Scenario, metrics: dict, out_dir) -> str:
-    rtf = metrics.get("realtime_factor")
-    extra = "".join(f", {what} {metrics[key]:.1f} s" for what, key in
-                    (("video", "video_wall_time_s"), ("plots", "plots_wall_time_s"))
-                    if metrics.get(key) is not None)
-    parts = [f"{scenario.name}: {metrics['sim_time_s']:.1f} s simulated in "
-             f"{metrics['wall_time_s']:.1f} s of physics and control ({_fmt(rtf)}x real "
-             f"time{extra})"]
-    if metrics.get("interrupted"):
-        parts.append("INTERRUPTED")
-    keys = []
-    if scenario.kind == "pick_throw":
-        keys.append("object_attached")
-    if scenario.kind in HEADLINE:
-        keys.append(HEADLINE[scenario.kind])
-    keys.append("max_volume_error")
-    parts += [f"{k}={_fmt(metrics.get(k))}" for k in keys]
-    if metrics.get("diverged"):
-        parts.append("DIVERGED")
-    return ", ".join(parts) + f" -> {out_dir}"
-
-
-# ----------------------------------------------------------------------------- commands
-
-
-def run_cli(args) -> int:
-    """``octomj run SCENARIO [--out DIR] [--duration S] [--seed N] [--set K=V] [--no-video]``."""
-    scenario = load_scenario(args.scenario, getattr(args, "set", None) or (),
-                             getattr(args, "duration", None))
-    out = Path(args.out) if getattr(args, "out", None) else Path("runs") / scenario.name
+    SIGINT / SIGTERM stop the run at its next control step (also when they come during the
+    build) and it is saved as a finished one would be; a folder has one writer at a time
+    (:class:`octomj.outputs.OutputLock`). A diverged run is saved with what it recorded and,
+    where a smaller step is found to run past the failure, that step is advised."""
+    out = Path(out)
     if out.exists() and not out.is_dir():
         raise ConfigError("--out", str(out), "expected a directory (a file is in the way)")
-    seed = getattr(args, "seed", 0)
-    video = not getattr(args, "no_video", False)
-    # SIGINT / SIGTERM stop the run at its next control step (also when they come during
-    # the build) and it is saved as a finished one would be; one writer per folder
     with SignalCatcher() as caught:
         with OutputLock(out):
             sim = scenario.simulation(seed=seed, video=out / "video.mp4" if video else None)
             caught.callback = sim.request_stop
             if caught.signum is not None:
                 sim.request_stop()
-            code = 0
+            error = None
             # MuJoCo's own warning print (and MUJOCO_LOG.TXT in the working directory) would
-            # only repeat what the divergence message below says, with less context
+            # only repeat what the divergence message says, with less context
             previous = mujoco.get_mju_user_warning()
             mujoco.set_mju_user_warning(lambda message: None)
             try:
-                sim.run(scenario.duration_s, progress=scenario.name)
+                sim.run(scenario.duration_s, progress=scenario.name if progress else False)
             except ControllerError as exc:
-                print(f"octomj: error: {exc}", file=sys.stderr)
-                code = EXIT_CONTROLLER
+                error = str(exc)
             finally:
                 mujoco.set_mju_user_warning(previous)
             if sim.diverged and caught.signum is None:
@@ -700,16 +494,8 @@ def run_cli(args) -> int:
                 if step is not None:
                     sim.advise(_suggest(step[0], sim.cfg,
                                         f" (probed: runs to t = {step[1]:.2f} s)"))
-            metrics = scenario.save(sim, out, video=video and code == 0)
-        print(summary_line(scenario, metrics, out))
-        if sim.diverged:
-            print(f"octomj: {sim.divergence_message}", file=sys.stderr)
-            return EXIT_DIVERGED
-        if caught.signum is not None:
-            print(f"octomj: interrupted by {signal.Signals(caught.signum).name} at "
-                  f"t = {sim.time:.3f} s; outputs written", file=sys.stderr)
-            return caught.exit_status
-        return code
+            metrics = scenario.save(sim, out, video=video and error is None)
+    return RunResult(scenario, sim, metrics, out, error, caught.signum)
 
 
 PROBE_WALL_S = 30.0  # at most this long spent looking for a step that runs
@@ -739,22 +525,6 @@ def probe_stable_step(scenario: Scenario, seed: int, dt: float, t_fail: float,
     return None
 
 
-def demo_cli(args) -> int:
-    """The swim scenario with video and plots into ``args.out`` (default runs/demo); the
-    rendered home pose if there is no swim scenario yet."""
-    out = Path(getattr(args, "out", None) or "runs/demo")
-    if (scenarios_dir() / "swim.toml").is_file():
-        import argparse
-
-        return run_cli(argparse.Namespace(scenario="swim", out=str(out), duration=None,
-                                          seed=0, set=[], no_video=False))
-    from .render import render_home
-
-    result = render_home(Config(), out)
-    print(f"wrote {result['png']} and {result['mp4']} ({result['fps']:.1f} frames/s)")
-    return 0
-
-
-__all__ = ["Scenario", "load_scenario", "parse_scenario", "compute_metrics", "run_cli",
-           "demo_cli", "make_controller", "attach_video", "render_trajectory_video",
-           "body_length_m", "available", "KINDS"]
+__all__ = ["Scenario", "RunResult", "load_scenario", "parse_scenario", "compute_metrics",
+           "run_scenario", "probe_stable_step", "make_controller", "available", "KINDS",
+           "EXIT_DIVERGED", "EXIT_CONTROLLER"]

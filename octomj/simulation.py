@@ -37,16 +37,17 @@ import json
 import math
 import os
 import sys
-import tempfile
 import time as _time
 from pathlib import Path
-from typing import Any, Callable
+from typing import Callable
 
 import mujoco
 import numpy as np
 
 from . import naming as nm
 from .config import Config
+from .errors import ControllerError
+from .io import atomic_write_bytes, atomic_write_text, json_safe
 from .controllers.base import Action, Controller, Idle
 from .kinematics import ArmIndex, count_arms, reduced_radius_scale, volume_error
 from .suckers import Suckers
@@ -62,61 +63,6 @@ _BAD_WARNINGS = {
 }
 _WARNING_NAMES = {int(getattr(_W, k)): k[len("mjWARN_"):].lower()
                   for k in dir(_W) if k.startswith("mjWARN_")}
-
-
-class ControllerError(RuntimeError):
-    """A controller returned something the simulation cannot apply (shape, NaN, type)."""
-
-
-# ----------------------------------------------------------------------------- atomic files
-
-
-def _umask() -> int:
-    old = os.umask(0o022)
-    os.umask(old)
-    return old
-
-
-_UMASK = _umask()
-
-
-def atomic_write_bytes(path: str | os.PathLike, write: Callable[[Any], None],
-                       mode: str = "wb") -> Path:
-    """Call ``write(fileobj)`` on a temporary file in the target folder, then rename it."""
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
-    try:
-        with os.fdopen(fd, mode) as f:
-            write(f)
-        os.chmod(tmp, 0o666 & ~_UMASK)  # mkstemp makes 0600; give the usual permissions
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
-    return path
-
-
-def atomic_write_text(path: str | os.PathLike, text: str) -> Path:
-    return atomic_write_bytes(path, lambda f: f.write(text), mode="w")
-
-
-def json_safe(value):
-    """Plain JSON types; non-finite floats become null (JSON has no NaN)."""
-    if isinstance(value, dict):
-        return {str(k): json_safe(v) for k, v in value.items()}
-    if isinstance(value, (list, tuple)):
-        return [json_safe(v) for v in value]
-    if isinstance(value, np.ndarray):
-        return json_safe(value.tolist())
-    if isinstance(value, (bool, np.bool_)):
-        return bool(value)
-    if isinstance(value, (int, np.integer)):
-        return int(value)
-    if isinstance(value, (float, np.floating)):
-        v = float(value)
-        return v if math.isfinite(v) else None
-    return value
 
 
 # ----------------------------------------------------------------------------- observation

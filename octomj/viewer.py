@@ -10,10 +10,8 @@ octomj's shape-following video meshes).
 
 from __future__ import annotations
 
-import sys
 import time
 
-import mujoco
 
 from .config import ConfigError
 
@@ -87,22 +85,3 @@ def view(scenario, seed: int = 0, speed: float = 1.0, duration: float | None = N
         time.sleep(0.2)
     return {"sim_time_s": float(sim.time), "closed": closed, "paused_s": paused_s,
             "diverged": bool(sim.diverged), "divergence_message": sim.divergence_message}
-
-
-def view_cli(args) -> int:
-    """``octomj view SCENARIO [--speed X] [--duration S] [--seed N] [--set K=V]``."""
-    from .scenarios import EXIT_DIVERGED, load_scenario
-
-    scenario = load_scenario(args.scenario, args.set or ())
-    previous = mujoco.get_mju_user_warning()
-    mujoco.set_mju_user_warning(lambda message: None)
-    try:
-        result = view(scenario, seed=args.seed, speed=args.speed, duration=args.duration)
-    finally:
-        mujoco.set_mju_user_warning(previous)
-    how = "window closed" if result["closed"] else "done"
-    print(f"{scenario.name}: viewed {result['sim_time_s']:.2f} s simulated ({how})")
-    if result["diverged"]:
-        print(f"octomj: {result['divergence_message']}", file=sys.stderr)
-        return EXIT_DIVERGED
-    return 0

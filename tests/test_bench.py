@@ -7,7 +7,7 @@ from types import SimpleNamespace
 
 import pytest
 
-from octomj import bench
+from octomj import bench, cli
 
 NUMERIC = ("full_realtime_factor", "bare_realtime_factor", "single_arm_realtime_factor",
            "full_over_bare_cost", "accuracy_tip_deviation_frac", "rollout_speedup",
@@ -56,22 +56,20 @@ def test_bare_tree_keeps_joints_only():
 
 def test_json_cli_prints_one_valid_object(capsys, monkeypatch, quick):
     result = dict(quick, accuracy_tip_deviation_frac=float("inf"))
-    monkeypatch.setattr(bench, "run_bench", lambda **kw: result)
-    assert bench.bench_cli(SimpleNamespace(json=True)) == 0
+    monkeypatch.setattr(cli, "run_bench", lambda **kw: result)
+    assert cli.cmd_bench(SimpleNamespace(json=True, quick=False)) == 0
     out = capsys.readouterr().out.strip()
     obj = json.loads(out)
     assert obj["accuracy_tip_deviation_frac"] is None  # non-finite -> null, still valid JSON
     for key in NUMERIC[:-2]:
         assert key in obj
-    assert bench.bench_cli(SimpleNamespace(json=False)) == 0
+    assert cli.cmd_bench(SimpleNamespace(json=False, quick=False)) == 0
     assert "x real time" in capsys.readouterr().out
 
 
 def test_cli_entry_point_json(capsys, monkeypatch, quick):
-    from octomj import cli
-
     result = dict(quick)
-    monkeypatch.setattr(bench, "run_bench", lambda **kw: result)
+    monkeypatch.setattr(cli, "run_bench", lambda **kw: result)
     assert cli.main(["bench", "--json"]) == 0
     obj = json.loads(capsys.readouterr().out)
     assert set(NUMERIC) <= set(obj) and "machine" in obj

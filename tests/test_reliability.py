@@ -1,5 +1,6 @@
-"""Reliability (DESIGN §2): bad input ends in one line and a non-zero exit, divergence is
-reported with a partial trajectory, outputs are written atomically; soak runs under -m slow."""
+"""Reliability (docs/contract.md, "Command line" and "Files"): bad input ends in one line
+and a non-zero exit, divergence is reported with a partial trajectory, outputs are written
+atomically; soak runs under -m slow."""
 
 import json
 import os

@@ -17,8 +17,13 @@ import sys
 import numpy as np
 
 
+#: metrics that depend on the machine, not on the physics
+WALL_TIME = ("wall_time_s", "realtime_factor", "hooks_wall_time_s")
+
+
 def digest(name: str, seed: int = 0) -> str:
-    from octomj.scenarios import load_scenario
+    """Digest of the trajectory and the (machine-independent) metrics of one scenario."""
+    from octomj.scenarios import compute_metrics, load_scenario
 
     scenario = load_scenario(name)
     sim = scenario.simulation(seed=seed)
@@ -27,6 +32,8 @@ def digest(name: str, seed: int = 0) -> str:
     for key, value in sorted(sim.trajectory().items()):
         h.update(key.encode())
         h.update(np.ascontiguousarray(value).tobytes())
+    metrics = {k: v for k, v in compute_metrics(scenario, sim).items() if k not in WALL_TIME}
+    h.update(json.dumps(metrics, sort_keys=True, default=str).encode())
     return h.hexdigest()
 
 

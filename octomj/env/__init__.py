@@ -2,15 +2,25 @@
 
 ``octomj.env.load(task, seed=None, action_level="muscle", **kwargs)`` gives a dm_control
 ``control.Environment`` for ``reach``, ``fetch``, ``swim`` or ``crawl`` (see
-:mod:`octomj.env.suite`). When gymnasium is installed, importing this package also registers
-``octomj/Reach-v0``, ``octomj/Fetch-v0``, ``octomj/Swim-v0`` and ``octomj/Crawl-v0``
-(:mod:`octomj.env.gym`); gymnasium is optional and ``import octomj`` never needs it.
+:mod:`octomj.env.environment`; each task is defined in :mod:`octomj.tasks`). The package is
+laid out as dm_control's suite is: :mod:`~octomj.env.physics` (the model and named state
+queries), :mod:`~octomj.env.actions` (the action map), :mod:`~octomj.env.task` (the dm_control
+task around a task's objective), :mod:`~octomj.env.environment` (the loop and ``load``) and,
+when gymnasium is installed, :mod:`~octomj.env.gym`. Importing this package registers
+``octomj/Reach-v0``, ``octomj/Fetch-v0``, ``octomj/Swim-v0`` and ``octomj/Crawl-v0`` with
+gymnasium if it is installed; gymnasium is optional and ``import octomj`` never needs it.
 """
 
 from __future__ import annotations
 
-from .suite import (ACTION_LEVELS, CNS_PARAMS, TASKS, Environment, Physics, load,
-                    steps_per_second, task_config)
+# before dm_control picks its OpenGL backend: headless EGL unless the user chose one
+from .. import render as _render  # noqa: F401  isort: skip
+
+from .actions import ACTION_LEVELS, CNS_PARAMS
+from .environment import (ACTIVATION_TIME_S, CONTROL_DT, TASKS, Environment, env_task, load,
+                          steps_per_second, task_config)
+from .physics import Physics
+from .task import OctoTask
 
 try:
     import gymnasium as _gymnasium  # noqa: F401
@@ -24,7 +34,8 @@ if HAVE_GYMNASIUM:
 
     register_envs()
 
-__all__ = ["ACTION_LEVELS", "CNS_PARAMS", "TASKS", "Environment", "Physics", "load",
-           "steps_per_second", "task_config", "HAVE_GYMNASIUM"]
+__all__ = ["ACTION_LEVELS", "CNS_PARAMS", "ACTIVATION_TIME_S", "CONTROL_DT", "TASKS",
+           "Environment", "OctoTask", "Physics", "env_task", "load", "steps_per_second",
+           "task_config", "HAVE_GYMNASIUM"]
 if HAVE_GYMNASIUM:
     __all__ += ["ENV_IDS", "OctoGymEnv", "register_envs"]

@@ -1,11 +1,11 @@
 """Gymnasium interface to the octomj dm_control tasks.
 
 ``OctoGymEnv(task, action_level="muscle", render_mode=None, seed=None, width=480,
-height=360, camera=None, **load_kwargs)`` wraps :func:`octomj.env.suite.load`.
+height=360, camera=None, **load_kwargs)`` wraps :func:`octomj.env.load`.
 
 Spaces
     ``action_space``: ``Box(float32)`` with the dm_control action spec's bounds ([0, 1] per
-    muscle; the CNS layout of :mod:`octomj.env.suite`). Actions are clipped to the bounds.
+    muscle; the CNS layout of :mod:`octomj.env.actions`). Actions are clipped to the bounds.
     ``observation_space``: one flat ``Box(float64)``, unbounded: the dm_control observation
     entries in their order, each flattened (C order), without the ``reward_*`` entries.
     ``env.observation_slices`` maps each name to its slice of the flat vector and
@@ -29,10 +29,11 @@ import gymnasium
 import numpy as np
 from gymnasium import spaces
 
-from .suite import TASKS, load
+from ..tasks import TASKS as _ALL_TASKS
+from .environment import TASKS, load
 
-ENV_IDS = {"reach": "octomj/Reach-v0", "fetch": "octomj/Fetch-v0", "swim": "octomj/Swim-v0",
-           "crawl": "octomj/Crawl-v0"}
+#: {task: Gymnasium id}, from each task's definition
+ENV_IDS = {task: _ALL_TASKS[task].env.gym_id for task in TASKS}
 REWARD_PREFIX = "reward_"
 
 

@@ -10,12 +10,14 @@ from dm_env import test_utils
 
 from octomj import env as octo_env
 from octomj.controllers.pns import Bend, Elongate, Shorten
-from octomj.env import suite
+
+from octomj import tasks
+from octomj.tasks.fetch import single_arm_mouth
 from octomj.kinematics import segment_radii
 
 N_SEG = 4
-TASKS = suite.TASKS
-LEVELS = suite.ACTION_LEVELS
+TASKS = octo_env.TASKS
+LEVELS = octo_env.ACTION_LEVELS
 
 
 def _make(task, level="muscle", seed=0, **kw):
@@ -67,7 +69,8 @@ def test_time_limit_and_control_step():
 
 
 def test_default_time_limits():
-    assert suite._DEFAULT_TIME_LIMIT == {"reach": 5.0, "fetch": 5.0, "swim": 10.0, "crawl": 10.0}
+    limits = {name: tasks.TASKS[name].env.time_limit_s for name in octo_env.TASKS}
+    assert limits == {"reach": 5.0, "fetch": 5.0, "swim": 10.0, "crawl": 10.0}
 
 
 # ------------------------------------------------------------------- determinism and runs
@@ -140,7 +143,7 @@ def test_reach_target_within_reach_and_reward_peaks_at_target():
         d = np.linalg.norm(obs["target"] - base)
         assert 0.4 * cfg.arm.length_m - 1e-9 <= d <= 0.9 * cfg.arm.length_m + 1e-9
         np.testing.assert_allclose(env.physics.data.mocap_pos[0], obs["target"])
-    physics, task = env.physics, env.task
+    physics, task = env.physics, env.task.objective
     task.target = physics.tip_positions()[0].copy()
     assert task.reward_terms(physics)["reach"] == pytest.approx(1.0)
     task.target = task.target + np.array([0.0, 0.0, 0.3])
@@ -152,7 +155,7 @@ def test_fetch_observations_and_mouth():
     obs = env.reset().observation
     for k in ("object_pos", "object_vel", "mouth_pos", "object_to_mouth", "sucker_attached"):
         assert k in obs
-    np.testing.assert_allclose(obs["mouth_pos"], suite.single_arm_mouth(env.cfg))
+    np.testing.assert_allclose(obs["mouth_pos"], single_arm_mouth(env.cfg))
     np.testing.assert_allclose(obs["object_to_mouth"], obs["mouth_pos"] - obs["object_pos"])
     assert env.physics.model.body_mass[env.physics.model.name2id("object", "body")] == \
         pytest.approx(0.05)
@@ -162,7 +165,7 @@ def test_locomotion_speed_reward_and_direction():
     env = _make("swim", seed=0, direction_deg=90.0, target_speed_m_s=0.1)
     obs = env.reset().observation
     np.testing.assert_allclose(obs["direction"], [0.0, 1.0], atol=1e-12)
-    physics, task = env.physics, env.task
+    physics, task = env.physics, env.task.objective
     _, da = physics.observer.body_free
     physics.data.qvel[da:da + 3] = [0.0, 0.2, 0.0]
     assert task.reward_terms(physics)["speed"] == pytest.approx(1.0)

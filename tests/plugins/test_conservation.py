@@ -1,4 +1,5 @@
-"""Conservation laws as oracles that do not trust the code under test (DESIGN §6)."""
+"""Conservation laws as oracles that do not trust the code under test (docs/model.md,
+Eqs. 21-28: the external forces and the body)."""
 
 import mujoco
 import numpy as np

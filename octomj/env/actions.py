@@ -1,0 +1,118 @@
+"""Actions of the octomj environments: a flat vector -> actuator activations (muscle level)
+or stereotyped PNS commands per arm (CNS level), then one sucker value per arm."""
+
+from __future__ import annotations
+
+import math
+
+import mujoco
+import numpy as np
+from dm_env import specs
+
+from ..controllers.pns import PNS, Bend, Elongate, Shorten
+from ..kinematics import count_arms
+from ..suckers import SuckerCommand
+from .physics import Physics
+
+ACTION_LEVELS = ("muscle", "cns")
+CNS_PARAMS = ("elongate", "shorten", "bend", "bend_cos", "bend_sin", "bend_centre")
+
+
+class ActionMap:
+    """Turns a flat action vector into actuator activations and per-arm sucker gains."""
+
+    def __init__(self, physics: Physics, level: str, suckers: bool, bend_width: float = 0.3,
+                 sucker_threshold: float = 0.5):
+        if level not in ACTION_LEVELS:
+            raise ValueError(f"action_level = {level!r}: expected one of "
+                             + ", ".join(ACTION_LEVELS))
+        if not 0.0 < bend_width <= 1.0:
+            raise ValueError(f"bend_width = {bend_width!r}: expected a number in (0, 1]")
+        if not 0.0 <= sucker_threshold <= 1.0:
+            raise ValueError(f"sucker_threshold = {sucker_threshold!r}: expected a number "
+                             "in [0, 1]")
+        model = physics.model.ptr
+        self.level, self.suckers = level, suckers
+        self.bend_width, self.sucker_threshold = bend_width, sucker_threshold
+        self.nu = model.nu
+        self.n_arms = count_arms(model)
+        self.pns = [PNS(m) for m in range(1, self.n_arms + 1)]
+        for p in self.pns:
+            p.bind(model)
+        self.n = self.pns[0].muscles.n
+        n_main = self.nu if level == "muscle" else len(CNS_PARAMS) * self.n_arms
+        self.n_main = n_main
+        self.size = n_main + (self.n_arms if suckers else 0)
+        lo = np.zeros(self.size)
+        hi = np.ones(self.size)
+        if level == "muscle":
+            lim = model.actuator_ctrllimited.astype(bool)
+            lo[:n_main] = np.where(lim, model.actuator_ctrlrange[:, 0], 0.0)
+            hi[:n_main] = np.where(lim, model.actuator_ctrlrange[:, 1], 1.0)
+        else:
+            per = np.array([[0, 1], [0, 1], [0, 1], [-1, 1], [-1, 1], [0, 1]], dtype=float)
+            lo[:n_main] = np.tile(per[:, 0], self.n_arms)
+            hi[:n_main] = np.tile(per[:, 1], self.n_arms)
+        self.minimum, self.maximum = lo, hi
+
+    def spec(self) -> specs.BoundedArray:
+        return specs.BoundedArray((self.size,), np.float64, self.minimum, self.maximum,
+                                  name="action")
+
+    def names(self, model: mujoco.MjModel) -> list[str]:
+        """A label for every action entry."""
+        if self.level == "muscle":
+            out = [model.actuator(i).name for i in range(self.nu)]
+        else:
+            out = [f"arm{m}_{p}" for m in range(1, self.n_arms + 1) for p in CNS_PARAMS]
+        if self.suckers:
+            out += [f"arm{m}_sucker" for m in range(1, self.n_arms + 1)]
+        return out
+
+    def bend_region(self, centre: float) -> tuple[int, int]:
+        """1-based inclusive segment range of width ``bend_width`` centred at ``centre``."""
+        n = self.n
+        w = max(1, int(round(self.bend_width * n)))
+        jc = 1 + int(round(float(np.clip(centre, 0.0, 1.0)) * (n - 1)))
+        lo = max(1, jc - (w - 1) // 2)
+        hi = min(n, lo + w - 1)
+        lo = max(1, hi - w + 1)
+        return lo, hi
+
+    def cns_commands(self, p: np.ndarray) -> tuple:
+        """The PNS commands of one arm's six parameters, fully on (level = parameter)."""
+        elong, short, bend, c, s, centre = (float(x) for x in p)
+        on = dict(start_s=0.0, duration_s=1e-9)
+        mag = min(1.0, math.hypot(c, s))
+        cmds = [Elongate(level=elong, **on), Shorten(level=short, **on)]
+        if bend * mag > 0.0:
+            direction = math.degrees(math.atan2(s, c)) % 360.0
+            cmds.append(Bend(level=bend * mag, direction_deg=direction,
+                             segments=self.bend_region(centre), **on))
+        return tuple(cmds)
+
+    def apply(self, action, physics: Physics) -> None:
+        a = np.asarray(action, dtype=np.float64).reshape(-1)
+        if a.shape != (self.size,):
+            raise ValueError(f"action of shape {a.shape}: expected ({self.size},)")
+        if not np.isfinite(a).all():
+            raise ValueError("action has non-finite entries")
+        a = np.clip(a, self.minimum, self.maximum)
+        ctrl = physics.data.ctrl
+        if self.level == "muscle":
+            ctrl[:] = a[:self.nu]
+        else:
+            ctrl[:] = 0.0
+            params = a[:self.n_main].reshape(self.n_arms, len(CNS_PARAMS))
+            for pns, p in zip(self.pns, params):
+                pns.commands = self.cns_commands(p)
+                pns.write(ctrl, 1.0)
+        if self.suckers:
+            s = physics.suckers
+            data = physics.data.ptr
+            gain0 = s.cfg.gain
+            segs = tuple(range(1, self.n + 1))
+            for m, v in enumerate(a[self.n_main:], start=1):
+                gain = float(v) * gain0 if v >= self.sucker_threshold else 0.0
+                s.command(data, SuckerCommand(m, segs, gain))
+            s.update(data)

@@ -1,0 +1,206 @@
+"""dm_control environments on the octomj robot: ``load(task, ...)``.
+
+``load(task, seed=None, action_level="muscle", **kwargs)`` returns a
+``dm_control.rl.control.Environment`` built in the manner of ``dm_control/suite``: a
+:class:`~octomj.env.physics.Physics` with named state queries, an
+:class:`~octomj.env.task.OctoTask` that owns the random state (``task.random``) around the
+task's objective (:mod:`octomj.tasks`: ``reach``, ``fetch``, ``swim``, ``crawl``), and one
+control step of ``control_dt`` seconds (default 0.02 s, i.e. ``control_dt / sim.timestep_s``
+physics steps).
+
+Tasks
+    ``reach``  single arm on a fixed base; bring the tip to a target drawn by the task's RNG
+               within reach (40-90 % of the arm length, within 60 deg of the arm's axis).
+    ``fetch``  single arm, low over the floor, with a 0.05 kg sphere resting within reach;
+               bring the object to the mouth (a world site where the octopus' mouth would be
+               if this were arm 1: base - R_body (z_arm + z_world)).
+    ``swim``   the eight-arm octopus in open water; move the body along a commanded
+               horizontal direction (random each episode unless ``direction_deg`` is given).
+    ``crawl``  the octopus on the floor with suckers; make forward progress along the
+               commanded direction.
+
+Actions (``action_level``)
+    ``"muscle"``  every actuator's activation in [0, 1] (the actuators' ctrlrange), in the
+                  model's actuator order (arm by arm, segment by segment: long1..long4,
+                  radial); for fetch and crawl one sucker value per arm follows.
+    ``"cns"``     per arm six stereotyped-command parameters, run through the PNS command
+                  classes of :mod:`octomj.controllers.pns` each control step:
+                  ``[elongate level, shorten level, bend level, bend cos, bend sin,
+                  bend centre]`` (levels and centre in [0, 1], cos/sin in [-1, 1]). The bend
+                  direction is atan2(sin, cos) in the arm frame (0 deg = muscle 1, 270 deg =
+                  the sucker side), its level is scaled by min(1, hypot(cos, sin)) so that the
+                  map is continuous through (0, 0); the bent region is ``bend_width`` (a
+                  fraction of the arm, default 0.3) centred at ``centre`` (0 = base,
+                  1 = tip). Fetch and crawl add one sucker value per arm, in arm order, after
+                  all the arms' command parameters.
+    Sucker value s in [0, 1] (both levels): below ``sucker_threshold`` (0.5) the arm's
+    suckers are disarmed and release (K_c = 0); at or above it every sucker of the arm is
+    armed with K_c = s * suckers.gain and attaches when within A_d of the object or floor
+    (``Suckers.command`` + ``Suckers.update`` before each control step).
+
+Observations
+    An ordered dict of float64 arrays (see :class:`~octomj.env.task.OctoTask` and each
+    task's objective): ``h, alpha, beta, radius`` and their ``*_dot`` rates, (n_arms, n);
+    ``tip_pos`` (n_arms, 3); ``activation`` (nu,), the muscles' activation states (the
+    tasks use 30 ms first-order activation dynamics, :data:`ACTIVATION_TIME_S`); per task
+    the target, object, mouth, body pose and velocity, commanded direction and sucker
+    states. Reward terms are reported as scalar observations named ``reward_<term>``; the
+    reward is their sum (dm_env has no ``info``).
+
+Divergence
+    A step whose physics raises MuJoCo's instability warnings (or leaves a non-finite state)
+    ends the episode: the TimeStep is LAST with reward 0 and discount 0, the physics is reset
+    to the home pose, and ``env.diverged`` is True until the next reset.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+
+import dm_env
+import mujoco
+import numpy as np
+from dm_control.rl import control
+
+from .. import naming as nm
+from .. import tasks as _tasks
+from ..config import Config, deep_update, from_dict, parse_overrides
+from ..io import read_toml
+from ..tasks import Task
+from .physics import make_physics
+from .task import OctoTask
+
+#: the tasks with an environment
+TASKS = _tasks.ENV_TASKS
+CONTROL_DT = 0.02
+# First-order muscle activation dynamics of the environments (s). The simulator's default is
+# 0 (force follows the command at once); under a random or bang-bang policy that whips the
+# distal segments to their bend limits at several hundred rad/s, and crawling with suckers on
+# the floor then diverges. 30 ms is within measured muscle activation times (tens of ms).
+ACTIVATION_TIME_S = 0.03
+#: keyword arguments of :func:`load` that go to the dm_control task rather than the objective
+_TASK_KWARGS = ("joint_noise_rad", "bend_width", "sucker_threshold")
+
+
+def env_task(task: str) -> Task:
+    """The :class:`octomj.tasks.Task` of an environment name; ValueError for any other."""
+    t = _tasks.TASKS.get(task) if isinstance(task, str) else None
+    if t is None or t.env is None:
+        raise ValueError(f"task = {task!r}: expected one of {', '.join(TASKS)}")
+    return t
+
+
+def task_config(task: str, n_segments: int | None = None, overrides=(), config=None,
+                activation_time_s: float | None = ACTIVATION_TIME_S) -> Config:
+    """The configuration a task uses: the task's own changes, the muscle activation time
+    constant (None: the configuration's own), then ``n_segments``, then ``overrides``
+    (dotted ``KEY=VALUE`` strings or a mapping of dotted keys to values), on top of
+    ``config`` (a TOML path) if given, else the defaults."""
+    spec = env_task(task).env
+    changes = dict(spec.config)
+    if activation_time_s is not None:
+        changes["muscles.longitudinal.activation_time_s"] = float(activation_time_s)
+        changes["muscles.radial.activation_time_s"] = float(activation_time_s)
+    if n_segments is not None:
+        changes["arm.n_segments"] = int(n_segments)
+    data = read_toml(config) if config else {}
+    data = deep_update(deep_update(data, parse_overrides(changes)), parse_overrides(overrides))
+    cfg = from_dict(data)
+    if cfg.robot != spec.robot:
+        raise ValueError(f"task {task!r} needs robot = {spec.robot!r}")
+    spec.check(cfg)
+    return cfg
+
+
+class Environment(control.Environment):
+    """``control.Environment`` that ends an episode cleanly when the physics diverges."""
+
+    def __init__(self, physics, task: OctoTask, cfg: Config, task_name: str, **kwargs):
+        self.cfg = cfg              # the configuration the model was built from
+        self.task_name = task_name  # the task's name (octomj.tasks)
+        self.diverged = False
+        self.divergence_message = ""
+        super().__init__(physics, task, **kwargs)
+
+    def reset(self):
+        self.diverged = False
+        self.divergence_message = ""
+        return super().reset()
+
+    def step(self, action):
+        if self._reset_next_step:
+            return self.reset()
+        physics = self._physics
+        t0 = physics.data.time
+        try:
+            ts = super().step(action)
+        except control.PhysicsError as exc:
+            return self._diverge(str(exc), t0)
+        if not physics.state_is_finite():
+            return self._diverge("non-finite state", t0)
+        return ts
+
+    def _diverge(self, message: str, t0: float):
+        self.diverged = True
+        self.divergence_message = (f"physics diverged in the control step from t = {t0:.3f} s: "
+                                   f"{message}")
+        physics = self._physics
+        with physics.reset_context():
+            model = physics.model.ptr
+            key = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_KEY, nm.HOME_KEY)
+            physics.reset(key if key >= 0 else None)
+            physics.reset_suckers()
+        self._reset_next_step = True
+        obs = self._task.get_observation(physics)
+        if self._flat_observation:
+            obs = control.flatten_observation(obs)
+        return dm_env.TimeStep(dm_env.StepType.LAST, 0.0, 0.0, obs)
+
+
+def load(task: str, seed=None, action_level: str = "muscle", *, n_segments: int | None = None,
+         overrides=(), config=None, time_limit: float | None = None,
+         control_dt: float = CONTROL_DT, flat_observation: bool = False,
+         activation_time_s: float | None = ACTIVATION_TIME_S, **task_kwargs) -> Environment:
+    """A dm_control environment for ``task`` (one of :data:`TASKS`).
+
+    ``seed``: an int, a ``numpy.random.RandomState`` or None, the task's random state.
+    ``n_segments``: segments per arm (default: the configuration's, 20). ``overrides``:
+    dotted ``KEY=VALUE`` strings or a mapping {dotted key: value} (applied after the task's
+    own settings); ``config``: an optional TOML path. ``time_limit`` (s, default: the task's,
+    5 for reach/fetch, 10 for swim/crawl), ``control_dt`` (s, a whole multiple of
+    ``sim.timestep_s``), ``activation_time_s`` (muscle activation time constant, default
+    :data:`ACTIVATION_TIME_S`; None keeps the configuration's). Other keyword arguments go to
+    the task (``joint_noise_rad``, ``bend_width``, ``sucker_threshold``) or its objective
+    (e.g. ``direction_deg``, ``target_speed_m_s``, ``control_cost``, ``target_radius_m``,
+    ``deliver_radius_m``).
+    """
+    spec = env_task(task)
+    cfg = task_config(task, n_segments, overrides, config, activation_time_s)
+    physics = make_physics(spec, cfg)
+    own = {k: task_kwargs.pop(k) for k in _TASK_KWARGS if k in task_kwargs}
+    objective = spec.env.objective(**task_kwargs)
+    task_obj = OctoTask(objective, action_level=action_level, random=seed, **own)
+    limit = spec.env.time_limit_s if time_limit is None else float(time_limit)
+    if not (math.isfinite(limit) and limit > 0):
+        raise ValueError(f"time_limit = {time_limit!r}: expected a positive number")
+    task_obj.action_spec(physics)  # binds the action map (task.actions) to this model
+    return Environment(physics, task_obj, cfg, task, time_limit=limit,
+                       control_timestep=control_dt, flat_observation=flat_observation)
+
+
+def steps_per_second(task: str, n_steps: int = 200, seed: int = 0, **kwargs) -> float:
+    """Environment steps (control steps) per wall-clock second under a uniform random policy.
+
+    Build and the first reset are not timed; episode ends inside the run are (they reset)."""
+    if n_steps < 1:
+        raise ValueError(f"n_steps = {n_steps!r}: expected a positive integer")
+    env = load(task, seed=seed, **kwargs)
+    spec = env.action_spec()
+    rng = np.random.default_rng(seed)
+    actions = rng.uniform(spec.minimum, spec.maximum, size=(n_steps,) + spec.shape)
+    env.reset()
+    t0 = time.perf_counter()
+    for a in actions:
+        env.step(a)
+    return n_steps / (time.perf_counter() - t0)

@@ -1,0 +1,34 @@
+"""Every exception octomj raises on purpose, in one leaf module (it imports nothing of
+octomj), so that the library and the command line agree on them without importing each
+other. The command line prints each as one line on stderr; see ``octomj.cli``."""
+
+from __future__ import annotations
+
+from typing import Any
+
+
+class ConfigError(ValueError):
+    """Bad configuration input; ``str()`` is one line naming key, value and what is allowed."""
+
+    def __init__(self, key: str, value: Any, allowed: str):
+        self.key, self.value, self.allowed = key, value, allowed
+        super().__init__(f"invalid configuration: {key} = {value!r}: {allowed}")
+
+
+class UsageError(Exception):
+    """A user-facing error that is not about a configuration key."""
+
+
+class SweepError(Exception):
+    """A user-facing error about a sweep itself (its folder, its grid, its workers)."""
+
+
+class ControllerError(RuntimeError):
+    """A controller returned something the simulation cannot apply (shape, NaN, type)."""
+
+
+class VideoUnavailable(RuntimeError):
+    """No video can be made here (no OpenGL, or nothing was recorded)."""
+
+
+__all__ = ["ConfigError", "UsageError", "SweepError", "ControllerError", "VideoUnavailable"]

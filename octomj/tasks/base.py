@@ -1,0 +1,169 @@
+"""What a task declares, and the pieces that several tasks share.
+
+A :class:`Task` is the single definition of one of the paper's simulations: the metrics a
+recorded run is judged by (with its headline metric) and, where reinforcement learning makes
+sense, an :class:`EnvSpec`: the configuration changes of its environment, the markers its
+model adds, its :class:`Objective` (initial conditions, task observations, reward terms),
+its time limit and its Gymnasium id. The scenario file of the same name (``octomj run``)
+holds the configuration and controller of the paper's run.
+
+Objectives are plain classes on purpose: the dm_control adapter (:mod:`octomj.env`) owns the
+random state, the action map and the loop, so this package needs neither dm_control nor a
+renderer.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from typing import Any, Callable, Mapping
+
+import mujoco
+import numpy as np
+
+from .. import naming as nm
+from ..config import Config
+from ..errors import ConfigError
+
+
+# ----------------------------------------------------------------------------- declarations
+
+
+def _no_check(params: Mapping, cfg: Config) -> None:
+    return None
+
+
+def _no_markers(spec: mujoco.MjSpec, cfg: Config) -> None:
+    return None
+
+
+@dataclass(frozen=True)
+class EnvSpec:
+    """The environment of a task (see :mod:`octomj.env`)."""
+
+    objective: type                        # an Objective subclass
+    config: Mapping[str, Any]              # configuration changes {dotted key: value}
+    time_limit_s: float                    # episode length (s)
+    gym_id: str                            # the Gymnasium id
+    robot: str                             # the robot the objective is written for
+    markers: Callable[[mujoco.MjSpec, Config], None] = _no_markers  # world markers
+    check: Callable[[Config], None] = lambda cfg: None  # further needs of the objective
+
+
+@dataclass(frozen=True)
+class Task:
+    """One task: what its runs are measured by, and its environment (None: no environment)."""
+
+    name: str
+    description: str
+    headline: str                          # the metric that sums up a run
+    metrics: Callable[["Recorded"], dict]  # the task's metrics of a recorded run
+    check: Callable[[Mapping, Config], None] = _no_check  # needs of its [metrics] table
+    summary: tuple[str, ...] = ()          # metrics shown before the headline in a summary
+    env: EnvSpec | None = None
+    params: tuple[str, ...] = field(default=())  # [metrics] keys it reads
+
+
+# ----------------------------------------------------------------------------- recorded runs
+
+
+class Recorded:
+    """A recorded run as the metrics see it: model, configuration, trajectory arrays and the
+    scenario's [metrics] parameters, with forward kinematics of any recorded state."""
+
+    def __init__(self, model: mujoco.MjModel, cfg: Config, trajectory: Mapping[str, np.ndarray],
+                 params: Mapping[str, Any]):
+        self.model, self.cfg, self.traj, self.params = model, cfg, trajectory, params
+        self._data = mujoco.MjData(model)
+
+    @property
+    def qpos(self) -> np.ndarray:
+        return self.traj["qpos"]
+
+    @property
+    def time(self) -> np.ndarray:
+        return self.traj["time"]
+
+    @property
+    def arm(self) -> int:
+        """The arm measured (``arm`` in [metrics], default 1)."""
+        return int(self.params.get("arm", 1))
+
+    def at(self, qpos) -> mujoco.MjData:
+        """A scratch MjData with ``qpos`` and its kinematics."""
+        self._data.qpos[:] = qpos
+        mujoco.mj_kinematics(self.model, self._data)
+        return self._data
+
+    def object_name(self) -> str | None:
+        """``object`` in [metrics], else the first object of the configuration."""
+        if "object" in self.params:
+            return self.params["object"]
+        return self.cfg.objects[0].name if self.cfg.objects else None
+
+    def body_free(self) -> int | None:
+        """qpos address of the body's free joint (None for a single arm)."""
+        bid = mujoco.mj_name2id(self.model, mujoco.mjtObj.mjOBJ_BODY, nm.BODY)
+        if bid < 0:
+            return None
+        return int(self.model.jnt_qposadr[self.model.body_jntadr[bid]])
+
+
+def body_length_m(cfg: Config) -> float:
+    """Body diameter + 2 arm lengths for the octopus; the arm length for a single arm."""
+    if cfg.robot == "octopus":
+        return 2.0 * cfg.body.radius_m + 2.0 * cfg.arm.length_m
+    return cfg.arm.length_m
+
+
+def require_object(task: str) -> Callable[[Mapping, Config], None]:
+    """The check of a task that needs an object in the configuration."""
+    def check(params: Mapping, cfg: Config) -> None:
+        if not cfg.objects:
+            raise ConfigError("config.objects", [], f"{task} needs an object ([[config.objects]])")
+    return check
+
+
+# ----------------------------------------------------------------------------- headings
+
+
+def heading(direction_deg: float) -> np.ndarray:
+    """The unit vector of a horizontal direction (degrees from +x towards +y)."""
+    a = math.radians(float(direction_deg))
+    return np.array([math.cos(a), math.sin(a)])
+
+
+def along(delta_xy: np.ndarray, direction: np.ndarray) -> float:
+    """The component of a horizontal displacement or velocity along ``direction`` (m)."""
+    return float(delta_xy @ direction)
+
+
+# ----------------------------------------------------------------------------- objectives
+
+
+class Objective:
+    """What an environment asks of the agent: initial conditions (drawn from the episode's
+    random state), the task's own observations and the reward terms (already weighted; the
+    reward is their sum).
+
+    ``physics`` is :class:`octomj.env.Physics` (named state queries); ``random`` is the
+    episode's ``numpy.random.RandomState``, owned by the environment's task.
+    """
+
+    uses_suckers = False
+
+    def __init__(self, control_cost: float = 0.01):
+        self.control_cost = float(control_cost)
+
+    def randomize(self, physics, random: np.random.RandomState) -> None:
+        """Task-specific initial conditions (positions before the first forward pass)."""
+
+    def task_observations(self, physics) -> dict[str, np.ndarray]:
+        return {}
+
+    def reward_terms(self, physics) -> dict[str, float]:
+        raise NotImplementedError
+
+    def control_term(self, physics) -> float:
+        """``-control_cost * mean(ctrl^2)``."""
+        return -self.control_cost * physics.control_effort()

@@ -1,0 +1,84 @@
+"""What crawling and swimming share: progress of the body along a commanded horizontal
+direction, measured the same way for a recorded run and for an environment's reward."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from dm_control.utils import rewards
+
+from .base import Objective, Recorded, along, body_length_m, heading
+
+
+def metrics(rec: Recorded) -> dict:
+    """Displacement along ``direction_deg`` (from [metrics], default 0), mean speed, body
+    lengths per second, path length and the largest change of the body's height."""
+    out = {}
+    u = heading(rec.params.get("direction_deg", 0.0))
+    qa = rec.body_free()
+    if qa is not None:
+        xy = rec.qpos[:, qa:qa + 2]
+        z = rec.qpos[:, qa + 2]
+        # how far the body strayed from its starting height (depth, for a swimmer)
+        out["body_height_change_max_m"] = float(np.max(np.abs(z - z[0])))
+    else:
+        xy = np.zeros((len(rec.time), 2))
+    disp = along(xy[-1] - xy[0], u)
+    span = float(rec.time[-1] - rec.time[0])
+    out["body_displacement_m"] = disp
+    out["mean_speed_m_s"] = disp / span if span > 0 else 0.0
+    out["body_lengths_per_s"] = out["mean_speed_m_s"] / body_length_m(rec.cfg)
+    out["body_path_length_m"] = float(np.sum(np.linalg.norm(np.diff(xy, axis=0), axis=1)))
+    return out
+
+
+class LocomotionObjective(Objective):
+    """Body speed along a commanded horizontal direction (world frame).
+
+    Reward terms: ``speed`` = tolerance(v, bounds (target_speed, inf), margin = target_speed,
+    linear) in [0, 1], v = horizontal body velocity . direction; ``control`` =
+    -control_cost * mean(ctrl^2).
+    """
+
+    def __init__(self, direction_deg: float | None = None, target_speed_m_s: float = 0.1,
+                 yaw_noise_rad: float = 0.1, **kwargs):
+        super().__init__(**kwargs)
+        self.direction_deg = direction_deg
+        self.target_speed_m_s = float(target_speed_m_s)
+        self.yaw_noise_rad = float(yaw_noise_rad)
+        self.direction = np.array([1.0, 0.0])
+        self.start_xy = np.zeros(2)
+
+    def randomize(self, physics, random):
+        deg = (random.uniform(0.0, 360.0) if self.direction_deg is None
+               else float(self.direction_deg))
+        self.direction = heading(deg)
+        qa, _ = physics.observer.body_free
+        yaw = random.uniform(-self.yaw_noise_rad, self.yaw_noise_rad)
+        physics.data.qpos[qa + 3:qa + 7] = [math.cos(yaw / 2), 0.0, 0.0, math.sin(yaw / 2)]
+        self.start_xy = physics.data.qpos[qa:qa + 2].copy()
+
+    def forward_speed(self, physics) -> float:
+        return along(physics.body_velocity()[:2], self.direction)
+
+    def progress(self, physics) -> float:
+        """Displacement of the body along the direction since the episode start (m)."""
+        return along(physics.body_position()[:2] - self.start_xy, self.direction)
+
+    def task_observations(self, physics):
+        rot = physics.body_rotation()
+        heading_3d = np.array([self.direction[0], self.direction[1], 0.0])
+        return {"body_height": np.array([physics.body_position()[2]]),
+                "body_quat": physics.body_quaternion(),
+                "body_vel": physics.body_velocity(),
+                "direction": self.direction.copy(),
+                "direction_body": rot.T @ heading_3d,
+                "forward_speed": np.array([self.forward_speed(physics)])}
+
+    def reward_terms(self, physics):
+        v = self.forward_speed(physics)
+        t = self.target_speed_m_s
+        return {"speed": float(rewards.tolerance(v, bounds=(t, float("inf")), margin=t,
+                                                 value_at_margin=0.0, sigmoid="linear")),
+                "control": self.control_term(physics)}

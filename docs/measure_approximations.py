@@ -259,7 +259,7 @@ def section_hydro():
 
     # objects: quadratic drag at the centre of mass (hydrodynamics plugin), no added mass
     from octomj.config import ObjectConfig
-    from octomj.mjcf_builder import object_drag_area
+    from octomj.scene import object_drag_area
     ob = ObjectConfig()
     r = ob.size_m[0]
     vol = 4 / 3 * math.pi * r**3

@@ -6,8 +6,8 @@ Importing the package registers its MuJoCo engine plugins, so that
 
 from .config import Config, ConfigError, load_config
 from .plugins import load as _load_plugins
+from .version import __version__
 
-__version__ = "0.1.0"
 
 _load_plugins()  # the one intended import-time effect: register the engine plugins
 

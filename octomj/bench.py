@@ -33,6 +33,7 @@ import os
 import platform
 import statistics
 import time
+import xml.etree.ElementTree as ET
 from dataclasses import replace
 
 import mujoco
@@ -88,8 +89,6 @@ def bare_spec(cfg: Config, method: str = "sections") -> mujoco.MjSpec:
             for element in list(getattr(spec, group)):
                 spec.delete(element)
     elif method == "sections":
-        import xml.etree.ElementTree as ET
-
         spec.compile()
         root = ET.fromstring(spec.to_xml())
         for tag in _BARE_SECTIONS:

@@ -16,7 +16,7 @@ from pathlib import Path
 
 import mujoco
 
-from . import __version__
+from .version import __version__
 from .assets import write_assets
 from .bench import format_table, run_bench
 from .config import Config, load_config

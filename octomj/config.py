@@ -8,26 +8,18 @@ segment; a list of ``n_segments`` floats sets it per segment (base first).
 
 from __future__ import annotations
 
-import dataclasses
 import math
 import re
 import tomllib
-import typing
-from dataclasses import dataclass, field, fields, is_dataclass, replace
+from dataclasses import dataclass, field, fields, is_dataclass
 from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
 
 from .errors import ConfigError
 from .io import read_toml
-
-
-def _f(default, *, gt=None, ge=None, le=None, lt=None, choices=None, length=None, doc=""):
-    """A dataclass field with its validation bounds attached as metadata."""
-    meta = dict(gt=gt, ge=ge, le=le, lt=lt, choices=choices, length=length, doc=doc)
-    if isinstance(default, (list, tuple)):
-        return field(default=tuple(default), metadata=meta)
-    return field(default=default, metadata=meta)
+# _f: a field with its validation rules (bounds, choices, length) as metadata
+from .validation import merge, setting as _f
 
 
 PerSegment = float | tuple[float, ...] | None
@@ -63,10 +55,10 @@ class PistonConfig:
     """One piston/cylinder family of Eqs. 7, 11 and 15: M (mass), C_v (damping), K_s (stiffness),
     L_o / h_o / R_o (rest length). ``None`` derives the value from tissue and geometry."""
 
-    mass_kg: PerSegment = _f(None, gt=0.0, le=1e4)
-    damping_n_s_per_m: PerSegment = _f(None, ge=0.0, le=1e9)
-    stiffness_n_per_m: PerSegment = _f(None, ge=0.0, le=1e12)
-    rest_length_m: PerSegment = _f(None, gt=0.0, le=10.0)
+    mass_kg: PerSegment = _f(None, gt=0.0, le=1e4, derived=True)
+    damping_n_s_per_m: PerSegment = _f(None, ge=0.0, le=1e9, derived=True)
+    stiffness_n_per_m: PerSegment = _f(None, ge=0.0, le=1e12, derived=True)
+    rest_length_m: PerSegment = _f(None, gt=0.0, le=10.0, derived=True)
 
 
 @dataclass(frozen=True)
@@ -103,8 +95,8 @@ class BodyConfig:
     radius_m: float = _f(0.04, gt=0.0, le=10.0)
     density_kg_m3: float = _f(1044.0, gt=0.0, le=1e5)
     # None: a solid sphere of the radius and density above.
-    mass_kg: float | None = _f(None, gt=0.0, le=1e6)
-    inertia_kg_m2: float | None = _f(None, gt=0.0, le=1e6)
+    mass_kg: float | None = _f(None, gt=0.0, le=1e6, derived=True)
+    inertia_kg_m2: float | None = _f(None, gt=0.0, le=1e6, derived=True)
     # C_b of Eq. 26; Eq. 27 has no angular term, a small one keeps spin bounded.
     linear_damping_n_s_per_m: float = _f(0.05, ge=0.0, le=1e6)
     angular_damping_n_m_s: float = _f(1e-3, ge=0.0, le=1e6)
@@ -234,7 +226,7 @@ class ObjectConfig:
     # None: per shape, sphere 0.47, box 1.05, cylinder 0.9 (bluff bodies at Re 1e4-1e5,
     # Hoerner, Fluid-Dynamic Drag, 1965); 0 turns the object's drag off; applied by the
     # hydrodynamics plugin, so only with hydrodynamics.enabled
-    drag_coefficient: float | None = _f(None, ge=0.0, le=100.0)
+    drag_coefficient: float | None = _f(None, ge=0.0, le=100.0, derived=True)
     # K_o, C_o of Eq. 25
     stiffness_n_per_m: float = _f(2000.0, gt=0.0, le=1e9)
     damping_n_s_per_m: float = _f(30.0, gt=0.0, le=1e9)
@@ -299,158 +291,26 @@ class Config:
 # ----------------------------------------------------------------------------- loading
 
 
-def _type_name(tp) -> str:
-    return getattr(tp, "__name__", str(tp))
-
-
-def _bounds_text(meta) -> str:
-    parts = []
-    for key, sym in (("gt", ">"), ("ge", ">="), ("lt", "<"), ("le", "<=")):
-        if meta.get(key) is not None:
-            parts.append(f"{sym} {meta[key]:g}")
-    return " and ".join(parts)
-
-
-def _check_number(key, value, meta, integer=False):
-    if isinstance(value, bool) or not isinstance(value, (int, float)):
-        kind = "an integer" if integer else "a number"
-        raise ConfigError(key, value, f"expected {kind}" + _suffix(meta))
-    if integer and not isinstance(value, int):
-        if isinstance(value, float) and value.is_integer():
-            value = int(value)
-        else:
-            raise ConfigError(key, value, "expected an integer" + _suffix(meta))
-    if not math.isfinite(value):
-        raise ConfigError(key, value, "expected a finite number" + _suffix(meta))
-    lo_ok = (meta.get("gt") is None or value > meta["gt"]) and (
-        meta.get("ge") is None or value >= meta["ge"]
-    )
-    hi_ok = (meta.get("lt") is None or value < meta["lt"]) and (
-        meta.get("le") is None or value <= meta["le"]
-    )
-    if not (lo_ok and hi_ok):
-        kind = "an integer" if integer else "a number"
-        raise ConfigError(key, value, f"expected {kind} {_bounds_text(meta)}")
-    return int(value) if integer else float(value)
-
-
-def check_number(key: str, value, *, gt=None, ge=None, lt=None, le=None,
-                 integer: bool = False):
-    """``value`` as a float (or int), or a ConfigError naming the key and the bounds."""
-    return _check_number(key, value, dict(gt=gt, ge=ge, lt=lt, le=le), integer=integer)
-
-
-def _suffix(meta) -> str:
-    b = _bounds_text(meta)
-    return f" {b}" if b else ""
-
-
-def _check_value(key: str, value: Any, tp, meta) -> Any:
-    origin = typing.get_origin(tp)
-    args = typing.get_args(tp)
-    if tp is bool:
-        if not isinstance(value, bool):
-            raise ConfigError(key, value, "expected true or false")
-        return value
-    if tp is int:
-        return _check_number(key, value, meta, integer=True)
-    if tp is float:
-        return _check_number(key, value, meta)
-    if tp is str:
-        choices = meta.get("choices")
-        if not isinstance(value, str) or (choices and value not in choices):
-            allowed = "one of " + ", ".join(map(repr, choices)) if choices else "a string"
-            raise ConfigError(key, value, f"expected {allowed}")
-        return value
-    if origin is tuple:
-        if not isinstance(value, (list, tuple)):
-            raise ConfigError(key, value, "expected a list of numbers")
-        n = meta.get("length")
-        if n is not None and len(value) != n:
-            raise ConfigError(key, value, f"expected a list of {n} numbers")
-        return tuple(_check_number(f"{key}[{i}]", v, meta) for i, v in enumerate(value))
-    if origin in (typing.Union, getattr(__import__("types"), "UnionType", None)):
-        if value is None and type(None) in args:
-            return None
-        # PerSegment: float or list of floats; float | None
-        if isinstance(value, (list, tuple)) and any(typing.get_origin(a) is tuple for a in args):
-            return tuple(_check_number(f"{key}[{i}]", v, meta) for i, v in enumerate(value))
-        if isinstance(value, str) and value.lower() in ("none", "auto", "derived"):
-            if type(None) in args:
-                return None
-        if float in args:
-            if isinstance(value, (list, tuple)):
-                raise ConfigError(key, value, "expected a number" + _suffix(meta))
-            return _check_number(key, value, meta)
-    raise ConfigError(key, value, f"expected {_type_name(tp)}")
-
-
-def _build(cls, data: dict, prefix: str = ""):
-    if not isinstance(data, dict):
-        raise ConfigError(prefix.rstrip(".") or "<root>", data, "expected a table")
-    hints = typing.get_type_hints(cls)
-    known = {f.name: f for f in fields(cls)}
-    for key in data:
-        if key not in known:
-            allowed = ", ".join(sorted(known))
-            raise ConfigError(prefix + key, data[key], f"unknown key; allowed here: {allowed}")
-    kwargs = {}
-    for name, f in known.items():
-        tp = hints[name]
-        key = prefix + name
-        if is_dataclass(tp):
-            sub = data.get(name, {})
-            base = f.default_factory() if f.default_factory is not dataclasses.MISSING else tp()
-            kwargs[name] = _merge(base, sub, key + ".")
-        elif name in data:
-            kwargs[name] = _check_value(key, data[name], tp, f.metadata)
-    return cls(**kwargs)
-
-
-def _merge(base, data: dict, prefix: str):
-    """``base`` with the entries of ``data`` (a nested dict) applied and validated."""
-    if not isinstance(data, dict):
-        raise ConfigError(prefix.rstrip("."), data, "expected a table")
-    hints = typing.get_type_hints(type(base))
-    known = {f.name: f for f in fields(base)}
-    changes = {}
-    for key, value in data.items():
-        if key not in known:
-            allowed = ", ".join(sorted(known))
-            raise ConfigError(prefix + key, value, f"unknown key; allowed here: {allowed}")
-        tp = hints[key]
-        if key == "objects" and isinstance(base, Config):
-            changes[key] = _objects(value, prefix + key)
-        elif is_dataclass(tp):
-            changes[key] = _merge(getattr(base, key), value, prefix + key + ".")
-        else:
-            changes[key] = _check_value(prefix + key, value, tp, known[key].metadata)
-    return replace(base, **changes) if changes else base
-
-
 _NAME = re.compile(r"[A-Za-z_][A-Za-z0-9_]{0,63}")
 _ROBOT_NAME = re.compile(r"(arm\d|body_|mouth|home)")
 _RESERVED = {"world", "body", "floor"}
 
 
-def _objects(value, key: str) -> tuple:
-    if not isinstance(value, (list, tuple)):
-        raise ConfigError(key, value, "expected an array of tables ([[objects]] in TOML)")
-    out = tuple(_merge(ObjectConfig(), item, f"{key}[{i}].") for i, item in enumerate(value))
-    names = [o.name for o in out]
+def _check_objects(objects: tuple) -> None:
+    """The objects' names (distinct, not a robot part's) and sizes (as many as the shape has)."""
+    names = [o.name for o in objects]
     for i, name in enumerate(names):
         if not _NAME.fullmatch(name) or name in _RESERVED or _ROBOT_NAME.match(name):
-            raise ConfigError(f"{key}[{i}].name", name,
+            raise ConfigError(f"objects[{i}].name", name,
                               "expected a name of letters, digits and _ (not starting with a "
                               "digit) that is not a robot part (body, floor, world, armN...)")
     if len(set(names)) != len(names):
-        raise ConfigError(key, names, "expected distinct object names")
-    for i, o in enumerate(out):
+        raise ConfigError("objects", names, "expected distinct object names")
+    for i, o in enumerate(objects):
         need = {"sphere": 1, "box": 3, "cylinder": 2}[o.shape]
         if len(o.size_m) != need:
-            raise ConfigError(f"{key}[{i}].size_m", list(o.size_m),
+            raise ConfigError(f"objects[{i}].size_m", list(o.size_m),
                               f"expected {need} number(s) for shape {o.shape!r}")
-    return out
 
 
 def _parse_literal(key: str, text: str) -> Any:
@@ -511,7 +371,7 @@ def deep_update(base: dict, extra: dict) -> dict:
 
 def from_dict(data: dict, base: Config | None = None) -> Config:
     """A validated Config from a nested dict (as read from TOML)."""
-    cfg = _merge(base or Config(), data, "")
+    cfg = merge(base or Config(), data)
     validate(cfg)
     return cfg
 
@@ -532,6 +392,7 @@ MAX_TOTAL_SEGMENTS = 480
 
 def validate(cfg: Config) -> None:
     """Cross-field checks that single-field bounds cannot express."""
+    _check_objects(cfg.objects)
     n = cfg.arm.n_segments
     if n * cfg.n_arms > MAX_TOTAL_SEGMENTS:
         raise ConfigError(

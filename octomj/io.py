@@ -78,6 +78,19 @@ def read_json(path: str | os.PathLike):
         return None
 
 
+def csv_cell(value) -> str:
+    """A value as octomj's CSV files write it (lists and tables as compact JSON, None empty)."""
+    if value is None:
+        return ""
+    if isinstance(value, bool):
+        return "true" if value else "false"
+    if isinstance(value, float):
+        return repr(value)
+    if isinstance(value, (list, tuple, dict)):
+        return json.dumps(json_safe(value), separators=(",", ":"))
+    return str(value)
+
+
 def read_toml(path: str | os.PathLike, key: str = "--config") -> dict:
     """The tables of a TOML file; ConfigError naming ``key`` if it cannot be read or parsed."""
     path = Path(path)
@@ -94,4 +107,4 @@ def read_toml(path: str | os.PathLike, key: str = "--config") -> dict:
 
 
 __all__ = ["atomic_write_bytes", "atomic_write_text", "json_safe", "write_json", "read_json",
-           "read_toml"]
+           "csv_cell", "read_toml"]

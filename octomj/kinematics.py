@@ -16,7 +16,8 @@ import mujoco
 import numpy as np
 
 from . import naming as nm
-from .mjcf_builder import arm_base_frame
+from .config import load_config
+from .mjcf_builder import arm_base_frame, build_model
 from .params import frustum_volume
 
 RING_ANGLES = np.array([0.0, 0.5, 1.0, 1.5]) * math.pi
@@ -313,9 +314,6 @@ def tendon_length_error(bend: float, tendon_model: str, radius_scale: float = 1.
     """Max relative |L_tendon - L_Eq4| / L_Eq4 of a single n-segment arm bent by ``bend`` rad
     about u and ``bend``/2 about v in every segment, radii scaled by ``radius_scale``: how far
     the model's tendons (``"spatial"`` or ``"fixed"``) are from Eq. 4."""
-    from .config import load_config
-    from .mjcf_builder import build_model
-
     model = build_model(load_config(overrides=["robot='arm'", f"arm.n_segments={n}",
                                                f"sim.tendon_model='{tendon_model}'",
                                                "volume.mode='constraint'"]))

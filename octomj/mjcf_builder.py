@@ -26,11 +26,11 @@ import numpy as np
 from . import naming as nm
 from . import plugins
 from .config import Config
-from .params import SegmentParams, segment_params
+from .version import __version__
+from .params import SegmentParams, radius_gradient0, segment_params
+from .mjcf_muscles import add_muscles, fixed_rest_length
+from .scene import ROBOT_BIT, WORLD_BIT, add_objects, add_scene, object_drag_area
 
-# Collision bits: world things (floor, objects) and the robot. Robot geoms never collide
-# with each other, only with the world.
-WORLD_BIT, ROBOT_BIT = 1, 2
 VISUAL_GROUP, COLLISION_GROUP = 2, 3
 RING_MASS_FRACTION = 1e-3  # the ring body only carries the radius DOF; its inertia is armature
 SUCKER_SOLREF = (0.005, 1.0)
@@ -51,7 +51,7 @@ _INTEGRATORS = {
 
 def frustum_mesh_vertices(r_base: float, r_top: float, h: float, sections: int = 24):
     """Vertices and faces of a truncated cone from z = -h (radius r_base) to z = 0 (r_top)."""
-    import trimesh
+    import trimesh  # here, not at the top: it takes ~0.7 s to import, and only meshes need it
 
     profile = np.array([[0.0, -h], [r_base, -h], [r_top, 0.0], [0.0, 0.0]])
     mesh = trimesh.creation.revolve(profile, sections=sections)
@@ -134,38 +134,6 @@ def _set_options(spec: mujoco.MjSpec, cfg: Config) -> None:
     spec.stat.center = center
 
 
-def add_scene(spec: mujoco.MjSpec, cfg: Config) -> None:
-    """Floor, sky, lights and cameras: what surrounds the robot."""
-    spec.add_texture(name="sky", type=mujoco.mjtTexture.mjTEXTURE_SKYBOX,
-                     builtin=mujoco.mjtBuiltin.mjBUILTIN_GRADIENT,
-                     rgb1=[0.25, 0.45, 0.65], rgb2=[0.02, 0.08, 0.16], width=256, height=256)
-    spec.add_texture(name="sand", type=mujoco.mjtTexture.mjTEXTURE_2D,
-                     builtin=mujoco.mjtBuiltin.mjBUILTIN_CHECKER,
-                     rgb1=[0.76, 0.70, 0.55], rgb2=[0.68, 0.62, 0.48], width=300, height=300)
-    mat = spec.add_material(name="sand", texrepeat=[8, 8], reflectance=0.0)
-    mat.textures[mujoco.mjtTextureRole.mjTEXROLE_RGB] = "sand"
-    world = spec.worldbody
-    world.add_geom(name=nm.FLOOR, type=mujoco.mjtGeom.mjGEOM_PLANE, size=[5, 5, 0.05],
-                   material="sand", contype=WORLD_BIT, conaffinity=ROBOT_BIT | WORLD_BIT,
-                   group=0)
-    world.add_light(name="sun", pos=[0, 0, 3], dir=[0, 0, -1], diffuse=[0.8, 0.8, 0.8],
-                    castshadow=False)
-    world.add_light(name="fill", pos=[1, -1, 2], dir=[-1, 1, -2], diffuse=[0.3, 0.3, 0.35],
-                    castshadow=False)
-    reach = cfg.arm.length_m
-    if cfg.robot == "octopus":
-        world.add_camera(name="overview", pos=[0, -4.0 * reach, 3.0 * reach + cfg.body.height_m],
-                         xyaxes=[1, 0, 0, 0, 0.6, 0.8])
-        world.add_camera(name="top", pos=[0, 0, cfg.body.height_m + 5 * reach],
-                         xyaxes=[1, 0, 0, 0, 1, 0])
-    else:
-        base = np.asarray(cfg.single_arm.base_pos_m)
-        world.add_camera(name="side", pos=(base + [0.5 * reach, -2.2 * reach, 0.0]).tolist(),
-                         xyaxes=[1, 0, 0, 0, 0, 1])
-        world.add_camera(name="overview", pos=(base + [0.5 * reach, -2 * reach, 1.2 * reach]).tolist(),
-                         xyaxes=[1, 0, 0, 0, 0.5, 0.866])
-
-
 def _add_arm(spec: mujoco.MjSpec, parent: mujoco.MjsBody, m: int, pos, rot: np.ndarray,
              sp: SegmentParams, cfg: Config, classes: dict) -> None:
     """One arm of n segments rooted at ``parent``, base frame at ``pos`` with rotation ``rot``."""
@@ -229,7 +197,7 @@ def _add_arm(spec: mujoco.MjSpec, parent: mujoco.MjsBody, m: int, pos, rot: np.n
         body.add_geom(name=nm.collision(m, j), default=classes["collision"],
                       type=mujoco.mjtGeom.mjGEOM_CAPSULE, size=[r_mean, 0, 0],
                       fromto=[0, 0, -h, 0, 0, 0])
-        _add_muscles(spec, m, j, k, sp, cfg, classes)
+        add_muscles(spec, m, j, k, sp, cfg, classes)
         weld = spec.add_equality(
             name=nm.sucker(m, j), type=mujoco.mjtEq.mjEQ_WELD,
             objtype=mujoco.mjtObj.mjOBJ_BODY, name1=nm.segment(m, j), name2="world",
@@ -240,11 +208,6 @@ def _add_arm(spec: mujoco.MjSpec, parent: mujoco.MjsBody, m: int, pos, rot: np.n
         data = np.array(weld.data)
         data[0:10] = [0, 0, 0, 0, 0, 0, 1, 0, 0, 0]
         weld.data = data.tolist()
-
-
-def radius_gradient0(sp: SegmentParams, k: int) -> float:
-    """dR_t/dh of the reduced arm at the nominal pose: R_t = R_t0 sqrt(h0/h) gives -R_t0/(2 h0)."""
-    return -0.5 * float(sp.radii[k + 1]) / float(sp.h0[k])
 
 
 def _platform_passive(sp: SegmentParams, k: int, j: int, fold: bool, reduced: bool = False,
@@ -283,16 +246,9 @@ def _platform_passive(sp: SegmentParams, k: int, j: int, fold: bool, reduced: bo
                   float(sp.long_mass[k]))
     k_total = ks + 4.0 * kl
     if k_total > 0.0:
-        rest = (ks * rest + 4.0 * kl * _fixed_rest_length(sp, k, j)) / k_total
+        rest = (ks * rest + 4.0 * kl * fixed_rest_length(sp, k, j)) / k_total
     r2 = 2.0 * float(sp.radii[j]) ** 2
     return (rest, k_total, cs + 4.0 * cl, ms + 4.0 * ml), (r2 * kl, r2 * cl, r2 * ml)
-
-
-def _fixed_rest_length(sp: SegmentParams, k: int, j: int) -> float:
-    """Rest length of a fixed (linearised) longitudinal tendon: the straight pose has L = h0
-    there, so L_o shifts by the taper term sqrt(h0^2 + (R_t - R_b)^2) - h0."""
-    taper = math.hypot(sp.h0[k], sp.radii[j] - sp.radii[k]) - sp.h0[k]
-    return float(sp.long_rest[k] - taper)
 
 
 def _add_piston(body, name, axis, nominal, rest, stiffness, damping, mass, limits) -> None:
@@ -305,66 +261,6 @@ def _add_piston(body, name, axis, nominal, rest, stiffness, damping, mass, limit
         damping=[float(damping), 0, 0], armature=float(mass),
         limited=mujoco.mjtLimited.mjLIMITED_TRUE, range=[lo * nominal, hi * nominal],
     )
-
-
-def _add_muscles(spec, m, j, k, sp: SegmentParams, cfg: Config, classes) -> None:
-    """The four longitudinal muscles (Eq. 7) and the radial muscle (Eq. 15) of one segment."""
-    act_cfg = (cfg.muscles.longitudinal, cfg.muscles.radial)
-    angles = [0.5 * math.pi * q for q in range(4)]
-    for i, th in zip(nm.LONGITUDINAL, angles):
-        name = nm.longitudinal(m, j, i)
-        tendon = spec.add_tendon(name=name, default=classes["muscle"])
-        if cfg.sim.tendon_model == "spatial":
-            tendon.stiffness = [float(sp.long_stiffness[k]), 0, 0]
-            tendon.damping = [float(sp.long_damping[k]), 0, 0]
-            tendon.armature = float(sp.long_mass[k])
-            tendon.springlength = [float(sp.long_rest[k])] * 2
-            tendon.wrap_site(nm.ring_site(m, j - 1, i))
-            tendon.wrap_site(nm.ring_site(m, j, i))
-        else:
-            # Eq. 4 linearised about the straight pose: L_i ~ h - R cos(th) alpha + R sin(th) beta;
-            # its spring, damper and mass are on the joints (_platform_passive)
-            r = float(sp.radii[j])
-            tendon.wrap_joint(nm.strut(m, j), 1.0)
-            tendon.wrap_joint(nm.bend_v(m, j), -r * math.cos(th))
-            tendon.wrap_joint(nm.bend_u(m, j), r * math.sin(th))
-        _add_muscle_actuator(spec, name, float(sp.long_max_force[k]), act_cfg[0], classes)
-    if cfg.radius_joints:
-        radial = spec.add_tendon(name=nm.radial(m, j), default=classes["muscle"])
-        radial.wrap_joint(nm.radius(m, j), 1.0)
-        _add_muscle_actuator(spec, nm.radial(m, j), float(sp.radial_max_force[k]), act_cfg[1],
-                             classes)
-    else:
-        # the reduced arm: the radial force F acts on the strut as F dR_t/dh; MuJoCo applies
-        # the nominal gear dR_t/dh(h0), the octomj.radial plugin the rest (if exact)
-        _add_muscle_actuator(spec, nm.radial(m, j), float(sp.radial_max_force[k]), act_cfg[1],
-                             classes, joint=nm.strut(m, j), gear=radius_gradient0(sp, k))
-
-
-def _add_muscle_actuator(spec, target: str, max_force: float, mcfg, classes,
-                         joint: str | None = None, gear: float = 1.0) -> None:
-    """Contraction only: force = -max_force * activation (negative = tension), ctrl in [0, 1].
-
-    On the tendon ``target`` (named like the actuator), or on ``joint`` with ``gear``."""
-    if joint is None:
-        act = spec.add_actuator(name=target, default=classes["muscle"],
-                                trntype=mujoco.mjtTrn.mjTRN_TENDON, target=target)
-    else:
-        act = spec.add_actuator(name=target, default=classes["muscle"],
-                                trntype=mujoco.mjtTrn.mjTRN_JOINT, target=joint)
-        g = np.zeros(len(act.gear))
-        g[0] = gear
-        act.gear = g.tolist()
-    act.gaintype = mujoco.mjtGain.mjGAIN_FIXED
-    act.biastype = mujoco.mjtBias.mjBIAS_NONE
-    gain = np.zeros(len(act.gainprm))
-    gain[0] = -max_force
-    act.gainprm = gain.tolist()
-    if mcfg.activation_time_s > 0.0:
-        act.dyntype = mujoco.mjtDyn.mjDYN_FILTEREXACT
-        dyn = np.zeros(len(act.dynprm))
-        dyn[0] = mcfg.activation_time_s
-        act.dynprm = dyn.tolist()
 
 
 def _add_volume_constraints(spec, m, sp: SegmentParams, cfg: Config) -> None:
@@ -477,51 +373,6 @@ def add_robot(spec: mujoco.MjSpec, cfg: Config, buoyant: dict[str, float] | None
     plugins.attach(spec, cfg, extra, {k: v for k, v in drag.items() if v > 0.0})
 
 
-_SHAPES = {"sphere": mujoco.mjtGeom.mjGEOM_SPHERE, "box": mujoco.mjtGeom.mjGEOM_BOX,
-           "cylinder": mujoco.mjtGeom.mjGEOM_CYLINDER}
-
-
-def object_volume(shape: str, size) -> float:
-    if shape == "sphere":
-        return 4.0 / 3.0 * math.pi * size[0] ** 3
-    if shape == "box":
-        return 8.0 * size[0] * size[1] * size[2]
-    return 2.0 * math.pi * size[0] ** 2 * size[1]
-
-
-OBJECT_DRAG_COEFFICIENT = {"sphere": 0.47, "box": 1.05, "cylinder": 0.9}
-
-
-def object_drag_area(shape: str, size, drag_coefficient: float | None = None) -> float:
-    """C_d A (m^2) of a graspable object: A = its orientation-averaged projected area, a
-    quarter of its surface (Cauchy's formula for a convex body; pi r^2 for a sphere)."""
-    if shape == "sphere":
-        area = 4.0 * math.pi * size[0] ** 2
-    elif shape == "box":
-        a, b, c = size[:3]
-        area = 8.0 * (a * b + b * c + c * a)
-    else:
-        r, h = size[:2]
-        area = 2.0 * math.pi * r * r + 4.0 * math.pi * r * h
-    cd = OBJECT_DRAG_COEFFICIENT[shape] if drag_coefficient is None else drag_coefficient
-    return cd * area / 4.0
-
-
-def add_objects(spec: mujoco.MjSpec, cfg: Config) -> dict[str, float]:
-    """Graspable free bodies (paper §8.1.3); returns their volumes for buoyancy (their drag
-    areas come from :func:`object_drag_area`)."""
-    volumes = {}
-    for obj in cfg.objects:
-        body = spec.worldbody.add_body(name=obj.name, pos=list(obj.pos_m))
-        body.add_freejoint(name=f"{obj.name}_free")
-        body.add_geom(name=f"{obj.name}_geom", type=_SHAPES[obj.shape],
-                      size=list(obj.size_m) + [0.0] * (3 - len(obj.size_m)),
-                      mass=obj.mass_kg, rgba=list(obj.rgba), contype=WORLD_BIT,
-                      conaffinity=WORLD_BIT | ROBOT_BIT, condim=3, group=0)
-        volumes[obj.name] = object_volume(obj.shape, obj.size_m)
-    return volumes
-
-
 def build_spec(cfg: Config | None = None) -> mujoco.MjSpec:
     """The full model (scene + robot) as an MjSpec; pure function of the configuration."""
     cfg = cfg or Config()
@@ -547,8 +398,6 @@ def spec_xml(spec: mujoco.MjSpec) -> str:
 
 def loading_note(spec: mujoco.MjSpec) -> str:
     """An XML comment: which engine plugins the model uses and how to load them."""
-    from . import __version__
-
     used = sorted({p.plugin_name for p in spec.plugins})
     if not used:
         return (f"<!-- Written by octomj {__version__}. It uses no engine plugins: any "

@@ -3,6 +3,7 @@
 * :class:`OutputLock`: a run claims its output folder with a lock file created
   exclusively; a second run into the same folder fails at once, naming the first. A lock
   whose process is gone (a killed run) is taken over.
+* ``STATUS_*``: the words for how a run ended (ok, diverged, failed; running, interrupted).
 * :class:`SignalCatcher`: while active, SIGINT and SIGTERM do not raise; they are recorded
   and passed to a callback (the simulation's ``request_stop``), so that the run stops at its
   next control step and its outputs are written as for a finished run. The process then
@@ -19,9 +20,13 @@ import time
 from pathlib import Path
 from typing import Callable
 
-from .config import ConfigError
+from .errors import ConfigError
 
 LOCK_NAME = ".octomj-run.lock"
+
+#: how a run ended (a sweep records one per run)
+STATUS_OK, STATUS_DIVERGED, STATUS_FAILED, STATUS_RUNNING = "ok", "diverged", "failed", "running"
+STATUS_INTERRUPTED = "interrupted"  # stopped by SIGINT / SIGTERM: runs again on resume
 
 
 def _alive(pid: int) -> bool:

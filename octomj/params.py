@@ -147,3 +147,8 @@ def _base_radial_scaled(force, h0, radii, lk, sk, rk, strain=-0.1) -> np.ndarray
     f2 = holding(1, radii[2], radii[1], False)
     force[0] = force[1] * f1 / f2
     return force
+
+
+def radius_gradient0(sp: SegmentParams, k: int) -> float:
+    """dR_t/dh of the reduced arm at the nominal pose: R_t = R_t0 sqrt(h0/h) gives -R_t0/(2 h0)."""
+    return -0.5 * float(sp.radii[k + 1]) / float(sp.h0[k])

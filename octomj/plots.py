@@ -23,12 +23,13 @@ import numpy as np
 from matplotlib import colormaps
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
+from matplotlib.patches import Circle
 
 from . import naming as nm
 from .kinematics import arm_world_transforms, count_arms
 from .kinematics import volume_error
-from .simulation import atomic_write_bytes
-from .sweep.results import STATUS_DIVERGED, STATUS_FAILED, STATUS_OK, cell
+from .io import atomic_write_bytes, csv_cell
+from .outputs import STATUS_DIVERGED, STATUS_FAILED, STATUS_OK
 
 CMAP = "viridis"
 
@@ -144,8 +145,6 @@ def arm_snapshots(model: mujoco.MjModel, time: np.ndarray, qpos: np.ndarray, pat
 
 
 def _circle(x, y, r, color):
-    from matplotlib.patches import Circle
-
     return Circle((x, y), r, facecolor=color, edgecolor="k", alpha=0.5, lw=0.8)
 
 
@@ -252,7 +251,7 @@ def _number(value) -> float:
 def _label(value) -> str:
     if isinstance(value, float):
         return f"{value:g}"
-    return cell(value)
+    return csv_cell(value)
 
 
 def plot_sweep(out: Path, rows: list[dict], grid: Mapping[str, list], metric: str) -> Path | None:

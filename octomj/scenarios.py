@@ -32,7 +32,7 @@ Python API (what the command line uses)::
     scenario = load_scenario("reach", overrides=["arm.n_segments=10"], duration=2.0)
     sim = scenario.simulation(seed=0)          # or controller=MyController()
     sim.run(scenario.duration_s)
-    obs = sim.observe()                         # named arrays, see octomj.simulation.Observer
+    obs = sim.observe()                         # named arrays, see octomj.observation.Observer
     metrics = scenario.save(sim, "runs/reach", video=True)
 """
 
@@ -41,10 +41,10 @@ from __future__ import annotations
 import difflib
 import importlib.resources
 
-import math
 import os
 import sys
 import time
+import tomllib
 from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any, Mapping
@@ -52,22 +52,22 @@ from typing import Any, Mapping
 import mujoco
 import numpy as np
 
-from .config import (Config, ConfigError, check_number, deep_update, from_dict,
-                     parse_overrides)
-from . import tasks
+from .config import Config, ConfigError, deep_update, from_dict, parse_overrides
+from . import plots as plotting
+from . import scenario_format, tasks
+from .controllers import from_spec
 from .errors import VideoUnavailable
 from .outputs import OutputLock, SignalCatcher
 from .render.video import attach_video, recorder_of, render_trajectory_video
 from .tasks.base import Recorded, body_length_m
-from .simulation import ControllerError, Simulation, _suggest
+from .divergence import suggest
+from .mjcf_builder import to_xml
+from .simulation import ControllerError, Simulation
+from .validation import check_number
 
 KINDS = tasks.NAMES
 EXIT_DIVERGED = 3
 EXIT_CONTROLLER = 1
-
-_TOP_KEYS = ("name", "description", "duration_s", "record_hz", "camera", "video_fps",
-             "control_dt_s", "config", "controller", "metrics")
-_METRIC_KEYS = ("kind", "target_m", "object", "mouth_m", "direction_deg", "arm")
 
 
 def scenarios_dir() -> Path:
@@ -82,28 +82,6 @@ def available() -> list[str]:
 
 
 # ----------------------------------------------------------------------------- the file
-
-
-def _number(key, value, *, gt=None, ge=None, le=None, integer=False):
-    return check_number(key, value, gt=gt, ge=ge, le=le, integer=integer)
-
-
-def _vec3(key, value):
-    if not isinstance(value, (list, tuple)) or len(value) != 3:
-        raise ConfigError(key, value, "expected a list of 3 numbers [x, y, z] in metres")
-    return tuple(_number(f"{key}[{i}]", v) for i, v in enumerate(value))
-
-
-def _string(key, value):
-    if not isinstance(value, str):
-        raise ConfigError(key, value, "expected a string")
-    return value
-
-
-def _table(key, value):
-    if not isinstance(value, dict):
-        raise ConfigError(key, value, "expected a table")
-    return value
 
 
 @dataclass(frozen=True)
@@ -154,23 +132,14 @@ class Scenario:
         if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or seed < 0:
             raise ConfigError("--seed", seed, "expected an integer >= 0")
         cfg = self.configure(overrides)
-        from .mjcf_builder import to_xml
-
         xml = to_xml(cfg)
         model = mujoco.MjModel.from_xml_string(xml)
         if self.camera is not None and \
                 mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_CAMERA, self.camera) < 0:
             names = ", ".join(model.camera(i).name for i in range(model.ncam))
             raise ConfigError("camera", self.camera, f"expected a model camera: {names}")
-        if controller is None:
-            _check_segments(self.controller, cfg.arm.n_segments)
-            try:
-                controller = make_controller(self.controller, model, cfg)
-                controller.reset(model, np.random.default_rng(int(seed)))  # checks vs the model
-            except ConfigError:
-                raise
-            except ValueError as exc:
-                raise _ControllerSpecError(exc) from None
+        if controller is None:  # its table checked against the model as well
+            controller = make_controller(self.controller, model, cfg)
         control_dt = self.control_dt_s
         if control_dt is None:  # a controller may ask for its own control period
             control_dt = getattr(controller, "control_dt_s", None)
@@ -207,17 +176,15 @@ class Scenario:
         elif recorder is not None:
             recorder.abort()
         if plots:
-            from . import plots as _plots
-
             t0 = time.perf_counter()
-            _plots.save_all(sim, out, scenario=self)
+            plotting.save_all(sim, out, scenario=self)
             metrics["plots_wall_time_s"] = time.perf_counter() - t0
         sim.save(out, metrics)
         return metrics
 
 
 def _duration(value) -> float:
-    return _number("--duration", value, gt=0.0, le=1e6)
+    return check_number("--duration", value, gt=0.0, le=1e6)
 
 
 def _check_metrics(metrics: Mapping, kind: str, cfg: Config) -> None:
@@ -235,56 +202,32 @@ def _check_metrics(metrics: Mapping, kind: str, cfg: Config) -> None:
 def parse_scenario(data: dict, source: Path | None = None, overrides=(),
                    duration: float | None = None) -> Scenario:
     """A validated :class:`Scenario` from the tables of a scenario file."""
-    for key, value in data.items():
-        if key not in _TOP_KEYS:
-            raise ConfigError(key, value, "unknown scenario key; allowed: " + ", ".join(_TOP_KEYS))
-    default_name = source.stem if source is not None else "scenario"
-    name = _string("name", data.get("name", default_name))
-    description = _string("description", data.get("description", ""))
-    if "duration_s" not in data and duration is None:
+    if duration is not None:  # replaces the file's duration_s, which is not read then
+        duration = _duration(duration)
+        data = {key: value for key, value in data.items() if key != "duration_s"}
+    file = scenario_format.read(data)
+    name = file.name if file.name is not None else \
+        source.stem if source is not None else "scenario"
+    dur = duration if duration is not None else file.duration_s
+    if dur is None:
         raise ConfigError("duration_s", None, "required: simulated seconds > 0")
-    dur = _duration(duration) if duration is not None else \
-        _number("duration_s", data["duration_s"], gt=0.0, le=1e6)
-    record_hz = _number("record_hz", data.get("record_hz", 100.0), gt=0.0, le=1e5)
-    camera = data.get("camera")
-    if camera is not None:
-        camera = _string("camera", camera)
-    video_fps = _number("video_fps", data.get("video_fps", 30.0), gt=0.0, le=240.0)
-    control_dt = data.get("control_dt_s")
-    if control_dt is not None:
-        control_dt = _number("control_dt_s", control_dt, gt=0.0, le=10.0)
-    config_data = _table("config", data.get("config", {}))
-    controller = dict(_table("controller", data.get("controller", {"type": "idle"})))
+    control_dt = file.control_dt_s
+    controller = dict(file.controller)
     controller.setdefault("type", "idle")
-    _string("controller.type", controller["type"])
-    _check_controller_types(controller)
-    metrics = dict(_table("metrics", data.get("metrics", {})))
-    for key, value in metrics.items():
-        if key not in _METRIC_KEYS:
-            raise ConfigError(f"metrics.{key}", value,
-                              "unknown metrics key; allowed: " + ", ".join(_METRIC_KEYS))
-    if "kind" in metrics and metrics["kind"] not in KINDS:
-        raise ConfigError("metrics.kind", metrics["kind"], "expected one of " + ", ".join(KINDS))
-    for key in ("target_m", "mouth_m"):
-        if key in metrics:
-            metrics[key] = _vec3(f"metrics.{key}", metrics[key])
-    if "object" in metrics:
-        _string("metrics.object", metrics["object"])
-    if "direction_deg" in metrics:
-        metrics["direction_deg"] = _number("metrics.direction_deg", metrics["direction_deg"])
-    if "arm" in metrics:
-        metrics["arm"] = _number("metrics.arm", metrics["arm"], ge=1, le=8, integer=True)
-    config_data = deep_update(dict(config_data), parse_overrides(overrides))
+    from_spec(controller)  # its kinds, keys and values; against the robot once it is built
+    # only the keys the file gives, in its order
+    metrics = {key: getattr(file.metrics, key) for key in data.get("metrics", {})}
+    config_data = deep_update(dict(file.config), parse_overrides(overrides))
     cfg = from_dict(config_data)
     kind = metrics.get("kind", name)
     _check_metrics(metrics, kind, cfg)
     if control_dt is not None:
         ratio = control_dt / cfg.sim.timestep_s
         if ratio < 1.0 - 1e-9 or abs(ratio - round(ratio)) > 1e-6:
-            raise ConfigError("control_dt_s", control_dt,
-                              f"expected a whole multiple of sim.timestep_s ({cfg.sim.timestep_s:g})")
-    return Scenario(name=name, description=description, duration_s=dur, config=cfg,
-                    record_hz=record_hz, camera=camera, video_fps=video_fps,
+            raise ConfigError("control_dt_s", control_dt, "expected a whole multiple of "
+                              f"sim.timestep_s ({cfg.sim.timestep_s:g})")
+    return Scenario(name=name, description=file.description, duration_s=dur, config=cfg,
+                    record_hz=file.record_hz, camera=file.camera, video_fps=file.video_fps,
                     control_dt_s=control_dt, controller=controller, metrics=metrics,
                     config_data=config_data, source=source)
 
@@ -314,8 +257,6 @@ def load_scenario(name_or_path: str | os.PathLike, overrides=(),
                   duration: float | None = None) -> Scenario:
     """Read, validate and configure a scenario; ``overrides`` (``KEY=VALUE``) apply to its
     [config] table, ``duration`` replaces ``duration_s``. Bad input raises ConfigError."""
-    import tomllib
-
     path = resolve(name_or_path)
     try:
         text = path.read_text()
@@ -328,98 +269,10 @@ def load_scenario(name_or_path: str | os.PathLike, overrides=(),
     return parse_scenario(data, path, overrides, duration)
 
 
-class _ControllerSpecError(ConfigError):
-    """A controller table the controller rejected (its ValueError as one line)."""
-
-    def __init__(self, exc: Exception):
-        text = " ".join(str(exc).split())
-        if not text.startswith("controller"):
-            text = f"controller: {text}"
-        key = text.split(" ", 1)[0].rstrip(":=")
-        self.key, self.value, self.allowed = key, None, text
-        ValueError.__init__(self, f"invalid configuration: {text}")
-
-
-def _check_fields(where: str, table: Mapping, cls) -> None:
-    """Types of a command's or gait's fields, from the dataclass defaults."""
-    import dataclasses
-
-    for f in dataclasses.fields(cls):
-        if f.name not in table:
-            continue
-        key, value, default = f"{where}.{f.name}", table[f.name], f.default
-        if isinstance(default, bool):
-            if not isinstance(value, bool):
-                raise ConfigError(key, value, "expected true or false")
-        elif isinstance(default, int):
-            _number(key, value, integer=True)
-        elif isinstance(default, float):
-            if math.isinf(default) and isinstance(value, (int, float)) \
-                    and not isinstance(value, bool) and value == default:
-                continue  # e.g. end_s = inf: for ever
-            _number(key, value)
-        elif isinstance(default, tuple) or (default is None and "tuple" in str(f.type)):
-            ok = isinstance(value, (list, tuple)) and len(value) == 2 and all(
-                isinstance(v, int) and not isinstance(v, bool) for v in value)
-            if not ok:
-                raise ConfigError(key, value, "expected [first, last] segment numbers (integers)")
-
-
-def _check_controller_types(spec: Mapping) -> None:
-    """Field types of the schedule commands and gaits, before any model is built."""
-    try:
-        from .controllers.cns import CrawlGait, SwimGait
-        from .controllers.pns import MUSCLE_COMMANDS, SUCKER_COMMANDS
-    except ImportError:
-        return
-    kind = spec.get("type")
-    if kind == "schedule":
-        commands = spec.get("commands", [])
-        if not isinstance(commands, list):
-            raise ConfigError("controller.commands", commands,
-                              "expected an array of tables ([[controller.commands]])")
-        registry = {**MUSCLE_COMMANDS, **SUCKER_COMMANDS}
-        for i, entry in enumerate(commands):
-            where = f"controller.commands[{i}]"
-            _table(where, entry)
-            if "arm" in entry:
-                _number(f"{where}.arm", entry["arm"], ge=1, le=8, integer=True)
-            cls = registry.get(entry.get("kind"))
-            if cls is not None:
-                _check_fields(where, entry, cls)
-    elif kind in ("swim", "crawl"):
-        _check_fields("controller", spec, {"swim": SwimGait, "crawl": CrawlGait}[kind])
-
-
-def _check_segments(spec: Mapping, n: int) -> None:
-    """Segment ranges of schedule commands within the arm (known once the config is)."""
-    if spec.get("type") != "schedule":
-        return
-    for i, entry in enumerate(spec.get("commands", [])):
-        seg = entry.get("segments") if isinstance(entry, Mapping) else None
-        if seg is not None and not 1 <= seg[0] <= seg[1] <= n:
-            raise ConfigError(f"controller.commands[{i}].segments", list(seg),
-                              f"expected [first, last] with 1 <= first <= last <= "
-                              f"arm.n_segments ({n})")
-
-
 def make_controller(spec: Mapping[str, Any], model: mujoco.MjModel, cfg: Config):
-    """``{type = "idle"}`` -> Idle; anything else -> octomj.controllers.from_spec."""
-    kind = spec.get("type", "idle")
-    if kind == "idle":
-        from .controllers import Idle
-
-        extra = [k for k in spec if k != "type"]
-        if extra:
-            raise ConfigError(f"controller.{extra[0]}", spec[extra[0]],
-                              "unknown key for controller type 'idle'")
-        return Idle()
-    try:
-        from .controllers import from_spec
-    except ImportError:
-        raise ConfigError("controller.type", kind,
-                          "only 'idle' is available in this version") from None
-    return from_spec(dict(spec), model, cfg)
+    """The controller of a ``[controller]`` table (no ``type``: idle), checked against the
+    model; see :func:`octomj.controllers.from_spec`."""
+    return from_spec({"type": "idle", **spec}, model, cfg)
 
 
 # ----------------------------------------------------------------------------- metrics
@@ -492,7 +345,7 @@ def run_scenario(scenario: Scenario, out: str | os.PathLike, *, seed: int = 0,
             if sim.diverged and caught.signum is None:
                 step = probe_stable_step(scenario, seed, sim.dt, sim.time)
                 if step is not None:
-                    sim.advise(_suggest(step[0], sim.cfg,
+                    sim.advise(suggest(step[0], sim.cfg,
                                         f" (probed: runs to t = {step[1]:.2f} s)"))
             metrics = scenario.save(sim, out, video=video and error is None)
     return RunResult(scenario, sim, metrics, out, error, caught.signum)

@@ -43,157 +43,35 @@ from typing import Callable
 
 import mujoco
 import numpy as np
+from tqdm import tqdm
 
 from . import naming as nm
 from .config import Config
 from .errors import ControllerError
 from .io import atomic_write_bytes, atomic_write_text, json_safe
 from .controllers.base import Action, Controller, Idle
-from .kinematics import ArmIndex, count_arms, reduced_radius_scale, volume_error
+from .mjcf_builder import to_xml
+from .kinematics import volume_error
+from .divergence import (KE_REFERENCE_SPEED_M_S, KE_RUNAWAY_FACTOR, divergence_message,
+                         suggest)
+from .observation import Observer
 from .suckers import Suckers
 
-KE_RUNAWAY_FACTOR = 1000.0
-KE_REFERENCE_SPEED_M_S = 10.0
 
 _W = mujoco.mjtWarning
-_BAD_WARNINGS = {
-    int(_W.mjWARN_BADQPOS): ("qpos", "Nan, Inf or huge value in QPOS at DOF {}"),
-    int(_W.mjWARN_BADQVEL): ("qvel", "Nan, Inf or huge value in QVEL at DOF {}"),
-    int(_W.mjWARN_BADQACC): ("qacc", "Nan, Inf or huge value in QACC at DOF {}"),
-}
 _WARNING_NAMES = {int(getattr(_W, k)): k[len("mjWARN_"):].lower()
                   for k in dir(_W) if k.startswith("mjWARN_")}
 
 
-# ----------------------------------------------------------------------------- observation
-
-
-def _dof_of_qpos(model: mujoco.MjModel, qadr: np.ndarray) -> np.ndarray:
-    """dof address of 1-DOF joints given their qpos addresses."""
-    lookup = {int(model.jnt_qposadr[j]): int(model.jnt_dofadr[j]) for j in range(model.njnt)}
-    return np.array([[lookup[int(a)] for a in row] for row in qadr], dtype=int).reshape(qadr.shape)
-
-
-def _free_joint(model: mujoco.MjModel, body: int) -> tuple[int, int] | None:
-    """(qpos address, dof address) of a body's free joint, or None."""
-    if model.body_jntnum[body] < 1:
-        return None
-    j = int(model.body_jntadr[body])
-    if model.jnt_type[j] != mujoco.mjtJoint.mjJNT_FREE:
-        return None
-    return int(model.jnt_qposadr[j]), int(model.jnt_dofadr[j])
-
-
-def _suggest(timestep: float, cfg: Config, note: str = "") -> str:
-    """The advice at the end of a divergence message."""
-    text = f"try --set sim.timestep_s={timestep:g}{note}"
-    if cfg.sim.integrator == "euler":
-        text += " or --set sim.integrator='implicitfast'"
-    return text
-
-
-class Observer:
-    """Index arrays computed once; ``observer(data, suckers)`` returns named arrays.
-
-    Keys (n_arms arms of n segments; arrays are copies, safe to keep):
-
-    ``h``, ``alpha`` (bend_v), ``beta`` (bend_u), ``radius`` (n_arms, n) from qpos and their
-    rates ``h_dot``, ``alpha_dot``, ``beta_dot``, ``radius_dot`` from qvel;
-    ``sucker_attached`` (n_arms, n) bool, ``sucker_gain`` (n_arms, n);
-    ``tip_pos`` (n_arms, 3) world position of each last segment body;
-    ``body_pos`` (3,), ``body_quat`` (4,), ``body_vel`` (6,: linear velocity in the world
-    frame, angular velocity in the body frame, MuJoCo's free-joint convention) when the
-    model has a ``body``; ``object_pos:{name}`` (3,) and ``object_vel:{name}`` (6,) per
-    object; ``mouth_pos`` (3,) when the model has a ``mouth`` site; ``time`` (scalar array).
-
-    Positions taken from ``xpos`` / ``site_xpos`` (tips, mouth) are as fresh as the last
-    kinematics pass; :class:`Simulation` refreshes them before every control step.
-    """
-
-    def __init__(self, model: mujoco.MjModel, object_names: tuple[str, ...] | None = None):
-        self.model = model
-        self.n_arms = count_arms(model)
-        arms = [ArmIndex.from_model(model, m) for m in range(1, self.n_arms + 1)]
-        self.arms = arms
-        n = arms[0].n if arms else 0
-        self.n = n
-
-        def stack(attr):
-            return np.array([getattr(a, attr) for a in arms], dtype=int).reshape(self.n_arms, n)
-
-        self.q = {"h": stack("strut"), "alpha": stack("bend_v"), "beta": stack("bend_u")}
-        self.reduced = bool(arms) and arms[0].reduced
-        if not self.reduced and arms:
-            self.q["radius"] = stack("radius")
-        if self.reduced:  # (n_arms, n) nominal platform radii and struts, all arms at once
-            self._r0 = np.array([a.nominal_radii[1:] for a in arms])
-            self._h0 = np.array([a.nominal_struts for a in arms])
-        self.v = {k + "_dot": _dof_of_qpos(model, v) for k, v in self.q.items()}
-        self.tip_bodies = np.array([a.segment_bodies[-1] for a in arms], dtype=int)
-        body = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, nm.BODY)
-        self.body_free = _free_joint(model, body) if body >= 0 else None
-        self.body_id = body
-        self.mouth = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_SITE, nm.MOUTH_SITE)
-        if object_names is None:
-            object_names = ()
-        self.objects = {}
-        for name in object_names:
-            b = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, name)
-            if b >= 0:
-                self.objects[name] = (b, _free_joint(model, b))
-
-    def radii(self, qpos: np.ndarray, qvel: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """Platform radii R_t and their rates, (n_arms, n) each, in either arm form."""
-        if not self.reduced:
-            return qpos[self.q["radius"]], qvel[self.v["radius_dot"]]
-        h = np.maximum(qpos[self.q["h"]], 1e-6 * self._h0)
-        r = self._r0 * reduced_radius_scale(h, self._h0)
-        return r, -0.5 * r / h * qvel[self.v["h_dot"]]  # dR/dt = (dR/dh) hdot, dR/dh = -R/2h
-
-    def __call__(self, data: mujoco.MjData, suckers: Suckers | None = None) -> dict:
-        qpos, qvel = data.qpos, data.qvel
-        out: dict[str, np.ndarray] = {k: qpos[i] for k, i in self.q.items()}
-        out.update({k: qvel[i] for k, i in self.v.items()})
-        if self.reduced:
-            out["radius"], out["radius_dot"] = self.radii(qpos, qvel)
-        if suckers is not None and suckers.n_arms:
-            out["sucker_attached"] = suckers.active_mask()
-            out["sucker_gain"] = suckers.gain.copy()
-        else:
-            out["sucker_attached"] = np.zeros((self.n_arms, self.n), dtype=bool)
-            out["sucker_gain"] = np.zeros((self.n_arms, self.n))
-        out["tip_pos"] = data.xpos[self.tip_bodies]
-        if self.body_free is not None:
-            qa, da = self.body_free
-            out["body_pos"] = qpos[qa:qa + 3].copy()
-            out["body_quat"] = qpos[qa + 3:qa + 7].copy()
-            out["body_vel"] = qvel[da:da + 6].copy()
-        for name, (b, free) in self.objects.items():
-            if free is not None:
-                qa, da = free
-                out[f"object_pos:{name}"] = qpos[qa:qa + 3].copy()
-                out[f"object_vel:{name}"] = qvel[da:da + 6].copy()
-            else:
-                out[f"object_pos:{name}"] = data.xpos[b].copy()
-        if self.mouth >= 0:
-            out["mouth_pos"] = data.site_xpos[self.mouth].copy()
-        out["time"] = np.array(data.time)
-        return out
-
-
-def observe(model: mujoco.MjModel, data: mujoco.MjData, suckers: Suckers | None = None,
-            object_names: tuple[str, ...] | None = None) -> dict:
-    """One observation (see :class:`Observer`); builds the index arrays each call, so loops
-    should keep an :class:`Observer`. Objects default to the suckers' targets."""
-    if object_names is None and suckers is not None:
-        object_names = tuple(k for k in suckers.targets if k != "ground")
-    return Observer(model, object_names)(data, suckers)
-
-
-# ----------------------------------------------------------------------------- volume
-
-
-# ----------------------------------------------------------------------------- simulation
+def _progress_bar(label: bool | str, n_steps: int, dt: float) -> tqdm:
+    """A progress bar on stderr counting physics steps, shown in simulated seconds, once a
+    run has taken 2 s of wall time (fewer updates when stderr is a log file)."""
+    tty = sys.stderr.isatty()
+    return tqdm(total=n_steps, unit_scale=dt, desc=label if isinstance(label, str)
+                else None, unit="s", file=sys.stderr, delay=2.0,
+                mininterval=0.25 if tty else 2.0, leave=True, dynamic_ncols=tty,
+                bar_format="{desc}: {percentage:3.0f}%|{bar:30}| t = {n:.2f}/{total:.2f} s "
+                "simulated [{elapsed}<{remaining}]", ascii=not tty)
 
 
 class _Hook:
@@ -284,8 +162,6 @@ class Simulation:
     @classmethod
     def from_config(cls, cfg: Config, controller: Controller | None = None, **kwargs):
         """Build the MJCF text, compile the model from it and wrap it."""
-        from .mjcf_builder import to_xml
-
         xml = to_xml(cfg)
         model = mujoco.MjModel.from_xml_string(xml)
         return cls(model, cfg, controller, xml=xml, **kwargs)
@@ -459,12 +335,9 @@ class Simulation:
         bound = self.ke_bound
         half = 0.5 * self.dt
         step = mujoco.mj_step
-        label = progress if isinstance(progress, str) else ""
-        every = 0.25 if sys.stderr.isatty() else 2.0  # fewer \r updates into a log file
         wall0 = _time.perf_counter()
-        last_print = wall0
-        printed = False
-        t_end = d.time + n_total * self.dt
+        bar = _progress_bar(progress, n_total, self.dt) if progress else None
+        steps0 = self.n_steps
         try:
             for _ in range(n_total):
                 if self._next_control == 0:
@@ -477,11 +350,8 @@ class Simulation:
                     self._events()
                     if self.diverged:
                         break
-                    if progress:
-                        now = _time.perf_counter()
-                        if now - wall0 > 2.0 and now - last_print > every:
-                            self._progress(label, d.time, t_end, now - wall0, duration)
-                            last_print, printed = now, True
+                    if bar is not None:
+                        bar.update(self.n_steps - steps0 - bar.n)
                 t_before = d.time
                 step(m, d)
                 self._fresh = False
@@ -494,9 +364,9 @@ class Simulation:
                 self._events()
         finally:
             self.wall_time_s += _time.perf_counter() - wall0
-            if printed:
-                self._progress(label, self.time, t_end, _time.perf_counter() - wall0, duration)
-                print(file=sys.stderr, flush=True)
+            if bar is not None:
+                bar.update(self.n_steps - steps0 - bar.n)
+                bar.close()
         return self
 
     def request_stop(self) -> None:
@@ -504,44 +374,12 @@ class Simulation:
         the run keeps what it recorded and :attr:`interrupted` becomes True."""
         self._stop_requested = True
 
-    def _progress(self, label, t, t_end, wall, duration) -> None:
-        frac = 1.0 if duration <= 0 else min(1.0, max(0.0, 1.0 - (t_end - t) / duration))
-        bar = "#" * int(30 * frac)
-        eta = wall * (1.0 - frac) / frac if frac > 0 else float("nan")
-        head = f"{label}: " if label else ""
-        print(f"\r{head}[{bar:<30}] {100 * frac:3.0f}%  t = {t:.2f}/{t_end:.2f} s  "
-              f"wall {wall:.0f} s, eta {eta:.0f} s ", end="", file=sys.stderr, flush=True)
-
     def _diverge(self, t: float, nonfinite: bool = False) -> None:
-        d, m = self.data, self.model
         self.diverged = True
         self.divergence_time = float(t)
-        suggestion = self.divergence_suggestion = _suggest(self.dt / 2, self.cfg)
-        if nonfinite:
-            bad = np.flatnonzero(~np.isfinite(np.concatenate([d.qpos, d.qvel])))
-            self.divergence_message = (
-                f"simulation diverged at t = {t:.3f} s: NaN/Inf in the state "
-                f"({len(bad)} entries of qpos/qvel); likely cause: time step too large for "
-                f"the stiffest element or a non-finite force — {suggestion}")
-            return
-        for w, (what, text) in _BAD_WARNINGS.items():
-            if d.warning.number[w]:
-                dof = int(d.warning.lastinfo[w])
-                where = ""
-                if 0 <= dof < m.nv:
-                    where = f", joint {m.joint(int(m.dof_jntid[dof])).name!r}"
-                self.divergence_message = (
-                    f"simulation diverged at t = {t:.3f} s: NaN/Inf in {what} "
-                    f"(MuJoCo: '{text.format(dof)}'{where}); likely cause: time step too large "
-                    f"for the stiffest element — {suggestion}")
-                return
-        ke = float(d.energy[1])
-        self.divergence_message = (
-            f"simulation diverged at t = {t:.3f} s: kinetic energy {ke:.3g} J exceeds the "
-            f"runaway bound {self.ke_bound:.3g} J ({KE_RUNAWAY_FACTOR:g} x total mass "
-            f"{self.total_mass:.3g} kg x ({KE_REFERENCE_SPEED_M_S:g} m/s)^2 / 2); likely cause: "
-            f"forces too strong for the time step (an actuator, a sucker weld or a plugin "
-            f"term) — {suggestion}")
+        suggestion = self.divergence_suggestion = suggest(self.dt / 2, self.cfg)
+        self.divergence_message = divergence_message(
+            self.model, self.data, t, suggestion, self.ke_bound, self.total_mass, nonfinite)
 
     def advise(self, suggestion: str) -> None:
         """Replace the divergence message's suggestion (e.g. by a step probed to run)."""
@@ -587,8 +425,6 @@ class Simulation:
     def save(self, out_dir: str | os.PathLike, metrics: dict | None = None) -> dict:
         """Write ``model.xml``, ``trajectory.npz`` and ``metrics.json`` into ``out_dir``,
         each atomically. ``metrics`` defaults to :meth:`metrics`. Returns the metrics."""
-        from .mjcf_builder import to_xml
-
         out = Path(out_dir)
         out.mkdir(parents=True, exist_ok=True)
         xml = self.xml if self.xml is not None else to_xml(self.cfg)

@@ -2,7 +2,7 @@
 
 A controller holds no MuJoCo globals and no hidden state beyond its schedule; anything random
 draws from the ``numpy.random.Generator`` given to ``reset``. Observations are named arrays
-(see ``octomj.simulation.observe``), so closed-loop controllers can use them directly.
+(see ``octomj.observation.observe``), so closed-loop controllers can use them directly.
 """
 
 from __future__ import annotations

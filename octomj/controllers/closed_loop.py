@@ -9,13 +9,14 @@ feedback integrator, reset with ``reset``.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field, fields
+from dataclasses import dataclass, field
 
 import mujoco
 import numpy as np
 
 from .. import naming as nm
 from ..kinematics import ArmIndex
+from ..validation import XYZ, setting
 from .base import Action, Observation
 from .pns import ArmMuscles, Reach
 
@@ -45,8 +46,8 @@ class ReachTo:
     (radial) level is corrected the same way along the arm, lengthening or shortening it.
     """
 
-    target_m: tuple[float, float, float] = (0.2, 0.0, 0.45)
-    arm: int = 1
+    target_m: tuple[float, float, float] = setting((0.2, 0.0, 0.45), expected=XYZ)
+    arm: int = setting(1, ge=1, le=8)
     start_s: float = 0.5
     duration_s: float = 1.0
     prepare_s: float = 0.5
@@ -61,16 +62,6 @@ class ReachTo:
     _aim_p: np.ndarray = field(default=None, init=False, repr=False)
     _stiffen: float = field(default=0.0, init=False, repr=False)
     _last_t: float = field(default=0.0, init=False, repr=False)
-
-    @classmethod
-    def from_spec(cls, spec: dict) -> "ReachTo":
-        names = {f.name for f in fields(cls) if f.init}
-        for key in spec:
-            if key not in names:
-                raise ValueError(f"controller.{key}: unknown key for reach_to; allowed: "
-                                 + ", ".join(sorted(names)))
-        kwargs = {k: (tuple(v) if isinstance(v, list) else v) for k, v in spec.items()}
-        return cls(**kwargs)
 
     def reset(self, model: mujoco.MjModel, rng: np.random.Generator) -> None:
         self.model = model
@@ -139,4 +130,5 @@ class ReachTo:
         return Action(ctrl)
 
 
+#: scenario ``[controller]`` types: dataclasses whose (init) fields the table sets
 CLOSED_LOOP: dict[str, type] = {"reach_to": ReachTo}

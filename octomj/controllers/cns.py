@@ -15,10 +15,13 @@ import mujoco
 import numpy as np
 
 from .. import naming as nm
-from ..kinematics import count_arms
+from ..errors import ConfigError
+from ..kinematics import count_arms, count_segments
 from ..suckers import SuckerCommand
-from .base import Action, Observation
-from .pns import (MUSCLE_COMMANDS, PNS, SUCKER_COMMANDS, ArmMuscles, Grasp,
+from ..validation import build, check_choice, check_number, setting
+from .base import Action, Idle, Observation
+from .closed_loop import CLOSED_LOOP
+from .pns import (MUSCLE_COMMANDS, PNS, SEGMENTS, SUCKER_COMMANDS, ArmMuscles, Grasp,
                   RING, direction_weights, smoothstep)
 
 
@@ -112,10 +115,10 @@ class SwimGait:
     power_fraction: float = 0.3
     level: float = 0.6
     start_s: float = 0.0
-    stop_s: float = math.inf
+    stop_s: float = setting(math.inf, inf=True)  # inf: for ever
     # the stroke bends the proximal third of each arm (a paddle hinged at the shoulder);
     # bending the whole arm curls it and pushes far less water backwards
-    segments: tuple[int, int] | None = (1, 6)
+    segments: tuple[int, int] | None = setting((1, 6), expected=SEGMENTS)
     radial_level: float = 0.2
     # attitude feedback: arms on the side the body's up axis leans towards stroke harder by
     # this much per unit of tilt (sin of the tilt angle), those opposite less; 0 = open loop
@@ -155,8 +158,8 @@ class CrawlGait:
     bend_level: float = 0.8
     ventral_bias: float = 0.1
     push_level: float = 1.0
-    sucker_segments: tuple[int, int] = (17, 19)
-    bend_segments: tuple[int, int] = (1, 20)
+    sucker_segments: tuple[int, int] = setting((17, 19), expected=SEGMENTS)
+    bend_segments: tuple[int, int] = setting((1, 20), expected=SEGMENTS)
     # phase boundaries within a cycle: bend (and arm the suckers) / straighten / release
     bend_until: float = 0.35
     push_until: float = 0.85
@@ -303,57 +306,81 @@ class Phases:
 # ----------------------------------------------------------------------- from a scenario
 
 
-def _parse(kind_table: dict, registry: dict, where: str):
-    table = dict(kind_table)
-    kind = table.pop("kind", None)
-    if kind not in registry:
-        raise ValueError(f"{where}.kind = {kind!r}: expected one of "
-                         + ", ".join(sorted(registry)))
-    cls = registry[kind]
-    names = set(cls.__dataclass_fields__)
-    for key in table:
-        if key not in names:
-            raise ValueError(f"{where}.{key}: unknown key for {kind}; allowed: "
-                             + ", ".join(sorted(names)))
-    for key, value in list(table.items()):
-        if isinstance(value, list):
-            table[key] = tuple(value)
-    try:
-        return cls(**table)
-    except TypeError as exc:
-        raise ValueError(f"{where}: {exc}") from None
+COMMANDS = {**MUSCLE_COMMANDS, **SUCKER_COMMANDS}
+GAITS = {"swim": SwimGait, "crawl": CrawlGait}
+#: the controller types of a scenario's [controller] table
+TYPES = ("idle", "schedule", *GAITS, *CLOSED_LOOP)
 
 
-def from_spec(spec: dict, model: mujoco.MjModel, cfg=None):
-    """A controller from a scenario's ``[controller]`` table.
+@dataclass(frozen=True)
+class ScheduleTable:
+    """A ``type = "schedule"`` table: ``[[controller.commands]]``, each with ``arm`` (default
+    1), ``kind`` (a key of :data:`COMMANDS`) and the fields of that command."""
 
-    ``type = "schedule"`` with ``[[controller.commands]]`` entries (``arm``, ``kind`` =
-    elongate | shorten | bend | reach | grasp | release, and the command's fields), or
-    ``type = "swim"`` / ``"crawl"`` with the gait's fields, or ``type = "idle"``.
+    commands: tuple[dict, ...] = ()
+
+
+def _schedule(spec: dict) -> list[tuple[str, int, object]]:
+    """(where, arm, command) of each entry of a schedule table, checked."""
+    table = build(ScheduleTable, spec, "controller.",
+                  unknown="unknown key for a schedule; allowed")
+    out = []
+    for i, entry in enumerate(table.commands):
+        where = f"controller.commands[{i}]"
+        entry = dict(entry)
+        arm = check_number(f"{where}.arm", entry.pop("arm", 1), ge=1, le=8, integer=True)
+        kind = check_choice(f"{where}.kind", entry.pop("kind", None), sorted(COMMANDS))
+        command = build(COMMANDS[kind], entry, where + ".",
+                        unknown=f"unknown key for {kind}; allowed")
+        out.append((where, arm, command))
+    return out
+
+
+def _check_arm(key: str, arm: int, n_arms: int) -> None:
+    if not 1 <= arm <= n_arms:
+        raise ConfigError(key, arm, f"expected 1..{n_arms}")
+
+
+def from_spec(spec, model: mujoco.MjModel | None = None, cfg=None):
+    """A controller from a scenario's ``[controller]`` table; ConfigError naming the key for
+    a bad one.
+
+    ``type = "schedule"`` (the default) with ``[[controller.commands]]`` entries (``arm``,
+    ``kind`` = elongate | shorten | bend | reach | grasp | release, and the command's fields),
+    ``type = "swim"`` / ``"crawl"`` with the gait's fields, a closed-loop type
+    (:data:`octomj.controllers.closed_loop.CLOSED_LOOP`) with its fields, or ``"idle"``.
+    Every field is checked against its dataclass as the table is read; with a ``model``
+    (and ``cfg``, whose ``arm.n_segments`` the segment ranges are checked against) also that
+    the arms and segments the table names exist in the robot.
     """
-    from .base import Idle
-    from .closed_loop import CLOSED_LOOP
-
     spec = dict(spec)
-    kind = spec.pop("type", "schedule")
+    kind = check_choice("controller.type", spec.pop("type", "schedule"), TYPES)
     if kind == "idle":
-        return Idle()
-    if kind == "schedule":
-        plan: dict[int, list] = {}
-        registry = {**MUSCLE_COMMANDS, **SUCKER_COMMANDS}
-        for i, entry in enumerate(spec.pop("commands", [])):
-            entry = dict(entry)
-            arm = entry.pop("arm", 1)
-            plan.setdefault(int(arm), []).append(
-                _parse(entry, registry, f"controller.commands[{i}]"))
         if spec:
-            raise ValueError(f"controller.{next(iter(spec))}: unknown key for a schedule")
-        return Schedule(plan)
-    if kind in ("swim", "crawl"):
-        gait = _parse({"kind": kind, **spec}, {"swim": SwimGait, "crawl": CrawlGait},
-                      "controller")
-        return Gait(gait)
+            key = next(iter(spec))
+            raise ConfigError(f"controller.{key}", spec[key],
+                              "unknown key for controller type 'idle'")
+        return Idle()
+    unknown = f"unknown key for {kind}; allowed"
+    if kind in GAITS:
+        return Gait(build(GAITS[kind], spec, "controller.", unknown=unknown))
     if kind in CLOSED_LOOP:
-        return CLOSED_LOOP[kind].from_spec(spec)
-    raise ValueError(f"controller.type = {kind!r}: expected one of idle, schedule, swim, "
-                     "crawl, " + ", ".join(sorted(CLOSED_LOOP)))
+        controller = build(CLOSED_LOOP[kind], spec, "controller.", unknown=unknown)
+        if model is not None and hasattr(controller, "arm"):
+            _check_arm("controller.arm", controller.arm, count_arms(model))
+        return controller
+    entries = _schedule(spec)
+    if model is not None:
+        n_arms = count_arms(model)
+        n = cfg.arm.n_segments if cfg is not None else count_segments(model, 1)
+        for where, arm, command in entries:
+            seg = getattr(command, "segments", None)
+            if seg is not None and not 1 <= seg[0] <= seg[1] <= n:
+                raise ConfigError(f"{where}.segments", list(seg),
+                                  f"expected [first, last] with 1 <= first <= last <= "
+                                  f"arm.n_segments ({n})")
+            _check_arm(f"{where}.arm", arm, n_arms)
+    plan: dict[int, list] = {}
+    for _, arm, command in entries:
+        plan.setdefault(arm, []).append(command)
+    return Schedule(plan)

@@ -31,6 +31,7 @@ import numpy as np
 
 from .. import naming as nm
 from ..kinematics import ArmIndex, count_segments
+from ..validation import check_fields, setting
 
 RING = np.array([0.0, 90.0, 180.0, 270.0])
 
@@ -52,15 +53,19 @@ def direction_weights(direction_deg: float) -> np.ndarray:
     return np.maximum(0.0, np.cos(np.radians(RING - direction_deg)))
 
 
+# "[first, last]" segment ranges of the commands and gaits (1-based, inclusive)
+SEGMENTS = "[first, last] segment numbers (integers)"
+
+
 @dataclass(frozen=True)
 class Command:
     """Common timing of all stereotyped commands (seconds)."""
 
-    start_s: float = 0.0
-    duration_s: float = 0.5
-    end_s: float = math.inf
-    relax_s: float = 0.2
-    level: float = 1.0
+    start_s: float = setting(0.0, ge=0.0)
+    duration_s: float = setting(0.5, ge=0.0)
+    end_s: float = setting(math.inf, inf=True)  # inf: held for ever
+    relax_s: float = setting(0.2, ge=0.0)
+    level: float = setting(1.0, ge=0.0, le=1.0)
 
     def envelope(self, t: float) -> float:
         """Activation scale at time t: smooth rise to ``level``, hold, smooth relaxation."""
@@ -72,14 +77,9 @@ class Command:
         return self.level * float(rise)
 
     def validate(self, n: int) -> None:
-        for key in ("start_s", "duration_s", "relax_s", "level"):
-            v = getattr(self, key)
-            if not math.isfinite(v) or v < 0:
-                raise ValueError(f"{type(self).__name__.lower()}.{key} = {v!r}: expected a "
-                                 "finite number >= 0")
-        if self.level > 1.0:
-            raise ValueError(f"{type(self).__name__.lower()}.level = {self.level!r}: expected "
-                             "a number in [0, 1]")
+        """The bounds of the fields (for a command made in Python; a scenario's commands are
+        checked as they are read); ConfigError (a ValueError) naming the field."""
+        check_fields(self, type(self).__name__.lower() + ".")
 
 
 def _region(segments, n: int) -> np.ndarray:
@@ -99,7 +99,7 @@ def _region(segments, n: int) -> np.ndarray:
 class Elongate(Command):
     """Longitudinal relaxed, radial contracted: the arm thins and lengthens (Fig. 12, left)."""
 
-    segments: tuple[int, int] | None = None
+    segments: tuple[int, int] | None = setting(None, expected=SEGMENTS)
 
     def activations(self, t, n, obs=None):
         e = self.envelope(t)
@@ -111,7 +111,7 @@ class Elongate(Command):
 class Shorten(Command):
     """Longitudinal contracted, radial relaxed: the arm thickens and shortens (Fig. 12, right)."""
 
-    segments: tuple[int, int] | None = None
+    segments: tuple[int, int] | None = setting(None, expected=SEGMENTS)
 
     def activations(self, t, n, obs=None):
         e = self.envelope(t)
@@ -124,7 +124,7 @@ class Bend(Command):
     """In the region, the muscles on the side of ``direction_deg`` contract (with the radial
     muscles at ``radial_fraction`` of the level, Table 1): the region curves that way."""
 
-    segments: tuple[int, int] | None = None
+    segments: tuple[int, int] | None = setting(None, expected=SEGMENTS)
     direction_deg: float = 270.0
     radial_fraction: float = 0.3
 
@@ -196,7 +196,7 @@ class Grasp:
     """Arm the suckers of a segment range (K_c = gain) from ``start_s`` on."""
 
     start_s: float = 0.0
-    segments: tuple[int, int] = (15, 20)
+    segments: tuple[int, int] = setting((15, 20), expected=SEGMENTS)
     gain: float = 1.0
 
 
@@ -205,7 +205,7 @@ class Release:
     """Set K_c = 0 on a segment range at ``start_s``: the suckers let go."""
 
     start_s: float = 0.0
-    segments: tuple[int, int] = (1, 20)
+    segments: tuple[int, int] = setting((1, 20), expected=SEGMENTS)
 
 
 MUSCLE_COMMANDS = {"elongate": Elongate, "shorten": Shorten, "bend": Bend, "reach": Reach}

@@ -8,7 +8,7 @@ from dm_control import mujoco as dm_mujoco
 
 from ..config import Config
 from ..mjcf_builder import build_spec, spec_xml
-from ..simulation import Observer
+from ..observation import Observer
 from ..suckers import Suckers
 from ..tasks import Task
 

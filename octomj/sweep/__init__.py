@@ -47,17 +47,8 @@ from __future__ import annotations
 from ..errors import SweepError
 from .grid import check_grid, combinations, parse_grid, parse_grid_item, run_hash, set_args
 from .results import WALL_TIME_KEYS, default_metric, write_results
+from ..plots import plot_sweep
 from .runs import run_one, run_sweep
-
-
-def __getattr__(name: str):
-    # the plot lives in octomj.plots, which imports octomj.sweep.results: importing it at
-    # the top here would be circular
-    if name == "plot_sweep":
-        from ..plots import plot_sweep
-
-        return plot_sweep
-    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
 
 
 __all__ = ["run_sweep", "run_one", "parse_grid", "parse_grid_item", "check_grid",

@@ -8,11 +8,11 @@ import io
 import json
 from pathlib import Path
 
-from ..io import atomic_write_text, json_safe
+from ..io import atomic_write_text, csv_cell as cell, json_safe
+from ..outputs import (STATUS_DIVERGED, STATUS_FAILED, STATUS_INTERRUPTED,  # noqa: F401
+                       STATUS_OK, STATUS_RUNNING)
 from ..tasks import headline_metric
 
-STATUS_OK, STATUS_DIVERGED, STATUS_FAILED, STATUS_RUNNING = "ok", "diverged", "failed", "running"
-STATUS_INTERRUPTED = "interrupted"  # stopped by SIGINT / SIGTERM: runs again on resume
 #: the statuses of a finished run (not run again on resume, failed ones unless asked)
 DONE = (STATUS_OK, STATUS_DIVERGED, STATUS_FAILED)
 
@@ -24,19 +24,6 @@ WALL_TIME_KEYS = ("wall_time_s", "realtime_factor", "video_wall_time_s", "hooks_
 def default_metric(kind: str) -> str:
     """The metric a sweep plots when none is chosen: the task's headline metric."""
     return headline_metric(kind)
-
-
-def cell(value) -> str:
-    """A value as results.csv writes it (lists and tables as compact JSON, None empty)."""
-    if value is None:
-        return ""
-    if isinstance(value, bool):
-        return "true" if value else "false"
-    if isinstance(value, float):
-        return repr(value)
-    if isinstance(value, (list, tuple, dict)):
-        return json.dumps(json_safe(value), separators=(",", ":"))
-    return str(value)
 
 
 def metric_columns(rows: list[dict]) -> list[str]:

@@ -18,6 +18,7 @@ from concurrent.futures.process import BrokenProcessPool
 from pathlib import Path
 from typing import Any, Callable, Mapping
 
+from .. import plots as plotting
 from ..errors import ConfigError, ControllerError, SweepError
 from ..io import json_safe, read_json, write_json
 from ..outputs import OutputLock
@@ -97,10 +98,7 @@ def run_one(task: Mapping[str, Any]) -> dict:
                 status = STATUS_OK
             if task.get("plots", True):
                 try:
-                    # here, not at the top: octomj.plots imports octomj.sweep.results
-                    from .. import plots as _plots
-
-                    _plots.save_all(sim, run_dir, scenario=scenario)
+                    plotting.save_all(sim, run_dir, scenario=scenario)
                 except Exception as exc:  # a plot is not worth losing the run for
                     print(f"octomj: warning: plots failed: {exc!r}", file=log)
         except ConfigError as exc:
@@ -346,9 +344,6 @@ def run_sweep(scenario: str | os.PathLike, grid: Mapping[str, list],
     done, total)`` is called after each run finishes. Bad input raises ConfigError or
     SweepError before any run starts. Prints nothing.
     """
-    # here, not at the top: octomj.plots imports octomj.sweep.results
-    from ..plots import plot_sweep
-
     path = resolve(scenario)
     try:
         text = path.read_text()
@@ -440,7 +435,7 @@ def run_sweep(scenario: str | os.PathLike, grid: Mapping[str, list],
             done_rows = [r for r in rows if r is not None and r["status"] is not None]
             write_results(out, done_rows, list(grid))
         if grid:
-            plot_sweep(out, rows, grid, metric)
+            plotting.plot_sweep(out, rows, grid, metric)
         return rows
     finally:
         lock.__exit__(None, None, None)

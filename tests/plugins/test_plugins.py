@@ -12,7 +12,7 @@ import numpy as np
 import pytest
 
 import octomj.plugins as plugins
-from octomj import mjcf_builder
+from octomj import mjcf_builder, scene
 from octomj.config import Config
 from octomj.plugins import build as plugin_build
 
@@ -418,8 +418,8 @@ def test_object_sinks_at_its_terminal_speed(shape, size):
     m = mjcf_builder.build_model(cfg)
     d = mujoco.MjData(m)
     rho, g = cfg.water.density_kg_m3, cfg.gravity
-    volume = mjcf_builder.object_volume(shape, size)
-    cda = mjcf_builder.object_drag_area(shape, size)
+    volume = scene.object_volume(shape, size)
+    cda = scene.object_drag_area(shape, size)
     net = (obj.mass_kg - rho * volume) * g
     v_t = math.sqrt(2.0 * net / (rho * cda))
     tau = v_t / (net / obj.mass_kg)
@@ -431,14 +431,14 @@ def test_object_sinks_at_its_terminal_speed(shape, size):
 
 def test_object_drag_area_is_a_quarter_of_the_surface():
     """Cauchy: the mean projected area of a convex body is S/4 (pi r^2 for a sphere)."""
-    assert math.isclose(mjcf_builder.object_drag_area("sphere", (0.1,), 1.0), math.pi * 0.01)
-    assert math.isclose(mjcf_builder.object_drag_area("box", (0.1, 0.1, 0.1), 1.0), 0.06)
+    assert math.isclose(scene.object_drag_area("sphere", (0.1,), 1.0), math.pi * 0.01)
+    assert math.isclose(scene.object_drag_area("box", (0.1, 0.1, 0.1), 1.0), 0.06)
     # a 0.2 x 0.4 x 0.6 m box: surface 0.88 m^2; default C_d 1.05
-    assert mjcf_builder.object_drag_area("box", (0.1, 0.2, 0.3)) == pytest.approx(1.05 * 0.22)
+    assert scene.object_drag_area("box", (0.1, 0.2, 0.3)) == pytest.approx(1.05 * 0.22)
     # cylinder r 0.1, length 0.4: surface 2 pi r^2 + 2 pi r L = 0.1 pi m^2
-    assert mjcf_builder.object_drag_area("cylinder", (0.1, 0.2), 1.0) == pytest.approx(
+    assert scene.object_drag_area("cylinder", (0.1, 0.2), 1.0) == pytest.approx(
         0.025 * math.pi)
-    assert mjcf_builder.object_drag_area("sphere", (0.1,), 0.0) == 0.0
+    assert scene.object_drag_area("sphere", (0.1,), 0.0) == 0.0
 
 
 def test_negative_object_drag_area_is_refused():

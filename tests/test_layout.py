@@ -1,0 +1,152 @@
+"""The package's shape: no import cycle, imports at the top of modules, modules of one job.
+
+The import graph is read from the source (``ast``): an edge A -> B for every module-level
+``import`` of an octomj module B by module A (an import of ``octomj.x.y`` also runs the
+package ``octomj.x``). Imports under ``if TYPE_CHECKING:`` are annotations only and not
+counted."""
+
+from __future__ import annotations
+
+import ast
+from pathlib import Path
+
+import pytest
+
+import octomj
+
+ROOT = Path(octomj.__file__).parent
+MAX_LINES = 460  # "one job" in lines: a module past this is doing several
+
+
+def _modules() -> dict[str, Path]:
+    out = {}
+    for path in ROOT.rglob("*.py"):
+        rel = path.relative_to(ROOT.parent).with_suffix("")
+        parts = list(rel.parts)
+        if parts[-1] == "__init__":
+            parts.pop()
+        out[".".join(parts)] = path
+    return out
+
+
+MODULES = _modules()
+
+
+def _package(name: str) -> str:
+    return name if MODULES[name].name == "__init__.py" else name.rpartition(".")[0]
+
+
+def _targets(module: str, node: ast.AST) -> list[str]:
+    """The octomj modules an import statement runs (the named ones and their packages)."""
+    names = []
+    if isinstance(node, ast.Import):
+        names = [alias.name for alias in node.names]
+    elif isinstance(node, ast.ImportFrom):
+        if node.level:
+            base = _package(module)
+            for _ in range(node.level - 1):
+                base = base.rpartition(".")[0]
+            base = f"{base}.{node.module}" if node.module else base
+        else:
+            base = node.module or ""
+        names = [base] + [f"{base}.{alias.name}" for alias in node.names]
+    # the packages above the importing module are initialised before it runs: not edges
+    parts = module.split(".")
+    above = {".".join(parts[:k]) for k in range(1, len(parts) + 1)}
+    out = []
+    for name in names:
+        parts = name.split(".")
+        for k in range(2, len(parts) + 1):  # the packages it runs on the way
+            prefix = ".".join(parts[:k])
+            if prefix in MODULES and prefix not in above:
+                out.append(prefix)
+    return out
+
+
+def _is_type_checking(node: ast.If) -> bool:
+    return isinstance(node.test, ast.Name) and node.test.id == "TYPE_CHECKING"
+
+
+def _module_level_imports(tree: ast.Module):
+    for node in tree.body:
+        if isinstance(node, (ast.Import, ast.ImportFrom)):
+            yield node
+        elif isinstance(node, ast.If) and not _is_type_checking(node):
+            for sub in node.body + node.orelse:
+                if isinstance(sub, (ast.Import, ast.ImportFrom)):
+                    yield sub
+        elif isinstance(node, ast.Try):
+            for sub in node.body + [s for h in node.handlers for s in h.body] + node.orelse:
+                if isinstance(sub, (ast.Import, ast.ImportFrom)):
+                    yield sub
+
+
+def _graph() -> dict[str, set[str]]:
+    graph = {}
+    for name, path in MODULES.items():
+        tree = ast.parse(path.read_text())
+        graph[name] = {t for node in _module_level_imports(tree) for t in _targets(name, node)}
+    return graph
+
+
+def _cycle(graph: dict[str, set[str]]) -> list[str] | None:
+    state: dict[str, int] = {}
+    stack: list[str] = []
+
+    def visit(n: str) -> list[str] | None:
+        state[n] = 1
+        stack.append(n)
+        for m in sorted(graph.get(n, ())):
+            if m.startswith("octomj") and state.get(m) == 1 and m != "octomj":
+                return stack[stack.index(m):] + [m]
+            if m not in state:
+                found = visit(m)
+                if found:
+                    return found
+        stack.pop()
+        state[n] = 2
+        return None
+
+    for n in sorted(graph):
+        if n not in state:
+            found = visit(n)
+            if found:
+                return found
+    return None
+
+
+def test_the_graph_sees_known_edges():
+    graph = _graph()
+    assert "octomj.tasks" in graph["octomj.scenarios"]
+    assert "octomj.env.physics" in graph["octomj.env.task"]
+    assert "octomj.sweep" in graph["octomj.cli"] and "octomj.sweep.results" in graph["octomj.cli"]
+    assert "octomj.controllers.base" in graph["octomj.controllers.closed_loop"]
+    assert "octomj.controllers" not in graph["octomj.controllers.closed_loop"]
+
+
+def test_no_import_cycle():
+    # the root package imports its submodules (config, plugins, version) by design, and every
+    # submodule import runs the root first: edges into "octomj" itself are not cycles
+    assert _cycle(_graph()) is None, " -> ".join(_cycle(_graph()))
+
+
+def test_a_cycle_would_be_found():
+    assert _cycle({"octomj.a": {"octomj.b"}, "octomj.b": {"octomj.a"}}) == \
+        ["octomj.a", "octomj.b", "octomj.a"]
+
+
+def test_library_never_imports_the_command_line():
+    graph = _graph()
+    users = sorted(n for n, deps in graph.items()
+                   if "octomj.cli" in deps and n not in ("octomj.cli", "octomj.__main__"))
+    assert users == []
+
+
+def test_exceptions_module_is_a_leaf():
+    assert not _graph()["octomj.errors"]
+
+
+@pytest.mark.parametrize("name", sorted(MODULES))
+def test_module_does_one_job(name):
+    lines = len(MODULES[name].read_text().splitlines())
+    assert lines <= MAX_LINES, f"{name}: {lines} lines"

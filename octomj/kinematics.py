@@ -314,9 +314,9 @@ def tendon_length_error(bend: float, tendon_model: str, radius_scale: float = 1.
     """Max relative |L_tendon - L_Eq4| / L_Eq4 of a single n-segment arm bent by ``bend`` rad
     about u and ``bend``/2 about v in every segment, radii scaled by ``radius_scale``: how far
     the model's tendons (``"spatial"`` or ``"fixed"``) are from Eq. 4."""
-    model = build_model(load_config(overrides=["robot='arm'", f"arm.n_segments={n}",
-                                               f"sim.tendon_model='{tendon_model}'",
-                                               "volume.mode='constraint'"]))
+    model = build_model(load_config(overrides={
+        "robot": "arm", "arm.n_segments": int(n), "sim.tendon_model": tendon_model,
+        "volume.mode": "constraint"}))
     data = mujoco.MjData(model)
     index = ArmIndex.from_model(model, 1)
     qpos = model.qpos0.copy()

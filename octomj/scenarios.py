@@ -367,7 +367,7 @@ def probe_stable_step(scenario: Scenario, seed: int, dt: float, t_fail: float,
     mujoco.set_mju_user_warning(lambda message: None)  # the trials' own warnings are noise
     try:
         while time.perf_counter() - t0 < PROBE_WALL_S and step >= dt / 64:
-            trial = scenario.with_overrides([f"sim.timestep_s={step!r}"])
+            trial = scenario.with_overrides({"sim.timestep_s": step})
             sim = trial.simulation(seed=seed)
             sim.run(horizon)
             if not sim.diverged:

@@ -17,11 +17,18 @@ class Physics(dm_mujoco.Physics):
     """MuJoCo physics of an octomj model with named state queries.
 
     Arm quantities are (n_arms, n) arrays, segment 1 at the base; a single arm has
-    n_arms = 1. ``cfg`` (the :class:`octomj.config.Config` the model was built from) is set
-    by :func:`make_physics`.
+    n_arms = 1. ``cfg`` is the :class:`octomj.config.Config` the model was built from
+    (:meth:`for_task`); None for a Physics made from bare MJCF.
     """
 
     cfg: Config | None = None
+
+    @classmethod
+    def for_task(cls, task: Task, cfg: Config) -> "Physics":
+        """The physics of ``task``'s model built from ``cfg``."""
+        physics = cls.from_xml_string(make_xml(task, cfg))
+        physics.cfg = cfg
+        return physics
 
     # -- bookkeeping shared with octomj.simulation (one source of truth for the indices)
 
@@ -168,6 +175,4 @@ def make_xml(task: Task, cfg: Config) -> str:
 
 
 def make_physics(task: Task, cfg: Config) -> Physics:
-    physics = Physics.from_xml_string(make_xml(task, cfg))
-    physics.cfg = cfg
-    return physics
+    return Physics.for_task(task, cfg)

@@ -1,16 +1,24 @@
-"""Render one PNG frame of each scenario into docs/frames/ (the pictures in the README).
+"""Render the pictures in the README and docs/ into docs/frames/.
 
     .venv/bin/python docs/make_frames.py [NAME ...]
 
-Each scenario runs as ``octomj run`` would; the frame is taken at the fraction of its
-duration given below, where the motion is most telling.
+``NAME.png`` for each scenario: a frame of its video as ``octomj run`` writes it (the
+camera fixed in the world framing the whole run, the label and time, target, mouth,
+attached suckers and the body's trail), at the fraction of the run given below, where the
+motion is most telling. ``env_TASK.png`` for each environment: ``physics.render`` of
+dm_control after 40 random actions (seed 0), the frame any dm_control user gets.
 """
 
 import sys
+import tempfile
 from pathlib import Path
 
-import octomj  # noqa: F401
-from octomj.render import Renderer, save_png
+import imageio.v2 as iio
+import numpy as np
+
+import octomj  # noqa: F401  (registers the engine plugins)
+from octomj.env import TASKS, load
+from octomj.render import render_trajectory_video, save_png
 from octomj.scenarios import available, load_scenario
 
 AT = {"reach": 0.5, "fetch": 0.9, "elongate": 1.0, "shorten": 1.0, "pick_throw": 0.44,
@@ -21,15 +29,32 @@ OUT = Path(__file__).parent / "frames"
 def frame(name: str) -> Path:
     scenario = load_scenario(name)
     sim = scenario.simulation(seed=0)
-    sim.run(AT.get(name, 1.0) * scenario.duration_s)
-    with Renderer(sim.model, 640, 480, camera=scenario.camera) as renderer:
-        image = renderer.render(sim.data)
+    sim.run(scenario.duration_s)
+    with tempfile.TemporaryDirectory() as tmp:
+        video = render_trajectory_video(sim, Path(tmp) / "v.mp4", fps=scenario.video_fps,
+                                        camera=scenario.camera, label=scenario.name,
+                                        target=scenario.metrics.get("target_m"),
+                                        mouth=scenario.metrics.get("mouth_m"))
+        with iio.get_reader(video) as reader:
+            n = reader.count_frames()
+            k = min(n - 1, int(round(AT.get(name, 1.0) * (n - 1))))
+            image = reader.get_data(k)
     OUT.mkdir(exist_ok=True)
-    path = OUT / f"{name}.png"
-    save_png(path, image)
-    return path
+    return save_png(OUT / f"{name}.png", image)
+
+
+def env_frame(task: str, steps: int = 40) -> Path:
+    env = load(task, seed=0)
+    spec = env.action_spec()
+    rng = np.random.default_rng(0)
+    env.reset()
+    for _ in range(steps):
+        env.step(rng.uniform(spec.minimum, spec.maximum))
+    OUT.mkdir(exist_ok=True)
+    return save_png(OUT / f"env_{task}.png", env.physics.render(360, 480))
 
 
 if __name__ == "__main__":
-    for name in sys.argv[1:] or available():
-        print(frame(name))
+    names = sys.argv[1:] or available() + [f"env_{t}" for t in TASKS]
+    for name in names:
+        print(env_frame(name[4:]) if name.startswith("env_") else frame(name))

@@ -10,7 +10,9 @@ With radius joints a child body ``..._ring`` slides along x with qpos = R_t (the
 piston) and the radial actuator drives a fixed tendon on it. The four longitudinal muscles
 ``..._long1..4`` sit at 0, 90, 180, 270 degrees: fixed tendons, Eq. 4 linearised in h,
 alpha and beta (default), or spatial tendons between ring sites on the base (radius R_b)
-and the platform (R_t). Masses: the segment's tissue rides on the platform body.
+and the platform (R_t). Masses: the segment's tissue rides on the platform body. What is
+seen: each arm is one skin ``arm{m}_skin`` bound to its platforms (:mod:`octomj.mjcf_skin`,
+visual group 2); what collides: a capsule per segment (group 3).
 
 The robot and the scene (floor, lights, cameras) are built by separate functions into one
 spec; static parts are declared once in default classes, only what repeats is looped.
@@ -28,10 +30,12 @@ from . import plugins
 from .config import Config
 from .version import __version__
 from .params import SegmentParams, radius_gradient0, segment_params
+from .mjcf_skin import add_arm_skin
 from .mjcf_muscles import add_muscles, fixed_rest_length
 from .scene import ROBOT_BIT, WORLD_BIT, add_objects, add_scene, object_drag_area
 
 VISUAL_GROUP, COLLISION_GROUP = 2, 3
+VISUAL_RGBA = (0.85, 0.42, 0.33, 1.0)  # the arms' skin and the body
 RING_MASS_FRACTION = 1e-3  # the ring body only carries the radius DOF; its inertia is armature
 SUCKER_SOLREF = (0.005, 1.0)
 # Impedance of the volume equality: near-hard (d = 0.9999) so muscle forces leave little
@@ -47,15 +51,6 @@ _INTEGRATORS = {
     "implicitfast": mujoco.mjtIntegrator.mjINT_IMPLICITFAST,
     "rk4": mujoco.mjtIntegrator.mjINT_RK4,
 }
-
-
-def frustum_mesh_vertices(r_base: float, r_top: float, h: float, sections: int = 24):
-    """Vertices and faces of a truncated cone from z = -h (radius r_base) to z = 0 (r_top)."""
-    import trimesh  # here, not at the top: it takes ~0.7 s to import, and only meshes need it
-
-    profile = np.array([[0.0, -h], [r_base, -h], [r_top, 0.0], [0.0, 0.0]])
-    mesh = trimesh.creation.revolve(profile, sections=sections)
-    return np.asarray(mesh.vertices, dtype=float), np.asarray(mesh.faces, dtype=int)
 
 
 def arm_base_frame(yaw_rad: float, pitch_rad: float) -> np.ndarray:
@@ -84,7 +79,7 @@ def _add_defaults(spec: mujoco.MjSpec) -> dict[str, mujoco.MjsDefault]:
     visual.geom.conaffinity = 0
     visual.geom.group = VISUAL_GROUP
     visual.geom.density = 0.0
-    visual.geom.rgba = [0.85, 0.42, 0.33, 1.0]
+    visual.geom.rgba = list(VISUAL_RGBA)
     collision = spec.add_default("collision", main)
     collision.geom.contype = ROBOT_BIT
     collision.geom.conaffinity = WORLD_BIT
@@ -192,8 +187,6 @@ def _add_arm(spec: mujoco.MjSpec, parent: mujoco.MjsBody, m: int, pos, rot: np.n
         s_height = cfg.suckers.height_fraction * r_mean
         body.add_site(name=nm.sucker(m, j), pos=[0.0, -(r_mean + s_height), -0.5 * h],
                       size=[0.35 * r_mean, 0, 0], group=4, rgba=[0.95, 0.85, 0.8, 1])
-        body.add_geom(name=nm.visual(m, j), default=classes["visual"],
-                      type=mujoco.mjtGeom.mjGEOM_MESH, meshname=nm.frustum_mesh(j))
         body.add_geom(name=nm.collision(m, j), default=classes["collision"],
                       type=mujoco.mjtGeom.mjGEOM_CAPSULE, size=[r_mean, 0, 0],
                       fromto=[0, 0, -h, 0, 0, 0])
@@ -208,6 +201,7 @@ def _add_arm(spec: mujoco.MjSpec, parent: mujoco.MjsBody, m: int, pos, rot: np.n
         data = np.array(weld.data)
         data[0:10] = [0, 0, 0, 0, 0, 0, 1, 0, 0, 0]
         weld.data = data.tolist()
+    add_arm_skin(spec, m, sp, VISUAL_GROUP, VISUAL_RGBA)
 
 
 def _platform_passive(sp: SegmentParams, k: int, j: int, fold: bool, reduced: bool = False,
@@ -323,18 +317,10 @@ def _add_volume_constraints(spec, m, sp: SegmentParams, cfg: Config) -> None:
         eq.data = data.tolist()
 
 
-def _add_meshes(spec, sp: SegmentParams) -> None:
-    for j in range(1, sp.n + 1):
-        verts, faces = frustum_mesh_vertices(sp.radii[j - 1], sp.radii[j], sp.h0[j - 1])
-        spec.add_mesh(name=nm.frustum_mesh(j), uservert=verts.ravel().tolist(),
-                      userface=faces.ravel().tolist())
-
-
 def add_robot(spec: mujoco.MjSpec, cfg: Config, buoyant: dict[str, float] | None = None) -> None:
     """The octopus (eight arms on a free body, Eqs. 26-28) or a single arm on a fixed base."""
     sp = segment_params(cfg)
     classes = _add_defaults(spec)
-    _add_meshes(spec, sp)
     if cfg.robot == "octopus":
         b = cfg.body
         volume = 4.0 / 3.0 * math.pi * b.radius_m**3

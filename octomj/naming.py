@@ -92,13 +92,10 @@ def ring_site(m: int, j: int, i: int) -> str:
     return f"{owner}_ring{i}"
 
 
-def visual(m: int, j: int) -> str:
-    return f"{segment(m, j)}_visual"
+def skin(m: int) -> str:
+    """The continuous surface of arm m (a MuJoCo skin on its platform bodies)."""
+    return f"arm{m}_skin"
 
 
 def collision(m: int, j: int) -> str:
     return f"{segment(m, j)}_collision"
-
-
-def frustum_mesh(j: int) -> str:
-    return f"frustum{j:02d}"

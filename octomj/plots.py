@@ -144,6 +144,72 @@ def arm_snapshots(model: mujoco.MjModel, time: np.ndarray, qpos: np.ndarray, pat
     return _save(fig, path)
 
 
+OCTOPUS_SNAPSHOTS = 4
+ARM_COLOURS = "tab10"
+
+
+def octopus_snapshots(model: mujoco.MjModel, time: np.ndarray, qpos: np.ndarray, path,
+                      direction_deg: float = 0.0, n: int = OCTOPUS_SNAPSHOTS,
+                      objects: tuple[str, ...] = (), title: str = "") -> Path:
+    """The eight-arm robot at ``n`` times, seen along the commanded direction (a side view:
+    horizontal axis = distance along it) and across it (a front view), one colour per arm,
+    every panel of a row on the same equal-scale axes so that travel shows as travel."""
+    idx = snapshot_indices(len(time), n)
+    a = math.radians(direction_deg)
+    axes_h = {"along": np.array([math.cos(a), math.sin(a), 0.0]),
+              "across": np.array([-math.sin(a), math.cos(a), 0.0])}
+    bones = {int(k): world_backbones(model, qpos[k]) for k in idx}
+    body = {int(k): _free_pos(model, qpos[k], nm.BODY) for k in idx}
+    gid = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_GEOM, "body_collision")
+    r_body = float(model.geom_size[gid][0]) if gid >= 0 else 0.02
+    pts = np.concatenate([np.concatenate(b) for b in bones.values()])
+    z_lo, z_hi = min(pts[:, 2].min(), 0.0 if pts[:, 2].min() < 0.1 else np.inf), pts[:, 2].max()
+    z_lo = min(z_lo, pts[:, 2].min())
+    colours = colormaps[ARM_COLOURS]
+    cols = len(idx)
+    limits = {}
+    for row, u in axes_h.items():
+        h = pts @ u
+        limits[row] = (h.min(), h.max())
+    spans = [hi - lo for lo, hi in limits.values()]
+    pad = 0.06 * max(max(spans), z_hi - z_lo, 1e-3)
+    # panel height from the data's aspect (equal scale), so that no panel is mostly empty
+    aspect = (z_hi - z_lo + 2 * pad) / max(max(spans) + 2 * pad, 1e-6)
+    w = 3.0
+    fig = Figure(figsize=(w * cols, 2 * (w * min(max(aspect, 0.25), 1.2) + 0.45) + 0.8))
+    grid = fig.subplots(2, cols, squeeze=False, sharey=True)
+    for r, (row, u) in enumerate(axes_h.items()):
+        lo, hi = limits[row]
+        for c, k in enumerate(idx):
+            ax = grid[r, c]
+            for m, b in enumerate(bones[int(k)], start=1):
+                ax.plot(b @ u, b[:, 2], "-", color=colours((m - 1) % 10), lw=1.6,
+                        label=f"arm {m}" if (r == 0 and c == 0) else None)
+            p = body[int(k)]
+            if p is not None:
+                ax.add_patch(_circle(float(p @ u), float(p[2]), r_body, "0.55"))
+            for name in objects:
+                q = _free_pos(model, qpos[k], name)
+                if q is not None:
+                    ax.plot(q @ u, q[2], "s", color="gold", mec="k", ms=6)
+            ax.set_xlim(lo - pad, hi + pad)
+            ax.set_ylim(z_lo - pad, z_hi + pad)
+            ax.set_aspect("equal")
+            if z_lo - pad <= 0.0 <= z_hi + pad:
+                ax.axhline(0.0, color="0.6", lw=0.8)
+            ax.grid(alpha=0.3)
+            if r == 0:
+                ax.set_title(f"t = {time[k]:.2f} s", fontsize=9)
+            ax.set_xlabel(f"along {direction_deg:g} deg (m)" if row == "along"
+                          else "across (m)", fontsize=8)
+        grid[r, 0].set_ylabel("z (m)")
+    fig.legend(loc="lower center", ncol=8, fontsize=8, frameon=False)
+    fig.suptitle(title or f"arms along and across the commanded direction ({direction_deg:g} deg)",
+                 fontsize=10)
+    fig.tight_layout(rect=(0, 0.07, 1, 1))
+    return _save(fig, path)
+
+
 def _circle(x, y, r, color):
     return Circle((x, y), r, facecolor=color, edgecolor="k", alpha=0.5, lw=0.8)
 
@@ -217,11 +283,19 @@ def save_all(sim, out_dir, scenario=None) -> list[Path]:
         return []
     name = scenario.name if scenario is not None else ""
     metrics = scenario.metrics if scenario is not None else {}
+    objects = tuple(o.name for o in sim.cfg.objects)
+    if _free_pos(sim.model, q[:1], nm.BODY) is not None:  # the eight-arm robot
+        direction = float(metrics.get("direction_deg", 0.0))
+        snapshots = octopus_snapshots(
+            sim.model, t, q, out / "arm_snapshots.png", direction, objects=objects,
+            title=f"{name}: arms along and across the commanded direction ({direction:g} deg)"
+            if name else "")
+    else:
+        snapshots = arm_snapshots(sim.model, t, q, out / "arm_snapshots.png", objects=objects,
+                                  target=metrics.get("target_m"),
+                                  title=f"{name}: arm backbones, side view (x-z)" if name else "")
     written = [
-        arm_snapshots(sim.model, t, q, out / "arm_snapshots.png",
-                      objects=tuple(o.name for o in sim.cfg.objects),
-                      target=metrics.get("target_m"),
-                      title=f"{name}: arm backbones, side view (x-z)" if name else ""),
+        snapshots,
         volume_error_plot(sim.model, t, q, out / "volume_error.png",
                           title=f"{name}: volume error (Eq. 20)" if name else ""),
     ]

@@ -146,7 +146,8 @@ class Scenario:
         sim = Simulation(model, cfg, controller, seed=int(seed), control_dt=control_dt,
                          record_hz=self.record_hz, xml=xml)
         if video is not None:
-            attach_video(sim, video, fps=self.video_fps, camera=self.camera)
+            attach_video(sim, video, fps=self.video_fps, camera=self.camera, label=self.name,
+                         target=self.metrics.get("target_m"), mouth=self.metrics.get("mouth_m"))
         return sim
 
     def save(self, sim: Simulation, out_dir: str | os.PathLike, video: bool = True,
@@ -168,6 +169,8 @@ class Scenario:
                         os.replace(path, out / "video.mp4")
                 else:
                     render_trajectory_video(sim, out / "video.mp4", fps=self.video_fps,
+                                            label=self.name, target=self.metrics.get("target_m"),
+                                            mouth=self.metrics.get("mouth_m"),
                                             camera=self.camera)
             except VideoUnavailable as exc:
                 print(f"octomj: warning: no video: {exc}", file=sys.stderr)
@@ -327,7 +330,9 @@ def run_scenario(scenario: Scenario, out: str | os.PathLike, *, seed: int = 0,
         raise ConfigError("--out", str(out), "expected a directory (a file is in the way)")
     with SignalCatcher() as caught:
         with OutputLock(out):
-            sim = scenario.simulation(seed=seed, video=out / "video.mp4" if video else None)
+            # the video is rendered from the recorded states once the run is over, so that
+            # its camera, fixed in the world, frames the whole run
+            sim = scenario.simulation(seed=seed)
             caught.callback = sim.request_stop
             if caught.signum is not None:
                 sim.request_stop()

@@ -125,13 +125,21 @@ def test_python_overrides_as_a_mapping():
 
 
 def test_realtime_factor_counts_physics_and_control_only(tmp_path):
-    """With a video the frames are timed apart: the real-time factor stays that of the loop."""
+    """Video frames are timed apart, whether rendered after the run (``octomj run``) or
+    grabbed during it by a hook: the real-time factor stays that of the loop."""
     out = tmp_path / "v"
     assert main(["run", "reach", "--out", str(out), "--duration", "1"]) == 0
     m = json.loads((out / "metrics.json").read_text())
-    assert m["hooks_wall_time_s"] > 0.0 and m["video_wall_time_s"] >= m["hooks_wall_time_s"]
+    assert m["hooks_wall_time_s"] == 0.0 and m["video_wall_time_s"] > 0.0
     assert m["realtime_factor"] == pytest.approx(m["sim_time_s"] / m["wall_time_s"])
     assert m["plots_wall_time_s"] > 0.0
+    scenario = load_scenario("reach", duration=1.0)
+    sim = scenario.simulation(video=tmp_path / "live.mp4")
+    sim.run(1.0)
+    m = scenario.save(sim, tmp_path / "live", plots=False)
+    assert m["hooks_wall_time_s"] > 0.0 and m["video_wall_time_s"] >= m["hooks_wall_time_s"]
+    assert m["realtime_factor"] == pytest.approx(m["sim_time_s"] / m["wall_time_s"])
+    assert (tmp_path / "live" / "video.mp4").stat().st_size > 0
 
 
 def test_an_interrupted_sweep_keeps_finished_runs_and_marks_the_running_one(tmp_path):

@@ -141,10 +141,14 @@ def test_golden_xml(small_cfg):
 
 def test_collision_and_visual_geoms_in_separate_groups(small_cfg):
     model = build_model(small_cfg)
-    vis = model.geom(nm.visual(1, 1))
+    skin = model.skin(nm.skin(1))
     col = model.geom(nm.collision(1, 1))
-    assert vis.group[0] != col.group[0]
-    assert vis.contype[0] == 0 and vis.conaffinity[0] == 0
+    assert model.skin_group[skin.id] == 2 and col.group[0] == 3  # what is seen, what collides
+    # a skin per arm, bound to the arm base and every platform; no segment mesh geoms
+    assert model.nskin == small_cfg.n_arms and model.nmesh == 0
+    assert model.skin_bonenum[skin.id] == small_cfg.arm.n_segments + 1
+    body_geoms = [g for g in range(model.ngeom) if model.geom_bodyid[g] == col.bodyid[0]]
+    assert body_geoms == [col.id]
     # robot geoms do not collide with each other, they do with the floor
     floor = model.geom(nm.FLOOR)
     assert not (col.contype[0] & col.conaffinity[0])

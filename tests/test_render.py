@@ -1,4 +1,4 @@
-"""Headless rendering: frames, the shape-following segment meshes, PNG and MP4 output."""
+"""Headless rendering: frames, the arms' skins at their current radii, PNG and MP4 output."""
 
 import os
 
@@ -129,80 +129,72 @@ def _bent(model, data, bend=0.3, radius=1.0, strut=1.0):
     return d
 
 
+def _skin_vertices(model, scene, m=1):
+    sid = model.skin(nm.skin(m)).id
+    adr, num = int(scene.skinvertadr[sid]), int(scene.skinvertnum[sid])
+    return np.asarray(scene.skinvert[3 * adr:3 * (adr + num)], float).reshape(num, 3)
+
+
+def _skin_rings(model, m=1):
+    """[(body id, vertex ids)] of every bone of arm m's skin, base first."""
+    sid = model.skin(nm.skin(m)).id
+    out = []
+    for b in range(model.skin_boneadr[sid], model.skin_boneadr[sid] + model.skin_bonenum[sid]):
+        adr, num = model.skin_bonevertadr[b], model.skin_bonevertnum[b]
+        out.append((int(model.skin_bonebodyid[b]), model.skin_bonevertid[adr:adr + num]))
+    return out
+
+
 @pytest.mark.parametrize("form", ["reduced", "radius_joints"])
-def test_segment_mesh_runs_from_parent_to_platform_centre(arm, arm_radius_joints, form):
-    """In a bent pose the cone of segment j spans exactly p0 (parent origin) -> p1 (its
-    platform centre), axis along p1 - p0, radius scaled by the mean radius ratio (in the
-    reduced arm: sqrt(h0/h), the strut's own volume-keeping radius)."""
+@pytest.mark.parametrize("follow", [True, False])
+def test_skin_rings_sit_on_the_platforms_at_the_current_radii(arm, arm_radius_joints, form,
+                                                              follow):
+    """In a bent, stretched pose ring j of the skin lies in platform j's plane, centred on
+    its centre, at the mean of the adjacent segments' radii (following the shape) or at the
+    nominal radius (as any MuJoCo renderer draws it); the tip is closed at its centre."""
     model, data = arm if form == "reduced" else arm_radius_joints
     d = _bent(model, data, bend=0.3, radius=1.0 if form == "reduced" else 0.8, strut=1.3)
-    r_top, r_base = ArmIndex.from_model(model, 1).radii(d.qpos)
+    top, base = ArmIndex.from_model(model, 1).radii(d.qpos)
     nominal = ArmIndex.from_model(model, 1).nominal_radii
-    with render.Renderer(model, W, H) as r:
+    want = np.concatenate([[base[0]], 0.5 * (top[:-1] + base[1:]), [top[-1]]])
+    if form == "reduced":  # R = R0 sqrt(h0 / h): thinner by 1/sqrt(1.3) at every ring
+        np.testing.assert_allclose(want, nominal / np.sqrt(1.3), rtol=1e-9)
+    with render.Renderer(model, W, H, follow_shape=follow) as r:
         r.update_scene(d)
-        scene = r.scene
-        seen = 0
-        for g in scene.geoms[: scene.ngeom]:
-            if g.objtype != mujoco.mjtObj.mjOBJ_GEOM or g.objid not in r.shape.geom_ids:
-                continue
-            gid = int(g.objid)
-            mesh = model.geom_dataid[gid]
-            adr, n = model.mesh_vertadr[mesh], model.mesh_vertnum[mesh]
-            verts = model.mesh_vert[adr:adr + n].astype(float)
-            world = np.asarray(g.pos, float) + verts @ np.asarray(g.mat, float).reshape(3, 3).T
-            bid = model.geom_bodyid[gid]
-            p0, p1 = d.xpos[model.body_parentid[bid]], d.xpos[bid]
-            length = np.linalg.norm(p1 - p0)
-            u = (p1 - p0) / length
-            t = (world - p1) @ u  # along the axis, 0 at p1
-            off = world - p1 - t[:, None] * u
-            radial = np.linalg.norm(off, axis=1)
-            base, top = np.isclose(t, -length, atol=1e-6), np.isclose(t, 0.0, atol=1e-6)
-            assert t.min() > -length - 1e-6 and t.max() < 1e-6
-            assert base.sum() >= 3 and top.sum() >= 3  # the two end faces lie at p0 and p1
-            # the end faces are centred on the axis: their centres are p0 and p1
-            rim_b, rim_t = base & (radial > 1e-4), top & (radial > 1e-4)
-            np.testing.assert_allclose(world[rim_b].mean(axis=0), p0, atol=1e-6)
-            np.testing.assert_allclose(world[rim_t].mean(axis=0), p1, atol=1e-6)
-            # nothing off the axis direction: every vertex is within the scaled radius
-            j = int(model.geom(gid).name[len("arm1_seg"):len("arm1_seg") + 2])
-            s = (r_top[j - 1] + r_base[j - 1]) / (nominal[j] + nominal[j - 1])
-            if form == "reduced":  # each segment scales as a whole, its volume kept
-                assert s == pytest.approx(1.0 / np.sqrt(1.3), rel=1e-6)
-            np.testing.assert_allclose(radial[rim_t].max(), s * nominal[j], rtol=1e-4)
-            np.testing.assert_allclose(radial[rim_b].max(), s * nominal[j - 1], rtol=1e-4)
-            seen += 1
-    assert seen == 20
+        verts = _skin_vertices(model, r.scene)
+    rings = _skin_rings(model)
+    assert len(rings) == 21
+    for k, (body, ids) in enumerate(rings):
+        rot = d.xmat[body].reshape(3, 3)
+        local = (verts[ids] - d.xpos[body]) @ rot  # in the platform frame
+        radial = np.linalg.norm(local[:, :2], axis=1)
+        np.testing.assert_allclose(local[:, 2], 0.0, atol=1e-5)  # in the platform plane
+        rim = radial > 1e-6
+        np.testing.assert_allclose(local[rim, :2].mean(axis=0), 0.0, atol=1e-5)
+        np.testing.assert_allclose(radial[rim], want[k] if follow else nominal[k], rtol=1e-4)
+    assert (~rim).sum() == 1  # the tip's centre vertex closes the tube
 
 
-def _joint_spheres(scene):
-    return [g for g in scene.geoms[: scene.ngeom]
-            if g.type == mujoco.mjtGeom.mjGEOM_SPHERE and g.objtype == mujoco.mjtObj.mjOBJ_UNKNOWN]
-
-
-def test_joint_spheres_close_bent_joints_within_maxgeom(arm):
+def test_skin_is_a_closed_outward_surface_in_any_pose(arm):
+    """The drawn surface is watertight with positive volume, straight and bent; straight, its
+    volume is that of the frustums through its rings (each ring a 16-gon)."""
+    trimesh = pytest.importorskip("trimesh")
     model, data = arm
-    d = _bent(model, data, bend=0.3)
+    sid = model.skin(nm.skin(1)).id
+    faces = model.skin_face[model.skin_faceadr[sid]:
+                            model.skin_faceadr[sid] + model.skin_facenum[sid]]
     with render.Renderer(model, W, H) as r:
-        r.update_scene(d)
-        spheres = _joint_spheres(r.scene)
-        assert len(spheres) == 19  # one per inner joint, none at the tip
-        ids = [model.body(nm.segment(1, j)).id for j in range(1, 20)]
-        centres = np.array([np.asarray(g.pos, float) for g in spheres])
-        np.testing.assert_allclose(centres, d.xpos[ids], atol=1e-6)
-        r_t = ArmIndex.from_model(model, 1).radii(d.qpos)[0][:19]
-        np.testing.assert_allclose([g.size[0] for g in spheres], r_t, rtol=0.01)
-        r.update_scene(_bent(model, data, bend=0.0))  # straight: no gaps, no spheres
-        assert _joint_spheres(r.scene) == []
-        img = r.render(d)
-        assert img.std() > 5.0
-    # a full scene keeps its size: the spheres only use the spare slots
-    scene = mujoco.MjvScene(model, maxgeom=30)
-    mujoco.mjv_updateScene(model, d, r.option, None, mujoco.MjvCamera(),
-                           mujoco.mjtCatBit.mjCAT_ALL, scene)
-    before = scene.ngeom
-    render.ShapeFollower(model).apply(scene, d)
-    assert scene.ngeom == 30 and len(_joint_spheres(scene)) == 30 - before
+        for bend in (0.0, 0.4):
+            r.update_scene(_bent(model, data, bend=bend))
+            mesh = trimesh.Trimesh(_skin_vertices(model, r.scene), faces, process=False)
+            assert mesh.is_watertight and mesh.volume > 0
+            if bend == 0.0:
+                idx = ArmIndex.from_model(model, 1)
+                rad, h = idx.nominal_radii, np.asarray(idx.nominal_struts)
+                poly = 0.5 * 16 * np.sin(2 * np.pi / 16)  # area of a unit-radius 16-gon / r^2
+                a = poly * rad ** 2
+                frustums = np.sum(h / 3 * (a[:-1] + a[1:] + np.sqrt(a[:-1] * a[1:])))
+                assert mesh.volume == pytest.approx(frustums, rel=1e-4)
 
 
 def test_video_writer_round_trip_and_atomic(tmp_path, arm):
@@ -248,3 +240,61 @@ def test_render_home_writes_png_and_orbit(tmp_path):
     frames = [f for f in iio.get_reader(res["mp4"])]
     assert len(frames) == 4
     assert np.abs(frames[0].astype(int) - frames[2].astype(int)).mean() > 1.0  # camera moved
+
+
+# ------------------------------------------------------------------- videos that explain
+
+
+def _frames(path):
+    import imageio.v2 as iio
+
+    with iio.get_reader(path) as reader:
+        return [reader.get_data(0), reader.get_data(reader.count_frames() - 1)]
+
+
+def test_trajectory_video_labels_every_frame_and_keeps_the_robot_in_view(tmp_path):
+    """The label box (black, white text) sits in the top-left corner of every frame; the
+    camera fixed in the world frames the whole run: the arm is in view at the start and at
+    the end of a reach that swings it up and over."""
+    from octomj.scenarios import load_scenario
+
+    scenario = load_scenario("reach", overrides={"arm.n_segments": 10}, duration=2.0)
+    sim = scenario.simulation()
+    sim.run(2.0)
+    path = render.render_trajectory_video(sim, tmp_path / "v.mp4", fps=10, label="reach",
+                                          target=scenario.metrics["target_m"])
+    for frame in _frames(path):
+        corner = frame[6:28, 6:120].astype(int)
+        assert (corner.max(axis=-1) < 40).mean() > 0.4  # the black box
+        assert (corner.min(axis=-1) > 200).mean() > 0.02  # its white text
+        robot = (frame[..., 0].astype(int) - frame[..., 2].astype(int) > 80)  # the red skin
+        assert robot.sum() > 200
+        ys, xs = np.nonzero(robot)
+        assert ys.min() > 30 and xs.min() > 0 and xs.max() < frame.shape[1] - 1
+
+
+def test_annotations_mark_target_mouth_attached_suckers_and_trail(octopus):
+    model, data = octopus
+    ann = render.Annotations(model, "swim", target=[0.3, 0.0, 0.2], mouth=[0.0, 0.0, 0.1])
+    attached = np.zeros(len(ann.sucker_sites), dtype=bool)
+    attached[[3, 40, 41]] = True
+    with render.Renderer(model, W, H) as r:
+        r.update_scene(data)
+        before = r.scene.ngeom
+        ann.add_to_scene(r.scene, data, attached)
+        added = [r.scene.geoms[i] for i in range(before, r.scene.ngeom)]
+        spheres = [g for g in added if g.type == mujoco.mjtGeom.mjGEOM_SPHERE]
+        assert len(spheres) == 2 + 3  # target, mouth, three suckers
+        marks = np.array([g.pos for g in spheres[2:]])
+        np.testing.assert_allclose(marks, data.site_xpos[ann.sucker_sites[[3, 40, 41]]],
+                                   atol=1e-6)
+        moved = mujoco.MjData(model)
+        moved.qpos[:] = data.qpos
+        moved.qpos[:2] += 0.2  # the body travels 0.28 m
+        mujoco.mj_kinematics(model, moved)
+        r.update_scene(moved)
+        ann.add_to_scene(r.scene, moved)
+        assert len(ann.trail) == 2  # the trail joins the two positions, on the floor
+        lines = [r.scene.geoms[i] for i in range(r.scene.ngeom)
+                 if r.scene.geoms[i].type == mujoco.mjtGeom.mjGEOM_LINE]
+        assert len(lines) == 1

@@ -54,10 +54,13 @@ class ActionMap:
             lo[:n_main] = np.tile(per[:, 0], self.n_arms)
             hi[:n_main] = np.tile(per[:, 1], self.n_arms)
         self.minimum, self.maximum = lo, hi
+        self.labels = tuple(self.names(model))
 
     def spec(self) -> specs.BoundedArray:
+        """float64, bounded; named as dm_control names multi-actuator specs: every entry's
+        label (:meth:`names`) joined by tabs."""
         return specs.BoundedArray((self.size,), np.float64, self.minimum, self.maximum,
-                                  name="action")
+                                  name="\t".join(self.labels))
 
     def names(self, model: mujoco.MjModel) -> list[str]:
         """A label for every action entry."""

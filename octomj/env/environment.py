@@ -39,13 +39,25 @@ Actions (``action_level``)
     (``Suckers.command`` + ``Suckers.update`` before each control step).
 
 Observations
-    An ordered dict of float64 arrays (see :class:`~octomj.env.task.OctoTask` and each
-    task's objective): ``h, alpha, beta, radius`` and their ``*_dot`` rates, (n_arms, n);
-    ``tip_pos`` (n_arms, 3); ``activation`` (nu,), the muscles' activation states (the
-    tasks use 30 ms first-order activation dynamics, :data:`ACTIVATION_TIME_S`); per task
-    the target, object, mouth, body pose and velocity, commanded direction and sucker
-    states. Reward terms are reported as scalar observations named ``reward_<term>``; the
-    reward is their sum (dm_env has no ``info``).
+    An ordered dict of float64 arrays in bounded specs (``env.observation_spec()``: every
+    entry a ``BoundedArray`` named by its key, see :mod:`octomj.env.task` for the bounds):
+    ``h, alpha, beta, radius`` and their ``*_dot`` rates, (n_arms, n); ``tip_pos``
+    (n_arms, 3); ``activation`` (nu,), the muscles' activation states (the tasks use 30 ms
+    first-order activation dynamics, :data:`ACTIVATION_TIME_S`); with suckers
+    ``sucker_attached`` (n_arms, n), which segments hold (the action arms a whole arm, the
+    segments attach one by one as they come within reach), and ``sucker_gain`` (n_arms,),
+    the K_c each arm's suckers are armed with (what its sucker action sets); per task the
+    target, object, mouth, body pose and velocity and the commanded direction.
+
+Actions
+    A float64 ``BoundedArray`` whose name joins every entry's label by tabs (dm_control's
+    convention for multi-actuator specs): the actuator names, or ``arm{m}_{parameter}``
+    (CNS), then ``arm{m}_sucker``.
+
+Rewards
+    The reward is the sum of the task's reward terms; ``env.reward_terms`` holds the terms
+    of the last step ({name: value}; zeros after a divergence), as Gymnasium's ``info``
+    reports them (``reward_<name>``).
 
 Divergence
     A step whose physics raises MuJoCo's instability warnings (or leaves a non-finite state)
@@ -58,10 +70,13 @@ from __future__ import annotations
 import math
 import time
 
+import collections
+
 import dm_env
 import mujoco
 import numpy as np
 from dm_control.rl import control
+from dm_env import specs
 
 from .. import naming as nm
 from .. import tasks as _tasks
@@ -121,12 +136,15 @@ class Environment(control.Environment):
         self.task_name = task_name  # the task's name (octomj.tasks)
         self.diverged = False
         self.divergence_message = ""
+        self.reward_terms: dict[str, float] = {}  # the last step's reward terms (sum: reward)
         super().__init__(physics, task, **kwargs)
 
     def reset(self):
         self.diverged = False
         self.divergence_message = ""
-        return super().reset()
+        ts = super().reset()
+        self.reward_terms = dict(self._task.reward_terms(self._physics))
+        return ts
 
     def step(self, action):
         if self._reset_next_step:
@@ -139,7 +157,23 @@ class Environment(control.Environment):
             return self._diverge(str(exc), t0)
         if not physics.state_is_finite():
             return self._diverge("non-finite state", t0)
+        outside = self._task.out_of_bounds(physics, self._task.last_observation)
+        if outside is not None:
+            return self._diverge(outside, t0)
+        self.reward_terms = dict(self._task.reward_terms(physics))
         return ts
+
+    def observation_spec(self):
+        """Bounded float64 specs of every observation entry (one flat spec with
+        ``flat_observation``)."""
+        spec = self._task.observation_spec(self._physics)
+        if not self._flat_observation:
+            return spec
+        lo = np.concatenate([s.minimum.ravel() for s in spec.values()])
+        hi = np.concatenate([s.maximum.ravel() for s in spec.values()])
+        key = control.FLAT_OBSERVATION_KEY
+        return collections.OrderedDict({key: specs.BoundedArray(lo.shape, np.float64, lo, hi,
+                                                                name=key)})
 
     def _diverge(self, message: str, t0: float):
         self.diverged = True
@@ -152,6 +186,7 @@ class Environment(control.Environment):
             physics.reset(key if key >= 0 else None)
             physics.reset_suckers()
         self._reset_next_step = True
+        self.reward_terms = {k: 0.0 for k in self._task.reward_terms(physics)}  # reward 0
         obs = self._task.get_observation(physics)
         if self._flat_observation:
             obs = control.flatten_observation(obs)

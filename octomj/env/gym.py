@@ -4,12 +4,14 @@
 height=360, camera=None, **load_kwargs)`` wraps :func:`octomj.env.load`.
 
 Spaces
+    Both float32 (the dm_control environment underneath is float64 in both).
     ``action_space``: ``Box(float32)`` with the dm_control action spec's bounds ([0, 1] per
     muscle; the CNS layout of :mod:`octomj.env.actions`). Actions are clipped to the bounds.
-    ``observation_space``: one flat ``Box(float64)``, unbounded: the dm_control observation
-    entries in their order, each flattened (C order), without the ``reward_*`` entries.
-    ``env.observation_slices`` maps each name to its slice of the flat vector and
-    ``env.action_names`` labels each action entry.
+    ``observation_space``: one flat ``Box(float32)`` with the bounds of the dm_control
+    observation spec (every entry bounded, see :mod:`octomj.env.task`): the entries in their
+    order, each flattened (C order). ``env.observation_slices`` maps each name to its slice
+    of the flat vector and ``env.action_names`` labels each action entry (the same labels
+    as the dm_control action spec's name, which joins them by tabs).
 
 Episodes
     ``reset(seed=s)`` reseeds the task's random state (``numpy.random.RandomState(s)``), so
@@ -29,6 +31,7 @@ import gymnasium
 import numpy as np
 from gymnasium import spaces
 
+from ..render import Renderer
 from ..tasks import TASKS as _ALL_TASKS
 from .environment import TASKS, load
 
@@ -61,16 +64,18 @@ class OctoGymEnv(gymnasium.Env):
         self._a_lo, self._a_hi = a.minimum.astype(np.float64), a.maximum.astype(np.float64)
         self.action_names = self._env.task.actions.names(self._env.physics.model.ptr)
 
-        obs = self._env.task.get_observation(self._env.physics)
-        self.obs_keys = [k for k in obs if not k.startswith(REWARD_PREFIX)]
-        self.reward_keys = [k for k in obs if k.startswith(REWARD_PREFIX)]
+        spec = self._env.observation_spec()
+        self.obs_keys = list(spec)
         self.observation_slices = {}
         start = 0
         for k in self.obs_keys:
-            size = int(np.asarray(obs[k]).size)
+            size = int(np.prod(spec[k].shape, dtype=int))
             self.observation_slices[k] = slice(start, start + size)
             start += size
-        self.observation_space = spaces.Box(-np.inf, np.inf, shape=(start,), dtype=np.float64)
+        low = np.concatenate([spec[k].minimum.ravel() for k in self.obs_keys])
+        high = np.concatenate([spec[k].maximum.ravel() for k in self.obs_keys])
+        self.observation_space = spaces.Box(low.astype(np.float32), high.astype(np.float32),
+                                            dtype=np.float32)
         self._renderer = None
         self._time_step = None
 
@@ -88,11 +93,11 @@ class OctoGymEnv(gymnasium.Env):
     # -- gymnasium API
 
     def _flat(self, obs) -> np.ndarray:
-        return np.concatenate([np.asarray(obs[k], dtype=np.float64).ravel()
-                               for k in self.obs_keys])
+        return np.concatenate([np.asarray(obs[k]).ravel() for k in self.obs_keys]).astype(
+            np.float32)
 
     def _info(self, obs) -> dict:
-        info = {k: float(obs[k]) for k in self.reward_keys}
+        info = {REWARD_PREFIX + k: float(v) for k, v in self._env.reward_terms.items()}
         info["time"] = float(self._env.physics.data.time)
         info["diverged"] = bool(self._env.diverged)
         if self._env.diverged:
@@ -126,8 +131,6 @@ class OctoGymEnv(gymnasium.Env):
                                   "pass render_mode='rgb_array'")
             return None
         if self._renderer is None:
-            from ..render import Renderer
-
             self._renderer = Renderer(self._env.physics.model.ptr, self.width, self.height,
                                       camera=self.camera, quality="fast")
         return self._renderer.render(self._env.physics.data.ptr)

@@ -6,10 +6,8 @@ The renderer is a thin layer over :class:`mujoco.Renderer` that
 * defaults to settings that are fast on a CPU (Mesa): no shadows, reflections,
   haze or multisampling, sites and tendons hidden, only geom groups 0 (scene)
   and 2 (robot visuals) shown; ``quality="pretty"`` turns the eye candy back on;
-* draws the static truncated-cone meshes of the arm segments on the simulated arm:
-  each runs from its parent platform's centre to its own, with the current mean
-  radius, posed in the :class:`mujoco.MjvScene` after ``update_scene``, and spheres
-  close the joints (see :class:`ShapeFollower`);
+* draws each arm's skin (the model's continuous surface, which any MuJoCo renderer shows)
+  at the arm's current radii (see :class:`SkinRadii`);
 * frames the robot with a free camera (tracking ``body`` for the eight-arm robot), or
   uses a named model camera.
 
@@ -26,14 +24,15 @@ import os
 # gl._select_gl_backend for the case where it was imported before this line ran).
 os.environ.setdefault("MUJOCO_GL", "egl")
 
+from .annotate import Annotations  # noqa: E402
 from .gl import gl_unavailable_reason  # noqa: E402
 from .renderer import (QUALITIES, SCENE_GROUP, VISUAL_GROUP, Renderer,  # noqa: E402
                        render_frame, save_png)
-from .shape import ShapeFollower  # noqa: E402
+from .shape import SkinRadii  # noqa: E402
 from .video import (VIDEO_SIZE, VideoRecorder, VideoWriter, attach_video,  # noqa: E402
                     recorder_of, render_home, render_trajectory_video)
 
-__all__ = ["QUALITIES", "SCENE_GROUP", "VISUAL_GROUP", "VIDEO_SIZE", "Renderer",
-           "ShapeFollower", "VideoRecorder", "VideoWriter", "attach_video",
+__all__ = ["Annotations", "QUALITIES", "SCENE_GROUP", "VISUAL_GROUP", "VIDEO_SIZE", "Renderer",
+           "SkinRadii", "VideoRecorder", "VideoWriter", "attach_video",
            "gl_unavailable_reason", "recorder_of", "render_frame", "render_home",
            "render_trajectory_video", "save_png"]

@@ -14,7 +14,7 @@ import numpy as np
 
 from .. import naming as nm
 from .gl import _select_gl_backend
-from .shape import ShapeFollower
+from .shape import SkinRadii
 
 VISUAL_GROUP = 2  # mjcf_builder.VISUAL_GROUP: the robot's visual geoms
 SCENE_GROUP = 0  # the floor and other scene geoms
@@ -44,8 +44,8 @@ class Renderer:
     the robot floats free), a model camera's name or id, or an :class:`mujoco.MjvCamera`.
     ``quality``: ``"fast"`` (the default, see the module docstring) or ``"pretty"``
     (model's multisampling, shadows from the lights, reflections, skybox, haze).
-    ``follow_shape``: pose the segment meshes between the platform centres, at the
-    current radii, with spheres at the joints (see :class:`ShapeFollower`).
+    ``follow_shape``: draw the arms' skins at their current radii (:class:`SkinRadii`);
+    False shows them at the nominal radii, as any other MuJoCo renderer does.
     ``geomgroups``: the geom groups shown.
     """
 
@@ -87,8 +87,10 @@ class Renderer:
         self.option.tendongroup[:] = 0
         self.option.flexgroup[:] = 0
         self.option.skingroup[:] = 0
+        for grp in geomgroups:  # the arms' skins are drawn with the visual geoms
+            self.option.skingroup[grp] = 1
 
-        self.shape = ShapeFollower(model) if follow_shape else None
+        self.shape = SkinRadii(model) if follow_shape else None
         self._framed = False
         if camera is None:
             self.camera = mujoco.MjvCamera()
@@ -116,25 +118,29 @@ class Renderer:
 
     # -- camera
 
-    def frame(self, data: mujoco.MjData, margin: float = 1.0) -> None:
-        """Point the free camera at the robot in ``data`` and back off until all of it fits."""
+    def robot_box(self, data: mujoco.MjData) -> tuple[np.ndarray, np.ndarray]:
+        """(low, high) corners of a box around every non-world geom (robot and objects):
+        the segments' capsules outline the arms' skins."""
         m = self.model
-        ids = [i for i in range(m.ngeom)
-               if m.geom_group[i] == VISUAL_GROUP and m.geom_bodyid[i] != 0]
-        if not ids:
-            ids = [i for i in range(m.ngeom) if m.geom_bodyid[i] != 0] or list(range(m.ngeom))
+        ids = [i for i in range(m.ngeom) if m.geom_bodyid[i] != 0] or list(range(m.ngeom))
         pts = data.geom_xpos[ids]
-        rb = m.geom_rbound[ids]
-        lo = (pts - rb[:, None]).min(axis=0)
-        hi = (pts + rb[:, None]).max(axis=0)
-        center = 0.5 * (lo + hi)
-        radius = max(float(np.max(np.linalg.norm(pts - center, axis=1) + rb)), 1e-3)
-        fovy = math.radians(float(m.vis.global_.fovy))
+        rb = m.geom_rbound[ids][:, None]
+        return (pts - rb).min(axis=0), (pts + rb).max(axis=0)
+
+    def frame_box(self, lo, hi, margin: float = 1.0) -> None:
+        """Point the free camera at a box and back off until all of it fits."""
+        lo, hi = np.asarray(lo, float), np.asarray(hi, float)
+        radius = max(0.5 * float(np.linalg.norm(hi - lo)), 1e-3)
+        fovy = math.radians(float(self.model.vis.global_.fovy))
         fovx = 2.0 * math.atan(math.tan(0.5 * fovy) * self.width / self.height)
         half = 0.5 * min(fovx, fovy)
-        self.camera.lookat[:] = center
+        self.camera.lookat[:] = 0.5 * (lo + hi)
         self.camera.distance = margin * radius / math.sin(half)
         self._framed = True
+
+    def frame(self, data: mujoco.MjData, margin: float = 1.0) -> None:
+        """Point the free camera at the robot in ``data`` and back off until all of it fits."""
+        self.frame_box(*self.robot_box(data), margin)
 
     # -- rendering
 

@@ -19,6 +19,7 @@ from .. import naming as nm
 from ..config import Config
 from ..errors import VideoUnavailable
 from .gl import gl_unavailable_reason
+from .annotate import Annotations
 from .renderer import Renderer, save_png
 
 if TYPE_CHECKING:  # annotations only
@@ -104,15 +105,20 @@ class VideoWriter:
 
 
 class VideoRecorder:
-    """A hook that renders a frame at ``fps`` simulated frames per second into an MP4."""
+    """A hook that renders a frame at ``fps`` simulated frames per second into an MP4: the
+    camera tracks the body (eight arms) or frames the arm's start, and every frame carries
+    ``label`` and the time, the target, the mouth, the attached suckers and the body's
+    trail (:class:`~octomj.render.annotate.Annotations`). :func:`render_trajectory_video`,
+    which knows the whole run, can frame all of it from a camera fixed in the world."""
 
     def __init__(self, sim: Simulation, path, fps: float = 30.0, camera=None,
-                 size=VIDEO_SIZE):
+                 size=VIDEO_SIZE, label: str = "", target=None, mouth=None):
         reason = gl_unavailable_reason()
         if reason is not None:
             raise VideoUnavailable(reason)
         self.path = Path(path)
         self.renderer = Renderer(sim.model, size[0], size[1], camera=camera, quality="fast")
+        self.annotations = Annotations(sim.model, label, target, mouth=mouth)
         self.writer = VideoWriter(self.path, fps)
         self.writer.__enter__()
         self.render_time = 0.0
@@ -120,7 +126,10 @@ class VideoRecorder:
 
     def __call__(self, sim: Simulation) -> None:
         t0 = time.perf_counter()
-        self.writer.append(self.renderer.render(sim.data))
+        r = self.renderer
+        r.update_scene(sim.data)
+        self.annotations.add_to_scene(r.scene, sim.data, sim.suckers.active_mask())
+        self.writer.append(self.annotations.draw_label(r.render(), sim.data.time))
         self.render_time += time.perf_counter() - t0
 
     def close(self) -> Path | None:
@@ -140,10 +149,11 @@ class VideoRecorder:
             self.writer.abort()
 
 
-def attach_video(sim: Simulation, path, fps: float = 30.0, camera=None) -> VideoRecorder | None:
+def attach_video(sim: Simulation, path, fps: float = 30.0, camera=None, label: str = "",
+                 target=None, mouth=None) -> VideoRecorder | None:
     """Grab frames at ``fps`` during the run (a hook); None with a warning if no GL."""
     try:
-        rec = VideoRecorder(sim, path, fps, camera)
+        rec = VideoRecorder(sim, path, fps, camera, label=label, target=target, mouth=mouth)
     except VideoUnavailable as exc:
         print(f"octomj: warning: no video: {exc}", file=sys.stderr)
         return None
@@ -156,8 +166,24 @@ def recorder_of(sim) -> "VideoRecorder | None":
     return next((h.fn for h in sim.hooks if isinstance(h.fn, VideoRecorder)), None)
 
 
-def render_trajectory_video(sim: Simulation, path, fps: float = 30.0, camera=None) -> Path:
-    """Render an MP4 from the recorded qpos (nearest samples at ``fps``), without stepping."""
+FRAMING_STATES = 60  # recorded states sampled to frame a whole run
+
+
+def _pose(model: mujoco.MjModel, data: mujoco.MjData) -> None:
+    """Positions of bodies, geoms, sites, lights and cameras at ``data.qpos`` (no physics)."""
+    mujoco.mj_kinematics(model, data)
+    mujoco.mj_comPos(model, data)
+    mujoco.mj_camlight(model, data)
+
+
+def render_trajectory_video(sim: Simulation, path, fps: float = 30.0, camera=None,
+                            label: str = "", target=None, mouth=None) -> Path:
+    """Render an MP4 from the recorded states (nearest samples at ``fps``), without stepping.
+
+    Without a named ``camera`` the view is fixed in the world and frames the whole run (the
+    robot, objects and ``target`` at every state), so travel shows as travel; each frame
+    carries ``label`` and the time, the target, the mouth, the suckers attached at that
+    sample and the body's trail so far."""
     reason = gl_unavailable_reason()
     if reason is not None:
         raise VideoUnavailable(reason)
@@ -168,15 +194,28 @@ def render_trajectory_video(sim: Simulation, path, fps: float = 30.0, camera=Non
     model = sim.model
     data = mujoco.MjData(model)
     frames = np.arange(t[0], t[-1] + 0.5 / fps, 1.0 / fps)
+    attached = traj["sucker_body"].reshape(len(t), -1) >= 0
     with Renderer(model, *VIDEO_SIZE, camera=camera, quality="fast") as r, \
             VideoWriter(path, fps) as w:
+        if camera is None:
+            r.camera.type = mujoco.mjtCamera.mjCAMERA_FREE
+            boxes = []
+            for k in np.unique(np.linspace(0, len(t) - 1, FRAMING_STATES).astype(int)):
+                data.qpos[:] = traj["qpos"][k]
+                mujoco.mj_kinematics(model, data)
+                boxes += list(r.robot_box(data))
+            boxes += [np.asarray(p, float) for p in (target, mouth) if p is not None]
+            boxes = np.array(boxes)
+            r.frame_box(boxes.min(axis=0), boxes.max(axis=0))
+        ann = Annotations(model, label, target, mouth=mouth)
         for tf in frames:
             k = int(np.clip(np.searchsorted(t, tf - 1e-9), 0, len(t) - 1))
             data.qpos[:] = traj["qpos"][k]
-            mujoco.mj_kinematics(model, data)
-            w.append(r.render(data))
+            _pose(model, data)
+            r.update_scene(data)
+            ann.add_to_scene(r.scene, data, attached[k])
+            w.append(ann.draw_label(r.render(), float(t[k])))
     return Path(path)
-
 
 
 def render_home(cfg=None, out_dir: str | os.PathLike = ".", seconds: float = 2.0,

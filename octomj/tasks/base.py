@@ -138,6 +138,36 @@ def along(delta_xy: np.ndarray, direction: np.ndarray) -> float:
     return float(delta_xy @ direction)
 
 
+# ----------------------------------------------------------------------------- observations
+
+#: Bounds of observed quantities that have no natural one. A state beyond them has left any
+#: motion this robot makes (random bang-bang policies stay below 300 rad/s and 7 m/s, measured)
+#: and the environment ends the episode there as a divergence.
+MAX_SPEED_M_S = 50.0       # linear velocities and strut rates
+MAX_RATE_RAD_S = 5000.0    # angular velocities and bend rates
+WORLD_M = 100.0            # world positions: the configuration's bound on placements
+
+
+def box(shape, lo: float, hi: float) -> tuple[np.ndarray, np.ndarray]:
+    """(low, high) arrays of ``shape`` filled with ``lo`` and ``hi``."""
+    return np.full(shape, float(lo)), np.full(shape, float(hi))
+
+
+def position_bounds(shape=(3,)) -> tuple[np.ndarray, np.ndarray]:
+    return box(shape, -WORLD_M, WORLD_M)
+
+
+def offset_bounds(shape=(3,)) -> tuple[np.ndarray, np.ndarray]:
+    """A difference of two world positions."""
+    return box(shape, -2.0 * WORLD_M, 2.0 * WORLD_M)
+
+
+def free_velocity_bounds() -> tuple[np.ndarray, np.ndarray]:
+    """A free joint's qvel: linear (m/s) then angular (rad/s)."""
+    hi = np.array([MAX_SPEED_M_S] * 3 + [MAX_RATE_RAD_S] * 3)
+    return -hi, hi
+
+
 # ----------------------------------------------------------------------------- objectives
 
 
@@ -159,6 +189,10 @@ class Objective:
         """Task-specific initial conditions (positions before the first forward pass)."""
 
     def task_observations(self, physics) -> dict[str, np.ndarray]:
+        return {}
+
+    def observation_bounds(self, physics) -> dict[str, tuple[np.ndarray, np.ndarray]]:
+        """(low, high) of every entry of :meth:`task_observations`, same keys and shapes."""
         return {}
 
     def reward_terms(self, physics) -> dict[str, float]:

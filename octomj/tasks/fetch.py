@@ -18,7 +18,8 @@ from .. import naming as nm
 from ..config import Config
 from ..errors import ConfigError
 from ..mjcf_builder import arm_base_frame
-from .base import EnvSpec, Objective, Recorded, Task
+from .base import (EnvSpec, Objective, Recorded, Task, free_velocity_bounds, offset_bounds,
+                   position_bounds)
 
 FETCH_OBJECT = "object"
 
@@ -97,6 +98,11 @@ class FetchObjective(Objective):
         return {"object_pos": p, "object_vel": physics.object_velocity(FETCH_OBJECT),
                 "mouth_pos": mouth, "object_to_mouth": mouth - p,
                 "tip_to_object": p - physics.tip_positions()[0]}
+
+    def observation_bounds(self, physics):
+        return {"object_pos": position_bounds(), "object_vel": free_velocity_bounds(),
+                "mouth_pos": position_bounds(), "object_to_mouth": offset_bounds(),
+                "tip_to_object": offset_bounds()}
 
     def reward_terms(self, physics):
         cfg = physics.cfg

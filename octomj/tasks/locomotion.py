@@ -8,7 +8,8 @@ import math
 import numpy as np
 from dm_control.utils import rewards
 
-from .base import Objective, Recorded, along, body_length_m, heading
+from .base import (MAX_SPEED_M_S, WORLD_M, Objective, Recorded, along, body_length_m, box,
+                   free_velocity_bounds, heading)
 
 
 def metrics(rec: Recorded) -> dict:
@@ -75,6 +76,12 @@ class LocomotionObjective(Objective):
                 "direction": self.direction.copy(),
                 "direction_body": rot.T @ heading_3d,
                 "forward_speed": np.array([self.forward_speed(physics)])}
+
+    def observation_bounds(self, physics):
+        return {"body_height": box((1,), -WORLD_M, WORLD_M), "body_quat": box((4,), -1.0, 1.0),
+                "body_vel": free_velocity_bounds(), "direction": box((2,), -1.0, 1.0),
+                "direction_body": box((3,), -1.0, 1.0),
+                "forward_speed": box((1,), -MAX_SPEED_M_S, MAX_SPEED_M_S)}
 
     def reward_terms(self, physics):
         v = self.forward_speed(physics)

@@ -18,7 +18,7 @@ from ..config import Config
 from ..errors import ConfigError
 from ..kinematics import ArmIndex
 from ..mjcf_builder import arm_base_frame
-from .base import EnvSpec, Objective, Recorded, Task
+from .base import EnvSpec, Objective, Recorded, Task, offset_bounds, position_bounds
 
 TARGET_NAME = "target"
 
@@ -74,6 +74,9 @@ class ReachObjective(Objective):
     def task_observations(self, physics):
         tip = physics.tip_positions()[0]
         return {"target": self.target.copy(), "tip_to_target": self.target - tip}
+
+    def observation_bounds(self, physics):
+        return {"target": position_bounds(), "tip_to_target": offset_bounds()}
 
     def reward_terms(self, physics):
         d = float(np.linalg.norm(physics.tip_positions()[0] - self.target))

@@ -1,6 +1,8 @@
 """The Gymnasium wrapper: gymnasium's own env checker on every registered env, spaces,
 seeding, info and rendering."""
 
+import warnings
+
 import numpy as np
 import pytest
 
@@ -23,11 +25,13 @@ def test_registered():
         assert gym.registry[env_id].entry_point == "octomj.env.gym:OctoGymEnv"
 
 
+@pytest.mark.parametrize("level", ["muscle", "cns"])
 @pytest.mark.parametrize("env_id", list(ENV_IDS.values()))
-def test_check_env(env_id):
-    level = "cns" if env_id.endswith(("Swim-v0", "Fetch-v0")) else "muscle"
+def test_check_env_with_warnings_as_errors(env_id, level):
     env = gym.make(env_id, action_level=level, **SMALL)
-    check_env(env.unwrapped, skip_render_check=True)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        check_env(env.unwrapped, skip_render_check=True)
     env.close()
 
 
@@ -35,7 +39,9 @@ def test_check_env(env_id):
                     reason=f"no headless OpenGL: {gl_unavailable_reason()}")
 def test_check_env_with_rendering():
     env = gym.make("octomj/Reach-v0", render_mode="rgb_array", width=64, height=48, **SMALL)
-    check_env(env.unwrapped)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        check_env(env.unwrapped)
     env.reset(seed=0)
     frame = env.render()
     assert frame.shape == (48, 64, 3) and frame.dtype == np.uint8 and frame.std() > 0
@@ -47,14 +53,26 @@ def test_spaces_and_layout():
     env = OctoGymEnv("crawl", action_level="cns", **SMALL)
     assert env.action_space.shape == (6 * 8 + 8,)
     assert env.action_space.dtype == np.float32
-    assert env.observation_space.dtype == np.float64
+    assert env.observation_space.dtype == np.float32
+    assert np.isfinite(env.observation_space.low).all()
+    assert np.isfinite(env.observation_space.high).all()
     obs, info = env.reset(seed=1)
-    assert obs.dtype == np.float64 and obs.shape == env.observation_space.shape
+    assert obs.dtype == np.float32 and obs.shape == env.observation_space.shape
+    assert env.observation_space.contains(obs)
     sl = env.observation_slices
     assert not any(k.startswith("reward_") for k in sl)
     dm_obs = env.dm_env.task.get_observation(env.physics)
     for k, s in sl.items():
-        np.testing.assert_array_equal(obs[s], np.ravel(dm_obs[k]))
+        np.testing.assert_array_equal(obs[s], np.ravel(dm_obs[k]).astype(np.float32))
+    # bounded where the quantity is: quaternion, sucker states, activations
+    for key, (lo, hi) in {"body_quat": (-1, 1), "sucker_attached": (0, 1),
+                          "activation": (0, 1)}.items():
+        assert env.observation_space.low[sl[key]].min() == lo
+        assert env.observation_space.high[sl[key]].max() == hi
+    # one sucker action per arm, one armed-gain observation per arm
+    assert sl["sucker_gain"].stop - sl["sucker_gain"].start == 8
+    # the same labels as the dm_control action spec's name
+    assert env.dm_env.action_spec().name.split("\t") == list(env.action_names)
     assert list(sl)[0] == "h" and sl["h"] == slice(0, 24)
     assert len(env.action_names) == env.action_space.shape[0]
     assert env.action_names[-1] == "arm8_sucker"

@@ -4,6 +4,7 @@ action mapping and reward terms. Models are small (few segments) and episodes sh
 import math
 import unittest
 
+import mujoco
 import numpy as np
 import pytest
 from dm_env import test_utils
@@ -14,6 +15,7 @@ from octomj.controllers.pns import Bend, Elongate, Shorten
 from octomj import tasks
 from octomj.tasks.fetch import single_arm_mouth
 from octomj.kinematics import segment_radii
+from octomj.render import gl_unavailable_reason
 
 N_SEG = 4
 TASKS = octo_env.TASKS
@@ -129,9 +131,10 @@ def test_reward_is_sum_of_terms(task):
     spec = env.action_spec()
     env.reset()
     ts = env.step(np.full(spec.shape, 0.6))
-    terms = {k: float(v) for k, v in ts.observation.items() if k.startswith("reward_")}
-    assert terms and "reward_control" in terms
+    terms = env.reward_terms
+    assert terms and "control" in terms
     assert ts.reward == pytest.approx(sum(terms.values()), abs=1e-12)
+    assert not any(k.startswith("reward_") for k in ts.observation)
 
 
 def test_reach_target_within_reach_and_reward_peaks_at_target():
@@ -312,3 +315,73 @@ def test_physics_named_queries():
 def test_steps_per_second():
     sps = octo_env.steps_per_second("reach", n_steps=20, n_segments=3)
     assert sps > 0 and math.isfinite(sps)
+
+
+# ------------------------------------------------------------------- spaces
+
+
+@pytest.mark.parametrize("task", TASKS)
+def test_observations_lie_in_their_bounded_specs(task):
+    env = _make(task)
+    spec = env.observation_spec()
+    ts = env.reset()
+    assert list(spec) == list(ts.observation)
+    rng = np.random.default_rng(0)
+    a = env.action_spec()
+    for _ in range(5):
+        for key, value in ts.observation.items():
+            s = spec[key]
+            assert np.isfinite(s.minimum).all() and np.isfinite(s.maximum).all(), key
+            s.validate(value)  # shape, dtype and bounds
+        ts = env.step(rng.uniform(a.minimum, a.maximum))
+
+
+def test_a_state_outside_the_bounds_ends_the_episode():
+    env = _make("reach")
+    env.reset()
+    task, physics = env.task, env.physics
+    obs = dict(task.get_observation(physics))
+    assert task.out_of_bounds(physics, obs) is None
+    obs["alpha_dot"] = obs["alpha_dot"].copy()
+    obs["alpha_dot"][0, 1] = 1e6
+    assert "alpha_dot[0, 1] = 1e+06 outside" in task.out_of_bounds(physics, obs)
+    physics.data.qvel[physics.observer.v["alpha_dot"][0, 1]] = 1e6  # a runaway joint
+    ts = env.step(np.zeros(env.action_spec().shape))
+    assert ts.last() and ts.discount == 0.0 and env.diverged
+
+
+def test_action_spec_names_every_entry():
+    env = _make("crawl", level="cns")
+    names = env.action_spec().name.split("\t")
+    assert len(names) == env.action_spec().shape[0]
+    assert names[:2] == ["arm1_elongate", "arm1_shorten"] and names[-1] == "arm8_sucker"
+
+
+@pytest.mark.skipif(gl_unavailable_reason() is not None, reason="needs headless OpenGL")
+@pytest.mark.parametrize("task", ["swim", "reach"])
+def test_dm_control_render_shows_whole_arms_after_random_actions(task):
+    """dm_control's own ``physics.render`` draws the arms' skins: after random actions the
+    robot is one connected red shape (no separate segments, nothing floating), far larger
+    than without the skins."""
+    from scipy import ndimage
+    from dm_control.mujoco.wrapper.core import MjvOption
+
+    env = _make(task, n_segments=20)
+    rng = np.random.default_rng(0)
+    a = env.action_spec()
+    env.reset()
+    for _ in range(30):
+        env.step(rng.uniform(a.minimum, a.maximum))
+
+    def robot(option=None):
+        img = env.physics.render(240, 320, scene_option=option).astype(int)
+        return (img[..., 0] - img[..., 2] > 60) & (img[..., 0] > 120)
+
+    with_skins = robot()
+    off = MjvOption()
+    off.flags[mujoco.mjtVisFlag.mjVIS_SKIN] = 0
+    without = robot(off)
+    assert with_skins.sum() > 3 * max(without.sum(), 1)
+    labels, n = ndimage.label(ndimage.binary_closing(with_skins, iterations=2))
+    sizes = np.bincount(labels.ravel())[1:]
+    assert sizes.max() >= 0.97 * sizes.sum(), sizes  # one piece

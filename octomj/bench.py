@@ -438,3 +438,21 @@ def format_table(r: dict) -> str:
         rows.append("RL env steps/s                      n/a (octomj.env not available)")
     rows.append(f"bench wall time {r['bench_wall_s']:.0f} s")
     return "\n".join(rows)
+
+
+def run_backend_bench(backend: str = "mujoco", worlds: int = 4, steps: int | None = None,
+                      quick: bool = False, n_segments: int | None = None,
+                      device: str | None = None) -> dict:
+    """``backend = "mujoco"``: :func:`run_bench`; ``"warp"``: N worlds batched on MuJoCo Warp
+    (:func:`octomj.warp.bench.run_warp_bench`, needs the ``warp`` extra)."""
+    if backend == "mujoco":
+        return run_bench(quick=quick)
+    if backend != "warp":
+        raise ValueError(f"backend = {backend!r}: expected 'mujoco' or 'warp'")
+    try:  # optional dependency (mujoco-warp, warp-lang): imported only for this backend
+        from .warp.bench import run_warp_bench
+    except ImportError as exc:
+        raise RuntimeError("--backend warp needs mujoco-warp: pip install 'octomj[warp]'"
+                           f" ({exc})") from exc
+    return run_warp_bench(worlds=worlds, steps=steps or (4 if quick else 20),
+                          n_segments=n_segments, device=device)

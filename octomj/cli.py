@@ -18,7 +18,7 @@ import mujoco
 
 from .version import __version__
 from .assets import write_assets
-from .bench import format_table, run_bench
+from .bench import format_table, run_backend_bench, run_bench
 from .config import Config, load_config
 from .errors import ConfigError, SweepError, UsageError
 from .io import json_safe
@@ -98,6 +98,16 @@ def _parser() -> argparse.ArgumentParser:
     be.add_argument("--quick", action="store_true",
                     help="tiny runs (seconds): checks that everything runs, numbers not "
                     "representative")
+    be.add_argument("--backend", choices=("mujoco", "warp"), default="mujoco",
+                    help="mujoco: MuJoCo C, one world (default); warp: N worlds batched on "
+                    "MuJoCo Warp (needs the warp extra)")
+    be.add_argument("--worlds", type=int, default=4, help="worlds for --backend warp")
+    be.add_argument("--steps", type=int, help="timed physics steps for --backend warp "
+                    "(default 20, 4 with --quick)")
+    be.add_argument("--segments", type=int, help="segments per arm for --backend warp "
+                    "(default: the configuration's)")
+    be.add_argument("--device", help="Warp device for --backend warp (cpu, cuda:0; "
+                    "default: Warp's)")
 
     sw = sub.add_parser(
         "sweep", help="run a scenario over a grid of --set values",
@@ -229,6 +239,16 @@ def cmd_plugins(args) -> int:
 
 
 def cmd_bench(args) -> int:
+    if getattr(args, "backend", "mujoco") == "warp":
+        if args.worlds < 1:
+            raise UsageError("--worlds must be at least 1")
+        result = run_backend_bench("warp", worlds=args.worlds, steps=args.steps,
+                                   quick=args.quick, n_segments=args.segments,
+                                   device=args.device)
+        print(json.dumps(json_safe(result), allow_nan=False) if args.json
+              else "\n".join(f"{k}: {v}" for k, v in result.items()))
+        sys.stdout.flush()
+        return 0
     result = run_bench(quick=args.quick)
     if args.json:
         print(json.dumps(json_safe(result), allow_nan=False))

@@ -1,0 +1,23 @@
+"""Batched simulation on MuJoCo Warp: thousands of octopuses stepped together.
+
+Needs the ``warp`` extra (``pip install 'octomj[warp]'``: mujoco-warp 4.0.0, warp-lang); runs
+on Warp's CPU device or a CUDA GPU. ``import octomj`` never imports this package.
+
+* :mod:`~octomj.warp.model`: the model without its C engine plugins, their configurations
+  and the arm topology;
+* :mod:`~octomj.warp.forces`: the plugins' forces (drag and lift of Eq. 24, body damping,
+  buoyancy, the radial-muscle remainder) as Warp kernels in a passive-force callback;
+* :mod:`~octomj.warp.batch`: :class:`BatchSim`, N worlds with per-world controls, welds,
+  resets, divergence flags and recording;
+* :mod:`~octomj.warp.compare`: trajectories against MuJoCo C on the same controls;
+* :mod:`~octomj.warp.bench`: ``octomj bench --backend warp --worlds N``;
+* :mod:`~octomj.warp.vector_env`: swim and reach as a ``gymnasium.vector.VectorEnv``.
+"""
+
+from __future__ import annotations
+
+from .batch import BatchSim
+from .forces import PassiveForces
+from .model import build, split_plugins
+
+__all__ = ["BatchSim", "PassiveForces", "build", "split_plugins"]

@@ -185,22 +185,24 @@ def _add_arm(spec: mujoco.MjSpec, parent: mujoco.MjsBody, m: int, pos, rot: np.n
             body.add_site(name=nm.ring_site(m, j, i), default=classes["ring"],
                           pos=[r_t * math.cos(th), r_t * math.sin(th), 0.0])
         s_height = cfg.suckers.height_fraction * r_mean
-        body.add_site(name=nm.sucker(m, j), pos=[0.0, -(r_mean + s_height), -0.5 * h],
+        sucker_pos = [0.0, -(r_mean + s_height), -0.5 * h]  # the tip of the sucker, mid-segment
+        body.add_site(name=nm.sucker(m, j), pos=sucker_pos,
                       size=[0.35 * r_mean, 0, 0], group=4, rgba=[0.95, 0.85, 0.8, 1])
         body.add_geom(name=nm.collision(m, j), default=classes["collision"],
                       type=mujoco.mjtGeom.mjGEOM_CAPSULE, size=[r_mean, 0, 0],
                       fromto=[0, 0, -h, 0, 0, 0])
         add_muscles(spec, m, j, k, sp, cfg, classes)
-        weld = spec.add_equality(
-            name=nm.sucker(m, j), type=mujoco.mjtEq.mjEQ_WELD,
+        # Eq. 25 is a force at the sucker, no torque: a connect (ball joint) anchored at the
+        # sucker point. data = [anchor (body1 frame), anchor (body2 frame)]; the second is
+        # written at activation time (suckers.py), so that nothing jumps
+        point = spec.add_equality(
+            name=nm.sucker(m, j), type=mujoco.mjtEq.mjEQ_CONNECT,
             objtype=mujoco.mjtObj.mjOBJ_BODY, name1=nm.segment(m, j), name2="world",
             active=False, solref=list(SUCKER_SOLREF),
         )
-        # [anchor (body2 frame), relpos (body1 frame), relquat, torquescale, ...]: the pose is
-        # written at activation time (suckers.py); the default anchor would sit 1 m off
-        data = np.array(weld.data)
-        data[0:10] = [0, 0, 0, 0, 0, 0, 1, 0, 0, 0]
-        weld.data = data.tolist()
+        data = np.array(point.data)
+        data[0:6] = sucker_pos + sucker_pos
+        point.data = data.tolist()
     add_arm_skin(spec, m, sp, VISUAL_GROUP, VISUAL_RGBA)
 
 

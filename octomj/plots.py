@@ -30,6 +30,7 @@ from .kinematics import arm_world_transforms, count_arms
 from .kinematics import volume_error
 from .io import atomic_write_bytes, csv_cell
 from .outputs import STATUS_DIVERGED, STATUS_FAILED, STATUS_OK
+from .plots_reach import reach_bend_point_plot
 
 CMAP = "viridis"
 
@@ -305,6 +306,9 @@ def save_all(sim, out_dir, scenario=None) -> list[Path]:
                         title=f"{name}: body path, top view" if name else "")
     if bp is not None:
         written.append(bp)
+    if name == "reach" and (bend := reach_bend_point_plot(sim, out / "bend_point.png",
+                                                           f"{name}: bend point")):
+        written.append(bend)  # the bend point's speed profile (plots_reach.py)
     return written
 
 

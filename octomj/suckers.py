@@ -1,11 +1,14 @@
-"""Suckers: Eq. 25 as run-time weld equalities.
+"""Suckers: Eq. 25 as run-time point constraints (MuJoCo ``connect`` equalities).
 
-Each segment has an inactive weld ``arm{m}_seg{jj}_sucker``. A sucker with gain K_c > 0 whose
-segment surface comes within the activation distance A_d of a graspable object (or the
-ground) attaches to it: the current relative pose is written into the weld first, so nothing
-jumps, then the weld is switched on. Setting K_c = 0 releases it.
+Eq. 25 is a spring-damper *force* between a sucker and the object, with no torque. Each
+segment has an inactive connect ``arm{m}_seg{jj}_sucker`` anchored at its sucker point (the
+site of the same name, at height s_j below the ventral surface). A sucker with gain K_c > 0
+whose segment surface comes within the activation distance A_d of a graspable object (or
+the ground) attaches to it: the point of the target under the sucker point is written into
+the connect first, so nothing jumps, then it is switched on. The segment may turn freely
+about that point, as a real sucker pivots on its stalk. Setting K_c = 0 releases it.
 
-Mapping of Eq. 25 onto the weld. The paper's sucker force is a spring-damper with the series
+Mapping of Eq. 25 onto the constraint (the "weld" functions keep their names). The paper's sucker force is a spring-damper with the series
 stiffness K = K_c K_s K_o / (K_s + K_o) and damping C = K_c C_s C_o / (C_s + C_o). MuJoCo's
 soft constraint behaves as a spring-damper on the constraint violation with, per unit
 effective mass, stiffness k = 1/(tau^2 zeta^2) and damping b = 2/tau (solref = (tau, zeta),
@@ -40,7 +43,6 @@ GROUND = "ground"
 # K_c ~ 1e-3 an almost undamped weld of ~1 s period that drove the robot unstable. Below
 # this ratio the damping is raised (the stiffness K is kept).
 MIN_DAMPING_RATIO = 0.3
-PULL_OFF_ANGLE_RAD = math.radians(60.0)
 
 
 @dataclass(frozen=True)
@@ -189,19 +191,17 @@ class Suckers:
         return best
 
     def pulled_off(self, data: mujoco.MjData, a: int, s: int) -> bool:
-        """A held sucker torn from its anchor: displaced more than 2 A_d or turned more than
-        PULL_OFF_ANGLE_RAD from the pose it attached in (a weak, soft weld can be dragged
-        that far; a real sucker lets go, and a weld that far off would flip its torque)."""
+        """A held sucker torn from its anchor: its point more than 2 A_d from the point of the
+        target it attached to (a weak, soft sucker can be dragged that far; a real one lets
+        go). It may turn freely about that point, as a real sucker pivots on its stalk."""
+        return self.stretch(data, a, s) > 2.0 * self.cfg.activation_distance_m
+
+    def stretch(self, data: mujoco.MjData, a: int, s: int) -> float:
+        """Distance (m) between a held sucker's point and its anchor on the target."""
         m, eq = self.model, int(self.eq[a, s])
-        b1, b2 = int(self.body[a, s]), int(m.eq_obj2id[eq])
-        p1 = data.xpos[b1] + data.xmat[b1].reshape(3, 3) @ m.eq_data[eq, 3:6]
-        p2 = data.xpos[b2] + data.xmat[b2].reshape(3, 3) @ m.eq_data[eq, 0:3]
-        if np.linalg.norm(p1 - p2) > 2.0 * self.cfg.activation_distance_m:
-            return True
-        q1 = np.zeros(4)
-        mujoco.mju_mulQuat(q1, data.xquat[b1], m.eq_data[eq, 6:10])
-        cos_half = abs(float(np.dot(q1, data.xquat[b2])))
-        return 2.0 * math.acos(min(1.0, cos_half)) > PULL_OFF_ANGLE_RAD
+        b2 = int(m.eq_obj2id[eq])
+        p2 = data.xpos[b2] + data.xmat[b2].reshape(3, 3) @ m.eq_data[eq, 3:6]
+        return float(np.linalg.norm(data.site_xpos[self.site[a, s]] - p2))
 
     def update(self, data: mujoco.MjData) -> list[tuple[int, int, str]]:
         """Attach every armed, free sucker within A_d of a target, and let go of any that has
@@ -249,20 +249,14 @@ class Suckers:
         return out
 
     def attach(self, data: mujoco.MjData, a: int, s: int, target: str) -> None:
-        """Weld segment (a, s) to ``target`` at their current relative pose."""
+        """Hold segment (a, s)'s sucker point where it is on ``target``: the connect's second
+        anchor is that point in the target's frame, so that the constraint starts satisfied."""
         m, t = self.model, self.targets[target]
-        eq, b1, b2 = int(self.eq[a, s]), int(self.body[a, s]), t.body
+        eq, b2 = int(self.eq[a, s]), t.body
         m.eq_obj2id[eq] = b2
         p = data.site_xpos[self.site[a, s]]
-        r1, r2 = data.xmat[b1].reshape(3, 3), data.xmat[b2].reshape(3, 3)
-        q1_inv = np.zeros(4)
-        mujoco.mju_negQuat(q1_inv, data.xquat[b1])
-        relquat = np.zeros(4)
-        mujoco.mju_mulQuat(relquat, q1_inv, data.xquat[b2])
-        m.eq_data[eq, 0:3] = r2.T @ (p - data.xpos[b2])  # anchor in body2
-        m.eq_data[eq, 3:6] = r1.T @ (p - data.xpos[b1])  # the same point in body1
-        m.eq_data[eq, 6:10] = relquat
-        m.eq_data[eq, 10] = 1.0
+        m.eq_data[eq, 0:3] = m.site_pos[self.site[a, s]]  # the sucker point in the segment
+        m.eq_data[eq, 3:6] = data.xmat[b2].reshape(3, 3).T @ (p - data.xpos[b2])
         m.eq_solref[eq] = self.solref(a, s, target)
         data.eq_active[eq] = 1
         self.attached_to[a, s] = b2

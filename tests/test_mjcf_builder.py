@@ -49,7 +49,7 @@ def test_default_model_has_every_element_named(default_model):
                 assert _id(m, o.mjOBJ_TENDON, name) >= 0, name
                 assert _id(m, o.mjOBJ_ACTUATOR, name) >= 0, name
             eq = _id(m, o.mjOBJ_EQUALITY, nm.sucker(a, j))
-            assert eq >= 0 and m.eq_type[eq] == mujoco.mjtEq.mjEQ_WELD and not m.eq_active0[eq]
+            assert eq >= 0 and m.eq_type[eq] == mujoco.mjtEq.mjEQ_CONNECT and not m.eq_active0[eq]
     assert _id(m, o.mjOBJ_BODY, nm.segment(1, 21)) < 0
     assert m.nu == 8 * 20 * 5
     assert _id(m, o.mjOBJ_KEY, nm.HOME_KEY) >= 0

@@ -8,6 +8,7 @@ import numpy as np
 import pytest
 
 import octomj  # noqa: F401
+from octomj.arm_shape import bend_point_profile, opposite_bend
 from octomj.cli import main
 
 
@@ -52,9 +53,45 @@ def test_pick_throw_attaches_then_throws(tmp_path):
     assert dry["throw_distance_m"] > 2.0 * water["throw_distance_m"]
 
 
-def test_crawl_advances_half_a_body_length(tmp_path):
+def _recorded(out):
+    model = mujoco.MjModel.from_xml_path(str(out / "model.xml"))
+    return model, np.load(out / "trajectory.npz")
+
+
+def test_crawl_advances_half_a_body_length_without_zig_zag(tmp_path):
+    """>= 0.5 body lengths in 10 s, and the pushing arms stay smooth while anchored: no two
+    adjacent segments bend opposite ways by more than 0.3 rad (17 deg; 1.05 rad with the
+    weld suckers; docs/model.md reports 0.16 rad)."""
     m = _run(tmp_path, "crawl")
     assert m["body_displacement_m"] >= 0.5 * m["body_length_m"]
+    model, tr = _recorded(tmp_path / "crawl")
+    held_any = False
+    for arm in (4, 5, 6):  # the rear arms of the 22.5 deg heading
+        held = tr["sucker_attached"][:, arm - 1].any(axis=1)
+        held_any |= held.mean() > 0.3
+        zig = opposite_bend(model, tr["qpos"], arm)[held]
+        assert zig.max() < 0.3, (arm, zig.max())
+    assert held_any, "the rear arms must really anchor"
+
+
+def test_reach_bend_point_speed_is_bell_shaped(tmp_path):
+    """The bend point's speed rises and falls smoothly over the front's travel (Gutfreund et
+    al. 1996, 1998): it starts and ends near rest (< 15 % of the peak in the first and last
+    10 % of the travel), peaks in the middle third, and stays under 1 m/s (no whip)."""
+    _run(tmp_path, "reach", "--duration", "2.0")
+    model, tr = _recorded(tmp_path / "reach")
+    p = bend_point_profile(model, tr["time"], tr["qpos"], 1, 0.5, 1.0, first_segment=5)
+    t, v = p["time_s"][p["window"]], p["speed_m_s"][p["window"]]
+    x = (t - 0.5) / 1.0
+    assert 1 / 3 < p["peak_fraction"] < 2 / 3, p["peak_fraction"]
+    assert np.abs(v[x < 0.1]).max() < 0.15 * p["peak_speed_m_s"]
+    assert np.abs(v[x > 0.9]).max() < 0.5 * p["peak_speed_m_s"]
+    assert np.abs(v[x > 0.98]).max() < 0.15 * p["peak_speed_m_s"]
+    assert 0.1 < p["peak_speed_m_s"] < 1.0
+    # the arm travels: the bend point covers most of the arm
+    s = p["bend_point_m"][p["window"]]
+    assert s[-1] - s[0] > 0.15
+    assert (tmp_path / "reach" / "bend_point.png").stat().st_size > 10_000
 
 
 def test_swim_advances_and_holds_its_depth(tmp_path):

@@ -78,13 +78,14 @@ def test_held_object_follows_a_fast_arm_then_flies_free():
     assert holders
     seg = model.body(nm.segment(1, holders[0][1])).id
     tip = model.body(nm.segment(1, 20)).id
-    attached = _relative(data, seg, data.xpos[food])
     _curl(model, data, 0.5)
     worst, tip_speed = 0.0, 0.0
     vel = np.zeros(6)
     for _ in range(int(round(0.4 / model.opt.timestep))):
         mujoco.mj_step(model, data)
-        worst = max(worst, np.linalg.norm(_relative(data, seg, data.xpos[food]) - attached))
+        # each sucker point stays on its point of the object (the object may pivot about
+        # them: point forces, Eq. 25)
+        worst = max(worst, *(suckers.stretch(data, a - 1, j - 1) for a, j in holders))
         mujoco.mj_objectVelocity(model, data, mujoco.mjtObj.mjOBJ_BODY, tip, vel, 0)
         tip_speed = max(tip_speed, np.linalg.norm(vel[3:]))
     assert 0.5 < tip_speed < 1.2, "the test must move the arm at about 1 m/s"
@@ -109,6 +110,44 @@ def test_held_object_follows_a_fast_arm_then_flies_free():
     # and it separates from the arm, which keeps curling away
     moved_apart = np.linalg.norm((data.xpos[food] - x0) - (data.xpos[seg] - seg_start))
     assert moved_apart > 1e-4
+
+
+def test_sucker_is_a_point_force_with_no_moment_about_the_sucker_point():
+    """Eq. 25 is a force at the sucker: the constraint's wrench on the held object, reduced
+    to the sucker point, has zero moment (to rounding), while the arm curls and twists the
+    object about it; the connect has 3 rows (a weld had 6)."""
+    cfg, model, data, suckers = _arm_with_food()
+    food = model.body("food").id
+    suckers.command(data, SuckerCommand(1, (15,), 1.0))
+    suckers.attach(data, 0, 14, "food")
+    eq = model.equality(nm.sucker(1, 15)).id
+    assert model.eq_type[eq] == mujoco.mjtEq.mjEQ_CONNECT
+    dof = model.jnt_dofadr[model.joint("food_free").id]
+    _curl(model, data, 0.6)
+    worst, strongest, turned = 0.0, 0.0, 0.0
+    q0 = data.xquat[food].copy()
+    for _ in range(int(round(0.3 / model.opt.timestep))):
+        mujoco.mj_step(model, data)
+        mujoco.mj_forward(model, data)
+        rows = np.nonzero((data.efc_type == mujoco.mjtConstraint.mjCNSTR_EQUALITY)
+                          & (data.efc_id == eq))[0]
+        assert len(rows) == 3
+        jac = np.zeros((data.nefc, model.nv))
+        mujoco.mju_sparse2dense(jac, data.efc_J, data.efc_J_rownnz, data.efc_J_rowadr,
+                                data.efc_J_colind) if mujoco.mj_isSparse(model) else \
+            jac.__setitem__(slice(None), data.efc_J[:data.nefc * model.nv].reshape(data.nefc,
+                                                                                   model.nv))
+        qfrc = jac[rows].T @ data.efc_force[rows]
+        force = qfrc[dof:dof + 3]  # world frame, at the body origin
+        torque = data.xmat[food].reshape(3, 3) @ qfrc[dof + 3:dof + 6]  # local -> world
+        anchor = data.xpos[food] + data.xmat[food].reshape(3, 3) @ model.eq_data[eq, 3:6]
+        moment = torque - np.cross(anchor - data.xpos[food], force)
+        strongest = max(strongest, np.linalg.norm(force))
+        worst = max(worst, np.linalg.norm(moment) / max(np.linalg.norm(force) * 0.01, 1e-12))
+        turned = max(turned, 2 * np.arccos(min(1.0, abs(float(q0 @ data.xquat[food])))))
+    assert strongest > 1e-3, "the sucker must carry load"
+    assert turned > 0.05, "the object must turn relative to its start"
+    assert worst < 1e-9, worst  # |M| / (|F| x 1 cm)
 
 
 def test_thousand_attach_release_cycles_stay_finite_and_bounded():

@@ -652,26 +652,26 @@
   </tendon>
 
   <equality>
-    <weld name="arm1_seg01_sucker" body1="arm1_seg01" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm1_seg02_sucker" body1="arm1_seg02" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm1_seg03_sucker" body1="arm1_seg03" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm1_seg04_sucker" body1="arm1_seg04" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm1_seg05_sucker" body1="arm1_seg05" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm1_seg06_sucker" body1="arm1_seg06" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm1_seg07_sucker" body1="arm1_seg07" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm1_seg08_sucker" body1="arm1_seg08" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm1_seg09_sucker" body1="arm1_seg09" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm1_seg10_sucker" body1="arm1_seg10" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm1_seg11_sucker" body1="arm1_seg11" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm1_seg12_sucker" body1="arm1_seg12" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm1_seg13_sucker" body1="arm1_seg13" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm1_seg14_sucker" body1="arm1_seg14" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm1_seg15_sucker" body1="arm1_seg15" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm1_seg16_sucker" body1="arm1_seg16" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm1_seg17_sucker" body1="arm1_seg17" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm1_seg18_sucker" body1="arm1_seg18" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm1_seg19_sucker" body1="arm1_seg19" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm1_seg20_sucker" body1="arm1_seg20" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
+    <connect name="arm1_seg01_sucker" body1="arm1_seg01" body2="world" anchor="0 -0.0146875 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm1_seg02_sucker" body1="arm1_seg02" body2="world" anchor="0 -0.0140625 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm1_seg03_sucker" body1="arm1_seg03" body2="world" anchor="0 -0.0134375 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm1_seg04_sucker" body1="arm1_seg04" body2="world" anchor="0 -0.0128125 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm1_seg05_sucker" body1="arm1_seg05" body2="world" anchor="0 -0.0121875 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm1_seg06_sucker" body1="arm1_seg06" body2="world" anchor="0 -0.0115625 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm1_seg07_sucker" body1="arm1_seg07" body2="world" anchor="0 -0.0109375 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm1_seg08_sucker" body1="arm1_seg08" body2="world" anchor="0 -0.0103125 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm1_seg09_sucker" body1="arm1_seg09" body2="world" anchor="0 -0.0096875 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm1_seg10_sucker" body1="arm1_seg10" body2="world" anchor="0 -0.0090625 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm1_seg11_sucker" body1="arm1_seg11" body2="world" anchor="0 -0.0084375 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm1_seg12_sucker" body1="arm1_seg12" body2="world" anchor="0 -0.0078125 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm1_seg13_sucker" body1="arm1_seg13" body2="world" anchor="0 -0.0071875 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm1_seg14_sucker" body1="arm1_seg14" body2="world" anchor="0 -0.0065625 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm1_seg15_sucker" body1="arm1_seg15" body2="world" anchor="0 -0.0059375 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm1_seg16_sucker" body1="arm1_seg16" body2="world" anchor="0 -0.0053125 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm1_seg17_sucker" body1="arm1_seg17" body2="world" anchor="0 -0.0046875 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm1_seg18_sucker" body1="arm1_seg18" body2="world" anchor="0 -0.0040625 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm1_seg19_sucker" body1="arm1_seg19" body2="world" anchor="0 -0.0034375 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm1_seg20_sucker" body1="arm1_seg20" body2="world" anchor="0 -0.0028125 -0.00625" active="false" solref="0.005"/>
   </equality>
 
   <actuator>

@@ -4763,166 +4763,166 @@
   </tendon>
 
   <equality>
-    <weld name="arm1_seg01_sucker" body1="arm1_seg01" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm1_seg02_sucker" body1="arm1_seg02" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm1_seg03_sucker" body1="arm1_seg03" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm1_seg04_sucker" body1="arm1_seg04" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm1_seg05_sucker" body1="arm1_seg05" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm1_seg06_sucker" body1="arm1_seg06" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm1_seg07_sucker" body1="arm1_seg07" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm1_seg08_sucker" body1="arm1_seg08" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm1_seg09_sucker" body1="arm1_seg09" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm1_seg10_sucker" body1="arm1_seg10" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm1_seg11_sucker" body1="arm1_seg11" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm1_seg12_sucker" body1="arm1_seg12" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm1_seg13_sucker" body1="arm1_seg13" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm1_seg14_sucker" body1="arm1_seg14" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm1_seg15_sucker" body1="arm1_seg15" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm1_seg16_sucker" body1="arm1_seg16" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm1_seg17_sucker" body1="arm1_seg17" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm1_seg18_sucker" body1="arm1_seg18" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm1_seg19_sucker" body1="arm1_seg19" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm1_seg20_sucker" body1="arm1_seg20" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm2_seg01_sucker" body1="arm2_seg01" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm2_seg02_sucker" body1="arm2_seg02" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm2_seg03_sucker" body1="arm2_seg03" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm2_seg04_sucker" body1="arm2_seg04" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm2_seg05_sucker" body1="arm2_seg05" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm2_seg06_sucker" body1="arm2_seg06" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm2_seg07_sucker" body1="arm2_seg07" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm2_seg08_sucker" body1="arm2_seg08" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm2_seg09_sucker" body1="arm2_seg09" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm2_seg10_sucker" body1="arm2_seg10" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm2_seg11_sucker" body1="arm2_seg11" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm2_seg12_sucker" body1="arm2_seg12" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm2_seg13_sucker" body1="arm2_seg13" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm2_seg14_sucker" body1="arm2_seg14" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm2_seg15_sucker" body1="arm2_seg15" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm2_seg16_sucker" body1="arm2_seg16" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm2_seg17_sucker" body1="arm2_seg17" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm2_seg18_sucker" body1="arm2_seg18" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm2_seg19_sucker" body1="arm2_seg19" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm2_seg20_sucker" body1="arm2_seg20" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm3_seg01_sucker" body1="arm3_seg01" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm3_seg02_sucker" body1="arm3_seg02" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm3_seg03_sucker" body1="arm3_seg03" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm3_seg04_sucker" body1="arm3_seg04" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm3_seg05_sucker" body1="arm3_seg05" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm3_seg06_sucker" body1="arm3_seg06" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm3_seg07_sucker" body1="arm3_seg07" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm3_seg08_sucker" body1="arm3_seg08" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm3_seg09_sucker" body1="arm3_seg09" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm3_seg10_sucker" body1="arm3_seg10" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm3_seg11_sucker" body1="arm3_seg11" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm3_seg12_sucker" body1="arm3_seg12" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm3_seg13_sucker" body1="arm3_seg13" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm3_seg14_sucker" body1="arm3_seg14" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm3_seg15_sucker" body1="arm3_seg15" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm3_seg16_sucker" body1="arm3_seg16" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm3_seg17_sucker" body1="arm3_seg17" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm3_seg18_sucker" body1="arm3_seg18" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm3_seg19_sucker" body1="arm3_seg19" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm3_seg20_sucker" body1="arm3_seg20" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm4_seg01_sucker" body1="arm4_seg01" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm4_seg02_sucker" body1="arm4_seg02" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm4_seg03_sucker" body1="arm4_seg03" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm4_seg04_sucker" body1="arm4_seg04" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm4_seg05_sucker" body1="arm4_seg05" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm4_seg06_sucker" body1="arm4_seg06" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm4_seg07_sucker" body1="arm4_seg07" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm4_seg08_sucker" body1="arm4_seg08" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm4_seg09_sucker" body1="arm4_seg09" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm4_seg10_sucker" body1="arm4_seg10" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm4_seg11_sucker" body1="arm4_seg11" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm4_seg12_sucker" body1="arm4_seg12" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm4_seg13_sucker" body1="arm4_seg13" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm4_seg14_sucker" body1="arm4_seg14" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm4_seg15_sucker" body1="arm4_seg15" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm4_seg16_sucker" body1="arm4_seg16" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm4_seg17_sucker" body1="arm4_seg17" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm4_seg18_sucker" body1="arm4_seg18" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm4_seg19_sucker" body1="arm4_seg19" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm4_seg20_sucker" body1="arm4_seg20" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm5_seg01_sucker" body1="arm5_seg01" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm5_seg02_sucker" body1="arm5_seg02" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm5_seg03_sucker" body1="arm5_seg03" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm5_seg04_sucker" body1="arm5_seg04" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm5_seg05_sucker" body1="arm5_seg05" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm5_seg06_sucker" body1="arm5_seg06" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm5_seg07_sucker" body1="arm5_seg07" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm5_seg08_sucker" body1="arm5_seg08" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm5_seg09_sucker" body1="arm5_seg09" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm5_seg10_sucker" body1="arm5_seg10" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm5_seg11_sucker" body1="arm5_seg11" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm5_seg12_sucker" body1="arm5_seg12" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm5_seg13_sucker" body1="arm5_seg13" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm5_seg14_sucker" body1="arm5_seg14" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm5_seg15_sucker" body1="arm5_seg15" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm5_seg16_sucker" body1="arm5_seg16" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm5_seg17_sucker" body1="arm5_seg17" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm5_seg18_sucker" body1="arm5_seg18" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm5_seg19_sucker" body1="arm5_seg19" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm5_seg20_sucker" body1="arm5_seg20" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm6_seg01_sucker" body1="arm6_seg01" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm6_seg02_sucker" body1="arm6_seg02" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm6_seg03_sucker" body1="arm6_seg03" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm6_seg04_sucker" body1="arm6_seg04" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm6_seg05_sucker" body1="arm6_seg05" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm6_seg06_sucker" body1="arm6_seg06" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm6_seg07_sucker" body1="arm6_seg07" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm6_seg08_sucker" body1="arm6_seg08" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm6_seg09_sucker" body1="arm6_seg09" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm6_seg10_sucker" body1="arm6_seg10" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm6_seg11_sucker" body1="arm6_seg11" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm6_seg12_sucker" body1="arm6_seg12" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm6_seg13_sucker" body1="arm6_seg13" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm6_seg14_sucker" body1="arm6_seg14" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm6_seg15_sucker" body1="arm6_seg15" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm6_seg16_sucker" body1="arm6_seg16" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm6_seg17_sucker" body1="arm6_seg17" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm6_seg18_sucker" body1="arm6_seg18" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm6_seg19_sucker" body1="arm6_seg19" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm6_seg20_sucker" body1="arm6_seg20" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm7_seg01_sucker" body1="arm7_seg01" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm7_seg02_sucker" body1="arm7_seg02" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm7_seg03_sucker" body1="arm7_seg03" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm7_seg04_sucker" body1="arm7_seg04" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm7_seg05_sucker" body1="arm7_seg05" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm7_seg06_sucker" body1="arm7_seg06" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm7_seg07_sucker" body1="arm7_seg07" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm7_seg08_sucker" body1="arm7_seg08" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm7_seg09_sucker" body1="arm7_seg09" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm7_seg10_sucker" body1="arm7_seg10" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm7_seg11_sucker" body1="arm7_seg11" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm7_seg12_sucker" body1="arm7_seg12" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm7_seg13_sucker" body1="arm7_seg13" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm7_seg14_sucker" body1="arm7_seg14" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm7_seg15_sucker" body1="arm7_seg15" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm7_seg16_sucker" body1="arm7_seg16" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm7_seg17_sucker" body1="arm7_seg17" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm7_seg18_sucker" body1="arm7_seg18" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm7_seg19_sucker" body1="arm7_seg19" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm7_seg20_sucker" body1="arm7_seg20" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm8_seg01_sucker" body1="arm8_seg01" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm8_seg02_sucker" body1="arm8_seg02" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm8_seg03_sucker" body1="arm8_seg03" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm8_seg04_sucker" body1="arm8_seg04" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm8_seg05_sucker" body1="arm8_seg05" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm8_seg06_sucker" body1="arm8_seg06" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm8_seg07_sucker" body1="arm8_seg07" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm8_seg08_sucker" body1="arm8_seg08" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm8_seg09_sucker" body1="arm8_seg09" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm8_seg10_sucker" body1="arm8_seg10" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm8_seg11_sucker" body1="arm8_seg11" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm8_seg12_sucker" body1="arm8_seg12" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm8_seg13_sucker" body1="arm8_seg13" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm8_seg14_sucker" body1="arm8_seg14" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm8_seg15_sucker" body1="arm8_seg15" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm8_seg16_sucker" body1="arm8_seg16" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm8_seg17_sucker" body1="arm8_seg17" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm8_seg18_sucker" body1="arm8_seg18" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm8_seg19_sucker" body1="arm8_seg19" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm8_seg20_sucker" body1="arm8_seg20" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
+    <connect name="arm1_seg01_sucker" body1="arm1_seg01" body2="world" anchor="0 -0.0146875 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm1_seg02_sucker" body1="arm1_seg02" body2="world" anchor="0 -0.0140625 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm1_seg03_sucker" body1="arm1_seg03" body2="world" anchor="0 -0.0134375 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm1_seg04_sucker" body1="arm1_seg04" body2="world" anchor="0 -0.0128125 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm1_seg05_sucker" body1="arm1_seg05" body2="world" anchor="0 -0.0121875 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm1_seg06_sucker" body1="arm1_seg06" body2="world" anchor="0 -0.0115625 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm1_seg07_sucker" body1="arm1_seg07" body2="world" anchor="0 -0.0109375 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm1_seg08_sucker" body1="arm1_seg08" body2="world" anchor="0 -0.0103125 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm1_seg09_sucker" body1="arm1_seg09" body2="world" anchor="0 -0.0096875 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm1_seg10_sucker" body1="arm1_seg10" body2="world" anchor="0 -0.0090625 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm1_seg11_sucker" body1="arm1_seg11" body2="world" anchor="0 -0.0084375 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm1_seg12_sucker" body1="arm1_seg12" body2="world" anchor="0 -0.0078125 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm1_seg13_sucker" body1="arm1_seg13" body2="world" anchor="0 -0.0071875 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm1_seg14_sucker" body1="arm1_seg14" body2="world" anchor="0 -0.0065625 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm1_seg15_sucker" body1="arm1_seg15" body2="world" anchor="0 -0.0059375 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm1_seg16_sucker" body1="arm1_seg16" body2="world" anchor="0 -0.0053125 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm1_seg17_sucker" body1="arm1_seg17" body2="world" anchor="0 -0.0046875 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm1_seg18_sucker" body1="arm1_seg18" body2="world" anchor="0 -0.0040625 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm1_seg19_sucker" body1="arm1_seg19" body2="world" anchor="0 -0.0034375 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm1_seg20_sucker" body1="arm1_seg20" body2="world" anchor="0 -0.0028125 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm2_seg01_sucker" body1="arm2_seg01" body2="world" anchor="0 -0.0146875 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm2_seg02_sucker" body1="arm2_seg02" body2="world" anchor="0 -0.0140625 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm2_seg03_sucker" body1="arm2_seg03" body2="world" anchor="0 -0.0134375 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm2_seg04_sucker" body1="arm2_seg04" body2="world" anchor="0 -0.0128125 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm2_seg05_sucker" body1="arm2_seg05" body2="world" anchor="0 -0.0121875 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm2_seg06_sucker" body1="arm2_seg06" body2="world" anchor="0 -0.0115625 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm2_seg07_sucker" body1="arm2_seg07" body2="world" anchor="0 -0.0109375 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm2_seg08_sucker" body1="arm2_seg08" body2="world" anchor="0 -0.0103125 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm2_seg09_sucker" body1="arm2_seg09" body2="world" anchor="0 -0.0096875 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm2_seg10_sucker" body1="arm2_seg10" body2="world" anchor="0 -0.0090625 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm2_seg11_sucker" body1="arm2_seg11" body2="world" anchor="0 -0.0084375 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm2_seg12_sucker" body1="arm2_seg12" body2="world" anchor="0 -0.0078125 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm2_seg13_sucker" body1="arm2_seg13" body2="world" anchor="0 -0.0071875 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm2_seg14_sucker" body1="arm2_seg14" body2="world" anchor="0 -0.0065625 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm2_seg15_sucker" body1="arm2_seg15" body2="world" anchor="0 -0.0059375 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm2_seg16_sucker" body1="arm2_seg16" body2="world" anchor="0 -0.0053125 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm2_seg17_sucker" body1="arm2_seg17" body2="world" anchor="0 -0.0046875 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm2_seg18_sucker" body1="arm2_seg18" body2="world" anchor="0 -0.0040625 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm2_seg19_sucker" body1="arm2_seg19" body2="world" anchor="0 -0.0034375 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm2_seg20_sucker" body1="arm2_seg20" body2="world" anchor="0 -0.0028125 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm3_seg01_sucker" body1="arm3_seg01" body2="world" anchor="0 -0.0146875 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm3_seg02_sucker" body1="arm3_seg02" body2="world" anchor="0 -0.0140625 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm3_seg03_sucker" body1="arm3_seg03" body2="world" anchor="0 -0.0134375 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm3_seg04_sucker" body1="arm3_seg04" body2="world" anchor="0 -0.0128125 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm3_seg05_sucker" body1="arm3_seg05" body2="world" anchor="0 -0.0121875 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm3_seg06_sucker" body1="arm3_seg06" body2="world" anchor="0 -0.0115625 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm3_seg07_sucker" body1="arm3_seg07" body2="world" anchor="0 -0.0109375 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm3_seg08_sucker" body1="arm3_seg08" body2="world" anchor="0 -0.0103125 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm3_seg09_sucker" body1="arm3_seg09" body2="world" anchor="0 -0.0096875 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm3_seg10_sucker" body1="arm3_seg10" body2="world" anchor="0 -0.0090625 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm3_seg11_sucker" body1="arm3_seg11" body2="world" anchor="0 -0.0084375 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm3_seg12_sucker" body1="arm3_seg12" body2="world" anchor="0 -0.0078125 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm3_seg13_sucker" body1="arm3_seg13" body2="world" anchor="0 -0.0071875 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm3_seg14_sucker" body1="arm3_seg14" body2="world" anchor="0 -0.0065625 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm3_seg15_sucker" body1="arm3_seg15" body2="world" anchor="0 -0.0059375 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm3_seg16_sucker" body1="arm3_seg16" body2="world" anchor="0 -0.0053125 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm3_seg17_sucker" body1="arm3_seg17" body2="world" anchor="0 -0.0046875 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm3_seg18_sucker" body1="arm3_seg18" body2="world" anchor="0 -0.0040625 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm3_seg19_sucker" body1="arm3_seg19" body2="world" anchor="0 -0.0034375 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm3_seg20_sucker" body1="arm3_seg20" body2="world" anchor="0 -0.0028125 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm4_seg01_sucker" body1="arm4_seg01" body2="world" anchor="0 -0.0146875 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm4_seg02_sucker" body1="arm4_seg02" body2="world" anchor="0 -0.0140625 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm4_seg03_sucker" body1="arm4_seg03" body2="world" anchor="0 -0.0134375 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm4_seg04_sucker" body1="arm4_seg04" body2="world" anchor="0 -0.0128125 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm4_seg05_sucker" body1="arm4_seg05" body2="world" anchor="0 -0.0121875 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm4_seg06_sucker" body1="arm4_seg06" body2="world" anchor="0 -0.0115625 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm4_seg07_sucker" body1="arm4_seg07" body2="world" anchor="0 -0.0109375 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm4_seg08_sucker" body1="arm4_seg08" body2="world" anchor="0 -0.0103125 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm4_seg09_sucker" body1="arm4_seg09" body2="world" anchor="0 -0.0096875 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm4_seg10_sucker" body1="arm4_seg10" body2="world" anchor="0 -0.0090625 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm4_seg11_sucker" body1="arm4_seg11" body2="world" anchor="0 -0.0084375 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm4_seg12_sucker" body1="arm4_seg12" body2="world" anchor="0 -0.0078125 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm4_seg13_sucker" body1="arm4_seg13" body2="world" anchor="0 -0.0071875 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm4_seg14_sucker" body1="arm4_seg14" body2="world" anchor="0 -0.0065625 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm4_seg15_sucker" body1="arm4_seg15" body2="world" anchor="0 -0.0059375 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm4_seg16_sucker" body1="arm4_seg16" body2="world" anchor="0 -0.0053125 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm4_seg17_sucker" body1="arm4_seg17" body2="world" anchor="0 -0.0046875 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm4_seg18_sucker" body1="arm4_seg18" body2="world" anchor="0 -0.0040625 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm4_seg19_sucker" body1="arm4_seg19" body2="world" anchor="0 -0.0034375 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm4_seg20_sucker" body1="arm4_seg20" body2="world" anchor="0 -0.0028125 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm5_seg01_sucker" body1="arm5_seg01" body2="world" anchor="0 -0.0146875 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm5_seg02_sucker" body1="arm5_seg02" body2="world" anchor="0 -0.0140625 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm5_seg03_sucker" body1="arm5_seg03" body2="world" anchor="0 -0.0134375 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm5_seg04_sucker" body1="arm5_seg04" body2="world" anchor="0 -0.0128125 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm5_seg05_sucker" body1="arm5_seg05" body2="world" anchor="0 -0.0121875 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm5_seg06_sucker" body1="arm5_seg06" body2="world" anchor="0 -0.0115625 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm5_seg07_sucker" body1="arm5_seg07" body2="world" anchor="0 -0.0109375 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm5_seg08_sucker" body1="arm5_seg08" body2="world" anchor="0 -0.0103125 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm5_seg09_sucker" body1="arm5_seg09" body2="world" anchor="0 -0.0096875 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm5_seg10_sucker" body1="arm5_seg10" body2="world" anchor="0 -0.0090625 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm5_seg11_sucker" body1="arm5_seg11" body2="world" anchor="0 -0.0084375 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm5_seg12_sucker" body1="arm5_seg12" body2="world" anchor="0 -0.0078125 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm5_seg13_sucker" body1="arm5_seg13" body2="world" anchor="0 -0.0071875 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm5_seg14_sucker" body1="arm5_seg14" body2="world" anchor="0 -0.0065625 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm5_seg15_sucker" body1="arm5_seg15" body2="world" anchor="0 -0.0059375 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm5_seg16_sucker" body1="arm5_seg16" body2="world" anchor="0 -0.0053125 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm5_seg17_sucker" body1="arm5_seg17" body2="world" anchor="0 -0.0046875 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm5_seg18_sucker" body1="arm5_seg18" body2="world" anchor="0 -0.0040625 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm5_seg19_sucker" body1="arm5_seg19" body2="world" anchor="0 -0.0034375 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm5_seg20_sucker" body1="arm5_seg20" body2="world" anchor="0 -0.0028125 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm6_seg01_sucker" body1="arm6_seg01" body2="world" anchor="0 -0.0146875 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm6_seg02_sucker" body1="arm6_seg02" body2="world" anchor="0 -0.0140625 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm6_seg03_sucker" body1="arm6_seg03" body2="world" anchor="0 -0.0134375 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm6_seg04_sucker" body1="arm6_seg04" body2="world" anchor="0 -0.0128125 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm6_seg05_sucker" body1="arm6_seg05" body2="world" anchor="0 -0.0121875 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm6_seg06_sucker" body1="arm6_seg06" body2="world" anchor="0 -0.0115625 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm6_seg07_sucker" body1="arm6_seg07" body2="world" anchor="0 -0.0109375 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm6_seg08_sucker" body1="arm6_seg08" body2="world" anchor="0 -0.0103125 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm6_seg09_sucker" body1="arm6_seg09" body2="world" anchor="0 -0.0096875 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm6_seg10_sucker" body1="arm6_seg10" body2="world" anchor="0 -0.0090625 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm6_seg11_sucker" body1="arm6_seg11" body2="world" anchor="0 -0.0084375 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm6_seg12_sucker" body1="arm6_seg12" body2="world" anchor="0 -0.0078125 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm6_seg13_sucker" body1="arm6_seg13" body2="world" anchor="0 -0.0071875 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm6_seg14_sucker" body1="arm6_seg14" body2="world" anchor="0 -0.0065625 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm6_seg15_sucker" body1="arm6_seg15" body2="world" anchor="0 -0.0059375 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm6_seg16_sucker" body1="arm6_seg16" body2="world" anchor="0 -0.0053125 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm6_seg17_sucker" body1="arm6_seg17" body2="world" anchor="0 -0.0046875 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm6_seg18_sucker" body1="arm6_seg18" body2="world" anchor="0 -0.0040625 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm6_seg19_sucker" body1="arm6_seg19" body2="world" anchor="0 -0.0034375 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm6_seg20_sucker" body1="arm6_seg20" body2="world" anchor="0 -0.0028125 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm7_seg01_sucker" body1="arm7_seg01" body2="world" anchor="0 -0.0146875 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm7_seg02_sucker" body1="arm7_seg02" body2="world" anchor="0 -0.0140625 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm7_seg03_sucker" body1="arm7_seg03" body2="world" anchor="0 -0.0134375 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm7_seg04_sucker" body1="arm7_seg04" body2="world" anchor="0 -0.0128125 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm7_seg05_sucker" body1="arm7_seg05" body2="world" anchor="0 -0.0121875 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm7_seg06_sucker" body1="arm7_seg06" body2="world" anchor="0 -0.0115625 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm7_seg07_sucker" body1="arm7_seg07" body2="world" anchor="0 -0.0109375 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm7_seg08_sucker" body1="arm7_seg08" body2="world" anchor="0 -0.0103125 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm7_seg09_sucker" body1="arm7_seg09" body2="world" anchor="0 -0.0096875 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm7_seg10_sucker" body1="arm7_seg10" body2="world" anchor="0 -0.0090625 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm7_seg11_sucker" body1="arm7_seg11" body2="world" anchor="0 -0.0084375 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm7_seg12_sucker" body1="arm7_seg12" body2="world" anchor="0 -0.0078125 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm7_seg13_sucker" body1="arm7_seg13" body2="world" anchor="0 -0.0071875 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm7_seg14_sucker" body1="arm7_seg14" body2="world" anchor="0 -0.0065625 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm7_seg15_sucker" body1="arm7_seg15" body2="world" anchor="0 -0.0059375 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm7_seg16_sucker" body1="arm7_seg16" body2="world" anchor="0 -0.0053125 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm7_seg17_sucker" body1="arm7_seg17" body2="world" anchor="0 -0.0046875 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm7_seg18_sucker" body1="arm7_seg18" body2="world" anchor="0 -0.0040625 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm7_seg19_sucker" body1="arm7_seg19" body2="world" anchor="0 -0.0034375 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm7_seg20_sucker" body1="arm7_seg20" body2="world" anchor="0 -0.0028125 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm8_seg01_sucker" body1="arm8_seg01" body2="world" anchor="0 -0.0146875 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm8_seg02_sucker" body1="arm8_seg02" body2="world" anchor="0 -0.0140625 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm8_seg03_sucker" body1="arm8_seg03" body2="world" anchor="0 -0.0134375 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm8_seg04_sucker" body1="arm8_seg04" body2="world" anchor="0 -0.0128125 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm8_seg05_sucker" body1="arm8_seg05" body2="world" anchor="0 -0.0121875 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm8_seg06_sucker" body1="arm8_seg06" body2="world" anchor="0 -0.0115625 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm8_seg07_sucker" body1="arm8_seg07" body2="world" anchor="0 -0.0109375 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm8_seg08_sucker" body1="arm8_seg08" body2="world" anchor="0 -0.0103125 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm8_seg09_sucker" body1="arm8_seg09" body2="world" anchor="0 -0.0096875 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm8_seg10_sucker" body1="arm8_seg10" body2="world" anchor="0 -0.0090625 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm8_seg11_sucker" body1="arm8_seg11" body2="world" anchor="0 -0.0084375 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm8_seg12_sucker" body1="arm8_seg12" body2="world" anchor="0 -0.0078125 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm8_seg13_sucker" body1="arm8_seg13" body2="world" anchor="0 -0.0071875 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm8_seg14_sucker" body1="arm8_seg14" body2="world" anchor="0 -0.0065625 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm8_seg15_sucker" body1="arm8_seg15" body2="world" anchor="0 -0.0059375 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm8_seg16_sucker" body1="arm8_seg16" body2="world" anchor="0 -0.0053125 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm8_seg17_sucker" body1="arm8_seg17" body2="world" anchor="0 -0.0046875 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm8_seg18_sucker" body1="arm8_seg18" body2="world" anchor="0 -0.0040625 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm8_seg19_sucker" body1="arm8_seg19" body2="world" anchor="0 -0.0034375 -0.00625" active="false" solref="0.005"/>
+    <connect name="arm8_seg20_sucker" body1="arm8_seg20" body2="world" anchor="0 -0.0028125 -0.00625" active="false" solref="0.005"/>
   </equality>
 
   <actuator>

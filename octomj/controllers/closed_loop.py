@@ -53,7 +53,10 @@ class ReachTo:
     prepare_s: float = 0.5
     aim_segments: int = 4
     curl_level: float = 0.3
+    curl_decay_segments: float = 2.0
     stiffen_level: float = 0.4
+    front_width_segments: float = 2.0
+    end_segments: float = 3.5
     aim_gain: float = 1.0  # integral gain: level per metre per second
     aim_proportional: float = 1.0  # level per metre
     length_gain: float = 1.0
@@ -101,8 +104,10 @@ class ReachTo:
         return Reach(start_s=self.start_s, duration_s=self.duration_s,
                      prepare_s=self.prepare_s, direction_deg=direction,
                      aim_segments=self.aim_segments, aim_level=min(level, 1.0),
-                     curl_level=self.curl_level, stiffen_level=max(float(self._stiffen), 0.0),
-                     curl_direction_deg=direction + 180.0)
+                     curl_level=self.curl_level, curl_decay_segments=self.curl_decay_segments,
+                     stiffen_level=max(float(self._stiffen), 0.0),
+                     front_width_segments=self.front_width_segments,
+                     end_segments=self.end_segments, curl_direction_deg=direction + 180.0)
 
     def __call__(self, t: float, obs: Observation) -> Action:
         if self._aim is None:

@@ -160,6 +160,14 @@ class CrawlGait:
     push_level: float = 1.0
     sucker_segments: tuple[int, int] = setting((17, 19), expected=SEGMENTS)
     bend_segments: tuple[int, int] = setting((1, 20), expected=SEGMENTS)
+    # the radial muscles that lengthen the arm in the push; None: those proximal to the
+    # suckers. Lengthening the held segments too drives their struts against the fixed
+    # spacing of their sucker points: the anchored tip buckles into a zig-zag
+    push_segments: tuple[int, int] | None = setting(None, expected=SEGMENTS)
+    # from this segment to the tip the curl is held while the suckers hold, and relaxed as
+    # they let go: relaxing it under the suckers lengthens struts whose ends are pinned, the
+    # same buckling; None: the whole bend region straightens
+    hold_from: int | None = 17
     # phase boundaries within a cycle: bend (and arm the suckers) / straighten / release
     bend_until: float = 0.35
     push_until: float = 0.85
@@ -254,12 +262,13 @@ class Gait:
             blo, bhi = g.bend_segments
             region = slice(max(blo, 1) - 1, min(bhi, n))
             if phase < g.bend_until:  # curl down and under (suckers off: no pulling back)
-                bend = smoothstep(phase / g.bend_until)
+                bend = hold = smoothstep(phase / g.bend_until)
                 push = 0.0
                 gain = 0.0
             elif phase < g.push_until:  # attach, straighten and lengthen: push the body
                 x = (phase - g.bend_until) / (g.push_until - g.bend_until)
                 bend = 1.0 - smoothstep(x)
+                hold = 1.0
                 push = smoothstep(x)
                 gain = 1.0
             else:  # let go gradually: K_c fades before the suckers release, since a
@@ -267,11 +276,16 @@ class Gait:
                 # volume error of ~20%)
                 x = (phase - g.push_until) / (1.0 - g.push_until)
                 bend, push = 0.0, 1.0 - smoothstep(x)
+                hold = 1.0 - smoothstep(x)
                 gain = max(0.0, 1.0 - x / 0.6) if x < 0.6 else 0.0
             # contract: shorten (all four muscles) with a ventral bias that presses the tip down
             pattern = (1.0 - g.ventral_bias) + g.ventral_bias * direction_weights(270.0)
             ctrl[muscles.long[region]] = w * g.bend_level * bend * pattern
-            ctrl[muscles.radial[:n]] = w * g.push_level * push
+            if g.hold_from is not None:  # the anchored part keeps its shape until let go
+                held = slice(max(g.hold_from, blo) - 1, min(bhi, n))
+                ctrl[muscles.long[held]] = w * g.bend_level * hold * pattern
+            plo, phi = g.push_segments or (1, lo - 1)
+            ctrl[muscles.radial[max(plo, 1) - 1:min(phi, n)]] = w * g.push_level * push
             suckers.append(SuckerCommand(k + 1, tuple(range(lo, min(hi, n) + 1)), gain))
             others = tuple(j for j in all_segs if not lo <= j <= hi)
             if others:

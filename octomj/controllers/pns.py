@@ -155,13 +155,18 @@ class Reach(Command):
     curl_decay_segments: float = 4.0
     stiffen_level: float = 0.6
     prepare_s: float = 0.5
+    # the front's width (smooth step, in segments) and where it stops, in segments before
+    # the tip (the bend point rides ~half a segment ahead of the front)
+    front_width_segments: float = setting(2.0, gt=0.0)
+    end_segments: float = setting(3.5, ge=0.0)
 
     def front(self, t: float, n: int) -> float:
         """Position of the stiffening front, in segments from the base: from aim_segments to
-        half a curl length past the tip, since the bend point (the sharpest curvature) rides
-        that far ahead of the front; so the bend point too slows down as it nears the tip."""
+        ``end_segments`` before the tip with minimum-jerk timing, so that the bend point, which
+        rides on the front, leaves the base and stops at the tip with zero speed (a bell-shaped
+        speed profile, peak at start_s + duration_s / 2)."""
         x = (t - self.start_s) / max(self.duration_s, 1e-9)
-        end = n + 0.5 * self.curl_decay_segments
+        end = n - self.end_segments
         return self.aim_segments + (end - self.aim_segments) * float(minimum_jerk(x))
 
     def envelope(self, t: float) -> float:
@@ -170,6 +175,14 @@ class Reach(Command):
             prep *= 1.0 - smoothstep((t - self.end_s) / max(self.relax_s, 1e-9))
         return self.level * float(prep)
 
+    def ahead(self, t: float, n: int) -> np.ndarray:
+        """(n,) 0..1: how far each segment is still ahead of the front (curled) rather than
+        behind it (stiffened); a smooth step ``front_width_segments`` wide, so that the front
+        moves continuously in arc length and no segment switches at once."""
+        centre = np.arange(1, n + 1, dtype=float) - 0.5
+        width = max(self.front_width_segments, 1e-9)
+        return smoothstep((centre - self.front(t, n)) / width + 0.5)
+
     def activations(self, t, n, obs=None):
         e = self.envelope(t)
         long = np.zeros((n, 4))
@@ -177,16 +190,16 @@ class Reach(Command):
         if e == 0.0:
             return long, radial
         k = min(self.aim_segments, n)
-        long[:k] = self.aim_level * direction_weights(self.direction_deg)
         f = self.front(t, n)
         j = np.arange(1, n + 1, dtype=float)  # segment centres at j - 0.5
-        ahead = j - 0.5 > f
-        behind = (~ahead) & (j > k)
+        ahead = self.ahead(t, n)
+        ahead[:k] = 0.0
         curl = self.curl_level * np.exp(-np.maximum(j - 0.5 - f, 0.0) / self.curl_decay_segments)
         if obs is not None and "bend_scale" in obs:  # equal curvature, not equal activation
             curl = curl * obs["bend_scale"]
-        long[ahead] = curl[ahead, None] * direction_weights(self.curl_direction_deg)[None, :]
-        radial[behind] = self.stiffen_level
+        long[:] = (ahead * curl)[:, None] * direction_weights(self.curl_direction_deg)[None, :]
+        long[:k] = self.aim_level * direction_weights(self.direction_deg)
+        radial[:] = (1.0 - ahead) * self.stiffen_level
         radial[:k] = 0.5 * self.stiffen_level
         return e * long, e * radial
 

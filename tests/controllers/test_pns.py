@@ -5,6 +5,7 @@ import math
 import numpy as np
 import pytest
 
+from octomj.arm_shape import bend_point_profile
 from octomj.config import load_config
 from octomj.controllers import Bend, Elongate, Reach, Schedule, Shorten
 from octomj.controllers.pns import direction_weights, minimum_jerk
@@ -67,60 +68,22 @@ def test_bend_turns_the_tip_towards_the_commanded_direction(direction, idle_pose
     assert outside.mean() < 0.15 * inside and outside.max() < 0.35 * inside, (outside, inside)
 
 
-def bend_point_track(sim, times, qpos):
-    """Bend point (segment of largest curvature, refined by a parabola) over time."""
-    idx = ArmIndex.from_model(sim.model, 1)
-    out = []
-    for q in qpos:
-        curv = np.hypot(q[idx.bend_u], q[idx.bend_v]) / q[idx.strut]
-        k = int(np.argmax(curv))
-        if 0 < k < len(curv) - 1:
-            a, b, c = curv[k - 1], curv[k], curv[k + 1]
-            denom = a - 2 * b + c
-            k = k + (0.5 * (a - c) / denom if denom != 0 else 0.0)
-        out.append(k + 1.0)
-    return np.array(out)
-
-
 def test_reach_bend_point_travels_base_to_tip_with_a_bell_shaped_speed(tmp_path):
-    """The bend point moves monotonically outwards (allowing 0.5 segment of jitter) and its
-    speed rises then falls: the peak lies in the middle half of the movement (bell shape,
-    as in live octopus reaching, Gutfreund et al. 1996). The plot is saved."""
+    """The open-loop reach: the bend point moves outwards over most of the arm and its speed
+    rises and falls, peaking in the middle half of the front's travel and near rest at its
+    end (bell shape, as in live octopus reaching, Gutfreund et al. 1996)."""
     reach = Reach(start_s=0.5, duration_s=1.0, direction_deg=90.0, aim_level=0.3,
-                  curl_level=0.3, stiffen_level=0.6)
+                  curl_level=0.3, curl_decay_segments=2.0, stiffen_level=0.6)
     sim = _run([reach], 1.6, hz=200)
     tr = sim.trajectory()
-    # from when the front has left the aim region until the distal curl has unrolled (the
-    # sharpest bend is then the aim bend at the base again)
-    full = bend_point_track(sim, tr["time"], tr["qpos"])
-    travelling = (tr["time"] >= reach.start_s + 0.25) & (full > reach.aim_segments + 1)
-    first = int(np.argmax(travelling))
-    last = first + int(np.argmin(travelling[first:])) if not travelling[first:].all() else len(full)
-    t, bp = tr["time"][first:last], full[first:last]
-    assert bp[-1] - bp[0] > 8.0  # travels most of the arm
-    assert np.all(np.diff(np.maximum.accumulate(bp)) >= 0)
-    assert np.all(np.maximum.accumulate(bp) - bp <= 1.5)
-    # speed from a smoothed track: rises, peaks mid-movement, falls
-    kernel = np.ones(9) / 9.0
-    smooth = np.convolve(bp, kernel, mode="valid")
-    speed = np.gradient(smooth, t[4:-4])
-    peak = int(np.argmax(speed))
-    assert 0.25 * len(speed) < peak < 0.75 * len(speed)
-    assert speed[:peak].min() < 0.7 * speed[peak] and speed[peak:].min() < 0.7 * speed[peak]
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    fig, ax = plt.subplots(2, 1, figsize=(5, 5), sharex=True)
-    ax[0].plot(t, bp)
-    ax[0].set_ylabel("bend point (segment)")
-    ax[1].plot(t[4:-4], speed)
-    ax[1].set_ylabel("speed (segments/s)")
-    ax[1].set_xlabel("time (s)")
-    fig.tight_layout()
-    fig.savefig(tmp_path / "reach_bend_point.png")
-    assert (tmp_path / "reach_bend_point.png").stat().st_size > 1000
+    p = bend_point_profile(sim.model, tr["time"], tr["qpos"], 1, reach.start_s,
+                           reach.duration_s, first_segment=reach.aim_segments + 1)
+    s, v = p["bend_point_m"][p["window"]], p["speed_m_s"][p["window"]]
+    x = (p["time_s"][p["window"]] - reach.start_s) / reach.duration_s
+    assert s[-1] - s[0] > 0.12  # travels most of the 0.25 m arm
+    assert 0.25 < p["peak_fraction"] < 0.75, p["peak_fraction"]
+    assert np.abs(v[x < 0.1]).max() < 0.2 * p["peak_speed_m_s"]
+    assert np.abs(v[x > 0.95]).max() < 0.3 * p["peak_speed_m_s"]
 
 
 def test_command_maths():

@@ -272,12 +272,12 @@
   </tendon>
 
   <equality>
-    <weld name="arm1_seg01_sucker" body1="arm1_seg01" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm1_seg02_sucker" body1="arm1_seg02" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm1_seg03_sucker" body1="arm1_seg03" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm2_seg01_sucker" body1="arm2_seg01" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm2_seg02_sucker" body1="arm2_seg02" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
-    <weld name="arm2_seg03_sucker" body1="arm2_seg03" body2="world" relpose="0 0 0 1 0 0 0" active="false" solref="0.005"/>
+    <connect name="arm1_seg01_sucker" body1="arm1_seg01" body2="world" anchor="0 -0.0129167 -0.0416667" active="false" solref="0.005"/>
+    <connect name="arm1_seg02_sucker" body1="arm1_seg02" body2="world" anchor="0 -0.00875 -0.0416667" active="false" solref="0.005"/>
+    <connect name="arm1_seg03_sucker" body1="arm1_seg03" body2="world" anchor="0 -0.00458333 -0.0416667" active="false" solref="0.005"/>
+    <connect name="arm2_seg01_sucker" body1="arm2_seg01" body2="world" anchor="0 -0.0129167 -0.0416667" active="false" solref="0.005"/>
+    <connect name="arm2_seg02_sucker" body1="arm2_seg02" body2="world" anchor="0 -0.00875 -0.0416667" active="false" solref="0.005"/>
+    <connect name="arm2_seg03_sucker" body1="arm2_seg03" body2="world" anchor="0 -0.00458333 -0.0416667" active="false" solref="0.005"/>
   </equality>
 
   <actuator>

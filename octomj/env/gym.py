@@ -34,6 +34,7 @@ from gymnasium import spaces
 from ..render import Renderer
 from ..tasks import TASKS as _ALL_TASKS
 from .environment import TASKS, load
+from .task import flat_bounds, flatten_observation
 
 #: {task: Gymnasium id}, from each task's definition
 ENV_IDS = {task: _ALL_TASKS[task].env.gym_id for task in TASKS}
@@ -72,10 +73,8 @@ class OctoGymEnv(gymnasium.Env):
             size = int(np.prod(spec[k].shape, dtype=int))
             self.observation_slices[k] = slice(start, start + size)
             start += size
-        low = np.concatenate([spec[k].minimum.ravel() for k in self.obs_keys])
-        high = np.concatenate([spec[k].maximum.ravel() for k in self.obs_keys])
-        self.observation_space = spaces.Box(low.astype(np.float32), high.astype(np.float32),
-                                            dtype=np.float32)
+        low, high = flat_bounds(spec)
+        self.observation_space = spaces.Box(low, high, dtype=np.float32)
         self._renderer = None
         self._time_step = None
 
@@ -93,8 +92,7 @@ class OctoGymEnv(gymnasium.Env):
     # -- gymnasium API
 
     def _flat(self, obs) -> np.ndarray:
-        return np.concatenate([np.asarray(obs[k]).ravel() for k in self.obs_keys]).astype(
-            np.float32)
+        return flatten_observation(obs, self.obs_keys)
 
     def _info(self, obs) -> dict:
         info = {REWARD_PREFIX + k: float(v) for k, v in self._env.reward_terms.items()}

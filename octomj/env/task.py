@@ -25,6 +25,20 @@ from .actions import ACTION_LEVELS, ActionMap
 from .physics import Physics
 
 
+def flatten_observation(obs, keys=None) -> np.ndarray:
+    """The flat float32 vector of an observation (the Gymnasium layout): the entries of
+    ``keys`` (default: all, in order), each flattened in C order."""
+    keys = list(obs) if keys is None else keys
+    return np.concatenate([np.asarray(obs[k]).ravel() for k in keys]).astype(np.float32)
+
+
+def flat_bounds(spec) -> tuple[np.ndarray, np.ndarray]:
+    """float32 (low, high) of the flat observation of a spec {key: BoundedArray}."""
+    lo = np.concatenate([s.minimum.ravel() for s in spec.values()])
+    hi = np.concatenate([s.maximum.ravel() for s in spec.values()])
+    return lo.astype(np.float32), hi.astype(np.float32)
+
+
 class OctoTask(base.Task):
     """A dm_control ``base.Task`` around an objective: action mapping, initial randomisation
     (bend joints jittered by ``joint_noise_rad``, then the objective's own), observations

@@ -11,7 +11,10 @@ on Warp's CPU device or a CUDA GPU. ``import octomj`` never imports this package
   resets, divergence flags and recording;
 * :mod:`~octomj.warp.compare`: trajectories against MuJoCo C on the same controls;
 * :mod:`~octomj.warp.bench`: ``octomj bench --backend warp --worlds N``;
-* :mod:`~octomj.warp.vector_env`: swim and reach as a ``gymnasium.vector.VectorEnv``.
+* :mod:`~octomj.warp.world`: the task definitions (:mod:`octomj.tasks`) on one world of a
+  batch: the Warp configuration of a task, its model, named state queries per world;
+* :mod:`~octomj.warp.vector_env`: swim and reach as a ``gymnasium.vector.VectorEnv``, read
+  from their task definitions.
 """
 
 from __future__ import annotations

@@ -5,6 +5,7 @@ plugins (:mod:`octomj.warp.model`), puts it on the Warp device with the plugins'
 its passive callback (:mod:`octomj.warp.forces`) and ``nworld`` copies of the home state.
 
 * per-world controls: :meth:`set_ctrl` takes an (nworld, nu) array (or (nu,) for all);
+  :meth:`set_worlds` writes any Data field in chosen worlds;
 * :meth:`step` advances every world by ``n`` physics steps (``mujoco_warp.step``);
 * :meth:`reset` puts the worlds of a mask back to the home state (the others untouched,
   bit for bit); :meth:`diverged` flags worlds whose state is not finite or runs away;
@@ -84,6 +85,16 @@ class BatchSim:
         """A Data field as a numpy array (nworld, ...), or only the chosen worlds."""
         a = getattr(self.d, name).numpy()
         return a if worlds is None else a[np.asarray(worlds)]
+
+    def set_worlds(self, name: str, rows: dict) -> None:
+        """Write a Data field in chosen worlds only: ``rows`` = {world: value}."""
+        if not rows:
+            return
+        arr = getattr(self.d, name)
+        a = arr.numpy().copy()
+        for w, v in rows.items():
+            a[w] = v
+        arr.assign(a)
 
     def time(self) -> np.ndarray:
         return self.d.time.numpy()

@@ -10,7 +10,7 @@ distance between a body's positions in the two runs over the arm length.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 
 import mujoco
 import numpy as np
@@ -56,16 +56,6 @@ class Deviation:
     worlds_identical: bool   # every world of the batch gave the same trajectory
     steps: int
     arm_length_m: float
-
-
-def reach_config(n_segments: int = 4) -> Config:
-    cfg = Config()
-    return replace(cfg, robot="arm", arm=replace(cfg.arm, n_segments=n_segments))
-
-
-def swim_config(n_segments: int = 4) -> Config:
-    cfg = Config()
-    return replace(cfg, arm=replace(cfg.arm, n_segments=n_segments))
 
 
 def trajectory_deviation(cfg: Config, duration_s: float = 0.5, nworld: int = 1,

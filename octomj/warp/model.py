@@ -47,10 +47,12 @@ class Models:
     c: mujoco.MjModel | None = None
 
 
-def build(cfg: Config | None = None, with_c: bool = True) -> Models:
-    """The Warp-ready model of ``cfg`` (and, with ``with_c``, its MuJoCo C twin)."""
+def build(cfg: Config | None = None, with_c: bool = True, xml: str | None = None) -> Models:
+    """The Warp-ready model of ``cfg`` (and, with ``with_c``, its MuJoCo C twin); ``xml``:
+    the MJCF text of ``cfg`` when it is not :func:`~octomj.mjcf_builder.to_xml`'s (a task's
+    model with its markers, :func:`octomj.env.physics.make_xml`)."""
     cfg = cfg or Config()
-    xml = to_xml(cfg)
+    xml = to_xml(cfg) if xml is None else xml
     bare_xml, configs = split_plugins(xml)
     unsupported = set(configs) - {plugins.HYDRODYNAMICS, plugins.BUOYANCY, plugins.RADIAL}
     if unsupported:

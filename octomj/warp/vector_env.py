@@ -1,21 +1,34 @@
 """Batched environments on MuJoCo Warp: ``WarpVectorEnv``, a ``gymnasium.vector.VectorEnv``.
 
 ``WarpVectorEnv(task="swim", num_envs=4, n_segments=None, device=None, seed=None,
-control_dt=0.01, time_limit=None)``: ``num_envs`` worlds of one :class:`BatchSim`, one
-environment each. ``octomj.warp.make_vector_env(task, num_envs, backend="warp")`` picks
-this (``backend="mujoco"`` gives Gymnasium's SyncVectorEnv over the MuJoCo C environments).
+control_dt=CONTROL_DT, time_limit=None, overrides=(), config=None,
+activation_time_s=ACTIVATION_TIME_S, action_level="muscle", joint_noise_rad=0.03,
+bend_width=0.3, **objective_kwargs)``: ``num_envs`` worlds of one :class:`BatchSim`, one
+environment each, of a task defined in :mod:`octomj.tasks` (reach and swim; crawl and fetch
+need per-world suckers and are refused). ``octomj.warp.make_vector_env(task, num_envs,
+backend="warp")`` picks this (``backend="mujoco"`` gives Gymnasium's SyncVectorEnv over the
+MuJoCo C environments).
 
-Spaces: action ``Box(0, 1, (nu,))`` per world (the muscle activations, clipped to each
-actuator's ctrlrange); observation ``Box(float32)``: ``qpos``, ``qvel`` and, for reach, the
-target and the tip-to-target offset. Rewards: ``swim`` the body's speed along +x (m/s,
-the displacement over the control period); ``reach`` ``-|tip - target|`` (m) plus 1 within
-``target_radius`` (the target drawn per world at its reset, 40-90 % of the arm length
-along a direction within 60 deg of the arm's rest axis). ``terminated``: the world
-diverged; ``truncated``: the time limit (5 s reach, 10 s swim).
+Everything the task defines comes from its definition, as for the Gymnasium environment
+:class:`octomj.env.gym.OctoGymEnv` of the same arguments: the configuration
+(:func:`octomj.warp.world.warp_task_config`: :func:`octomj.env.task_config`, PGS replaced
+by Newton, which MuJoCo Warp has), time limit, action map and spaces, initial conditions
+(home pose, bend jitter, the objective's ``randomize``), observations in the same flat
+float32 layout with the same bounds, reward terms (``info["reward_<term>"]``, summing to the
+reward) and the divergence rule (a non-finite state or an observation outside its bounds
+ends the episode: ``terminated``, reward 0). Each world has its own
+:class:`octomj.env.OctoTask` (objective, random state); their code runs on world ``i``'s
+state through :class:`octomj.warp.world.WorldPhysics`, one world after another (a Python
+loop per control step: correctness over speed; the physics itself is batched).
+
+Seeding: ``seed`` (constructor) or ``reset(seed=s)`` gives world ``i`` the random state
+``RandomState(s + i)``, as Gymnasium's SyncVectorEnv seeds its sub-environments, so world
+``i`` starts the episode of ``OctoGymEnv(task).reset(seed=s + i)``; ``reset(seed=[...])``
+takes one seed per world. ``reset(options={"reset_mask": mask})`` resets chosen worlds only.
 
 Autoreset (``metadata["autoreset_mode"] = NEXT_STEP``, Gymnasium's default): a world that
-ended is reset at the next ``step`` (its action ignored, reward 0), the others step on
-untouched. ``reset(seed=s)`` reseeds the target draws: the same seed, the same episodes.
+ended is reset at the next ``step``: its action is ignored, it returns its first
+observation with reward 0 and neither flag, the other worlds step on untouched.
 """
 
 from __future__ import annotations
@@ -24,16 +37,18 @@ import math
 
 import gymnasium  # optional dependency: the gym extra
 import numpy as np
+from dm_control.rl.control import compute_n_steps
 from gymnasium import spaces
 from gymnasium.vector import AutoresetMode, VectorEnv
 from gymnasium.vector.utils import batch_space
 
-from .. import naming as nm
-from ..config import Config
+from ..env import ACTIVATION_TIME_S, CONTROL_DT, OctoTask
+from ..env.gym import OctoGymEnv
+from ..env.task import flat_bounds, flatten_observation
 from .batch import BatchSim
-from .compare import reach_config, swim_config
+from .world import WARP_TASKS, WorldPhysics, warp_task, warp_task_config, warp_task_models
 
-TASKS = {"swim": (swim_config, 10.0), "reach": (reach_config, 5.0)}
+REWARD_PREFIX = "reward_"
 
 
 class WarpVectorEnv(VectorEnv):
@@ -42,106 +57,146 @@ class WarpVectorEnv(VectorEnv):
     metadata = {"render_modes": [], "autoreset_mode": AutoresetMode.NEXT_STEP}
 
     def __init__(self, task: str = "swim", num_envs: int = 4, n_segments: int | None = None,
-                 device=None, seed=None, control_dt: float = 0.01,
-                 time_limit: float | None = None, target_radius: float = 0.01,
-                 config: Config | None = None):
-        if task not in TASKS:
-            raise ValueError(f"task = {task!r}: expected one of {', '.join(TASKS)} "
-                             "(crawl and fetch have no Warp environment yet)")
-        make_cfg, limit = TASKS[task]
-        cfg = config or make_cfg(n_segments or Config().arm.n_segments)
+                 device=None, seed=None, control_dt: float = CONTROL_DT,
+                 time_limit: float | None = None, overrides=(), config=None,
+                 activation_time_s: float | None = ACTIVATION_TIME_S,
+                 action_level: str = "muscle", joint_noise_rad: float = 0.03,
+                 bend_width: float = 0.3, **objective_kwargs):
+        spec = warp_task(task).env
         self.task, self.num_envs = task, int(num_envs)
-        self.sim = BatchSim(cfg, nworld=self.num_envs, device=device)
-        m = self.sim.mjm
-        self.substeps = max(1, int(round(control_dt / self.sim.dt)))
+        self.cfg = warp_task_config(task, n_segments, overrides, config, activation_time_s)
+        self.models = warp_task_models(task, self.cfg)
+        self.sim = BatchSim(models=self.models, nworld=self.num_envs, device=device)
+        self.world = WorldPhysics(self.models)
+        physics = self.world.physics
+        self.tasks = [OctoTask(spec.objective(**objective_kwargs), action_level=action_level,
+                               random=None if seed is None else int(seed) + i,
+                               joint_noise_rad=joint_noise_rad, bend_width=bend_width)
+                      for i in range(self.num_envs)]
+        self.tasks[0].action_spec(physics)  # binds the action map to the model
+        actions = self.tasks[0].actions
+        for t in self.tasks:  # one action map for all (it holds no per-world state)
+            t.actions = actions
+        self.substeps = compute_n_steps(control_dt, self.sim.dt)
         self.control_dt = self.substeps * self.sim.dt
-        self.max_steps = int(round((time_limit or limit) / self.control_dt))
-        self.target_radius = float(target_radius)
-        self.arm_length = float(cfg.arm.length_m)
-        self.lo = m.actuator_ctrlrange[:, 0].astype(np.float32)
-        self.hi = m.actuator_ctrlrange[:, 1].astype(np.float32)
-        nobs = m.nq + m.nv + (6 if task == "reach" else 0)
-        self.single_action_space = spaces.Box(0.0, 1.0, (m.nu,), np.float32)
-        self.single_observation_space = spaces.Box(-np.inf, np.inf, (nobs,), np.float32)
+        limit = spec.time_limit_s if time_limit is None else float(time_limit)
+        if not (math.isfinite(limit) and limit > 0):
+            raise ValueError(f"time_limit = {time_limit!r}: expected a positive number")
+        self.time_limit = limit
+        self._step_limit = limit / self.control_dt  # dm_control's rule: steps >= limit / dt
+
+        self.world.load(self.world.read(self.sim), 0)
+        obs_spec = self.tasks[0].observation_spec(physics)
+        self.obs_keys = list(obs_spec)
+        self.observation_slices, start = {}, 0
+        for k in self.obs_keys:
+            size = int(np.prod(obs_spec[k].shape, dtype=int))
+            self.observation_slices[k] = slice(start, start + size)
+            start += size
+        low, high = flat_bounds(obs_spec)
+        self.single_observation_space = spaces.Box(low, high, dtype=np.float32)
+        self.single_action_space = spaces.Box(actions.minimum.astype(np.float32),
+                                              actions.maximum.astype(np.float32),
+                                              dtype=np.float32)
+        self.action_names = list(actions.labels)
         self.action_space = batch_space(self.single_action_space, self.num_envs)
         self.observation_space = batch_space(self.single_observation_space, self.num_envs)
-        if task == "swim":
-            self._body = m.body(nm.BODY).id
-        else:
-            self._tip = m.body(f"arm1_seg{cfg.arm.n_segments:02d}").id
-            self._base = m.body("arm1_base").id
-        self._rng = np.random.default_rng(seed)
-        self.targets = np.zeros((self.num_envs, 3))
+        self.reward_names = list(self.tasks[0].reward_terms(physics))
+        self._obs = np.zeros((self.num_envs, start), np.float32)
+        self._terms = np.zeros((self.num_envs, len(self.reward_names)))
         self._t = np.zeros(self.num_envs, int)
         self._ended = np.zeros(self.num_envs, bool)
-        self._prev_x = np.zeros(self.num_envs)
 
-    # ------------------------------------------------------------------ helpers
-    def _draw_targets(self, mask: np.ndarray) -> None:
-        d0 = self.sim.d0
-        base = d0.xpos[self._base]
-        axis = d0.xmat[self._base].reshape(3, 3)[:, 2]
-        for w in np.nonzero(mask)[0]:
-            while True:
-                u = self._rng.normal(size=3)
-                u /= np.linalg.norm(u)
-                if u @ axis >= math.cos(math.radians(60.0)):
-                    break
-            self.targets[w] = base + self.arm_length * self._rng.uniform(0.4, 0.9) * u
+    @property
+    def solver(self) -> str:
+        """The constraint solver the batch runs (the task's, or its Warp substitute)."""
+        return self.cfg.sim.solver
 
-    def _obs(self) -> np.ndarray:
-        parts = [self.sim.get("qpos"), self.sim.get("qvel")]
-        if self.task == "reach":
-            tip = self.sim.get("xpos")[:, self._tip]
-            parts += [self.targets, self.targets - tip]
-        return np.nan_to_num(np.concatenate(parts, axis=1), nan=0.0, posinf=0.0,
-                             neginf=0.0).astype(np.float32)
+    # ------------------------------------------------------------------ per world
+    def _observe(self, i: int) -> tuple[bool, str | None]:
+        """Observation and reward terms of world ``i`` (loaded in ``self.world``) into the
+        buffers; returns (finite state, the first observation outside its bounds)."""
+        physics, task = self.world.physics, self.tasks[i]
+        with np.errstate(all="ignore"):
+            finite = physics.state_is_finite()
+            obs = task.get_observation(physics)
+            terms = task.reward_terms(physics)
+        self._obs[i] = np.nan_to_num(flatten_observation(obs, self.obs_keys), nan=0.0,
+                                     posinf=0.0, neginf=0.0)
+        self._terms[i] = [terms[k] for k in self.reward_names]
+        return finite, (task.out_of_bounds(physics, obs) if finite else "non-finite state")
 
     def _reset_worlds(self, mask: np.ndarray) -> None:
+        """Home state in the worlds of ``mask``, then each task's initial conditions (drawn
+        on the world's Physics, as ``OctoTask.initialize_episode`` does for the dm_control
+        environment) written back into the batch."""
         self.sim.reset(mask)
+        rows = {}
+        for i in np.flatnonzero(mask):
+            self.tasks[i].initialize_episode(self.world.physics)
+            self.world.kinematics()
+            rows[int(i)] = self.world.state()
+            self._observe(int(i))
+        self.world.write(self.sim, rows)
         self._t[mask] = 0
-        if self.task == "reach":
-            self._draw_targets(mask)
-        else:
-            self._prev_x[mask] = self.sim.d0.xpos[self._body, 0]
+        self._ended[mask] = False
+
+    def _info(self, diverged: np.ndarray, messages: list) -> dict:
+        info = {REWARD_PREFIX + k: self._terms[:, j].copy()
+                for j, k in enumerate(self.reward_names)}
+        info["time"] = self.sim.time().astype(np.float64)
+        info["diverged"] = diverged
+        info["divergence_message"] = np.array(messages, dtype=object)
+        return info
 
     # ------------------------------------------------------------------ gymnasium API
     def reset(self, *, seed=None, options=None):
-        super().reset(seed=seed)
+        super().reset(seed=seed if isinstance(seed, int) or seed is None else None)
+        mask = np.ones(self.num_envs, bool)
+        if options and options.get("reset_mask") is not None:
+            mask = np.asarray(options["reset_mask"], bool).reshape(self.num_envs)
         if seed is not None:
-            self._rng = np.random.default_rng(seed)
-        self._reset_worlds(np.ones(self.num_envs, bool))
-        self._ended[:] = False
-        return self._obs(), {}
+            seeds = ([int(seed) + i for i in range(self.num_envs)] if np.ndim(seed) == 0
+                     else list(seed))
+            if len(seeds) != self.num_envs:
+                raise ValueError(f"{len(seeds)} seeds for {self.num_envs} worlds")
+            for task, s in zip(self.tasks, seeds):
+                if s is not None:
+                    task._random = np.random.RandomState(int(s))
+        self._reset_worlds(mask)
+        return self._obs.copy(), self._info(np.zeros(self.num_envs, bool),
+                                            [""] * self.num_envs)
 
     def step(self, actions):
-        a = np.clip(np.asarray(actions, np.float32).reshape(self.num_envs, -1), self.lo,
-                    self.hi)
+        a = np.asarray(actions, np.float64).reshape(self.num_envs, -1)
         restart = self._ended.copy()
-        if restart.any():
-            self._reset_worlds(restart)
-        ctrl = self.sim.get("ctrl")
-        ctrl[~restart] = a[~restart]
-        ctrl[restart] = 0.0
+        physics = self.world.physics
+        ctrl = np.array(self.sim.get("ctrl"))
+        for i in np.flatnonzero(~restart):  # the action map clips, as the Gymnasium env does
+            self.tasks[i].before_step(a[i], physics)
+            ctrl[i] = physics.data.ctrl
         self.sim.set_ctrl(ctrl)
         self.sim.step(self.substeps)
+        terminated = np.zeros(self.num_envs, bool)
+        messages = [""] * self.num_envs
+        state = self.world.read(self.sim)
+        for i in np.flatnonzero(~restart):
+            self.world.load(state, i)
+            self.tasks[i].after_step(physics)
+            finite, outside = self._observe(int(i))
+            if outside is not None:
+                terminated[i] = True
+                messages[i] = f"physics diverged: {outside}"
+                self._terms[i] = 0.0
+        if restart.any():  # NEXT_STEP: the ended worlds start over, their step discarded
+            self._reset_worlds(restart)
+            self._terms[restart] = 0.0
         self._t[~restart] += 1
-        xpos = self.sim.get("xpos")
-        if self.task == "swim":
-            x = xpos[:, self._body, 0]
-            reward = (x - self._prev_x) / self.control_dt
-            self._prev_x = x.copy()
-        else:
-            dist = np.linalg.norm(xpos[:, self._tip] - self.targets, axis=1)
-            reward = -dist + (dist < self.target_radius)
-        terminated = self.sim.diverged()
-        truncated = (self._t >= self.max_steps) & ~terminated
-        reward = np.where(restart | terminated, 0.0, np.nan_to_num(reward)).astype(np.float64)
-        terminated &= ~restart
-        truncated &= ~restart
+        truncated = (self._t >= self._step_limit) & ~terminated & ~restart
+        reward = self._terms.sum(axis=1)
         self._ended = terminated | truncated
-        info = {"time": self.sim.time().astype(np.float64), "diverged": terminated.copy()}
-        return self._obs(), reward, terminated, truncated, info
+        return (self._obs.copy(), reward, terminated, truncated,
+                self._info(terminated.copy(), messages))
 
 
 def make_vector_env(task: str = "swim", num_envs: int = 4, backend: str = "warp", **kwargs):
@@ -150,7 +205,9 @@ def make_vector_env(task: str = "swim", num_envs: int = 4, backend: str = "warp"
     if backend == "warp":
         return WarpVectorEnv(task, num_envs, **kwargs)
     if backend == "mujoco":
-        from ..env.gym import OctoGymEnv  # imported only for this backend (dm_control, EGL)
         return gymnasium.vector.SyncVectorEnv(
             [lambda: OctoGymEnv(task, **kwargs) for _ in range(num_envs)])
     raise ValueError(f"backend = {backend!r}: expected 'warp' or 'mujoco'")
+
+
+__all__ = ["WarpVectorEnv", "make_vector_env", "WARP_TASKS"]

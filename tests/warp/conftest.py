@@ -1,7 +1,8 @@
 """Shared fixtures of the MuJoCo Warp tests (skipped where mujoco-warp is not installed).
 
 Warp compiles its kernels on first use (~30 s on one CPU core, then cached in Warp's kernel
-cache directory), so the models are built once per session and kept small (4 segments).
+cache directory), so the models are built once per session and kept small (4 segments); they are the task
+definitions' configurations (:func:`octomj.warp.world.warp_task_config`).
 """
 
 from __future__ import annotations
@@ -20,9 +21,9 @@ else:
 
 @pytest.fixture(scope="session")
 def swim_models():
-    from octomj.warp.compare import swim_config
     from octomj.warp.model import build
-    return build(swim_config(4), with_c=True)
+    from octomj.warp.world import warp_task_config
+    return build(warp_task_config("swim", 4), with_c=True)
 
 
 @pytest.fixture(scope="session")

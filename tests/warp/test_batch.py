@@ -2,20 +2,22 @@
 
 Trajectory tolerance: float32 rounding (6e-8 relative) grows along a 0.5 s trajectory (200
 steps of an implicit integrator with a damped, stable arm); we require body positions within
-1e-4 of the arm length of MuJoCo C (measured: 4e-7 reach, 1.2e-6 swim; docs/performance.md).
+1e-4 of the arm length of MuJoCo C (measured on the task configurations,
+`warp_task_config`: 4.1e-7 reach, 4.0e-6 swim).
 """
 
 from __future__ import annotations
 
 import numpy as np
 
-from octomj.warp.compare import reach_config, trajectory_deviation
+from octomj.warp.compare import trajectory_deviation
+from octomj.warp.world import warp_task_config
 
 TOL = 1e-4
 
 
 def test_reach_trajectory_matches_c():
-    dev = trajectory_deviation(reach_config(4), 0.5, nworld=2, device="cpu")
+    dev = trajectory_deviation(warp_task_config("reach", 4), 0.5, nworld=2, device="cpu")
     assert dev.steps == 200 and dev.worlds_identical
     assert dev.max_relative < TOL, dev
 

@@ -377,12 +377,13 @@ def section_radius():
 
 
 def section_forms():
-    from octomj.scenarios import HEADLINE, compute_metrics, load_scenario
+    from octomj.scenarios import compute_metrics, load_scenario
+    from octomj.tasks import headline_metric
 
     print("### (7c) Every scenario in both arm forms (seed 0, the default 2.5 ms step)\n")
     rows = []
     for name in ("reach", "fetch", "elongate", "shorten", "pick_throw", "crawl", "swim"):
-        row = [name, HEADLINE[name]]
+        row = [name, headline_metric(name)]
         for mode in ("exact", "constraint"):
             sc = load_scenario(name, overrides=[f"volume.mode='{mode}'"])
             sim = sc.simulation(seed=0)
@@ -390,7 +391,7 @@ def section_forms():
             sim.run(sc.duration_s)
             wall = time.perf_counter() - t0
             met = compute_metrics(sc, sim)
-            value = "diverged" if met["diverged"] else f"{met[HEADLINE[name]]:.4g}"
+            value = "diverged" if met["diverged"] else f"{met[headline_metric(name)]:.4g}"
             row += [value, f"{100 * met['max_volume_error']:.2g} %", f"{sc.duration_s / wall:.1f}×"]
         rows.append(row)
     table(["scenario", "headline", "reduced arm", "max volume error", "real time",

@@ -18,7 +18,8 @@ import json
 import sys
 import time
 
-from octomj.scenarios import HEADLINE, compute_metrics, load_scenario
+from octomj.scenarios import compute_metrics, load_scenario
+from octomj.tasks import headline_metric
 
 SCENARIOS = ("reach", "fetch", "elongate", "shorten", "pick_throw", "crawl", "swim")
 CANDIDATES = (0.001, 0.002, 0.0025, 0.005, 0.01)
@@ -42,7 +43,7 @@ def run(name: str, dt: float, form: str, weld_dt: float) -> dict:
 
 
 def compare(name: str, coarse: dict, fine: dict) -> tuple[float, bool]:
-    key = HEADLINE[name]
+    key = headline_metric(name)
     a, b = float(coarse[key]), float(fine[key])
     if key in TO_TARGET:
         return abs(a - b), abs(a - b) <= 1e-3
@@ -66,7 +67,7 @@ def main(argv: list[str]) -> int:
             err, ok = compare(name, coarse, fine)
             ok = ok and not coarse["diverged"] and not fine["diverged"]
             ok_all &= ok
-            key = HEADLINE[name]
+            key = headline_metric(name)
             unit = " mm" if key in TO_TARGET else " %"
             shown = err * (1e3 if key in TO_TARGET else 100.0)
             cells.append(f"{coarse[key]:.4g} / {fine[key]:.4g} ({shown:.2f}{unit})"
@@ -76,7 +77,7 @@ def main(argv: list[str]) -> int:
             print(f"# {name} dt={dt}: {coarse[key]:.6g} vs {fine[key]:.6g} "
                   f"({coarse['wall_s']:.1f} s wall)", file=sys.stderr, flush=True)
         rows.append([f"{dt * 1e3:g} ms"] + cells + ["✓" if ok_all else "✗"])
-    header = ["step"] + [f"{n} ({HEADLINE[n]})" for n in SCENARIOS] + ["all within"]
+    header = ["step"] + [f"{n} ({headline_metric(n)})" for n in SCENARIOS] + ["all within"]
     print("| " + " | ".join(header) + " |")
     print("|" + "---|" * len(header))
     for r in rows:

@@ -150,3 +150,28 @@ def test_exceptions_module_is_a_leaf():
 def test_module_does_one_job(name):
     lines = len(MODULES[name].read_text().splitlines())
     assert lines <= MAX_LINES, f"{name}: {lines} lines"
+
+
+def _octomj_imports(path: Path):
+    """(module, name) of every ``from octomj... import name`` anywhere in a file."""
+    for node in ast.walk(ast.parse(path.read_text())):
+        if isinstance(node, ast.ImportFrom) and node.module and node.level == 0 \
+                and node.module.split(".")[0] == "octomj":
+            for alias in node.names:
+                yield node.module, alias.name
+
+
+SCRIPTS = sorted(p for folder in ("docs", "examples", "tools")
+                 for p in (ROOT.parent / folder).glob("*.py"))
+
+
+@pytest.mark.parametrize("script", SCRIPTS, ids=lambda p: f"{p.parent.name}/{p.name}")
+def test_scripts_import_what_exists(script):
+    """The measurement, example and tool scripts name only what the package has (they run
+    by hand, so a renamed function would otherwise go unnoticed)."""
+    import importlib
+
+    for module, name in _octomj_imports(script):
+        mod = importlib.import_module(module)
+        if not hasattr(mod, name):
+            importlib.import_module(f"{module}.{name}")  # a submodule

@@ -36,7 +36,7 @@ volume is exact).
 
 - `{name}.xml`: the robot. Bodies `arm{{m}}_seg{{jj}}` with the slide `…_strut` and the
   hinges `…_bend_u`, `…_bend_v`; tendons and actuators `…_long1..4` (longitudinal
-  muscles), actuators `…_radial` (radial muscles), inactive weld equalities `…_sucker`
+  muscles), actuators `…_radial` (radial muscles), inactive connect equalities `…_sucker` (point-force suckers)
   (switched on at run time by octomj's simulation), the keyframe `home`. Custom numerics
   `arm{{m}}_nominal_radii` and `arm{{m}}_nominal_struts` give every radius from qpos
   ([docs/model.md](../../docs/model.md)).

@@ -192,7 +192,7 @@ class VolumeConfig:
 
 @dataclass(frozen=True)
 class SuckersConfig:
-    """Eq. 25: sucker-object spring-damper, here as run-time weld equalities."""
+    """Eq. 25: sucker-object spring-damper, here as run-time connect equalities (point forces)."""
 
     enabled: bool = True
     # A_d: activation distance between sucker and object surface.

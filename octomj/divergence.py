@@ -48,5 +48,5 @@ def divergence_message(m: mujoco.MjModel, d: mujoco.MjData, t: float, suggestion
     return (f"simulation diverged at t = {t:.3f} s: kinetic energy {ke:.3g} J exceeds the "
             f"runaway bound {ke_bound:.3g} J ({KE_RUNAWAY_FACTOR:g} x total mass "
             f"{total_mass:.3g} kg x ({KE_REFERENCE_SPEED_M_S:g} m/s)^2 / 2); likely cause: "
-            f"forces too strong for the time step (an actuator, a sucker weld or a plugin "
+            f"forces too strong for the time step (an actuator, a sucker or a plugin "
             f"term) — {suggestion}")

@@ -82,7 +82,7 @@ def volume(m: int, j: int) -> str:
 
 
 def sucker(m: int, j: int) -> str:
-    """Weld equality and site of the sucker of a segment."""
+    """Connect equality and site of the sucker of a segment."""
     return f"{segment(m, j)}_sucker"
 
 

@@ -91,7 +91,7 @@ class Simulation:
     compiled from (kept for :meth:`save`; :meth:`from_config` does this for you).
 
     The model is owned by the simulation: energy computation is switched on in its options
-    and the suckers write their weld poses into ``model.eq_data``.
+    and the suckers write their anchors into ``model.eq_data``.
     """
 
     def __init__(self, model: mujoco.MjModel, cfg: Config, controller: Controller | None = None,

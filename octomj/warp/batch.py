@@ -11,6 +11,9 @@ its passive callback (:mod:`octomj.warp.forces`) and ``nworld`` copies of the ho
   bit for bit); :meth:`diverged` flags worlds whose state is not finite or runs away;
 * per-world welds (the suckers' equalities): :meth:`set_weld` switches equality ``eq`` on
   or off in chosen worlds and writes its ``eq_data`` (anchors) for those worlds only;
+  ``eq_data`` and ``eq_solref`` are batched per world (:data:`PER_WORLD_MODEL`; MuJoCo
+  Warp shares ``eq_obj1id``/``eq_obj2id`` across worlds), read and written per world by
+  :meth:`get_model` and :meth:`set_model_worlds` (:mod:`octomj.warp.suckers` drives them);
 * recording: :meth:`run` steps under a control function and records ``qpos`` of chosen
   worlds every ``record_every`` steps.
 
@@ -34,6 +37,9 @@ from .model import Models, build, force_params, topology
 
 #: |qvel| beyond this (m/s or rad/s) counts as divergence
 QVEL_RUNAWAY = 1.0e4
+#: the Model fields held once per world (MuJoCo Warp's ``batch_sizes``): the suckers' anchors
+#: and their stiffness (K_c differs between worlds)
+PER_WORLD_MODEL = ("eq_data", "eq_solref")
 
 
 class BatchSim:
@@ -50,7 +56,7 @@ class BatchSim:
         self.topo = topology(mjm)
         self.params = force_params(mjm, self.models.configs, self.topo)
         with wp.ScopedDevice(self.device):
-            batch = {"eq_data": self.nworld} if mjm.neq else None
+            batch = {f: self.nworld for f in PER_WORLD_MODEL} if mjm.neq else None
             self.m = mjw.put_model(mjm, batch_sizes=batch)
             self.forces = PassiveForces(mjm, self.topo, self.params, self.device)
             self.m.callback.passive = self.forces
@@ -65,7 +71,8 @@ class BatchSim:
                                   njmax=njmax if njmax is not None else 256)
         self._init = {k: getattr(self.d, k).numpy()[0].copy()
                       for k in ("qpos", "qvel", "act", "ctrl", "eq_active")}
-        self._eq_data0 = self.m.eq_data.numpy()[0].copy() if mjm.neq else None
+        self._model0 = ({f: getattr(self.m, f).numpy()[0].copy() for f in PER_WORLD_MODEL}
+                        if mjm.neq else {})
         self.dt = float(mjm.opt.timestep)
         self.steps = 0
 
@@ -124,10 +131,26 @@ class BatchSim:
             if a.size:
                 a[mask] = v
                 getattr(self.d, k).assign(a)
-        if self._eq_data0 is not None:
-            e = self.m.eq_data.numpy()
-            e[mask] = self._eq_data0
-            self.m.eq_data.assign(e)
+        for f, v in self._model0.items():  # the model's anchors and solref
+            e = getattr(self.m, f).numpy()
+            e[mask] = v
+            getattr(self.m, f).assign(e)
+
+    def get_model(self, name: str) -> np.ndarray:
+        """A per-world Model field (:data:`PER_WORLD_MODEL`) as (nworld, ...) numpy."""
+        if name not in self._model0:
+            raise ValueError(f"{name!r} is not a per-world Model field: "
+                             + ", ".join(self._model0))
+        return getattr(self.m, name).numpy()
+
+    def set_model_worlds(self, name: str, rows: dict) -> None:
+        """Write a per-world Model field in chosen worlds only: ``rows`` = {world: value}."""
+        if not rows:
+            return
+        a = self.get_model(name).copy()
+        for w, v in rows.items():
+            a[w] = v
+        getattr(self.m, name).assign(a)
 
     def set_weld(self, worlds, eq: int, active: bool, data: Sequence[float] | None = None) -> None:
         """Switch equality ``eq`` on/off in the chosen worlds, writing its eq_data there."""

@@ -4,8 +4,9 @@
 control_dt=CONTROL_DT, time_limit=None, overrides=(), config=None,
 activation_time_s=ACTIVATION_TIME_S, action_level="muscle", joint_noise_rad=0.03,
 bend_width=0.3, **objective_kwargs)``: ``num_envs`` worlds of one :class:`BatchSim`, one
-environment each, of a task defined in :mod:`octomj.tasks` (reach and swim; crawl and fetch
-need per-world suckers and are refused). ``octomj.warp.make_vector_env(task, num_envs,
+environment each, of a task defined in :mod:`octomj.tasks` (reach, swim and crawl; fetch is
+refused: its suckers hold an object, which MuJoCo Warp cannot give a world of its own,
+:data:`octomj.warp.world.OBJECT_SUCKERS`). ``octomj.warp.make_vector_env(task, num_envs,
 backend="warp")`` picks this (``backend="mujoco"`` gives Gymnasium's SyncVectorEnv over the
 MuJoCo C environments).
 
@@ -20,6 +21,12 @@ ends the episode: ``terminated``, reward 0). Each world has its own
 :class:`octomj.env.OctoTask` (objective, random state); their code runs on world ``i``'s
 state through :class:`octomj.warp.world.WorldPhysics`, one world after another (a Python
 loop per control step: correctness over speed; the physics itself is batched).
+
+Suckers (crawl): each world has its own :class:`octomj.suckers.Suckers`
+(:class:`octomj.warp.suckers.BatchSuckers`); the action's sucker values arm and release them
+through the action map exactly as in the Gymnasium environment (``Suckers.command`` and
+``Suckers.update`` on the world's state before the control step), and the worlds whose
+suckers changed get their equality rows written into the batch before it steps.
 
 Seeding: ``seed`` (constructor) or ``reset(seed=s)`` gives world ``i`` the random state
 ``RandomState(s + i)``, as Gymnasium's SyncVectorEnv seeds its sub-environments, so world
@@ -46,9 +53,20 @@ from ..env import ACTIVATION_TIME_S, CONTROL_DT, OctoTask
 from ..env.gym import OctoGymEnv
 from ..env.task import flat_bounds, flatten_observation
 from .batch import BatchSim
-from .world import WARP_TASKS, WorldPhysics, warp_task, warp_task_config, warp_task_models
+from .suckers import BatchSuckers
+from .world import (WARP_TASKS, WorldPhysics, needs_suckers, warp_task, warp_task_config,
+                    warp_task_models)
 
 REWARD_PREFIX = "reward_"
+
+
+def constraint_capacity(model) -> tuple[int, int]:
+    """(nconmax, njmax) per world for a model with suckers on the floor: two contacts per
+    colliding geom, 4 rows each (pyramidal cone, condim 3), 3 rows per connect equality,
+    one limit row per joint (at least BatchSim's defaults, 64 and 256)."""
+    ncol = int(np.count_nonzero((model.geom_contype != 0) | (model.geom_conaffinity != 0)))
+    nconmax = max(64, 2 * ncol)
+    return nconmax, max(256, 3 * model.neq + model.njnt + 4 * nconmax)
 
 
 class WarpVectorEnv(VectorEnv):
@@ -66,8 +84,13 @@ class WarpVectorEnv(VectorEnv):
         self.task, self.num_envs = task, int(num_envs)
         self.cfg = warp_task_config(task, n_segments, overrides, config, activation_time_s)
         self.models = warp_task_models(task, self.cfg)
-        self.sim = BatchSim(models=self.models, nworld=self.num_envs, device=device)
+        self.uses_suckers = needs_suckers(task)
+        nconmax, njmax = (constraint_capacity(self.models.bare) if self.uses_suckers
+                          else (None, None))
+        self.sim = BatchSim(models=self.models, nworld=self.num_envs, device=device,
+                            nconmax=nconmax, njmax=njmax)
         self.world = WorldPhysics(self.models)
+        self.suckers = BatchSuckers(self.sim, self.world) if self.uses_suckers else None
         physics = self.world.physics
         self.tasks = [OctoTask(spec.objective(**objective_kwargs), action_level=action_level,
                                random=None if seed is None else int(seed) + i,
@@ -85,7 +108,7 @@ class WarpVectorEnv(VectorEnv):
         self.time_limit = limit
         self._step_limit = limit / self.control_dt  # dm_control's rule: steps >= limit / dt
 
-        self.world.load(self.world.read(self.sim), 0)
+        self._load(self.world.read(self.sim), 0)
         obs_spec = self.tasks[0].observation_spec(physics)
         self.obs_keys = list(obs_spec)
         self.observation_slices, start = {}, 0
@@ -113,10 +136,18 @@ class WarpVectorEnv(VectorEnv):
         return self.cfg.sim.solver
 
     # ------------------------------------------------------------------ per world
+    def _load(self, state: dict, i: int) -> None:
+        """World ``i`` of ``state`` into ``self.world``, with its suckers."""
+        self.world.load(state, i)
+        if self.suckers is not None:
+            self.suckers.select(i)
+
     def _observe(self, i: int) -> tuple[bool, str | None]:
         """Observation and reward terms of world ``i`` (loaded in ``self.world``) into the
         buffers; returns (finite state, the first observation outside its bounds)."""
         physics, task = self.world.physics, self.tasks[i]
+        if self.suckers is not None:
+            self.suckers.select(i)
         with np.errstate(all="ignore"):
             finite = physics.state_is_finite()
             obs = task.get_observation(physics)
@@ -131,6 +162,8 @@ class WarpVectorEnv(VectorEnv):
         on the world's Physics, as ``OctoTask.initialize_episode`` does for the dm_control
         environment) written back into the batch."""
         self.sim.reset(mask)
+        if self.suckers is not None:  # all free, K_c = 0, as initialize_episode leaves them
+            self.suckers.sync(mask)
         rows = {}
         for i in np.flatnonzero(mask):
             self.tasks[i].initialize_episode(self.world.physics)
@@ -172,16 +205,23 @@ class WarpVectorEnv(VectorEnv):
         restart = self._ended.copy()
         physics = self.world.physics
         ctrl = np.array(self.sim.get("ctrl"))
+        before = self.world.read(self.sim) if self.suckers is not None else None
         for i in np.flatnonzero(~restart):  # the action map clips, as the Gymnasium env does
+            if before is not None:  # the suckers act on the world's state before the step
+                self._load(before, i)
             self.tasks[i].before_step(a[i], physics)
             ctrl[i] = physics.data.ctrl
+            if before is not None:
+                self.suckers.collect(i)
+        if self.suckers is not None:
+            self.suckers.flush()
         self.sim.set_ctrl(ctrl)
         self.sim.step(self.substeps)
         terminated = np.zeros(self.num_envs, bool)
         messages = [""] * self.num_envs
         state = self.world.read(self.sim)
         for i in np.flatnonzero(~restart):
-            self.world.load(state, i)
+            self._load(state, i)
             self.tasks[i].after_step(physics)
             finite, outside = self._observe(int(i))
             if outside is not None:

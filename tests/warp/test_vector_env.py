@@ -19,7 +19,7 @@ from octomj.warp.world import WARP_TASKS, warp_task_config  # noqa: E402
 N = 4  # segments per arm
 
 
-@pytest.fixture(scope="module", params=["swim", "reach"])
+@pytest.fixture(scope="module", params=["swim", "reach", "crawl"])
 def pair(request):
     """(Warp vector env of 2 worlds, the Gymnasium env of the same task and arguments)."""
     task = request.param
@@ -32,12 +32,18 @@ def pair(request):
 
 def _gym_view(gym_env, env, i):
     """The Gymnasium env's observation and reward of Warp world ``i``'s state (copied into
-    its physics; its objective holds the same episode draws)."""
+    its physics; its objective holds the same episode draws; for the crawl, the world's
+    sucker gains and attachments copied into its Suckers: the decisions themselves are
+    compared with MuJoCo C's in test_batch_suckers.py)."""
     physics, task = gym_env.physics, gym_env.dm_env.task
     d = physics.data
     for f in ("qpos", "qvel", "act", "ctrl", "mocap_pos", "mocap_quat"):
         if getattr(d, f).size:
             getattr(d, f)[:] = env.sim.get(f)[i]
+    if env.suckers is not None:
+        s, w = physics.suckers, env.suckers.suckers[i]
+        s.gain[:], s.attached_to[:] = w.gain, w.attached_to
+        physics.data.eq_active[env.suckers.eq] = env.suckers.active[i]
     physics.forward()
     task.after_step(physics)
     return gym_env._flat(task.get_observation(physics)), task.get_reward(physics)
@@ -76,7 +82,7 @@ def test_same_observation_and_reward_as_the_gymnasium_env(pair):
         assert terms == pytest.approx(rew[i], abs=1e-12)
 
 
-@pytest.mark.parametrize("task", ["swim", "reach"])
+@pytest.mark.parametrize("task", ["swim", "reach", "crawl"])
 def test_vector_env_contract(task):
     env = WarpVectorEnv(task, num_envs=3, n_segments=N, device="cpu", time_limit=0.04)
     assert isinstance(env, VectorEnv)
@@ -119,11 +125,10 @@ def test_reset_mask_resets_chosen_worlds_only():
     env.close()
 
 
-def test_tasks_with_suckers_are_refused():
-    assert set(WARP_TASKS) == {"reach", "swim"}
-    for task in ("crawl", "fetch"):
-        with pytest.raises(ValueError, match="per-world suckers"):
-            WarpVectorEnv(task, num_envs=1, n_segments=N, device="cpu")
+def test_fetch_is_refused():
+    assert set(WARP_TASKS) == {"reach", "swim", "crawl"}
+    with pytest.raises(ValueError, match="eq_obj2id.*object in one world and the ground"):
+        WarpVectorEnv("fetch", num_envs=1, n_segments=N, device="cpu")
 
 
 def test_configuration_is_the_tasks_with_a_warp_solver():

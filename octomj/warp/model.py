@@ -6,12 +6,24 @@ section (the plugin instances) from the text :func:`octomj.mjcf_builder.to_xml` 
 returns their ``config`` attributes, so that the Warp model and the MuJoCo C model compile
 from the same digits. :func:`topology` finds the segments by name exactly as
 ``octomj_topo_init`` (``plugins/src/common.c``) does.
+
+Sucker targets (:func:`add_target_connects`): in MuJoCo C a segment's one inactive connect
+``arm{m}_seg{jj}_sucker`` gets its second body (``eq_obj2id``) at attachment, the world body
+for the ground or an object's body (:mod:`octomj.suckers`). MuJoCo Warp keeps one
+``eq_obj2id`` for all worlds (and sizes the sparse constraint Jacobian from it in
+``put_model``), so the Warp model gives each segment one inactive connect per target
+instead: the original one (second body the world body: the ground) and a copy per object,
+``arm{m}_seg{jj}_sucker@{object}`` (:func:`target_equality`), with the same anchor in the
+segment, the same solref and the other attributes of the original, appended after every
+equality of the text (the original equalities keep their ids).
+:class:`octomj.warp.suckers.BatchSuckers` switches, per world, the one of the target held.
 """
 
 from __future__ import annotations
 
 import xml.etree.ElementTree as ET
 from dataclasses import dataclass, field
+from typing import Sequence
 
 import mujoco
 import numpy as np
@@ -36,9 +48,35 @@ def split_plugins(xml: str) -> tuple[str, dict[str, dict[str, str]]]:
     return ET.tostring(root, encoding="unicode"), configs
 
 
+def target_equality(sucker: str, body: str) -> str:
+    """Name of the Warp model's connect of sucker equality ``sucker`` for target ``body``."""
+    return f"{sucker}@{body}"
+
+
+def add_target_connects(xml: str, bodies: Sequence[str]) -> str:
+    """``xml`` with, for each body of ``bodies`` (the objects a sucker may hold), a copy of
+    every sucker connect (``…_sucker``, second body the world) whose second body is that
+    body: same anchor, solref and other attributes, inactive, appended after the last
+    equality (module docstring)."""
+    if not bodies:
+        return xml
+    root = ET.fromstring(xml)
+    sections = root.findall("equality")
+    suckers = [c for sec in sections for c in sec.findall("connect")
+               if c.get("name", "").endswith("_sucker") and c.get("body2") == "world"]
+    if not suckers:
+        return xml
+    for body in bodies:
+        for c in suckers:
+            attrib = dict(c.attrib, name=target_equality(c.attrib["name"], body), body2=body)
+            ET.SubElement(sections[-1], "connect", attrib)
+    return ET.tostring(root, encoding="unicode")
+
+
 @dataclass
 class Models:
-    """``c``: the MuJoCo C model with plugins; ``bare``: the same without them (for Warp)."""
+    """``c``: the MuJoCo C model with plugins; ``bare``: the same without them, with a
+    sucker connect per object target (for Warp; :func:`add_target_connects`)."""
     cfg: Config
     xml: str
     bare_xml: str
@@ -54,6 +92,7 @@ def build(cfg: Config | None = None, with_c: bool = True, xml: str | None = None
     cfg = cfg or Config()
     xml = to_xml(cfg) if xml is None else xml
     bare_xml, configs = split_plugins(xml)
+    bare_xml = add_target_connects(bare_xml, [o.name for o in cfg.objects])
     unsupported = set(configs) - {plugins.HYDRODYNAMICS, plugins.BUOYANCY, plugins.RADIAL}
     if unsupported:
         raise NotImplementedError(

@@ -13,21 +13,28 @@ of the worlds that changed into the batch (``eq_active`` of the Data, ``eq_data`
 ``eq_solref`` of the Model, both batched per world in :class:`~octomj.warp.batch.BatchSim`);
 the other worlds' arrays are written back with the very values they held (bit for bit).
 
-What MuJoCo Warp shares across worlds: the equality's bodies (``eq_obj1id``, ``eq_obj2id``,
-one array for all worlds, and the sparse constraint Jacobian is sized from them by
-``put_model``). A sucker's connect is built with the world body as its second body, so a
-sucker that holds the **ground** (the floor, attached to the world body) needs no change
-there and every world may hold or not independently: the crawl. A target on another body
-(an object: fetch, pick and throw) would need the sucker's ``eq_obj2id`` to be the object
-in one world and the world body in another, which one shared array cannot say: a model
-whose suckers can reach such a target is refused at construction (NotImplementedError).
+Targets. In MuJoCo C a segment has one sucker connect, and ``Suckers.attach`` sets its
+second body (``eq_obj2id``) to the target: the world body for the ground, an object's body.
+MuJoCo Warp keeps one ``eq_obj2id`` for all worlds (and sizes the sparse constraint
+Jacobian from it in ``put_model``), so the Warp model has one connect per segment and target
+(:func:`octomj.warp.model.add_target_connects`: the original, on the world body, and
+``…_sucker@{object}`` per object). The host copy still runs MuJoCo C's bookkeeping on the
+original equality (its rows per world: ``eq_active``, ``eq_data``, ``eq_solref`` and the
+second body ``eq_obj2id``), and :meth:`BatchSuckers.flush` maps them onto the batch: the row
+goes to the equality of the segment whose second body is that target, every other equality
+of the segment is switched off (their ``eq_data``, ``eq_solref`` left as they were, unused
+while off). So one world may hold the object while another holds the floor or nothing. A
+target without such a connect in the model (a model not built by
+:func:`octomj.warp.model.build`) is refused at construction (NotImplementedError).
 """
 
 from __future__ import annotations
 
+import mujoco
 import numpy as np
 
 from ..suckers import Suckers
+from .model import target_equality
 from .world import WorldPhysics
 
 
@@ -38,13 +45,17 @@ class BatchSuckers:
         self.sim, self.world = sim, world
         cfg = world.physics.cfg
         model = world.model
+        if model.neq != sim.mjm.neq:
+            raise ValueError("BatchSuckers: the host model and the batch differ in equalities")
         self.suckers = [Suckers(model, cfg) for _ in range(sim.nworld)]
         s0 = self.suckers[0]
-        self.eq = s0.eq.ravel().copy()  # the sucker equalities, arm by arm
-        refuse_shared_targets(s0, self.eq)
+        self.eq = s0.eq.ravel().copy()  # the sucker equalities (MuJoCo C's), arm by arm
+        self.bodies, self.target_eq = target_equalities(s0, self.eq)
+        self._column = {int(b): c for c, b in enumerate(self.bodies)}
         self.active = np.zeros((sim.nworld, self.eq.size), bool)
         self.data = np.zeros((sim.nworld, self.eq.size, model.eq_data.shape[1]))
         self.solref = np.zeros((sim.nworld, self.eq.size, model.eq_solref.shape[1]))
+        self.obj2 = np.zeros((sim.nworld, self.eq.size), int)  # second body (eq_obj2id)
         self._dirty: set[int] = set()
         self.sync()
 
@@ -57,6 +68,7 @@ class BatchSuckers:
         physics.data.ptr.eq_active[self.eq] = self.active[i]
         model.eq_data[self.eq] = self.data[i]
         model.eq_solref[self.eq] = self.solref[i]
+        model.eq_obj2id[self.eq] = self.obj2[i]
         return s
 
     def collect(self, i: int) -> bool:
@@ -67,11 +79,14 @@ class BatchSuckers:
         self.suckers[i] = physics.suckers  # reset_suckers makes a fresh one
         active = physics.data.ptr.eq_active[self.eq].astype(bool)
         data, solref = model.eq_data[self.eq], model.eq_solref[self.eq]
+        obj2 = model.eq_obj2id[self.eq]
         changed = not (np.array_equal(active, self.active[i])
                        and np.array_equal(data, self.data[i])
-                       and np.array_equal(solref, self.solref[i]))
+                       and np.array_equal(solref, self.solref[i])
+                       and np.array_equal(obj2, self.obj2[i]))
         if changed:
             self.active[i], self.data[i], self.solref[i] = active, data, solref
+            self.obj2[i] = obj2
             self._dirty.add(int(i))
         return changed
 
@@ -87,17 +102,28 @@ class BatchSuckers:
         return events
 
     # ------------------------------------------------------------------ batch side
+    def batch_equalities(self, i: int) -> np.ndarray:
+        """(n suckers,) the Warp equality of each sucker's target in world ``i`` (the
+        original one where the target is the world body, or for a sucker with no target)."""
+        col = [self._column.get(int(b), 0) for b in self.obj2[i]]
+        for k in np.flatnonzero(self.active[i]):
+            if int(self.obj2[i, k]) not in self._column:
+                raise ValueError(f"world {i}: sucker equality {self.eq[k]} holds body "
+                                 f"{self.obj2[i, k]}, which has no connect in the Warp model")
+        return self.target_eq[np.arange(self.eq.size), col]
+
     def flush(self) -> list[int]:
         """The changed worlds' rows into the batch; returns those worlds."""
         worlds = sorted(self._dirty)
         if not worlds:
             return worlds
-        eq = self.eq
         a = self.sim.get("eq_active")
         d, r = self.sim.get_model("eq_data"), self.sim.get_model("eq_solref")
         rows_a, rows_d, rows_r = {}, {}, {}
         for w in worlds:
             ra, rd, rr = a[w].copy(), d[w].copy(), r[w].copy()
+            eq = self.batch_equalities(w)
+            ra[self.target_eq] = False  # every target of every sucker off, then the held one
             ra[eq] = self.active[w]
             rd[eq] = self.data[w]
             rr[eq] = self.solref[w]
@@ -109,16 +135,21 @@ class BatchSuckers:
         return worlds
 
     def sync(self, worlds=None) -> None:
-        """The rows of ``worlds`` (default all) read from the batch, with fresh Suckers
-        (all free, K_c = 0): after ``sim.reset(worlds)``."""
+        """The rows of ``worlds`` (default all) read from the batch (for each sucker, its
+        active target's equality, else the original one), with fresh Suckers (all free,
+        K_c = 0): after ``sim.reset(worlds)``."""
         idx = np.arange(self.sim.nworld) if worlds is None else np.asarray(worlds)
         if idx.dtype == bool:
             idx = np.flatnonzero(idx)
         a = self.sim.get("eq_active")
         d, r = self.sim.get_model("eq_data"), self.sim.get_model("eq_solref")
+        rows = np.arange(self.eq.size)
         for w in idx:
-            self.active[w] = a[w, self.eq]
-            self.data[w], self.solref[w] = d[w, self.eq], r[w, self.eq]
+            col = np.argmax(a[w][self.target_eq], axis=1)  # the first active, else 0
+            eq = self.target_eq[rows, col]
+            self.active[w] = a[w, eq]
+            self.data[w], self.solref[w] = d[w, eq], r[w, eq]
+            self.obj2[w] = self.sim.mjm.eq_obj2id[eq]
             self.suckers[w] = Suckers(self.world.model, self.world.physics.cfg)
             self._dirty.discard(int(w))
 
@@ -127,15 +158,30 @@ class BatchSuckers:
         return self.suckers[i].holding()
 
 
-def refuse_shared_targets(s: Suckers, eq: np.ndarray) -> None:
-    """NotImplementedError if a target of ``s`` is not the suckers' second body in the model
-    (MuJoCo Warp shares ``eq_obj2id`` across worlds: module docstring)."""
-    body2 = s.model.eq_obj2id[eq]
-    other = sorted(name for name, t in s.targets.items() if (body2 != t.body).any())
-    if other:
-        raise NotImplementedError(
-            "per-world suckers on MuJoCo Warp hold the ground only: "
-            f"target(s) {', '.join(repr(n) for n in other)} are not the body the sucker "
-            "equalities are built on (the world body), and MuJoCo Warp shares eq_obj2id "
-            "across all worlds (sizing the constraint Jacobian from it), so a sucker cannot "
-            "hold the object in one world and the ground, or nothing of it, in another")
+def target_equalities(s: Suckers, eq: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """``(bodies, target_eq)``: the second bodies of the sucker equalities ``eq`` of ``s``'s
+    model (the world body first) and then its targets' bodies, and (len(eq), len(bodies))
+    the connect of each sucker for each (module docstring). NotImplementedError where the
+    model lacks one (MuJoCo Warp shares ``eq_obj2id`` across worlds)."""
+    m = s.model
+    first = np.unique(m.eq_obj2id[eq])
+    if first.size > 1:
+        raise NotImplementedError("octomj.warp: the sucker equalities are built on different "
+                                  f"second bodies {first.tolist()}; expected the world body")
+    bodies = [int(first[0])] + sorted({t.body for t in s.targets.values()} - {int(first[0])})
+    table = np.full((eq.size, len(bodies)), -1, int)
+    table[:, 0] = eq
+    for c, b in enumerate(bodies[1:], start=1):
+        for k, e in enumerate(eq):
+            name = target_equality(m.equality(int(e)).name, m.body(b).name)
+            e2 = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_EQUALITY, name)
+            if e2 < 0 or m.eq_obj1id[e2] != m.eq_obj1id[e] or m.eq_obj2id[e2] != b \
+                    or m.eq_type[e2] != m.eq_type[e]:
+                raise NotImplementedError(
+                    f"per-world suckers on MuJoCo Warp: the model has no connect {name!r} "
+                    f"for target body {m.body(b).name!r}. MuJoCo Warp shares eq_obj2id "
+                    "across all worlds (sizing the constraint Jacobian from it), so each "
+                    "target needs a connect of its own: build the model with "
+                    "octomj.warp.model.build (add_target_connects)")
+            table[k, c] = e2
+    return np.asarray(bodies), table

@@ -4,9 +4,8 @@
 control_dt=CONTROL_DT, time_limit=None, overrides=(), config=None,
 activation_time_s=ACTIVATION_TIME_S, action_level="muscle", joint_noise_rad=0.03,
 bend_width=0.3, **objective_kwargs)``: ``num_envs`` worlds of one :class:`BatchSim`, one
-environment each, of a task defined in :mod:`octomj.tasks` (reach, swim and crawl; fetch is
-refused: its suckers hold an object, which MuJoCo Warp cannot give a world of its own,
-:data:`octomj.warp.world.OBJECT_SUCKERS`). ``octomj.warp.make_vector_env(task, num_envs,
+environment each, of a task defined in :mod:`octomj.tasks` (reach, swim, crawl and fetch:
+:data:`octomj.warp.world.WARP_TASKS`). ``octomj.warp.make_vector_env(task, num_envs,
 backend="warp")`` picks this (``backend="mujoco"`` gives Gymnasium's SyncVectorEnv over the
 MuJoCo C environments).
 
@@ -22,11 +21,13 @@ ends the episode: ``terminated``, reward 0). Each world has its own
 state through :class:`octomj.warp.world.WorldPhysics`, one world after another (a Python
 loop per control step: correctness over speed; the physics itself is batched).
 
-Suckers (crawl): each world has its own :class:`octomj.suckers.Suckers`
+Suckers (crawl: the floor; fetch: the object or the floor): each world has its own
+:class:`octomj.suckers.Suckers`
 (:class:`octomj.warp.suckers.BatchSuckers`); the action's sucker values arm and release them
 through the action map exactly as in the Gymnasium environment (``Suckers.command`` and
 ``Suckers.update`` on the world's state before the control step), and the worlds whose
-suckers changed get their equality rows written into the batch before it steps.
+suckers changed get their equality rows written into the batch before it steps (onto the
+Warp model's connect of the target held, :mod:`octomj.warp.suckers`).
 
 Seeding: ``seed`` (constructor) or ``reset(seed=s)`` gives world ``i`` the random state
 ``RandomState(s + i)``, as Gymnasium's SyncVectorEnv seeds its sub-environments, so world

@@ -18,8 +18,8 @@
   kinematics pass and the objective's numpy per world and control step).
 
 Suckers: :class:`octomj.warp.suckers.BatchSuckers` keeps one ``octomj.suckers.Suckers`` per
-world and runs it on this Physics. Their targets must be the ground (crawl): a task whose
-suckers can hold an object (fetch) is refused by :func:`warp_task` (:data:`OBJECT_SUCKERS`).
+world and runs it on this Physics; their targets are the ground (crawl) and objects (fetch),
+each with its own connect in the Warp model (:func:`octomj.warp.model.add_target_connects`).
 """
 
 from __future__ import annotations
@@ -43,28 +43,15 @@ def needs_suckers(task: str) -> bool:
     return bool(env_task(task).env.objective.uses_suckers)
 
 
-def _sucker_objects(task: str) -> bool:
-    """The task's suckers can hold an object (not only the ground)."""
-    return needs_suckers(task) and bool(env_task(task).env.config.get("objects"))
-
-
-#: the environment tasks that run on MuJoCo Warp: those without suckers, and those whose
-#: suckers hold the ground only (crawl; :mod:`octomj.warp.suckers`)
-WARP_TASKS = tuple(t for t in ENV_TASKS if not _sucker_objects(t))
-
-#: why a task with an object for its suckers is refused
-OBJECT_SUCKERS = (
-    " has suckers that hold an object or the ground, and MuJoCo Warp shares an equality's "
-    "second body (eq_obj2id) across all worlds and sizes the constraint Jacobian from it: "
-    "a sucker cannot hold the object in one world and the ground, or nothing, in another "
-    "(per-world suckers hold the ground only, octomj.warp.suckers)")
+#: the environment tasks that run on MuJoCo Warp: all of them (suckers on the ground or on
+#: an object: :mod:`octomj.warp.suckers`)
+WARP_TASKS = tuple(ENV_TASKS)
 
 
 def warp_task(task: str) -> Task:
     """The task of a Warp environment; ValueError for a task without one."""
     if task not in WARP_TASKS:
-        why = OBJECT_SUCKERS if task in ENV_TASKS else " has no environment"
-        raise ValueError(f"task = {task!r}{why}: the Warp environments are "
+        raise ValueError(f"task = {task!r} has no environment: the Warp environments are "
                          + ", ".join(WARP_TASKS))
     return env_task(task)
 

@@ -15,6 +15,7 @@ difference of ``mj_jac`` confirms) by ~20 % on a moving arm; every other row qua
 
 from __future__ import annotations
 
+import mujoco
 import numpy as np
 import pytest
 
@@ -25,6 +26,7 @@ from octomj.env.gym import OctoGymEnv  # noqa: E402
 from octomj.env.physics import make_physics  # noqa: E402
 from octomj.suckers import SuckerCommand  # noqa: E402
 from octomj.warp.batch import BatchSim  # noqa: E402
+from octomj.warp.model import Models, split_plugins  # noqa: E402
 from octomj.warp.suckers import BatchSuckers  # noqa: E402
 from octomj.warp.vector_env import WarpVectorEnv  # noqa: E402
 from octomj.warp.world import WorldPhysics, warp_task_config, warp_task_models  # noqa: E402
@@ -177,10 +179,19 @@ def test_crawl_rollout_follows_mujoco_c():
     gym_env.close()
 
 
-def test_object_targets_are_refused():
+def test_object_targets_get_a_connect_each_or_are_refused():
+    """An object added to the crawl gets a connect per sucker in the Warp model; a model
+    without them (not from octomj.warp.model.build) is refused, with the reason."""
     cfg = warp_task_config("crawl", N, overrides={"objects": [{"name": "ball",
                                                               "pos_m": [0.3, 0.0, 0.03]}]})
     models = warp_task_models("crawl", cfg)
     sim = BatchSim(models=models, nworld=1, device="cpu")
-    with pytest.raises(NotImplementedError, match="eq_obj2id.*hold the object in one world"):
-        BatchSuckers(sim, WorldPhysics(models))
+    bs = BatchSuckers(sim, WorldPhysics(models))
+    assert list(bs.bodies) == [0, models.bare.body("ball").id]
+    assert bs.target_eq.shape == (8 * N, 2) and models.bare.neq == 2 * 8 * N
+    bare_xml, _ = split_plugins(models.xml)  # without the target connects
+    plain = Models(cfg, models.xml, bare_xml, models.configs,
+                   mujoco.MjModel.from_xml_string(bare_xml))
+    sim = BatchSim(models=plain, nworld=1, device="cpu")
+    with pytest.raises(NotImplementedError, match="eq_obj2id.*connect of its own"):
+        BatchSuckers(sim, WorldPhysics(plain))

@@ -13,13 +13,14 @@ from gymnasium.vector import AutoresetMode, VectorEnv  # noqa: E402
 
 from octomj.env import task_config  # noqa: E402
 from octomj.env.gym import OctoGymEnv  # noqa: E402
+from octomj.tasks import ENV_TASKS  # noqa: E402
 from octomj.warp.vector_env import WarpVectorEnv  # noqa: E402
 from octomj.warp.world import WARP_TASKS, warp_task_config  # noqa: E402
 
 N = 4  # segments per arm
 
 
-@pytest.fixture(scope="module", params=["swim", "reach", "crawl"])
+@pytest.fixture(scope="module", params=["swim", "reach", "crawl", "fetch"])
 def pair(request):
     """(Warp vector env of 2 worlds, the Gymnasium env of the same task and arguments)."""
     task = request.param
@@ -32,9 +33,10 @@ def pair(request):
 
 def _gym_view(gym_env, env, i):
     """The Gymnasium env's observation and reward of Warp world ``i``'s state (copied into
-    its physics; its objective holds the same episode draws; for the crawl, the world's
-    sucker gains and attachments copied into its Suckers: the decisions themselves are
-    compared with MuJoCo C's in test_batch_suckers.py)."""
+    its physics; its objective holds the same episode draws; for the crawl and fetch, the
+    world's sucker gains, attachments and equality rows copied into its Suckers: the
+    decisions themselves are compared with MuJoCo C's in test_batch_suckers.py and
+    test_fetch.py)."""
     physics, task = gym_env.physics, gym_env.dm_env.task
     d = physics.data
     for f in ("qpos", "qvel", "act", "ctrl", "mocap_pos", "mocap_quat"):
@@ -43,7 +45,9 @@ def _gym_view(gym_env, env, i):
     if env.suckers is not None:
         s, w = physics.suckers, env.suckers.suckers[i]
         s.gain[:], s.attached_to[:] = w.gain, w.attached_to
-        physics.data.eq_active[env.suckers.eq] = env.suckers.active[i]
+        b, m = env.suckers, physics.model.ptr
+        physics.data.eq_active[b.eq] = b.active[i]
+        m.eq_data[b.eq], m.eq_solref[b.eq], m.eq_obj2id[b.eq] = b.data[i], b.solref[i], b.obj2[i]
     physics.forward()
     task.after_step(physics)
     return gym_env._flat(task.get_observation(physics)), task.get_reward(physics)
@@ -82,7 +86,7 @@ def test_same_observation_and_reward_as_the_gymnasium_env(pair):
         assert terms == pytest.approx(rew[i], abs=1e-12)
 
 
-@pytest.mark.parametrize("task", ["swim", "reach", "crawl"])
+@pytest.mark.parametrize("task", ["swim", "reach", "crawl", "fetch"])
 def test_vector_env_contract(task):
     env = WarpVectorEnv(task, num_envs=3, n_segments=N, device="cpu", time_limit=0.04)
     assert isinstance(env, VectorEnv)
@@ -125,10 +129,10 @@ def test_reset_mask_resets_chosen_worlds_only():
     env.close()
 
 
-def test_fetch_is_refused():
-    assert set(WARP_TASKS) == {"reach", "swim", "crawl"}
-    with pytest.raises(ValueError, match="eq_obj2id.*object in one world and the ground"):
-        WarpVectorEnv("fetch", num_envs=1, n_segments=N, device="cpu")
+def test_every_environment_task_runs_on_warp():
+    assert set(WARP_TASKS) == set(ENV_TASKS) == {"reach", "swim", "crawl", "fetch"}
+    with pytest.raises(ValueError, match="has no environment"):
+        WarpVectorEnv("elongate", num_envs=1, n_segments=N, device="cpu")
 
 
 def test_configuration_is_the_tasks_with_a_warp_solver():

@@ -44,6 +44,7 @@ from . import env as envs
 from . import naming as nm
 from . import plugins
 from .config import Config
+from .errors import UsageError
 from .controllers.cns import Gait, Schedule, SwimGait
 from .controllers.pns import Bend
 from .mjcf_builder import build_model, build_spec
@@ -452,7 +453,7 @@ def run_backend_bench(backend: str = "mujoco", worlds: int = 4, steps: int | Non
     try:  # optional dependency (mujoco-warp, warp-lang): imported only for this backend
         from .warp.bench import run_warp_bench
     except ImportError as exc:
-        raise RuntimeError("--backend warp needs mujoco-warp: pip install 'octomj[warp]'"
-                           f" ({exc})") from exc
+        raise UsageError("--backend warp needs mujoco-warp: pip install 'octomj[warp]'"
+                         f" ({exc})") from None
     return run_warp_bench(worlds=worlds, steps=steps or (4 if quick else 20),
                           n_segments=n_segments, device=device)

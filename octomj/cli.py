@@ -8,6 +8,7 @@ with a non-zero exit status; tracebacks are kept for genuine bugs.
 from __future__ import annotations
 
 import argparse
+import contextlib
 import json
 import os
 import signal
@@ -101,7 +102,7 @@ def _parser() -> argparse.ArgumentParser:
     be.add_argument("--backend", choices=("mujoco", "warp"), default="mujoco",
                     help="mujoco: MuJoCo C, one world (default); warp: N worlds batched on "
                     "MuJoCo Warp (needs the warp extra)")
-    be.add_argument("--worlds", type=int, default=4, help="worlds for --backend warp")
+    be.add_argument("--worlds", type=int, help="worlds for --backend warp (default 4)")
     be.add_argument("--steps", type=int, help="timed physics steps for --backend warp "
                     "(default 20, 4 with --quick)")
     be.add_argument("--segments", type=int, help="segments per arm for --backend warp "
@@ -159,14 +160,19 @@ def _fmt(v) -> str:
     return str(v)
 
 
+def _seconds(x: float) -> str:
+    """Seconds to one decimal, or three significant digits below a second."""
+    return f"{x:.1f}" if x >= 1.0 else f"{x:.3g}"
+
+
 def summary_line(scenario: Scenario, metrics: dict, out_dir) -> str:
     """One line: simulated and wall time, the task's headline metric, the volume error."""
     rtf = metrics.get("realtime_factor")
     extra = "".join(f", {what} {metrics[key]:.1f} s" for what, key in
                     (("video", "video_wall_time_s"), ("plots", "plots_wall_time_s"))
                     if metrics.get(key) is not None)
-    parts = [f"{scenario.name}: {metrics['sim_time_s']:.1f} s simulated in "
-             f"{metrics['wall_time_s']:.1f} s of physics and control ({_fmt(rtf)}x real "
+    parts = [f"{scenario.name}: {_seconds(metrics['sim_time_s'])} s simulated in "
+             f"{_seconds(metrics['wall_time_s'])} s of physics and control ({_fmt(rtf)}x real "
              f"time{extra})"]
     if metrics.get("interrupted"):
         parts.append("INTERRUPTED")
@@ -181,6 +187,10 @@ def summary_line(scenario: Scenario, metrics: dict, out_dir) -> str:
 
 def _run(scenario: Scenario, out: Path, seed: int, video: bool) -> int:
     result = run_scenario(scenario, out, seed=seed, video=video)
+    if scenario.kind not in TASKS:
+        print(f"octomj: warning: {scenario.name!r} is not a task and its [metrics] table sets "
+              "no kind: only the common metrics were computed (set [metrics] kind = one of "
+              f"{', '.join(TASKS)})", file=sys.stderr)
     if result.controller_error:
         print(f"octomj: error: {result.controller_error}", file=sys.stderr)
     print(summary_line(scenario, result.metrics, out))
@@ -188,8 +198,10 @@ def _run(scenario: Scenario, out: Path, seed: int, video: bool) -> int:
     if sim.diverged:
         print(f"octomj: {sim.divergence_message}", file=sys.stderr)
     elif result.signum is not None:
-        print(f"octomj: interrupted by {signal.Signals(result.signum).name} at "
-              f"t = {sim.time:.3f} s; outputs written", file=sys.stderr)
+        name = signal.Signals(result.signum).name
+        when = (f"at t = {sim.time:.3f} s" if sim.interrupted else
+                f"after the simulation had finished (t = {sim.time:.3f} s)")
+        print(f"octomj: interrupted by {name} {when}; outputs written", file=sys.stderr)
     return result.exit_status
 
 
@@ -238,17 +250,37 @@ def cmd_plugins(args) -> int:
     return 0
 
 
+def format_warp_table(r: dict) -> str:
+    """The result of ``octomj bench --backend warp`` as a short table."""
+    rows = [("backend, device", f"warp, {r['device']}"),
+            ("worlds x segments per arm", f"{r['worlds']} x {r['n_segments']}"),
+            ("physics steps/s (all worlds)", f"{r['steps_per_second']:.4g}"),
+            ("x real time (all worlds)", f"{r['realtime_factor_aggregate']:.4g}"),
+            ("max deviation vs MuJoCo C", "-" if r.get("max_state_deviation_vs_cpu") is None
+             else f"{r['max_state_deviation_vs_cpu']:.2g} of the arm length"),
+            ("set-up, timed run", f"{r['setup_s']:.1f} s, {r['wall_s']:.1f} s"),
+            ("state finite", "yes" if r["finite"] else "NO")]
+    return "\n".join(f"{k:<30}{v}" for k, v in rows)
+
+
 def cmd_bench(args) -> int:
-    if getattr(args, "backend", "mujoco") == "warp":
-        if args.worlds < 1:
-            raise UsageError("--worlds must be at least 1")
-        result = run_backend_bench("warp", worlds=args.worlds, steps=args.steps,
-                                   quick=args.quick, n_segments=args.segments,
-                                   device=args.device)
+    if args.backend == "warp":
+        worlds = 4 if args.worlds is None else args.worlds
+        if worlds < 1:
+            raise UsageError(f"--worlds {worlds}: expected an integer >= 1")
+        # Warp reports its kernel loads on stdout: keep stdout for the result alone
+        with contextlib.redirect_stdout(sys.stderr):
+            result = run_backend_bench("warp", worlds=worlds, steps=args.steps,
+                                       quick=args.quick, n_segments=args.segments,
+                                       device=args.device)
         print(json.dumps(json_safe(result), allow_nan=False) if args.json
-              else "\n".join(f"{k}: {v}" for k, v in result.items()))
+              else format_warp_table(result))
         sys.stdout.flush()
         return 0
+    given = [f"--{k}" for k in ("worlds", "steps", "segments", "device")
+             if getattr(args, k) is not None]
+    if given:
+        raise UsageError(f"{', '.join(given)}: only with --backend warp")
     result = run_bench(quick=args.quick)
     if args.json:
         print(json.dumps(json_safe(result), allow_nan=False))

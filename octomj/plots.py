@@ -207,7 +207,7 @@ def octopus_snapshots(model: mujoco.MjModel, time: np.ndarray, qpos: np.ndarray,
     fig.legend(loc="lower center", ncol=8, fontsize=8, frameon=False)
     fig.suptitle(title or f"arms along and across the commanded direction ({direction_deg:g} deg)",
                  fontsize=10)
-    fig.tight_layout(rect=(0, 0.07, 1, 1))
+    fig.tight_layout(rect=(0, 0.07, 1, 1), h_pad=1.5)
     return _save(fig, path)
 
 

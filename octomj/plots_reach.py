@@ -51,7 +51,8 @@ def reach_bend_point_plot(sim, path, title: str = "") -> Path | None:
     ax0.set_xlabel("x (m)")
     ax0.set_ylabel("z (m)")
     ax0.set_title("backbones, bend point (dots)")
-    ax0.legend(fontsize=6)
+    ax0.legend(fontsize=6, loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0,
+               title="time", title_fontsize=6)
     w = (t >= start - 0.2) & (t <= start + duration + 0.2)
     ax1.plot(t[w], 100 * prof["bend_point_m"][w])
     ax1.set_xlabel("time (s)")
@@ -60,10 +61,11 @@ def reach_bend_point_plot(sim, path, title: str = "") -> Path | None:
     ax2.axvline(prof["peak_time_s"], ls="--", color="k")
     ax2.set_xlabel("time (s)")
     ax2.set_ylabel("bend point speed (m/s)")
-    ax2.set_title(f"peak {prof['peak_speed_m_s']:.2f} m/s at {prof['peak_time_s']:.2f} s "
+    ax2.set_title(f"peak {prof['peak_speed_m_s']:.2f} m/s at {prof['peak_time_s']:.2f} s\n"
                   f"({100 * prof['peak_fraction']:.0f} % of the front's travel)", fontsize=9)
     for ax in (ax1, ax2):
-        ax.axvspan(start, start + duration, color="0.9")
+        ax.axvspan(start, start + duration, color="0.9", label="the front travels")
+    ax1.legend(fontsize=7, loc="upper left")
     if title:
         fig.suptitle(title)
     fig.tight_layout()

@@ -10,10 +10,12 @@ octomj's shape-following video meshes).
 
 from __future__ import annotations
 
+import os
 import time
 
 
 from .config import ConfigError
+from .errors import UsageError
 
 SPACE = 32  # GLFW key code
 
@@ -44,7 +46,11 @@ def view(scenario, seed: int = 0, speed: float = 1.0, duration: float | None = N
     if not (speed > 0 and speed < float("inf")):
         raise ConfigError("--speed", speed, "expected a positive number")
     if launch is None:
-        import mujoco.viewer
+        if not (os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")):
+            raise UsageError("octomj view needs a display (DISPLAY is not set): run it under "
+                             "one (e.g. xvfb-run -a octomj view ...), or use octomj run, "
+                             "which writes a video")
+        import mujoco.viewer  # here, not at the top: it needs GLFW and a display
 
         launch = mujoco.viewer.launch_passive
     sim = scenario.simulation(seed=seed)

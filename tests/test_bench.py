@@ -54,16 +54,22 @@ def test_bare_tree_keeps_joints_only():
     assert bare.nu == bare.ntendon == bare.neq == bare.nplugin == 0
 
 
+def _bench_args(**kw):
+    """The namespace ``octomj bench`` parses, MuJoCo backend."""
+    return SimpleNamespace(**{"json": False, "quick": False, "backend": "mujoco", "worlds": None,
+                              "steps": None, "segments": None, "device": None, **kw})
+
+
 def test_json_cli_prints_one_valid_object(capsys, monkeypatch, quick):
     result = dict(quick, accuracy_tip_deviation_frac=float("inf"))
     monkeypatch.setattr(cli, "run_bench", lambda **kw: result)
-    assert cli.cmd_bench(SimpleNamespace(json=True, quick=False)) == 0
+    assert cli.cmd_bench(_bench_args(json=True)) == 0
     out = capsys.readouterr().out.strip()
     obj = json.loads(out)
     assert obj["accuracy_tip_deviation_frac"] is None  # non-finite -> null, still valid JSON
     for key in NUMERIC[:-2]:
         assert key in obj
-    assert cli.cmd_bench(SimpleNamespace(json=False, quick=False)) == 0
+    assert cli.cmd_bench(_bench_args(json=False)) == 0
     assert "x real time" in capsys.readouterr().out
 
 

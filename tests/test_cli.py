@@ -44,3 +44,26 @@ def test_a_near_miss_names_the_closest_scenario(tmp_path, capsys, typo, meant):
         return
     assert code == 2 and len(err.strip().splitlines()) == 1
     assert f"did you mean '{meant}'?" in err
+
+
+def test_view_without_a_display_says_so_in_one_line(capsys, monkeypatch):
+    monkeypatch.delenv("DISPLAY", raising=False)
+    monkeypatch.delenv("WAYLAND_DISPLAY", raising=False)
+    assert main(["view", "reach", "--duration", "0.1"]) == 2
+    err = capsys.readouterr().err.strip()
+    assert len(err.splitlines()) == 1 and "needs a display" in err and "xvfb-run" in err
+
+
+def test_warp_only_bench_options_are_refused_without_the_warp_backend(capsys):
+    assert main(["bench", "--worlds", "2", "--quick"]) == 2
+    assert "--worlds: only with --backend warp" in capsys.readouterr().err
+
+
+def test_a_scenario_that_names_no_task_is_warned_about(tmp_path, capsys):
+    scn = tmp_path / "mine.toml"
+    scn.write_text('name = "mine"\nduration_s = 0.02\n[config]\nrobot = "arm"\n'
+                   'arm.n_segments = 3\n')
+    assert main(["run", str(scn), "--out", str(tmp_path / "o"), "--no-video"]) == 0
+    captured = capsys.readouterr()
+    assert "is not a task" in captured.err and "[metrics] kind" in captured.err
+    assert "0.02 s simulated" in captured.out

@@ -25,5 +25,7 @@ from __future__ import annotations
 from .batch import BatchSim
 from .forces import PassiveForces
 from .model import build, split_plugins
+from .vector_env import WARP_TASKS, WarpVectorEnv, make_vector_env
 
-__all__ = ["BatchSim", "PassiveForces", "build", "split_plugins"]
+__all__ = ["BatchSim", "PassiveForces", "build", "split_plugins", "WARP_TASKS",
+           "WarpVectorEnv", "make_vector_env"]

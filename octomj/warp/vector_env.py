@@ -243,6 +243,9 @@ class WarpVectorEnv(VectorEnv):
 def make_vector_env(task: str = "swim", num_envs: int = 4, backend: str = "warp", **kwargs):
     """The batched environment of ``task``: ``backend="warp"`` a :class:`WarpVectorEnv`,
     ``"mujoco"`` Gymnasium's ``SyncVectorEnv`` over the MuJoCo C environments."""
+    if isinstance(num_envs, bool) or not isinstance(num_envs, (int, np.integer)) \
+            or num_envs < 1:
+        raise ValueError(f"num_envs = {num_envs!r}: expected an integer >= 1")
     if backend == "warp":
         return WarpVectorEnv(task, num_envs, **kwargs)
     if backend == "mujoco":

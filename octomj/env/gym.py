@@ -34,7 +34,7 @@ from gymnasium import spaces
 from ..render import Renderer
 from ..tasks import TASKS as _ALL_TASKS
 from .environment import TASKS, load
-from .task import flat_bounds, flatten_observation
+from .task import flat_bounds, flatten_observation, observation_slices
 
 #: {task: Gymnasium id}, from each task's definition
 ENV_IDS = {task: _ALL_TASKS[task].env.gym_id for task in TASKS}
@@ -67,12 +67,7 @@ class OctoGymEnv(gymnasium.Env):
 
         spec = self._env.observation_spec()
         self.obs_keys = list(spec)
-        self.observation_slices = {}
-        start = 0
-        for k in self.obs_keys:
-            size = int(np.prod(spec[k].shape, dtype=int))
-            self.observation_slices[k] = slice(start, start + size)
-            start += size
+        self.observation_slices = observation_slices(spec)
         low, high = flat_bounds(spec)
         self.observation_space = spaces.Box(low, high, dtype=np.float32)
         self._renderer = None

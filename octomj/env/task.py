@@ -32,6 +32,16 @@ def flatten_observation(obs, keys=None) -> np.ndarray:
     return np.concatenate([np.asarray(obs[k]).ravel() for k in keys]).astype(np.float32)
 
 
+def observation_slices(spec) -> dict[str, slice]:
+    """{key: slice of the flat observation} of a spec {key: ArraySpec}, in its order."""
+    out, start = {}, 0
+    for key, s in spec.items():
+        size = int(np.prod(s.shape, dtype=int))
+        out[key] = slice(start, start + size)
+        start += size
+    return out
+
+
 def flat_bounds(spec) -> tuple[np.ndarray, np.ndarray]:
     """float32 (low, high) of the flat observation of a spec {key: BoundedArray}."""
     lo = np.concatenate([s.minimum.ravel() for s in spec.values()])

@@ -14,6 +14,7 @@ renderer.
 
 from __future__ import annotations
 
+import abc
 import math
 from dataclasses import dataclass, field
 from typing import Any, Callable, Mapping
@@ -171,7 +172,7 @@ def free_velocity_bounds() -> tuple[np.ndarray, np.ndarray]:
 # ----------------------------------------------------------------------------- objectives
 
 
-class Objective:
+class Objective(abc.ABC):
     """What an environment asks of the agent: initial conditions (drawn from the episode's
     random state), the task's own observations and the reward terms (already weighted; the
     reward is their sum).
@@ -195,8 +196,9 @@ class Objective:
         """(low, high) of every entry of :meth:`task_observations`, same keys and shapes."""
         return {}
 
+    @abc.abstractmethod
     def reward_terms(self, physics) -> dict[str, float]:
-        raise NotImplementedError
+        """Named reward terms (already weighted); the reward is their sum."""
 
     def control_term(self, physics) -> float:
         """``-control_cost * mean(ctrl^2)``."""

@@ -95,9 +95,9 @@ def build(cfg: Config | None = None, with_c: bool = True, xml: str | None = None
     bare_xml = add_target_connects(bare_xml, [o.name for o in cfg.objects])
     unsupported = set(configs) - {plugins.HYDRODYNAMICS, plugins.BUOYANCY, plugins.RADIAL}
     if unsupported:
-        raise NotImplementedError(
+        raise ValueError(
             f"octomj.warp: no Warp kernel yet for {', '.join(sorted(unsupported))} "
-            "(the reduced arm, volume.mode='reduced', needs none)")
+            "(the reduced arm, volume.mode = 'exact', the default, needs none)")
     bare = mujoco.MjModel.from_xml_string(bare_xml)
     c = None
     if with_c:

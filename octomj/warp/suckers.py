@@ -25,7 +25,7 @@ goes to the equality of the segment whose second body is that target, every othe
 of the segment is switched off (their ``eq_data``, ``eq_solref`` left as they were, unused
 while off). So one world may hold the object while another holds the floor or nothing. A
 target without such a connect in the model (a model not built by
-:func:`octomj.warp.model.build`) is refused at construction (NotImplementedError).
+:func:`octomj.warp.model.build`) is refused at construction (ValueError).
 """
 
 from __future__ import annotations
@@ -161,12 +161,12 @@ class BatchSuckers:
 def target_equalities(s: Suckers, eq: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """``(bodies, target_eq)``: the second bodies of the sucker equalities ``eq`` of ``s``'s
     model (the world body first) and then its targets' bodies, and (len(eq), len(bodies))
-    the connect of each sucker for each (module docstring). NotImplementedError where the
+    the connect of each sucker for each (module docstring). ValueError where the
     model lacks one (MuJoCo Warp shares ``eq_obj2id`` across worlds)."""
     m = s.model
     first = np.unique(m.eq_obj2id[eq])
     if first.size > 1:
-        raise NotImplementedError("octomj.warp: the sucker equalities are built on different "
+        raise ValueError("octomj.warp: the sucker equalities are built on different "
                                   f"second bodies {first.tolist()}; expected the world body")
     bodies = [int(first[0])] + sorted({t.body for t in s.targets.values()} - {int(first[0])})
     table = np.full((eq.size, len(bodies)), -1, int)
@@ -177,7 +177,7 @@ def target_equalities(s: Suckers, eq: np.ndarray) -> tuple[np.ndarray, np.ndarra
             e2 = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_EQUALITY, name)
             if e2 < 0 or m.eq_obj1id[e2] != m.eq_obj1id[e] or m.eq_obj2id[e2] != b \
                     or m.eq_type[e2] != m.eq_type[e]:
-                raise NotImplementedError(
+                raise ValueError(
                     f"per-world suckers on MuJoCo Warp: the model has no connect {name!r} "
                     f"for target body {m.body(b).name!r}. MuJoCo Warp shares eq_obj2id "
                     "across all worlds (sizing the constraint Jacobian from it), so each "

@@ -52,7 +52,7 @@ from gymnasium.vector.utils import batch_space
 
 from ..env import ACTIVATION_TIME_S, CONTROL_DT, OctoTask
 from ..env.gym import OctoGymEnv
-from ..env.task import flat_bounds, flatten_observation
+from ..env.task import flat_bounds, flatten_observation, observation_slices
 from .batch import BatchSim
 from .suckers import BatchSuckers
 from .world import (WARP_TASKS, WorldPhysics, needs_suckers, warp_task, warp_task_config,
@@ -112,11 +112,7 @@ class WarpVectorEnv(VectorEnv):
         self._load(self.world.read(self.sim), 0)
         obs_spec = self.tasks[0].observation_spec(physics)
         self.obs_keys = list(obs_spec)
-        self.observation_slices, start = {}, 0
-        for k in self.obs_keys:
-            size = int(np.prod(obs_spec[k].shape, dtype=int))
-            self.observation_slices[k] = slice(start, start + size)
-            start += size
+        self.observation_slices = observation_slices(obs_spec)
         low, high = flat_bounds(obs_spec)
         self.single_observation_space = spaces.Box(low, high, dtype=np.float32)
         self.single_action_space = spaces.Box(actions.minimum.astype(np.float32),
@@ -126,7 +122,7 @@ class WarpVectorEnv(VectorEnv):
         self.action_space = batch_space(self.single_action_space, self.num_envs)
         self.observation_space = batch_space(self.single_observation_space, self.num_envs)
         self.reward_names = list(self.tasks[0].reward_terms(physics))
-        self._obs = np.zeros((self.num_envs, start), np.float32)
+        self._obs = np.zeros((self.num_envs, low.size), np.float32)
         self._terms = np.zeros((self.num_envs, len(self.reward_names)))
         self._t = np.zeros(self.num_envs, int)
         self._ended = np.zeros(self.num_envs, bool)

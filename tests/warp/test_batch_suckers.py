@@ -193,5 +193,5 @@ def test_object_targets_get_a_connect_each_or_are_refused():
     plain = Models(cfg, models.xml, bare_xml, models.configs,
                    mujoco.MjModel.from_xml_string(bare_xml))
     sim = BatchSim(models=plain, nworld=1, device="cpu")
-    with pytest.raises(NotImplementedError, match="eq_obj2id.*connect of its own"):
+    with pytest.raises(ValueError, match="eq_obj2id.*connect of its own"):
         BatchSuckers(sim, WorldPhysics(plain))

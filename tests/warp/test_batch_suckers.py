@@ -21,20 +21,19 @@ import pytest
 
 pytest.importorskip("gymnasium")
 
-from octomj.env import OctoTask, env_task  # noqa: E402
 from octomj.env.gym import OctoGymEnv  # noqa: E402
-from octomj.env.physics import make_physics  # noqa: E402
 from octomj.suckers import SuckerCommand  # noqa: E402
 from octomj.warp.batch import BatchSim  # noqa: E402
 from octomj.warp.model import Models, split_plugins  # noqa: E402
 from octomj.warp.suckers import BatchSuckers  # noqa: E402
 from octomj.warp.vector_env import WarpVectorEnv  # noqa: E402
+
+from c_twin import c_twin, load_c, snapshot  # noqa: E402
 from octomj.warp.world import WorldPhysics, warp_task_config, warp_task_models  # noqa: E402
 
 N = 4  # segments per arm
 ROLLOUT_TOL = 1e-3  # suckers holding (measured 2.4e-4)
 FREE_TOL = 1e-5  # no sucker holding (measured 4.3e-7)
-STATE = ("qpos", "qvel", "act", "ctrl")
 
 
 @pytest.fixture(scope="module")
@@ -44,39 +43,9 @@ def crawl():
     env.close()
 
 
-def _c_twin(env):
-    """A MuJoCo C Physics (with the engine plugins) of the env's configuration, and a task
-    whose action map runs on it (``Suckers.command`` + ``update``, as the C environment)."""
-    physics = make_physics(env_task("crawl"), env.cfg)
-    task = OctoTask(env_task("crawl").env.objective())
-    task.action_spec(physics)
-    return physics, task
-
-
-def _snapshot(env, i):
-    s, b = env.suckers.suckers[i], env.suckers
-    return {"gain": s.gain.copy(), "attached_to": s.attached_to.copy(),
-            "active": b.active[i].copy(), "data": b.data[i].copy(), "solref": b.solref[i].copy(),
-            **{f: env.sim.get(f)[i].copy() for f in STATE}, "time": env.sim.time()[i]}
-
-
-def _load_c(physics, snap, eq):
-    """World state and sucker bookkeeping of a snapshot into the C physics."""
-    d, m = physics.data.ptr, physics.model.ptr
-    for f in STATE:
-        getattr(d, f)[:] = snap[f]
-    d.time = float(snap["time"])
-    s = physics.reset_suckers()
-    s.gain[:], s.attached_to[:] = snap["gain"], snap["attached_to"]
-    d.eq_active[eq] = snap["active"]
-    m.eq_data[eq], m.eq_solref[eq] = snap["data"], snap["solref"]
-    physics.forward()
-    return s
-
-
 def test_attachment_decisions_equal_c_suckers(crawl):
     env = crawl
-    physics, task = _c_twin(env)
+    physics, task = c_twin(env, 'crawl')
     eq = env.suckers.eq
     assert np.array_equal(physics.suckers.eq.ravel(), eq)  # the same equalities
     env.reset(seed=2)
@@ -92,10 +61,10 @@ def test_attachment_decisions_equal_c_suckers(crawl):
             q = env.sim.get("qpos")
             q[0, 2] += 0.03
             env.sim.set_worlds("qpos", {0: q[0]})
-        snaps = [_snapshot(env, i) for i in range(env.num_envs)]
+        snaps = [snapshot(env, i) for i in range(env.num_envs)]
         env.step(a)
         for i, snap in enumerate(snaps):
-            s = _load_c(physics, snap, eq)
+            s = load_c(physics, snap, eq)
             task.before_step(a[i], physics)  # C: command + update on the same state
             w = env.suckers.suckers[i]
             assert w.holding() == s.holding(), (k, i)

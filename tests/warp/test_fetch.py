@@ -20,18 +20,17 @@ import pytest
 
 pytest.importorskip("gymnasium")
 
-from octomj.env import OctoTask, env_task  # noqa: E402
 from octomj.env.gym import OctoGymEnv  # noqa: E402
-from octomj.env.physics import make_physics  # noqa: E402
 from octomj.suckers import GROUND  # noqa: E402
 from octomj.tasks.fetch import FETCH_OBJECT  # noqa: E402
 from octomj.warp.model import target_equality  # noqa: E402
 from octomj.warp.vector_env import WarpVectorEnv  # noqa: E402
 
+from c_twin import c_twin, load_c, snapshot  # noqa: E402
+
 N = 4  # segments per arm
 ROLLOUT_TOL = 1e-3  # the object held (measured 1.3e-5)
 FREE_TOL = 1e-5  # nothing held (measured 1.3e-7)
-STATE = ("qpos", "qvel", "act", "ctrl")
 
 
 @pytest.fixture(scope="module")
@@ -39,36 +38,6 @@ def fetch():
     env = WarpVectorEnv("fetch", num_envs=3, n_segments=N, device="cpu", seed=0)
     yield env
     env.close()
-
-
-def _c_twin(env):
-    physics = make_physics(env_task("fetch"), env.cfg)
-    task = OctoTask(env_task("fetch").env.objective())
-    task.action_spec(physics)
-    return physics, task
-
-
-def _snapshot(env, i):
-    s, b = env.suckers.suckers[i], env.suckers
-    return {"gain": s.gain.copy(), "attached_to": s.attached_to.copy(),
-            "active": b.active[i].copy(), "data": b.data[i].copy(),
-            "solref": b.solref[i].copy(), "obj2": b.obj2[i].copy(),
-            **{f: env.sim.get(f)[i].copy() for f in STATE}, "time": env.sim.time()[i]}
-
-
-def _load_c(physics, snap, eq):
-    """A snapshot's state and sucker bookkeeping (with the second bodies) into ``physics``."""
-    d, m = physics.data.ptr, physics.model.ptr
-    for f in STATE:
-        getattr(d, f)[:] = snap[f]
-    d.time = float(snap["time"])
-    s = physics.reset_suckers()
-    s.gain[:], s.attached_to[:] = snap["gain"], snap["attached_to"]
-    d.eq_active[eq] = snap["active"]
-    m.eq_data[eq], m.eq_solref[eq] = snap["data"], snap["solref"]
-    m.eq_obj2id[eq] = snap["obj2"]
-    physics.forward()
-    return s
 
 
 def _actions(env):
@@ -80,7 +49,7 @@ def _actions(env):
 
 
 def test_warp_model_has_a_connect_per_target(fetch):
-    bare, c = fetch.models.bare, _c_twin(fetch)[0].model.ptr
+    bare, c = fetch.models.bare, c_twin(fetch, 'fetch')[0].model.ptr
     bs = fetch.suckers
     assert c.neq == N and bare.neq == 2 * N  # MuJoCo C's model unchanged
     assert list(bs.bodies) == [0, bare.body(FETCH_OBJECT).id]
@@ -98,7 +67,7 @@ def test_warp_model_has_a_connect_per_target(fetch):
 
 def test_decisions_equal_c_suckers_object_in_one_world_floor_in_another(fetch):
     env = fetch
-    physics, task = _c_twin(env)
+    physics, task = c_twin(env, 'fetch')
     bs, eq = env.suckers, env.suckers.eq
     obj = env.models.bare.body(FETCH_OBJECT).id
     env.reset(seed=2)
@@ -113,10 +82,10 @@ def test_decisions_equal_c_suckers_object_in_one_world_floor_in_another(fetch):
             q = env.sim.get("qpos")
             q[0, env.world.physics.observer.objects[FETCH_OBJECT][1][0] + 2] -= 0.03
             env.sim.set_worlds("qpos", {0: q[0]})
-        snaps = [_snapshot(env, i) for i in range(env.num_envs)]
+        snaps = [snapshot(env, i) for i in range(env.num_envs)]
         env.step(a)
         for i, snap in enumerate(snaps):
-            s = _load_c(physics, snap, eq)
+            s = load_c(physics, snap, eq)
             task.before_step(a[i], physics)  # C: command + update on the same state
             w = bs.suckers[i]
             m = physics.model.ptr

@@ -18,7 +18,7 @@ def _dof_of_qpos(model: mujoco.MjModel, qadr: np.ndarray) -> np.ndarray:
     return np.array([[lookup[int(a)] for a in row] for row in qadr], dtype=int).reshape(qadr.shape)
 
 
-def _free_joint(model: mujoco.MjModel, body: int) -> tuple[int, int] | None:
+def free_joint(model: mujoco.MjModel, body: int) -> tuple[int, int] | None:
     """(qpos address, dof address) of a body's free joint, or None."""
     if model.body_jntnum[body] < 1:
         return None
@@ -67,7 +67,7 @@ class Observer:
         self.v = {k + "_dot": _dof_of_qpos(model, v) for k, v in self.q.items()}
         self.tip_bodies = np.array([a.segment_bodies[-1] for a in arms], dtype=int)
         body = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, nm.BODY)
-        self.body_free = _free_joint(model, body) if body >= 0 else None
+        self.body_free = free_joint(model, body) if body >= 0 else None
         self.body_id = body
         self.mouth = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_SITE, nm.MOUTH_SITE)
         if object_names is None:
@@ -76,7 +76,7 @@ class Observer:
         for name in object_names:
             b = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, name)
             if b >= 0:
-                self.objects[name] = (b, _free_joint(model, b))
+                self.objects[name] = (b, free_joint(model, b))
 
     def radii(self, qpos: np.ndarray, qvel: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Platform radii R_t and their rates, (n_arms, n) each, in either arm form."""

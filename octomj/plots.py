@@ -29,6 +29,7 @@ from . import naming as nm
 from .kinematics import arm_world_transforms, count_arms
 from .kinematics import volume_error
 from .io import atomic_write_bytes, csv_cell
+from .observation import free_joint
 from .outputs import STATUS_DIVERGED, STATUS_FAILED, STATUS_OK
 from .plots_reach import reach_bend_point_plot
 
@@ -54,14 +55,10 @@ def world_backbones(model: mujoco.MjModel, qpos: np.ndarray) -> list[np.ndarray]
 
 
 def _free_pos(model, qpos, body_name):
+    """The positions (qpos[..., :3]) of a free body's joint, or None if it has none."""
     b = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, body_name)
-    if b < 0 or model.body_jntnum[b] < 1:
-        return None
-    j = model.body_jntadr[b]
-    if model.jnt_type[j] != mujoco.mjtJoint.mjJNT_FREE:
-        return None
-    a = int(model.jnt_qposadr[j])
-    return qpos[..., a:a + 3]
+    free = free_joint(model, b) if b >= 0 else None
+    return None if free is None else qpos[..., free[0]:free[0] + 3]
 
 
 def arm_snapshots(model: mujoco.MjModel, time: np.ndarray, qpos: np.ndarray, path,

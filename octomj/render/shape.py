@@ -5,7 +5,7 @@ bodies at the nominal radii. The radii of the reduced arm follow the struts (R =
 sqrt(h0/h): an elongated arm is thinner), so after ``update_scene`` :class:`SkinRadii`
 scales every ring of the skin about its platform centre to the current radius: ring j,
 between segments j and j + 1, takes the mean of segment j's top and segment j + 1's base
-radius (:func:`octomj.kinematics.segment_radii`, either arm form); the base ring takes
+radius (:meth:`octomj.kinematics.ArmIndex.radii`, either arm form); the base ring takes
 segment 1's base radius and the tip ring segment n's top radius.
 """
 
@@ -15,7 +15,7 @@ import mujoco
 import numpy as np
 
 from .. import naming as nm
-from ..kinematics import count_arms, segment_radii
+from ..kinematics import ArmIndex, count_arms
 
 
 class SkinRadii:
@@ -24,6 +24,8 @@ class SkinRadii:
     def __init__(self, model: mujoco.MjModel):
         self.model = model
         self.n_arms = count_arms(model)
+        # the arms' indices, once: a frame only reads radii from them
+        self.arms = [ArmIndex.from_model(model, m) for m in range(1, self.n_arms + 1)]
         self.skins = []  # (skin id, arm index, vertex ids, ring of each, ring body ids, R0)
         for m in range(1, self.n_arms + 1):
             sid = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_SKIN, nm.skin(m))
@@ -44,7 +46,7 @@ class SkinRadii:
 
     def ring_radii(self, data: mujoco.MjData) -> np.ndarray:
         """(n_arms, n + 1) current radius of every ring, base first."""
-        top, base = segment_radii(self.model, data.qpos)
+        top, base = (np.array(r) for r in zip(*(a.radii(data.qpos) for a in self.arms)))
         inner = 0.5 * (top[:, :-1] + base[:, 1:])
         return np.concatenate([base[:, :1], inner, top[:, -1:]], axis=1)
 

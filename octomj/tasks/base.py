@@ -25,6 +25,7 @@ import numpy as np
 from .. import naming as nm
 from ..config import Config
 from ..errors import ConfigError
+from ..observation import free_joint
 
 
 # ----------------------------------------------------------------------------- declarations
@@ -105,9 +106,8 @@ class Recorded:
     def body_free(self) -> int | None:
         """qpos address of the body's free joint (None for a single arm)."""
         bid = mujoco.mj_name2id(self.model, mujoco.mjtObj.mjOBJ_BODY, nm.BODY)
-        if bid < 0:
-            return None
-        return int(self.model.jnt_qposadr[self.model.body_jntadr[bid]])
+        free = free_joint(self.model, bid) if bid >= 0 else None
+        return None if free is None else free[0]
 
 
 def body_length_m(cfg: Config) -> float:

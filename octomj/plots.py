@@ -204,7 +204,7 @@ def octopus_snapshots(model: mujoco.MjModel, time: np.ndarray, qpos: np.ndarray,
     fig.legend(loc="lower center", ncol=8, fontsize=8, frameon=False)
     fig.suptitle(title or f"arms along and across the commanded direction ({direction_deg:g} deg)",
                  fontsize=10)
-    fig.tight_layout(rect=(0, 0.07, 1, 1), h_pad=1.5)
+    fig.tight_layout(rect=(0, 0.07, 1, 1), h_pad=3.0)
     return _save(fig, path)
 
 

@@ -10,14 +10,12 @@ from __future__ import annotations
 
 import math
 import re
-import tomllib
 from dataclasses import dataclass, field, fields, is_dataclass
-from collections.abc import Mapping
 from pathlib import Path
-from typing import Any
 
 from .errors import ConfigError
 from .io import read_toml
+from .overrides import deep_update, parse_overrides  # noqa: F401 (part of the API)
 # _f: a field with its validation rules (bounds, choices, length) as metadata
 from .validation import merge, setting as _f
 
@@ -253,6 +251,26 @@ class SimConfig:
     # 16-47% faster measured, the sparse factor has nothing to skip), sparse for several
     # (about even with two arms, 2x faster with four, 7x with eight), docs/performance.md
     jacobian: str = _f("auto", choices=("auto", "dense", "sparse"))
+    # How the joints' damping C is stepped implicitly. "inertia": dt*C joins each joint's
+    # inertia (armature) and MuJoCo's Euler steps without its own damping pass, so the
+    # step factorises the mass matrix once instead of twice (1.4-1.6x faster, the same
+    # update (M + dt C) dv = dt f as implicitfast's for joint damping; docs/performance.md);
+    # the model is then built for its timestep. "integrator": left to `integrator`.
+    # "auto": "inertia" where the damping is on joints alone (fixed tendons) and the
+    # integrator is euler or implicitfast, "integrator" otherwise
+    implicit_damping: str = _f("auto", choices=("auto", "inertia", "integrator"))
+
+    def damping_in_inertia(self) -> bool:
+        """Whether the joints' damping is folded into their inertia (``implicit_damping``)."""
+        if self.implicit_damping == "auto":
+            return self.integrator in INERTIA_INTEGRATORS and self.tendon_model == "fixed"
+        return self.implicit_damping == "inertia"
+
+
+# integrators whose step the damping-in-inertia form reproduces: semi-implicit Euler with
+# the joints' damping implicit (MuJoCo's euler, and implicitfast where joints carry all the
+# velocity derivatives, as with octomj's fixed tendons and constant-gain muscles)
+INERTIA_INTEGRATORS = ("euler", "implicitfast")
 
 
 @dataclass(frozen=True)
@@ -313,62 +331,6 @@ def _check_objects(objects: tuple) -> None:
                               f"expected {need} number(s) for shape {o.shape!r}")
 
 
-def _parse_literal(key: str, text: str) -> Any:
-    """A --set value: a TOML literal (number, bool, string, list) or a bare word."""
-    try:
-        return tomllib.loads(f"v = {text}")["v"]
-    except tomllib.TOMLDecodeError:
-        if text.strip() and all(c not in text for c in "[]{}=\"'"):
-            return text.strip()
-        raise ConfigError(key, text, "expected a TOML value (number, true/false, string or list)")
-
-
-def _set_dotted(out: dict, key, value, what: str) -> None:
-    """``out[a][b] = value`` for ``key = "a.b"``; ``what`` names the override in errors."""
-    if not isinstance(key, str) or not key or any(not part for part in key.split(".")):
-        raise ConfigError(str(key), value, "expected a dotted key, e.g. arm.n_segments")
-    node = out
-    parts = key.split(".")
-    for part in parts[:-1]:
-        node = node.setdefault(part, {})
-        if not isinstance(node, dict):
-            raise ConfigError(key, value, f"conflicts with an earlier {what} of its parent")
-    old = node.get(parts[-1])
-    node[parts[-1]] = deep_update(old, value) \
-        if isinstance(value, Mapping) and isinstance(old, dict) else value
-
-
-def parse_overrides(items) -> dict:
-    """``["a.b=1", "c=x"]`` -> nested dict ``{"a": {"b": 1}, "c": "x"}``; a mapping
-    ``{"a.b": 1, "c": "x"}`` (values as Python values, dotted or nested keys) gives the same."""
-    out: dict = {}
-    if isinstance(items, Mapping):
-        for key, value in items.items():
-            _set_dotted(out, key, value, "override")
-        return out
-    if isinstance(items, str):
-        items = [items]
-    for item in items:
-        if "=" not in item:
-            raise ConfigError(item, item, "expected KEY=VALUE, e.g. arm.n_segments=12")
-        key, text = item.split("=", 1)
-        key = key.strip()
-        if not key or any(not part for part in key.split(".")):
-            raise ConfigError(key, text, "expected a dotted key, e.g. hydrodynamics.enabled")
-        _set_dotted(out, key, _parse_literal(key, text), "--set")
-    return out
-
-
-def deep_update(base: dict, extra: dict) -> dict:
-    out = dict(base)
-    for k, v in extra.items():
-        if isinstance(v, dict) and isinstance(out.get(k), dict):
-            out[k] = deep_update(out[k], v)
-        else:
-            out[k] = v
-    return out
-
-
 def from_dict(data: dict, base: Config | None = None) -> Config:
     """A validated Config from a nested dict (as read from TOML)."""
     cfg = merge(base or Config(), data)
@@ -414,6 +376,18 @@ def validate(cfg: Config) -> None:
                     f"muscles.{group}.{f.name}", list(value),
                     f"expected one number or a list of arm.n_segments ({n}) numbers",
                 )
+    sim = cfg.sim
+    if sim.implicit_damping == "inertia":
+        if sim.integrator not in INERTIA_INTEGRATORS:
+            raise ConfigError(
+                "sim.implicit_damping", sim.implicit_damping,
+                f"expected 'integrator' or 'auto' with sim.integrator = {sim.integrator!r} "
+                "('inertia' reproduces euler and implicitfast only)")
+        if sim.tendon_model != "fixed":
+            raise ConfigError(
+                "sim.implicit_damping", sim.implicit_damping,
+                "expected 'integrator' or 'auto' with sim.tendon_model = 'spatial' (spatial "
+                "tendons carry damping that is not on the joints)")
     for key in ("strut_range", "radius_range"):
         lo, hi = getattr(cfg.muscles, key)
         if not lo < 1.0 < hi:

@@ -42,6 +42,13 @@ SUCKER_SOLREF = (0.005, 1.0)
 # violation: in steady state it scales with (1 - d) tau^2 (MuJoCo default 0.9-0.95 leaves
 # ~10% volume error under full activation, 0.999 ~3% at a 2 ms step).
 VOLUME_SOLIMP = (0.9999, 0.9999, 0.001, 0.5, 2.0)
+# The bend hinges' limits: MuJoCo's default (0.02 s; d = 0.9-0.95) lets 5-10 % of a strong
+# muscle's acceleration through a limit, and under random full activations a light segment
+# went several radians past its limit (a 3-segment arm to a whole turn). A 5 ms time
+# constant (2 steps of 2.5 ms; MuJoCo raises it to 2 dt at larger steps) and d up to 0.9999
+# keep it within ~0.25 rad of the limit under the same actions (docs/model.md).
+BEND_LIMIT_SOLREF = (0.005, 1.0)
+BEND_LIMIT_SOLIMP = (0.99, 0.9999, 0.001, 0.5, 2.0)
 
 _SOLVERS = {"newton": mujoco.mjtSolver.mjSOL_NEWTON, "pgs": mujoco.mjtSolver.mjSOL_PGS,
             "cg": mujoco.mjtSolver.mjSOL_CG}
@@ -171,7 +178,8 @@ def _add_arm(spec: mujoco.MjSpec, parent: mujoco.MjsBody, m: int, pos, rot: np.n
                            limited=mujoco.mjtLimited.mjLIMITED_TRUE,
                            range=[-mus.bend_limit_rad, mus.bend_limit_rad],
                            stiffness=[bend[0], 0, 0], damping=[bend[1], 0, 0],
-                           armature=bend[2])
+                           armature=bend[2], solref_limit=list(BEND_LIMIT_SOLREF),
+                           solimp_limit=list(BEND_LIMIT_SOLIMP))
         if not reduced:
             ring = body.add_body(
                 name=nm.ring(m, j), mass=RING_MASS_FRACTION * mass, ipos=[0, 0, 0],
@@ -368,7 +376,43 @@ def build_spec(cfg: Config | None = None) -> mujoco.MjSpec:
     _set_options(spec, cfg)
     add_scene(spec, cfg)
     add_robot(spec, cfg, add_objects(spec, cfg))
+    if cfg.sim.damping_in_inertia():
+        fold_damping_into_inertia(spec, cfg.sim.timestep_s)
     return spec
+
+
+def fold_damping_into_inertia(spec: mujoco.MjSpec, dt: float) -> None:
+    """Step the joints' damping implicitly through their inertia: armature += dt * C on
+    every joint, and MuJoCo's Euler without its damping pass.
+
+    Semi-implicit Euler with implicit damping solves (M + dt C) dv = dt f(q, v) with the
+    damping force -C v in f; MuJoCo's euler and implicitfast factorise M for the forward
+    dynamics and then M + dt C again for the update. With dt C in the armature the first
+    factorisation is already that of M + dt C: the same update for the smooth forces at one
+    factorisation, and the constraint solver works with the inertia the update uses. The
+    physical armature is ``dof_armature - dt * dof_damping`` (:func:`physical_armature`);
+    the model is built for its timestep (the step is kept as a custom numeric).
+    """
+    for joint in spec.joints:
+        damping = np.asarray(joint.damping, dtype=float)
+        if damping[1:].any():
+            raise ValueError(f"joint {joint.name!r}: only linear damping folds into inertia")
+        if damping[0] > 0.0:
+            joint.armature = float(joint.armature) + dt * float(damping[0])
+    spec.option.integrator = mujoco.mjtIntegrator.mjINT_EULER
+    spec.option.disableflags |= mujoco.mjtDisableBit.mjDSBL_EULERDAMP
+    spec.add_numeric(name=nm.DAMPING_INERTIA_DT, data=[float(dt)])
+
+
+def damping_inertia_dt(model: mujoco.MjModel) -> float:
+    """The timestep whose dt * damping the model's armature carries; 0 where it carries none."""
+    i = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_NUMERIC, nm.DAMPING_INERTIA_DT)
+    return float(model.numeric_data[model.numeric_adr[i]]) if i >= 0 else 0.0
+
+
+def physical_armature(model: mujoco.MjModel) -> np.ndarray:
+    """(nv,) each dof's own armature (the piston and muscle masses), without dt * damping."""
+    return model.dof_armature - damping_inertia_dt(model) * model.dof_damping
 
 
 def to_xml(cfg: Config | None = None) -> str:

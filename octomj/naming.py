@@ -11,6 +11,8 @@ BODY_FREE = "body_free"
 FLOOR = "floor"
 HOME_KEY = "home"
 MOUTH_SITE = "mouth"
+# custom numeric: the timestep (s) whose dt * damping the joints' armature carries
+DAMPING_INERTIA_DT = "damping_in_inertia_dt"
 
 LONGITUDINAL = (1, 2, 3, 4)  # at 0, 90, 180, 270 degrees about the segment axis
 

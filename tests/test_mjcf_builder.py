@@ -11,8 +11,9 @@ import pytest
 import octomj  # noqa: F401  (registers the plugins needed to load written models)
 from octomj import naming as nm
 from octomj.config import Config, load_config
+from octomj.errors import ConfigError
 from octomj.kinematics import ArmIndex, ArmState
-from octomj.mjcf_builder import build_model, to_xml
+from octomj.mjcf_builder import build_model, damping_inertia_dt, physical_armature, to_xml
 from octomj.params import segment_params
 
 GOLDEN = Path(__file__).parent / "data" / "golden_2arms_3segments.xml"
@@ -200,7 +201,7 @@ def test_fixed_tendon_springs_dampers_and_masses_sit_on_the_joints():
                                atol=1e-4 * np.abs(expected).max())
     # diagonal: the joint armature; off-diagonal: the muscles' cross terms cancel
     block = armature[np.ix_(dofs, dofs)]
-    np.testing.assert_allclose(model.dof_armature[dofs], np.diag(block), rtol=1e-5)
+    np.testing.assert_allclose(physical_armature(model)[dofs], np.diag(block), rtol=1e-5)
     off = block - np.diag(np.diag(block))
     assert np.abs(off).max() < 1e-12 * np.abs(np.diag(block)).max()
 
@@ -275,3 +276,57 @@ def test_model_without_plugins_loads_in_plain_mujoco(tmp_path, form):
                         "d = mujoco.MjData(m); mujoco.mj_step(m, d); print(m.nplugin)")
     assert out.returncode == 0, out.stderr
     assert out.stdout.strip() == "0"
+
+
+def _step_both(overrides, state_seed=5):
+    """One step of the damping-in-inertia model and of the same model left to implicitfast,
+    from the same random state: (qvel after, folded model, reference model)."""
+    folded = build_model(load_config(overrides=overrides))
+    ref = build_model(load_config(overrides=[*overrides, "sim.implicit_damping='integrator'"]))
+    assert damping_inertia_dt(folded) == folded.opt.timestep and damping_inertia_dt(ref) == 0.0
+    assert ref.opt.integrator == mujoco.mjtIntegrator.mjINT_IMPLICITFAST
+    out = []
+    for model in (folded, ref):
+        data = mujoco.MjData(model)
+        r = np.random.default_rng(state_seed)
+        data.qpos[:] = model.qpos0
+        data.qpos[7:] += r.uniform(-0.02, 0.02, model.nq - 7) * np.abs(model.qpos0[7:]).clip(0.01)
+        data.qvel[:] = r.normal(0.0, 0.2, model.nv)
+        data.ctrl[:] = r.uniform(0.0, 1.0, model.nu)
+        mujoco.mj_step(model, data)
+        out.append(data.qvel.copy())
+    return out, folded, ref
+
+
+def test_damping_in_inertia_is_implicitfasts_update():
+    """Joint damping folded into the armature (the default) takes implicitfast's step: with
+    no constraint active, (M + dt C) dv = dt f is the same equation, so one step from the
+    same state, muscles on, drag, buoyancy and gravity in, gives the same velocities to the
+    rounding of the written MJCF, which keeps 6 digits of each armature + dt C (2e-5 of the
+    largest velocity; measured 4.8e-7, and the same with one side's armature copied into
+    the other 1e-16)."""
+    (v_folded, v_ref), folded, ref = _step_both(["arms.count=2", "arm.n_segments=4",
+                                                 "body.height_m=0.5"])
+    assert folded.opt.integrator == mujoco.mjtIntegrator.mjINT_EULER
+    assert folded.opt.disableflags & mujoco.mjtDisableBit.mjDSBL_EULERDAMP
+    damped = ref.dof_damping > 0
+    np.testing.assert_allclose(folded.dof_armature[damped], ref.dof_armature[damped]
+                               + ref.opt.timestep * ref.dof_damping[damped], rtol=1e-5)
+    np.testing.assert_allclose(physical_armature(folded), ref.dof_armature, rtol=1e-5,
+                               atol=1e-12)
+    scale = np.abs(v_ref).max()
+    np.testing.assert_allclose(v_folded, v_ref, rtol=0, atol=2e-5 * scale)
+
+
+def test_damping_in_inertia_choices():
+    assert load_config().sim.damping_in_inertia()
+    for over in (["sim.integrator='rk4'"], ["sim.tendon_model='spatial'"],
+                 ["sim.implicit_damping='integrator'"]):
+        assert not load_config(overrides=over).sim.damping_in_inertia(), over
+    assert load_config(overrides=["sim.integrator='euler'"]).sim.damping_in_inertia()
+    for over, words in ((["sim.implicit_damping='inertia'", "sim.integrator='rk4'"], "rk4"),
+                        (["sim.implicit_damping='inertia'", "sim.tendon_model='spatial'"],
+                         "spatial")):
+        with pytest.raises(ConfigError) as err:
+            load_config(overrides=over)
+        assert "sim.implicit_damping" in str(err.value) and words in str(err.value)

@@ -10,7 +10,7 @@ import math
 import tomllib
 from typing import Any, Iterable, Mapping
 
-from ..config import _parse_literal
+from ..overrides import parse_literal
 from ..errors import ConfigError
 
 
@@ -28,7 +28,7 @@ def parse_grid_item(item: str) -> tuple[str, list]:
         parts = text.split(";")
         if any(not p.strip() for p in parts):
             raise ConfigError(key, text, "expected values separated by ';' with none empty")
-        return key, [_parse_literal(key, p.strip()) for p in parts]
+        return key, [parse_literal(key, p.strip()) for p in parts]
     try:
         values = tomllib.loads(f"v = [{text}]")["v"]
     except tomllib.TOMLDecodeError:
@@ -36,7 +36,7 @@ def parse_grid_item(item: str) -> tuple[str, list]:
         if any(not p.strip() for p in parts):
             raise ConfigError(key, text, "expected values separated by ',' with none empty") \
                 from None
-        values = [_parse_literal(key, p.strip()) for p in parts]
+        values = [parse_literal(key, p.strip()) for p in parts]
     if not values:
         raise ConfigError(key, text, "expected one or more values, e.g. 1,2,3")
     return key, values

@@ -41,9 +41,12 @@ def test_swimming_advances_through_water_and_not_without_it():
     """Gravity off isolates the stroke: with hydrodynamics the robot's centre of mass
     advances along the commanded direction (> 5 mm in 2 s with 6-segment arms, heading
     within 15 deg; the 20-segment swim scenario does 0.1 m/s); without
-    water to push against, momentum conservation keeps it in place (< 1e-6 m: it starts at
+    water to push against, momentum conservation keeps it in place (< 2e-5 m: it starts at
     rest and no external force acts). RK4 at 0.5 ms (the paper's integrator) conserves
-    momentum to ~1e-8 m/s; the default implicit step drifts at O(dt), ~0.5 mm/s."""
+    momentum to ~1e-8 m/s where no bend limit engages; the flailing dry arms reach theirs,
+    and RK4's error grows with the limits' stiffness: 1.4e-7 m with MuJoCo's default
+    limits, 5.8e-6 m with octomj's 5 ms ones. The default implicit step drifts at O(dt),
+    ~0.5 mm/s."""
     gait = SwimGait(direction_deg=22.5)
     exact = ("gravity=0", "sim.integrator='rk4'", "sim.timestep_s=0.0005", "arm.n_segments=6")
     _, _, wet = _body_path(Gait(gait), 2.0, *exact)
@@ -51,7 +54,7 @@ def test_swimming_advances_through_water_and_not_without_it():
     d_wet = wet[-1] - wet[0]
     assert np.hypot(*d_wet[:2]) > 0.005  # 5000x the dry bound
     assert abs(_heading_deg(d_wet) - 22.5) < 15.0
-    assert np.abs(dry - dry[0]).max() < 1e-6
+    assert np.abs(dry - dry[0]).max() < 2e-5
 
 
 def test_crawl_follows_a_commanded_direction_change():

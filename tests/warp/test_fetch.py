@@ -41,11 +41,16 @@ def fetch():
 
 
 def _actions(env):
-    """Muscle levels under which seed 2's world grasps the object in 5 control steps and
-    seeds 3, 4's worlds hold the floor in 4 (on MuJoCo C as on Warp), suckers armed."""
-    a = np.random.default_rng(2).uniform(0, 1, env.single_action_space.shape)
-    a[-1] = 1.0
-    return np.stack([a] * env.num_envs)
+    """Muscle levels, suckers armed, under which seed 2's world grasps the object in 5
+    control steps and seeds 3, 4's worlds curl down and hold the floor in 5 (on MuJoCo C as
+    on Warp): world 0 one draw of levels, the others another."""
+    out = []
+    for i in range(env.num_envs):
+        a = np.random.default_rng(2 if i == 0 else 38).uniform(0, 1,
+                                                               env.single_action_space.shape)
+        a[-1] = 1.0
+        out.append(a)
+    return np.stack(out)
 
 
 def test_warp_model_has_a_connect_per_target(fetch):

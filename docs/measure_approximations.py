@@ -20,7 +20,7 @@ import numpy as np
 from octomj import kinematics as kin
 from octomj import naming as nm
 from octomj.config import load_config
-from octomj.mjcf_builder import build_model
+from octomj.mjcf_builder import add_dof_damping, build_model
 from octomj.params import segment_params
 
 
@@ -167,7 +167,7 @@ def static_sag(n, buoyancy=True, duration=6.0, bend_damping=0.003):
     model = build_model(cfg)
     for j in range(1, n + 1):
         for name in (nm.bend_u(1, j), nm.bend_v(1, j)):
-            model.dof_damping[model.jnt_dofadr[model.joint(name).id]] += bend_damping
+            add_dof_damping(model, model.jnt_dofadr[model.joint(name).id], bend_damping)
     sim = Simulation(model, cfg)
     tip = model.body(nm.segment(1, n)).id
     base = model.body(nm.arm_base(1)).id

@@ -1,7 +1,7 @@
 """``octomj bench``: throughput and accuracy of the default model, measured in one process.
 
-Everything is timed the same way (docs/performance.md): one plain loop of ``mj_step`` calls, one
-control step every ``control_dt`` (the controller, the sucker commands and
+Everything is timed the same way (docs/performance.md): one plain loop of ``mj_step`` calls,
+one control step every ``control_dt`` (the controller, the sucker commands and
 ``Suckers.update`` run there), wall time from ``time.perf_counter``, the median of three
 repetitions (seven for the full model and the bare tree, timed in alternation so that
 their ratio is taken over pairs of neighbouring runs). Ratios measured in one run (full
@@ -12,8 +12,8 @@ Measured:
 
 * ``full``: the default eight-arm model (hydrodynamics, buoyancy, volume, every sucker armed
   with gain 1, free body) swimming (``Gait(SwimGait())``).
-* ``bare``: the same kinematic tree (same joints, their springs and limits, same step and
-  integrator) with no actuators, tendons, equalities or plugins, and no gravity (it floats,
+* ``bare``: the same kinematic tree (same joints, their springs, limits and armature, same
+  step and integrator) with no actuators, tendons, equalities or plugins, and no gravity (it floats,
   like the neutrally buoyant swimmer, instead of falling onto the floor): the floor a MuJoCo
   model of this shape cannot beat.
 * ``single_arm``: one arm on a fixed base (``robot = 'arm'``) bending at full activation.
@@ -21,7 +21,7 @@ Measured:
   1/8 of the step, compared at common (control) times, as a fraction of arm length.
 * ``rollout``: ``mujoco.rollout.rollout`` of the full model with an open-loop control
   sequence on every core against one thread.
-* RL tasks: ``octomj.env.steps_per_second(task)`` when that module exists.
+* RL tasks: ``octomj.env.steps_per_second(task)``.
 """
 
 from __future__ import annotations
@@ -363,10 +363,7 @@ def run_bench(quick: bool = False) -> dict:
     cfg = default_config()
     arm_cfg = default_config("arm")
     sim = cfg.sim
-    dur = 0.04 if quick else 1.0
-    reps = 1 if quick else REPEATS
-    wall0 = time.perf_counter()
-
+    dur, reps, wall0 = (0.04 if quick else 1.0), (1 if quick else REPEATS), time.perf_counter()
     full, bare, full_over_bare = time_pair(full_maker(cfg), bare_maker(cfg), dur,
                                            1 if quick else 2 * REPEATS + 1)
     arm = time_run(arm_maker(arm_cfg), dur if quick else 2.0, reps)
@@ -392,6 +389,7 @@ def run_bench(quick: bool = False) -> dict:
         "env_steps_per_second": env,
         "timestep_s": sim.timestep_s,
         "integrator": sim.integrator,
+        "implicit_damping": "inertia" if sim.damping_in_inertia() else "integrator",
         "tendon_model": sim.tendon_model,
         "volume_mode": cfg.volume.mode,
         "control_period_s": control_substeps(sim.timestep_s) * sim.timestep_s,
@@ -409,8 +407,9 @@ def format_table(r: dict) -> str:
             else format(x, spec)
 
     m = r["machine"]
+    damping = " (damping in the inertia)" if r.get("implicit_damping") == "inertia" else ""
     rows = [
-        f"octomj bench  (dt = {r['timestep_s'] * 1e3:g} ms, {r['integrator']}, "
+        f"octomj bench  (dt = {r['timestep_s'] * 1e3:g} ms, {r['integrator']}{damping}, "
         f"{r['tendon_model']} tendons, volume {r['volume_mode']}, "
         f"control every {r['control_period_s'] * 1e3:g} ms; median of {r['repeats']})",
         f"machine: {m['cpu']}, {m['cores']} cores, python {m['python']}, "

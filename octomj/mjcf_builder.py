@@ -391,7 +391,8 @@ def fold_damping_into_inertia(spec: mujoco.MjSpec, dt: float) -> None:
     factorisation is already that of M + dt C: the same update for the smooth forces at one
     factorisation, and the constraint solver works with the inertia the update uses. The
     physical armature is ``dof_armature - dt * dof_damping`` (:func:`physical_armature`);
-    the model is built for its timestep (the step is kept as a custom numeric).
+    the model is built for its timestep (the step is kept as a custom numeric): change the
+    step through the configuration, and damping through :func:`add_dof_damping`.
     """
     for joint in spec.joints:
         damping = np.asarray(joint.damping, dtype=float)
@@ -408,6 +409,13 @@ def damping_inertia_dt(model: mujoco.MjModel) -> float:
     """The timestep whose dt * damping the model's armature carries; 0 where it carries none."""
     i = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_NUMERIC, nm.DAMPING_INERTIA_DT)
     return float(model.numeric_data[model.numeric_adr[i]]) if i >= 0 else 0.0
+
+
+def add_dof_damping(model: mujoco.MjModel, dof: int, damping: float) -> None:
+    """Add joint damping (N s/m or N m s/rad) to a compiled model's dof, keeping a model
+    whose damping sits in its inertia consistent (its armature gains dt * damping too)."""
+    model.dof_damping[dof] += damping
+    model.dof_armature[dof] += damping_inertia_dt(model) * damping
 
 
 def physical_armature(model: mujoco.MjModel) -> np.ndarray:

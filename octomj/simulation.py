@@ -50,7 +50,7 @@ from .config import Config
 from .errors import ControllerError
 from .io import atomic_write_bytes, atomic_write_text, json_safe
 from .controllers.base import Action, Controller, Idle
-from .mjcf_builder import to_xml
+from .mjcf_builder import damping_inertia_dt, to_xml
 from .kinematics import volume_error
 from .divergence import (KE_REFERENCE_SPEED_M_S, KE_RUNAWAY_FACTOR, divergence_message,
                          suggest)
@@ -101,6 +101,11 @@ class Simulation:
         self.model, self.cfg, self.xml = model, cfg, xml
         dt = float(model.opt.timestep)
         self.dt = dt
+        folded = damping_inertia_dt(model)
+        if folded and abs(folded - dt) > 1e-9 * dt:
+            raise ValueError(f"model.opt.timestep = {dt:g} s, but the model's armature carries "
+                             f"the damping for a {folded:g} s step: build it with "
+                             f"sim.timestep_s = {dt:g} instead of changing the step")
         if control_dt is None:
             self.substeps = 1
         else:

@@ -123,6 +123,9 @@ class Suckers:
                 self.geom[k] = model.geom(nm.collision(m, j)).id
         self.gain = np.zeros(shape)
         self.attached_to = np.full(shape, -1, dtype=int)  # target body id, -1 = free
+        self._held = [0] * self.n_arms  # attached suckers per arm (kept by attach/release)
+        self._armed_key: bytes | None = None  # gains and attachments the cache below is for
+        self._armed: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None
         self._rows: dict[tuple[int, ...], np.ndarray] = {}  # checked segment tuples -> rows
         self.targets: dict[str, _Target] = {}
         floor = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_GEOM, nm.FLOOR)
@@ -147,7 +150,7 @@ class Suckers:
                     raise ValueError(f"sucker segment = {j}: expected 1..{self.n}")
             rows = self._rows[cmd.segments] = np.asarray(cmd.segments, dtype=int) - 1
         a = cmd.arm - 1
-        if self.attached_to[a].max(initial=-1) < 0:  # nothing held on this arm: gains only
+        if not self._held[a]:  # nothing held on this arm: gains only
             self.gain[a, rows] = cmd.gain
             return
         for j in cmd.segments:
@@ -160,6 +163,13 @@ class Suckers:
                 elif changed:  # Eq. 25 scales with K_c: a held sucker follows its gain
                     name = self._by_body[int(self.attached_to[k])]
                     self.model.eq_solref[self.eq[k]] = self.solref(*k, name)
+
+    def set_state(self, gain: np.ndarray, attached_to: np.ndarray) -> None:
+        """Take another simulation's sucker state (gains, held targets' body ids); the model's
+        and data's equality rows are the caller's to copy."""
+        self.gain[:] = gain
+        self.attached_to[:] = attached_to
+        self._held = [int(n) for n in (self.attached_to >= 0).sum(axis=1)]
 
     def release_all(self, data: mujoco.MjData) -> None:
         for k in zip(*np.nonzero(self.attached_to >= 0)):
@@ -208,16 +218,18 @@ class Suckers:
         been pulled off; returns the new attachments."""
         if not self.cfg.enabled:
             return []
-        for a, s in zip(*np.nonzero(self.attached_to >= 0)):
-            if self.pulled_off(data, int(a), int(s)):
-                self.release(data, int(a), int(s))
+        if any(self._held):
+            for a, s in zip(*np.nonzero(self.attached_to >= 0)):
+                if self.pulled_off(data, int(a), int(s)):
+                    self.release(data, int(a), int(s))
         events = []
         cap = self.cfg.activation_distance_m
-        arms, segs = np.nonzero((self.gain > 0.0) & (self.attached_to < 0))
+        arms, segs, geoms = self._armed_free()
         if not len(arms):
             return events
-        near = self._maybe_near(data, self.geom[arms, segs], cap)
-        for i in np.nonzero(np.any(list(near.values()), axis=0))[0]:
+        near = self._maybe_near(data, geoms, cap)
+        close = next(iter(near.values())) if len(near) == 1 else np.any(list(near.values()), axis=0)
+        for i in np.flatnonzero(close):
             a, s = arms[i], segs[i]
             for name, close in near.items():
                 if close[i] and self.distance(data, a, s, name) < cap:
@@ -225,6 +237,16 @@ class Suckers:
                     events.append((int(a) + 1, int(s) + 1, name))
                     break
         return events
+
+    def _armed_free(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """(arms, segments, geoms) of the armed suckers holding nothing; recomputed only
+        when the gains or the attachments have changed since the last call."""
+        key = self.gain.tobytes() + self.attached_to.tobytes()
+        if key != self._armed_key:
+            arms, segs = np.nonzero((self.gain > 0.0) & (self.attached_to < 0))
+            self._armed = (arms, segs, self.geom[arms, segs])
+            self._armed_key = key
+        return self._armed
 
     def _maybe_near(self, data: mujoco.MjData, geoms: np.ndarray,
                     cap: float) -> dict[str, np.ndarray]:
@@ -259,10 +281,14 @@ class Suckers:
         m.eq_data[eq, 3:6] = data.xmat[b2].reshape(3, 3).T @ (p - data.xpos[b2])
         m.eq_solref[eq] = self.solref(a, s, target)
         data.eq_active[eq] = 1
+        if self.attached_to[a, s] < 0:
+            self._held[a] += 1
         self.attached_to[a, s] = b2
 
     def release(self, data: mujoco.MjData, a: int, s: int) -> None:
         data.eq_active[int(self.eq[a, s])] = 0
+        if self.attached_to[a, s] >= 0:
+            self._held[a] -= 1
         self.attached_to[a, s] = -1
 
     def solref(self, a: int, s: int, target: str) -> tuple[float, float]:

@@ -330,3 +330,24 @@ def test_damping_in_inertia_choices():
         with pytest.raises(ConfigError) as err:
             load_config(overrides=over)
         assert "sim.implicit_damping" in str(err.value) and words in str(err.value)
+
+
+def test_a_changed_step_or_added_damping_keeps_the_inertia_consistent():
+    """A model built for one step refuses another (its armature carries dt * C for the step
+    it was built for); damping added through add_dof_damping joins the armature too."""
+    from octomj.mjcf_builder import add_dof_damping
+    from octomj.simulation import Simulation
+
+    cfg = load_config(overrides=["robot='arm'", "arm.n_segments=3"])
+    model = build_model(cfg)
+    model.opt.timestep = 0.001
+    with pytest.raises(ValueError, match="sim.timestep_s = 0.001"):
+        Simulation(model, cfg)
+    model = build_model(cfg)
+    dof = model.jnt_dofadr[model.joint(nm.bend_u(1, 3)).id]
+    before = physical_armature(model)[dof]
+    add_dof_damping(model, dof, 0.003)
+    assert physical_armature(model)[dof] == pytest.approx(before, abs=1e-15)
+    sim = Simulation(model, cfg)
+    sim.run(0.2)
+    assert not sim.diverged

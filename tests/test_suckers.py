@@ -259,3 +259,27 @@ def test_release_velocity_converges(hold_s):
     coarse, fine = run(0.0025), run(0.0025 / 8)
     assert np.linalg.norm(fine) > 0.1  # really swung
     assert np.linalg.norm(coarse - fine) <= 0.03 * np.linalg.norm(fine)
+
+
+def test_held_counts_and_armed_cache_follow_every_change():
+    """The per-arm held counts and the cached armed-free rows (which let the update skip work
+    when nothing changed) agree with the arrays after commands, attachments, releases and a
+    copied state."""
+    cfg, model, data, suckers = _arm_with_food()
+    rng = np.random.default_rng(4)
+    for _ in range(60):
+        segs = tuple(sorted(rng.choice(np.arange(1, 21), size=rng.integers(1, 6),
+                                       replace=False).tolist()))
+        suckers.command(data, SuckerCommand(1, segs, float(rng.choice([0.0, 0.5, 1.0]))))
+        if rng.uniform() < 0.3:
+            suckers.attach(data, 0, int(rng.integers(0, 20)), "food")
+        suckers.update(data)
+        held = suckers.attached_to >= 0
+        assert suckers._held == held.sum(axis=1).tolist()
+        arms, segs_, geoms = suckers._armed_free()
+        want = np.nonzero((suckers.gain > 0.0) & ~held)
+        assert np.array_equal(arms, want[0]) and np.array_equal(segs_, want[1])
+        assert np.array_equal(geoms, suckers.geom[want])
+    other = Suckers(model, cfg)
+    other.set_state(suckers.gain, suckers.attached_to)
+    assert other._held == suckers._held and other.holding() == suckers.holding()

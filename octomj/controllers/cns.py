@@ -75,6 +75,10 @@ class Schedule:
 # ------------------------------------------------------------------------------- gaits
 
 
+# (2, 4): the unit directions (cos, sin) of the four longitudinal muscles on the ring
+_RING_DIRECTIONS = np.array([np.cos(np.radians(RING)), np.sin(np.radians(RING))])
+
+
 def _arm_frames(model: mujoco.MjModel) -> np.ndarray:
     """(n_arms, 3, 3): each arm base rotation in the body frame (columns x_a, y_a, z_a)."""
     out = []
@@ -183,6 +187,9 @@ class Gait:
     def reset(self, model: mujoco.MjModel, rng: np.random.Generator) -> None:
         self.nu = model.nu
         self.frames = _arm_frames(model)
+        # (3, n_arms * 2): each arm's x_a, y_a as columns, so one product gives (px, py)
+        self._plane = np.ascontiguousarray(self.frames[:, :, :2].transpose(1, 0, 2)
+                                           .reshape(3, -1))
         self.arms = [ArmMuscles(model, m) for m in range(1, len(self.frames) + 1)]
         self._start_height: float | None = None  # the body's height at the first call
         self._stroke_idx = None
@@ -208,20 +215,30 @@ class Gait:
     def _swim(self, ctrl, t, heading, up=None, rise: float = 0.0) -> np.ndarray:
         g = self.gait
         s = g.stroke(t)
-        lean = np.zeros(3) if up is None else np.array([up[0], up[1], 0.0])
         back = -heading
         if up is not None and g.depth_gain:
             back = back + float(np.clip(g.depth_gain * rise, -1.0, 1.0)) * up
-        # every arm at once: (n_arms,) righting factors, stroke weights and directions
-        righting = np.clip(1.0 + g.righting_gain * (self.frames[:, :, 2] @ lean), 0.0, 2.0)
-        px, py = self.frames[:, :, 0] @ back, self.frames[:, :, 1] @ back
-        weight = np.hypot(px, py)
-        pulls = np.maximum(0.0, np.cos(np.radians(RING)[None, :] - np.arctan2(py, px)[:, None]))
-        weight = np.where(weight < 1e-6, 0.0, weight)  # an arm along the heading rests
+        # every arm at once: (n_arms,) righting factors and stroke weights; an arm pulls
+        # with each muscle i in proportion to max(0, cos(ring_i - phi)) |p| = max(0, p . e_i),
+        # p the backward direction's projection (px, py) on its base plane
+        if up is None:
+            righting = 1.0
+        else:
+            lean = up[0] * self.frames[:, 0, 2] + up[1] * self.frames[:, 1, 2]
+            righting = np.clip(1.0 + g.righting_gain * lean, 0.0, 2.0)
+        pxy = back @ self._plane  # (n_arms * 2,): px, py of each arm
+        pulls = np.maximum(0.0, pxy.reshape(-1, 2) @ _RING_DIRECTIONS)  # (n_arms, 4)
+        weight = np.sqrt(pulls[:, 0] ** 2 + pulls[:, 1] ** 2 + pulls[:, 2] ** 2
+                         + pulls[:, 3] ** 2)  # |p|: two of the four are zero
+        rests = weight < 1e-6  # an arm along the heading rests
         long_idx, radial_idx = self._stroke_actuators()
-        ctrl[long_idx] = np.clip((g.level * s * weight * righting)[:, None, None]
-                                 * pulls[:, None, :], 0.0, 1.0)
-        ctrl[radial_idx] = (g.radial_level * s * weight)[:, None]
+        level = (g.level * s) * righting
+        long = np.clip((level[:, None] if up is not None else level) * pulls, 0.0, 1.0)
+        if rests.any():
+            long[rests] = 0.0
+            weight[rests] = 0.0
+        ctrl[long_idx] = long[:, None, :]
+        ctrl[radial_idx] = ((g.radial_level * s) * weight)[:, None]
         return ctrl
 
     def _stroke_actuators(self) -> tuple[np.ndarray, np.ndarray]:

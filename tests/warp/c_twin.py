@@ -37,7 +37,7 @@ def load_c(physics, snap: dict, eq):
         getattr(d, f)[:] = snap[f]
     d.time = float(snap["time"])
     s = physics.reset_suckers()
-    s.gain[:], s.attached_to[:] = snap["gain"], snap["attached_to"]
+    s.set_state(snap["gain"], snap["attached_to"])
     d.eq_active[eq] = snap["active"]
     m.eq_data[eq], m.eq_solref[eq] = snap["data"], snap["solref"]
     if "obj2" in snap:

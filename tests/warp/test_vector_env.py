@@ -44,7 +44,7 @@ def _gym_view(gym_env, env, i):
             getattr(d, f)[:] = env.sim.get(f)[i]
     if env.suckers is not None:
         s, w = physics.suckers, env.suckers.suckers[i]
-        s.gain[:], s.attached_to[:] = w.gain, w.attached_to
+        s.set_state(w.gain, w.attached_to)
         b, m = env.suckers, physics.model.ptr
         physics.data.eq_active[b.eq] = b.active[i]
         m.eq_data[b.eq], m.eq_solref[b.eq], m.eq_obj2id[b.eq] = b.data[i], b.solref[i], b.obj2[i]

@@ -3,7 +3,7 @@
 Trajectory tolerance: float32 rounding (6e-8 relative) grows along a 0.5 s trajectory (200
 steps of an implicit integrator with a damped, stable arm); we require body positions within
 1e-4 of the arm length of MuJoCo C (measured on the task configurations,
-`warp_task_config`: 4.1e-7 reach, 4.0e-6 swim).
+`warp_task_config`: 5.0e-7 reach, 5.5e-6 swim).
 """
 
 from __future__ import annotations

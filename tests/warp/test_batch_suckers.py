@@ -32,7 +32,7 @@ from c_twin import c_twin, load_c, snapshot  # noqa: E402
 from octomj.warp.world import WorldPhysics, warp_task_config, warp_task_models  # noqa: E402
 
 N = 4  # segments per arm
-ROLLOUT_TOL = 1e-3  # suckers holding (measured 2.4e-4)
+ROLLOUT_TOL = 1e-3  # suckers holding (measured 2.3e-4)
 FREE_TOL = 1e-5  # no sucker holding (measured 4.3e-7)
 
 

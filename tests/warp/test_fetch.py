@@ -29,7 +29,7 @@ from octomj.warp.vector_env import WarpVectorEnv  # noqa: E402
 from c_twin import c_twin, load_c, snapshot  # noqa: E402
 
 N = 4  # segments per arm
-ROLLOUT_TOL = 1e-3  # the object held (measured 1.3e-5)
+ROLLOUT_TOL = 1e-3  # the object held (measured 1.1e-5)
 FREE_TOL = 1e-5  # nothing held (measured 1.3e-7)
 
 

@@ -79,12 +79,13 @@ class Observer:
                 self.objects[name] = (b, free_joint(model, b))
 
     def radii(self, qpos: np.ndarray, qvel: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """Platform radii R_t and their rates, (n_arms, n) each, in either arm form."""
+        """Platform radii R_t and their rates, (n_arms, n) each, in either arm form (with a
+        leading world axis for batched (N, nq), (N, nv) states)."""
         if not self.reduced:
-            return qpos[self.q["radius"]], qvel[self.v["radius_dot"]]
-        h = np.maximum(qpos[self.q["h"]], 1e-6 * self.nominal_struts)
+            return qpos[..., self.q["radius"]], qvel[..., self.v["radius_dot"]]
+        h = np.maximum(qpos[..., self.q["h"]], 1e-6 * self.nominal_struts)
         r = self.nominal_radii * reduced_radius_scale(h, self.nominal_struts)
-        return r, -0.5 * r / h * qvel[self.v["h_dot"]]  # dR/dt = (dR/dh) hdot, dR/dh = -R/2h
+        return r, -0.5 * r / h * qvel[..., self.v["h_dot"]]  # dR/dt = (dR/dh) hdot = -R/2h hdot
 
     def __call__(self, data: mujoco.MjData, suckers: Suckers | None = None) -> dict:
         qpos, qvel = data.qpos, data.qvel

@@ -2,7 +2,9 @@
 
 ``octomj.env.load(task, seed=None, action_level="muscle", **kwargs)`` gives a dm_control
 ``control.Environment`` for ``reach``, ``fetch``, ``swim`` or ``crawl`` (see
-:mod:`octomj.env.environment`; each task is defined in :mod:`octomj.tasks`). The package is
+:mod:`octomj.env.environment`; each task is defined in :mod:`octomj.tasks`);
+``octomj.env.load_batch(task, num_envs, backend="mujoco" | "warp")`` N worlds of one behind
+one dm_env-style interface (:mod:`octomj.env.batch_env`). The package is
 laid out as dm_control's suite is: :mod:`~octomj.env.physics` (the model and named state
 queries), :mod:`~octomj.env.actions` (the action map), :mod:`~octomj.env.task` (the dm_control
 task around a task's objective), :mod:`~octomj.env.environment` (the loop and ``load``) and,
@@ -17,6 +19,7 @@ from __future__ import annotations
 from .. import render as _render  # noqa: F401  isort: skip
 
 from .actions import ACTION_LEVELS, CNS_PARAMS
+from .batch_env import BatchEnvironment, load_batch
 from .environment import (ACTIVATION_TIME_S, CONTROL_DT, TASKS, Environment, env_task, load,
                           steps_per_second, task_config)
 from .physics import Physics
@@ -35,7 +38,7 @@ if HAVE_GYMNASIUM:
     register_envs()
 
 __all__ = ["ACTION_LEVELS", "CNS_PARAMS", "ACTIVATION_TIME_S", "CONTROL_DT", "TASKS",
-           "Environment", "OctoTask", "Physics", "env_task", "load", "steps_per_second",
-           "task_config", "HAVE_GYMNASIUM"]
+           "BatchEnvironment", "Environment", "OctoTask", "Physics", "env_task", "load",
+           "load_batch", "steps_per_second", "task_config", "HAVE_GYMNASIUM"]
 if HAVE_GYMNASIUM:
     __all__ += ["ENV_IDS", "OctoGymEnv", "register_envs"]

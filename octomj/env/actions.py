@@ -9,7 +9,7 @@ import mujoco
 import numpy as np
 from dm_env import specs
 
-from ..controllers.pns import PNS, Bend, Elongate, Shorten
+from ..controllers.pns import PNS, RING, Bend, Elongate, Shorten
 from ..kinematics import count_arms
 from ..suckers import SuckerCommand
 from .physics import Physics
@@ -94,13 +94,18 @@ class ActionMap:
                              segments=self.bend_region(centre), **on))
         return tuple(cmds)
 
-    def apply(self, action, physics: Physics) -> None:
-        a = np.asarray(action, dtype=np.float64).reshape(-1)
-        if a.shape != (self.size,):
-            raise ValueError(f"action of shape {a.shape}: expected ({self.size},)")
+    def _checked(self, action, batch: bool) -> np.ndarray:
+        a = np.asarray(action, dtype=np.float64)
+        a = a.reshape(a.shape[0], -1) if batch else a.reshape(-1)
+        if a.shape[-1:] != (self.size,):
+            raise ValueError(f"action of shape {a.shape}: expected "
+                             + ("(N, " if batch else "(") + f"{self.size},)")
         if not np.isfinite(a).all():
             raise ValueError("action has non-finite entries")
-        a = np.clip(a, self.minimum, self.maximum)
+        return np.clip(a, self.minimum, self.maximum)
+
+    def apply(self, action, physics: Physics) -> None:
+        a = self._checked(action, batch=False)
         ctrl = physics.data.ctrl
         if self.level == "muscle":
             ctrl[:] = a[:self.nu]
@@ -111,11 +116,51 @@ class ActionMap:
                 pns.commands = self.cns_commands(p)
                 pns.write(ctrl, 1.0)
         if self.suckers:
-            s = physics.suckers
-            data = physics.data.ptr
-            gain0 = s.cfg.gain
-            segs = tuple(range(1, self.n + 1))
-            for m, v in enumerate(a[self.n_main:], start=1):
-                gain = float(v) * gain0 if v >= self.sucker_threshold else 0.0
-                s.command(data, SuckerCommand(m, segs, gain))
-            s.update(data)
+            self.apply_suckers(a[self.n_main:], physics)
+
+    def apply_suckers(self, values: np.ndarray, physics: Physics) -> None:
+        """Arm (K_c = value x the configured gain, at or above the threshold) or release
+        each arm's suckers, then attach any armed one within reach: one world."""
+        s = physics.suckers
+        data = physics.data.ptr
+        gain0 = s.cfg.gain
+        segs = tuple(range(1, self.n + 1))
+        for m, v in enumerate(values, start=1):
+            gain = float(v) * gain0 if v >= self.sucker_threshold else 0.0
+            s.command(data, SuckerCommand(m, segs, gain))
+        s.update(data)
+
+    def controls(self, actions) -> tuple[np.ndarray, np.ndarray]:
+        """(ctrl (N, nu), sucker values (N, n_arms), clipped) of N worlds' actions in array
+        operations: what :meth:`apply` writes for each world (the same clipping; at the CNS
+        level the same Elongate, Shorten and Bend commands, fully on)."""
+        a = self._checked(actions, batch=True)
+        n_worlds = a.shape[0]
+        if self.level == "muscle":
+            ctrl = a[:, :self.nu].copy()
+        else:
+            p = a[:, :self.n_main].reshape(n_worlds, self.n_arms, len(CNS_PARAMS))
+            elong, short, bend, c, s, centre = (p[..., k] for k in range(len(CNS_PARAMS)))
+            mag = np.minimum(1.0, np.hypot(c, s))
+            level = bend * mag  # (N, arms)
+            theta = np.degrees(np.arctan2(s, c)) % 360.0
+            weights = np.maximum(0.0, np.cos(np.radians(RING[None, None, :]
+                                                        - theta[..., None])))  # (N, arms, 4)
+            n = self.n
+            w = max(1, int(round(self.bend_width * n)))
+            jc = 1 + np.round(np.clip(centre, 0.0, 1.0) * (n - 1)).astype(int)
+            lo = np.maximum(1, jc - (w - 1) // 2)
+            hi = np.minimum(n, lo + w - 1)
+            lo = np.maximum(1, hi - w + 1)
+            j = np.arange(1, n + 1)
+            mask = ((j >= lo[..., None]) & (j <= hi[..., None])).astype(float)  # (N, arms, n)
+            mask *= (level > 0.0)[..., None]
+            long = short[..., None, None] + (level[..., None] * mask)[..., None] \
+                * weights[..., None, :]
+            radial = elong[..., None] + (level * Bend.radial_fraction)[..., None] * mask
+            ctrl = np.zeros((n_worlds, self.nu))
+            long_idx = np.array([pns.muscles.long for pns in self.pns])  # (arms, n, 4)
+            radial_idx = np.array([pns.muscles.radial for pns in self.pns])  # (arms, n)
+            ctrl[:, long_idx] = np.clip(long, 0.0, 1.0)
+            ctrl[:, radial_idx] = np.clip(radial, 0.0, 1.0)
+        return ctrl, a[:, self.n_main:]

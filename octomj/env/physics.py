@@ -118,6 +118,14 @@ class Physics(dm_mujoco.Physics):
         """(n_arms, n) K_c of each sucker."""
         return self.suckers.gain.copy()
 
+    def holds(self, name: str) -> bool:
+        """Whether any sucker holds the target ``name``."""
+        return bool(self.suckers.holders_of(name))
+
+    def activation(self) -> np.ndarray | None:
+        """The actuators' activations, (na,), or None when they have none."""
+        return self.data.act.copy() if self.model.ptr.na else None
+
     # -- body
 
     def has_body(self) -> bool:

@@ -116,13 +116,14 @@ class OctoTask(base.Task):
         for key in ("h_dot", "alpha_dot", "beta_dot", "radius_dot"):
             obs[key] = getattr(physics, key)()
         obs["tip_pos"] = physics.tip_positions()
-        if physics.model.ptr.na:
-            obs["activation"] = physics.data.act.copy()
+        act = physics.activation()
+        if act is not None:
+            obs["activation"] = act
         if self.uses_suckers:
             # the state of every sucker, and per arm the K_c its suckers are armed with: what
             # the arm's one sucker action sets
             obs["sucker_attached"] = physics.sucker_attached()
-            obs["sucker_gain"] = physics.sucker_gain().max(axis=1)
+            obs["sucker_gain"] = physics.sucker_gain().max(axis=-1)
         return obs
 
     def get_observation(self, physics):

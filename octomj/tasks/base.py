@@ -15,9 +15,10 @@ renderer.
 from __future__ import annotations
 
 import abc
+import copy
 import math
 from dataclasses import dataclass, field
-from typing import Any, Callable, Mapping
+from typing import Any, Callable, Mapping, Sequence
 
 import mujoco
 import numpy as np
@@ -139,6 +140,17 @@ def along(delta_xy: np.ndarray, direction: np.ndarray) -> float:
     return float(delta_xy @ direction)
 
 
+def along_each(delta_xy: np.ndarray, direction: np.ndarray) -> np.ndarray:
+    """:func:`along` over a leading world axis (or none): (..., 2) against (..., 2)."""
+    return delta_xy[..., 0] * direction[..., 0] + delta_xy[..., 1] * direction[..., 1]
+
+
+def scalar(x):
+    """A 0-d result as a float, a batch's (N,) array as it is: the objectives compute one
+    world's terms and a batch's with the same code."""
+    return float(x) if np.ndim(x) == 0 else np.asarray(x)
+
+
 # ----------------------------------------------------------------------------- observations
 
 #: Bounds of observed quantities that have no natural one. A state beyond them has left any
@@ -182,9 +194,30 @@ class Objective(abc.ABC):
     """
 
     uses_suckers = False
+    #: the attributes that :meth:`randomize` draws per episode (arrays); a batch of worlds
+    #: stacks them (:meth:`stacked`), and every other method works on one world's Physics
+    #: or on a batch's (a leading world axis on every query and on these attributes)
+    episode_state: tuple[str, ...] = ()
 
     def __init__(self, control_cost: float = 0.01):
         self.control_cost = float(control_cost)
+
+    @classmethod
+    def stacked(cls, objectives: Sequence["Objective"]) -> "Objective":
+        """One objective for a batch of worlds: a copy of the first with each episode state
+        attribute stacked over ``objectives`` (world i's in row i)."""
+        out = copy.copy(objectives[0])
+        for name in cls.episode_state:
+            setattr(out, name, np.stack([np.asarray(getattr(o, name)) for o in objectives]))
+        return out
+
+    def restack(self, objectives: Sequence["Objective"], worlds) -> None:
+        """Rows ``worlds`` of this stacked objective from those worlds' objectives (after
+        their episodes were drawn anew)."""
+        for name in self.episode_state:
+            rows = getattr(self, name)
+            for i in worlds:
+                rows[int(i)] = getattr(objectives[int(i)], name)
 
     def randomize(self, physics, random: np.random.RandomState) -> None:
         """Task-specific initial conditions (positions before the first forward pass)."""
@@ -200,6 +233,6 @@ class Objective(abc.ABC):
     def reward_terms(self, physics) -> dict[str, float]:
         """Named reward terms (already weighted); the reward is their sum."""
 
-    def control_term(self, physics) -> float:
-        """``-control_cost * mean(ctrl^2)``."""
+    def control_term(self, physics):
+        """``-control_cost * mean(ctrl^2)`` (a float, or (N,) for a batch)."""
         return -self.control_cost * physics.control_effort()

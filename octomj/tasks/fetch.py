@@ -19,7 +19,7 @@ from ..config import Config
 from ..errors import ConfigError
 from ..mjcf_builder import arm_base_frame
 from .base import (EnvSpec, Objective, Recorded, Task, free_velocity_bounds, offset_bounds,
-                   position_bounds)
+                   position_bounds, scalar)
 
 FETCH_OBJECT = "object"
 
@@ -97,7 +97,7 @@ class FetchObjective(Objective):
         mouth = physics.mouth_position()
         return {"object_pos": p, "object_vel": physics.object_velocity(FETCH_OBJECT),
                 "mouth_pos": mouth, "object_to_mouth": mouth - p,
-                "tip_to_object": p - physics.tip_positions()[0]}
+                "tip_to_object": p - physics.tip_positions()[..., 0, :]}
 
     def observation_bounds(self, physics):
         return {"object_pos": position_bounds(), "object_vel": free_velocity_bounds(),
@@ -107,16 +107,19 @@ class FetchObjective(Objective):
     def reward_terms(self, physics):
         cfg = physics.cfg
         p = physics.object_position(FETCH_OBJECT)
-        suck = physics.sucker_positions().reshape(-1, 3)
-        gap = float(np.min(np.linalg.norm(suck - p, axis=1))) - self._object_radius(physics)
-        held = bool(physics.suckers.holders_of(FETCH_OBJECT))
-        d = float(np.linalg.norm(physics.mouth_position() - p))
+        suck = physics.sucker_positions()
+        suck = suck.reshape(suck.shape[:-3] + (-1, 3))  # (..., n_arms * n, 3)
+        gap = scalar(np.min(np.linalg.norm(suck - p[..., None, :], axis=-1), axis=-1)
+                     - self._object_radius(physics))
+        held = physics.holds(FETCH_OBJECT)
+        d = scalar(np.linalg.norm(physics.mouth_position() - p, axis=-1))
         L = cfg.arm.length_m
         return {
-            "approach": 0.2 * float(rewards.tolerance(
-                max(gap, 0.0), bounds=(0.0, cfg.suckers.activation_distance_m), margin=0.5 * L)),
-            "grasp": 0.3 if held else 0.0,
-            "deliver": float(rewards.tolerance(d, bounds=(0.0, self.deliver_radius_m), margin=L)),
+            "approach": 0.2 * rewards.tolerance(
+                np.maximum(gap, 0.0), bounds=(0.0, cfg.suckers.activation_distance_m),
+                margin=0.5 * L),
+            "grasp": scalar(np.where(held, 0.3, 0.0)),
+            "deliver": rewards.tolerance(d, bounds=(0.0, self.deliver_radius_m), margin=L),
             "control": self.control_term(physics)}
 
 

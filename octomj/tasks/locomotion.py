@@ -8,8 +8,8 @@ import math
 import numpy as np
 from dm_control.utils import rewards
 
-from .base import (MAX_SPEED_M_S, WORLD_M, Objective, Recorded, along, body_length_m, box,
-                   free_velocity_bounds, heading)
+from .base import (MAX_SPEED_M_S, WORLD_M, Objective, Recorded, along, along_each,
+                   body_length_m, box, free_velocity_bounds, heading, scalar)
 
 
 def metrics(rec: Recorded) -> dict:
@@ -42,6 +42,8 @@ class LocomotionObjective(Objective):
     -control_cost * mean(ctrl^2).
     """
 
+    episode_state = ("direction", "start_xy")
+
     def __init__(self, direction_deg: float | None = None, target_speed_m_s: float = 0.1,
                  yaw_noise_rad: float = 0.1, **kwargs):
         super().__init__(**kwargs)
@@ -60,22 +62,28 @@ class LocomotionObjective(Objective):
         physics.data.qpos[qa + 3:qa + 7] = [math.cos(yaw / 2), 0.0, 0.0, math.sin(yaw / 2)]
         self.start_xy = physics.data.qpos[qa:qa + 2].copy()
 
-    def forward_speed(self, physics) -> float:
-        return along(physics.body_velocity()[:2], self.direction)
+    def forward_speed(self, physics):
+        """The body's horizontal velocity along the direction (m/s): a float, or (N,) for a
+        batch of worlds."""
+        return scalar(along_each(physics.body_velocity()[..., :2], self.direction))
 
-    def progress(self, physics) -> float:
+    def progress(self, physics):
         """Displacement of the body along the direction since the episode start (m)."""
-        return along(physics.body_position()[:2] - self.start_xy, self.direction)
+        return scalar(along_each(physics.body_position()[..., :2] - self.start_xy,
+                                 self.direction))
 
     def task_observations(self, physics):
         rot = physics.body_rotation()
-        heading_3d = np.array([self.direction[0], self.direction[1], 0.0])
-        return {"body_height": np.array([physics.body_position()[2]]),
+        d = self.direction
+        heading_3d = np.stack([d[..., 0], d[..., 1], np.zeros_like(d[..., 0])], axis=-1)
+        # rot^T heading, one world or a batch: sum_j rot[j, i] heading[j]
+        body = (rot * heading_3d[..., :, None]).sum(axis=-2)
+        return {"body_height": physics.body_position()[..., 2:3],
                 "body_quat": physics.body_quaternion(),
                 "body_vel": physics.body_velocity(),
                 "direction": self.direction.copy(),
-                "direction_body": rot.T @ heading_3d,
-                "forward_speed": np.array([self.forward_speed(physics)])}
+                "direction_body": body,
+                "forward_speed": np.asarray(self.forward_speed(physics))[..., None]}
 
     def observation_bounds(self, physics):
         return {"body_height": box((1,), -WORLD_M, WORLD_M), "body_quat": box((4,), -1.0, 1.0),
@@ -86,6 +94,6 @@ class LocomotionObjective(Objective):
     def reward_terms(self, physics):
         v = self.forward_speed(physics)
         t = self.target_speed_m_s
-        return {"speed": float(rewards.tolerance(v, bounds=(t, float("inf")), margin=t,
-                                                 value_at_margin=0.0, sigmoid="linear")),
+        return {"speed": rewards.tolerance(v, bounds=(t, float("inf")), margin=t,
+                                           value_at_margin=0.0, sigmoid="linear"),
                 "control": self.control_term(physics)}

@@ -18,7 +18,8 @@ from ..config import Config
 from ..errors import ConfigError
 from ..kinematics import ArmIndex
 from ..mjcf_builder import arm_base_frame
-from .base import EnvSpec, Objective, Recorded, Task, offset_bounds, position_bounds
+from .base import (EnvSpec, Objective, Recorded, Task, offset_bounds, position_bounds,
+                   scalar)
 
 TARGET_NAME = "target"
 
@@ -51,6 +52,8 @@ class ReachObjective(Objective):
     arm length / 2, gaussian) in [0, 1]; ``control`` = -control_cost * mean(ctrl^2).
     """
 
+    episode_state = ("target",)
+
     def __init__(self, target_radius_m: float = 0.01, **kwargs):
         super().__init__(**kwargs)
         self.target_radius_m = float(target_radius_m)
@@ -72,17 +75,17 @@ class ReachObjective(Objective):
         physics.data.mocap_pos[0] = target
 
     def task_observations(self, physics):
-        tip = physics.tip_positions()[0]
+        tip = physics.tip_positions()[..., 0, :]
         return {"target": self.target.copy(), "tip_to_target": self.target - tip}
 
     def observation_bounds(self, physics):
         return {"target": position_bounds(), "tip_to_target": offset_bounds()}
 
     def reward_terms(self, physics):
-        d = float(np.linalg.norm(physics.tip_positions()[0] - self.target))
+        d = scalar(np.linalg.norm(physics.tip_positions()[..., 0, :] - self.target, axis=-1))
         margin = 0.5 * physics.cfg.arm.length_m
-        return {"reach": float(rewards.tolerance(d, bounds=(0.0, self.target_radius_m),
-                                                 margin=margin)),
+        return {"reach": rewards.tolerance(d, bounds=(0.0, self.target_radius_m),
+                                           margin=margin),
                 "control": self.control_term(physics)}
 
 

@@ -88,6 +88,12 @@ class BatchSim:
                 mjw.step(self.m, self.d)
         self.steps += int(n)
 
+    def kinematics(self) -> None:
+        """Body and site poses (xpos, xmat, site_xpos, ...) of every world's current qpos:
+        after :meth:`step` they are those of the state before the last update."""
+        with wp.ScopedDevice(self.device):
+            mjw.kinematics(self.m, self.d)
+
     def get(self, name: str, worlds=None) -> np.ndarray:
         """A Data field as a numpy array (nworld, ...), or only the chosen worlds."""
         a = getattr(self.d, name).numpy()

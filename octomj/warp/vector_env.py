@@ -17,9 +17,13 @@ by Newton, which MuJoCo Warp has), time limit, action map and spaces, initial co
 float32 layout with the same bounds, reward terms (``info["reward_<term>"]``, summing to the
 reward) and the divergence rule (a non-finite state or an observation outside its bounds
 ends the episode: ``terminated``, reward 0). Each world has its own
-:class:`octomj.env.OctoTask` (objective, random state); their code runs on world ``i``'s
-state through :class:`octomj.warp.world.WorldPhysics`, one world after another (a Python
-loop per control step: correctness over speed; the physics itself is batched).
+:class:`octomj.env.OctoTask` (objective, random state), which draws its initial conditions on
+world ``i``'s state through :class:`octomj.warp.world.WorldPhysics` at a reset. Every
+control step is computed for all worlds at once in array operations: the actions' controls
+(muscle or CNS level, :meth:`octomj.env.actions.ActionMap.controls`), one batched kinematics
+pass on the device, then the observations, their bounds and the reward terms of the same
+objective code over a world axis (:mod:`octomj.env.batch`, the objectives' episode state
+stacked). Only the suckers' decisions stay a host loop over the worlds (below).
 
 Suckers (crawl: the floor; fetch: the object or the floor): each world has its own
 :class:`octomj.suckers.Suckers`
@@ -51,6 +55,8 @@ from gymnasium.vector import AutoresetMode, VectorEnv
 from gymnasium.vector.utils import batch_space
 
 from ..env import ACTIVATION_TIME_S, CONTROL_DT, OctoTask
+from ..env.batch import (BatchPhysics, BatchState, batch_observation, batch_out_of_bounds,
+                         batch_reward_terms)
 from ..env.gym import OctoGymEnv
 from ..env.task import flat_bounds, flatten_observation, observation_slices
 from .batch import BatchSim
@@ -111,6 +117,7 @@ class WarpVectorEnv(VectorEnv):
 
         self._load(self.world.read(self.sim), 0)
         obs_spec = self.tasks[0].observation_spec(physics)
+        self.obs_spec = obs_spec  # one world's dm_env specs, in observation order
         self.obs_keys = list(obs_spec)
         self.observation_slices = observation_slices(obs_spec)
         low, high = flat_bounds(obs_spec)
@@ -122,10 +129,13 @@ class WarpVectorEnv(VectorEnv):
         self.action_space = batch_space(self.single_action_space, self.num_envs)
         self.observation_space = batch_space(self.single_observation_space, self.num_envs)
         self.reward_names = list(self.tasks[0].reward_terms(physics))
-        self._obs = np.zeros((self.num_envs, low.size), np.float32)
+        self._obs = np.zeros((self.num_envs, low.size), np.float64)  # float32 when returned
         self._terms = np.zeros((self.num_envs, len(self.reward_names)))
         self._t = np.zeros(self.num_envs, int)
         self._ended = np.zeros(self.num_envs, bool)
+        # every world's objective in one, its episode state stacked (rows refreshed on reset)
+        objectives = [t.objective for t in self.tasks]
+        self.objective = type(objectives[0]).stacked(objectives)
 
     @property
     def solver(self) -> str:
@@ -139,20 +149,40 @@ class WarpVectorEnv(VectorEnv):
         if self.suckers is not None:
             self.suckers.select(i)
 
-    def _observe(self, i: int) -> tuple[bool, str | None]:
-        """Observation and reward terms of world ``i`` (loaded in ``self.world``) into the
-        buffers; returns (finite state, the first observation outside its bounds)."""
-        physics, task = self.world.physics, self.tasks[i]
+    def batch_physics(self) -> BatchPhysics:
+        """Every world's current state as a :class:`octomj.env.batch.BatchPhysics` (host
+        copies; the poses from one batched kinematics pass)."""
+        sim = self.sim
+        sim.kinematics()
+        act = sim.get("act") if self.world.data.act.size else None
+        state = BatchState(qpos=sim.get("qpos").astype(np.float64),
+                           qvel=sim.get("qvel").astype(np.float64),
+                           ctrl=sim.get("ctrl").astype(np.float64),
+                           xpos=sim.get("xpos").astype(np.float64),
+                           site_xpos=sim.get("site_xpos").astype(np.float64),
+                           act=None if act is None else act.astype(np.float64))
         if self.suckers is not None:
-            self.suckers.select(i)
+            state.sucker_gain = np.stack([w.gain for w in self.suckers.suckers])
+            state.sucker_target = np.stack([w.attached_to for w in self.suckers.suckers])
+        return BatchPhysics(self.world.physics, state)
+
+    def _observe_all(self, rows: np.ndarray) -> np.ndarray:
+        """Observations and reward terms of every world at once into the buffers' ``rows``
+        (bool mask); returns (N,) the divergence message of each world ("" if none)."""
+        physics = self.batch_physics()
+        task = self.tasks[0]
         with np.errstate(all="ignore"):
             finite = physics.state_is_finite()
-            obs = task.get_observation(physics)
-            terms = task.reward_terms(physics)
-        self._obs[i] = np.nan_to_num(flatten_observation(obs, self.obs_keys), nan=0.0,
-                                     posinf=0.0, neginf=0.0)
-        self._terms[i] = [terms[k] for k in self.reward_names]
-        return finite, (task.out_of_bounds(physics, obs) if finite else "non-finite state")
+            obs = batch_observation(task, self.objective, physics)
+            terms = batch_reward_terms(self.objective, physics, self.reward_names)
+        flat = np.concatenate([obs[k].reshape(physics.n_worlds, -1) for k in self.obs_keys],
+                              axis=1)
+        self._obs[rows] = np.nan_to_num(flat[rows], nan=0.0, posinf=0.0, neginf=0.0)
+        self._terms[rows] = terms[rows]
+        outside = batch_out_of_bounds(task, self.world.physics, obs)
+        return np.array(["" if ok and out is None else
+                         (f"physics diverged: {out}" if ok else "physics diverged: non-finite state")
+                         for ok, out in zip(finite, outside)], dtype=object)
 
     def _reset_worlds(self, mask: np.ndarray) -> None:
         """Home state in the worlds of ``mask``, then each task's initial conditions (drawn
@@ -164,10 +194,10 @@ class WarpVectorEnv(VectorEnv):
         rows = {}
         for i in np.flatnonzero(mask):
             self.tasks[i].initialize_episode(self.world.physics)
-            self.world.kinematics()
             rows[int(i)] = self.world.state()
-            self._observe(int(i))
         self.world.write(self.sim, rows)
+        self.objective.restack([t.objective for t in self.tasks], rows)
+        self._observe_all(mask)
         self._t[mask] = 0
         self._ended[mask] = False
 
@@ -194,37 +224,32 @@ class WarpVectorEnv(VectorEnv):
                 if s is not None:
                     task._random = np.random.RandomState(int(s))
         self._reset_worlds(mask)
-        return self._obs.copy(), self._info(np.zeros(self.num_envs, bool),
-                                            [""] * self.num_envs)
+        return self._obs.astype(np.float32), self._info(np.zeros(self.num_envs, bool),
+                                                        [""] * self.num_envs)
 
     def step(self, actions):
         a = np.asarray(actions, np.float64).reshape(self.num_envs, -1)
         restart = self._ended.copy()
+        live = ~restart
         physics = self.world.physics
         ctrl = np.array(self.sim.get("ctrl"))
-        before = self.world.read(self.sim) if self.suckers is not None else None
-        for i in np.flatnonzero(~restart):  # the action map clips, as the Gymnasium env does
-            if before is not None:  # the suckers act on the world's state before the step
+        actions_map = self.tasks[0].actions
+        if live.any():  # every live world's controls at once (the ended ones' are ignored)
+            ctrl[live], suck = actions_map.controls(a[live])
+        if self.suckers is not None:  # each world's suckers decide on its state (host)
+            before = self.world.read(self.sim)
+            for k, i in enumerate(np.flatnonzero(live)):
                 self._load(before, i)
-            self.tasks[i].before_step(a[i], physics)
-            ctrl[i] = physics.data.ctrl
-            if before is not None:
+                actions_map.apply_suckers(suck[k], physics)
                 self.suckers.collect(i)
-        if self.suckers is not None:
             self.suckers.flush()
         self.sim.set_ctrl(ctrl)
         self.sim.step(self.substeps)
-        terminated = np.zeros(self.num_envs, bool)
-        messages = [""] * self.num_envs
-        state = self.world.read(self.sim)
-        for i in np.flatnonzero(~restart):
-            self._load(state, i)
-            self.tasks[i].after_step(physics)
-            finite, outside = self._observe(int(i))
-            if outside is not None:
-                terminated[i] = True
-                messages[i] = f"physics diverged: {outside}"
-                self._terms[i] = 0.0
+        messages = self._observe_all(live)
+        messages[restart] = ""
+        terminated = messages != ""
+        self._terms[terminated] = 0.0
+        messages = list(messages)
         if restart.any():  # NEXT_STEP: the ended worlds start over, their step discarded
             self._reset_worlds(restart)
             self._terms[restart] = 0.0
@@ -232,8 +257,14 @@ class WarpVectorEnv(VectorEnv):
         truncated = (self._t >= self._step_limit) & ~terminated & ~restart
         reward = self._terms.sum(axis=1)
         self._ended = terminated | truncated
-        return (self._obs.copy(), reward, terminated, truncated,
+        return (self._obs.astype(np.float32), reward, terminated, truncated,
                 self._info(terminated.copy(), messages))
+
+    def observation_dict(self) -> dict[str, np.ndarray]:
+        """The last observations as the dm_control environment names them: {key: (N, ...)}
+        float64 (the flat Gymnasium observation is their float32 concatenation)."""
+        return {k: self._obs[:, sl].reshape((self.num_envs,) + self.obs_spec[k].shape)
+                for k, sl in self.observation_slices.items()}
 
 
 def make_vector_env(task: str = "swim", num_envs: int = 4, backend: str = "warp", **kwargs):

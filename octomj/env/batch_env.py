@@ -1,0 +1,134 @@
+"""A dm_env-style environment of N worlds: ``load_batch(task, num_envs, backend=...)``.
+
+``reset()`` and ``step(actions)`` return one :class:`dm_env.TimeStep` whose fields carry a
+leading world axis: ``step_type`` (N,) int, :class:`dm_env.StepType` values (compare with
+``ts.step_type == dm_env.StepType.LAST``), ``reward`` and
+``discount`` (N,) float64, ``observation`` {key: (N, ...)} float64 with the keys, shapes and
+bounds of the dm_control environment (:func:`octomj.env.load`). ``action_spec()`` and
+``observation_spec()`` are that environment's specs with the world axis in front.
+
+Each world follows dm_env's episode rules on its own: a world whose last step was ``LAST``
+starts a new episode at the next ``step`` (its action ignored) and reports ``FIRST``. A
+batched field cannot hold dm_env's ``None``, so a ``FIRST`` world reports reward 0 and
+discount 1. ``LAST`` has discount 0 where the episode ended (a divergence, reward 0) and 1
+where the time limit cut it.
+
+Backends: ``"warp"`` steps the worlds together on MuJoCo Warp
+(:class:`octomj.warp.WarpVectorEnv`; the ``warp`` extra), ``"mujoco"`` steps N MuJoCo C
+environments one after another (no extra needed; the reference the Warp backend is tested
+against). World i of either starts the episode of ``load(task, seed=seed + i)``.
+"""
+
+from __future__ import annotations
+
+import collections
+
+import dm_env
+import numpy as np
+from dm_env import specs
+
+BACKENDS = ("mujoco", "warp")
+
+
+def _batched(spec: specs.Array, n: int) -> specs.Array:
+    shape = (n,) + tuple(spec.shape)
+    if isinstance(spec, specs.BoundedArray):
+        return specs.BoundedArray(shape, spec.dtype, np.broadcast_to(spec.minimum, shape),
+                                  np.broadcast_to(spec.maximum, shape), name=spec.name)
+    return specs.Array(shape, spec.dtype, name=spec.name)
+
+
+class BatchEnvironment:
+    """N worlds of one task behind one dm_env-style interface (module docstring)."""
+
+    def __init__(self, task: str = "swim", num_envs: int = 4, backend: str = "mujoco",
+                 seed: int | None = None, **kwargs):
+        if isinstance(num_envs, bool) or not isinstance(num_envs, (int, np.integer)) \
+                or num_envs < 1:
+            raise ValueError(f"num_envs = {num_envs!r}: expected an integer >= 1")
+        if backend not in BACKENDS:
+            raise ValueError(f"backend = {backend!r}: expected one of {', '.join(BACKENDS)}")
+        self.task, self.num_envs, self.backend = task, int(num_envs), backend
+        self.seed = 0 if seed is None else int(seed)
+        if backend == "warp":
+            from ..warp.vector_env import WarpVectorEnv  # the warp extra
+            self._vec = WarpVectorEnv(task, self.num_envs, seed=self.seed, **kwargs)
+            one_obs, one_action = self._vec.obs_spec, self._vec.tasks[0].action_spec(
+                self._vec.world.physics)
+        else:
+            from .environment import load
+            self._envs = [load(task, seed=self.seed + i, **kwargs)
+                          for i in range(self.num_envs)]
+            one_obs, one_action = self._envs[0].observation_spec(), self._envs[0].action_spec()
+        self._obs_spec = collections.OrderedDict(
+            (k, _batched(s, self.num_envs)) for k, s in one_obs.items())
+        self._action_spec = _batched(one_action, self.num_envs)
+        self._last = np.ones(self.num_envs, bool)  # every world starts a new episode
+
+    def observation_spec(self) -> collections.OrderedDict:
+        return self._obs_spec
+
+    def action_spec(self) -> specs.BoundedArray:
+        return self._action_spec
+
+    def reward_spec(self) -> specs.Array:
+        return specs.Array((self.num_envs,), np.float64, name="reward")
+
+    def discount_spec(self) -> specs.BoundedArray:
+        return specs.BoundedArray((self.num_envs,), np.float64, 0.0, 1.0, name="discount")
+
+    # ------------------------------------------------------------------ the loop
+    def reset(self) -> dm_env.TimeStep:
+        """Every world starts a new episode (seeds ``seed + i`` on the first reset, then each
+        world's random state goes on)."""
+        n = self.num_envs
+        if self.backend == "warp":
+            self._vec.reset()
+            obs = self._vec.observation_dict()
+        else:
+            steps = [e.reset() for e in self._envs]
+            obs = self._stack([s.observation for s in steps])
+        self._last[:] = False
+        return dm_env.TimeStep(np.full(n, int(dm_env.StepType.FIRST)), np.zeros(n),
+                               np.ones(n), obs)
+
+    def step(self, actions) -> dm_env.TimeStep:
+        a = np.asarray(actions, dtype=np.float64).reshape(self.num_envs, -1)
+        first = self._last.copy()
+        if self.backend == "warp":
+            _, reward, terminated, truncated, _ = self._vec.step(a)
+            obs = self._vec.observation_dict()
+            reward = np.asarray(reward, dtype=np.float64)
+            last = terminated | truncated
+            discount = np.where(terminated, 0.0, 1.0)
+        else:
+            steps = [e.step(a[i]) for i, e in enumerate(self._envs)]
+            obs = self._stack([s.observation for s in steps])
+            reward = np.array([0.0 if s.reward is None else s.reward for s in steps])
+            discount = np.array([1.0 if s.discount is None else s.discount for s in steps])
+            last = np.array([s.last() for s in steps])
+        step_type = np.where(first, int(dm_env.StepType.FIRST),
+                             np.where(last, int(dm_env.StepType.LAST), int(dm_env.StepType.MID)))
+        reward[first], discount[first] = 0.0, 1.0
+        self._last = last & ~first
+        return dm_env.TimeStep(step_type, reward, discount, obs)
+
+    def _stack(self, observations) -> collections.OrderedDict:
+        return collections.OrderedDict(
+            (k, np.stack([np.asarray(o[k], dtype=np.float64) for o in observations]))
+            for k in self._obs_spec)
+
+    def close(self) -> None:
+        if self.backend == "warp":
+            self._vec.close()
+        else:
+            for e in self._envs:
+                e.close()
+
+
+def load_batch(task: str = "swim", num_envs: int = 4, backend: str = "mujoco",
+               seed: int | None = None, **kwargs) -> BatchEnvironment:
+    """A :class:`BatchEnvironment` of ``num_envs`` worlds of ``task``; other keyword arguments
+    (``n_segments``, ``action_level``, ``overrides``, ...) go to each world's environment as
+    for :func:`octomj.env.load`."""
+    return BatchEnvironment(task, num_envs, backend, seed, **kwargs)

@@ -1,0 +1,51 @@
+"""The dm_env-style batch (octomj.env.load_batch), MuJoCo C backend: world i is the
+environment load(task, seed=seed + i), step for step; episodes restart per world."""
+
+import dm_env
+import numpy as np
+import pytest
+
+from octomj import env as octo_env
+
+N_SEG = 4
+
+
+def test_worlds_are_the_single_environments_bit_for_bit():
+    batch = octo_env.load_batch("reach", 3, backend="mujoco", seed=7, n_segments=N_SEG,
+                                time_limit=0.05)
+    singles = [octo_env.load("reach", seed=7 + i, n_segments=N_SEG, time_limit=0.05)
+               for i in range(3)]
+    spec = batch.action_spec()
+    assert spec.shape == (3, singles[0].action_spec().shape[0])
+    for k, s in batch.observation_spec().items():
+        one = singles[0].observation_spec()[k]
+        assert s.shape == (3,) + one.shape and s.dtype == one.dtype
+        assert np.array_equal(s.minimum[1], one.minimum)
+    ts = batch.reset()
+    assert (ts.step_type == dm_env.StepType.FIRST).all()
+    firsts = [e.reset() for e in singles]
+    for i, f in enumerate(firsts):
+        for k in f.observation:
+            assert np.array_equal(ts.observation[k][i], f.observation[k]), k
+    rng = np.random.default_rng(0)
+    kinds = set()
+    for _ in range(8):  # 0.05 s episodes of 5 steps: two restarts in 8 steps
+        a = rng.uniform(spec.minimum, spec.maximum)
+        ts = batch.step(a)
+        for i, e in enumerate(singles):
+            one = e.step(a[i])
+            assert ts.step_type[i] == one.step_type
+            kinds.add(dm_env.StepType(int(ts.step_type[i])))
+            assert ts.reward[i] == (0.0 if one.reward is None else one.reward)
+            assert ts.discount[i] == (1.0 if one.discount is None else one.discount)
+            for k in one.observation:
+                assert np.array_equal(ts.observation[k][i], one.observation[k]), k
+    assert kinds == {dm_env.StepType.FIRST, dm_env.StepType.MID, dm_env.StepType.LAST}
+
+
+@pytest.mark.parametrize("kwargs, words", [
+    ({"backend": "jax"}, "backend = 'jax'"), ({"num_envs": 0}, "num_envs = 0")])
+def test_bad_arguments_are_named(kwargs, words):
+    args = {"task": "reach", "num_envs": 2, "backend": "mujoco", **kwargs}
+    with pytest.raises(ValueError, match=words):
+        octo_env.load_batch(**args)

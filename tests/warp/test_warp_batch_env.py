@@ -1,0 +1,41 @@
+"""The dm_env-style batch on MuJoCo Warp against the same batch on MuJoCo C: the same specs,
+and world by world the same step types and, to float32 rounding, observations and rewards."""
+
+import dm_env
+import numpy as np
+import pytest
+
+pytest.importorskip("gymnasium")
+
+from octomj.env import load_batch  # noqa: E402
+
+
+@pytest.mark.parametrize("task", ["reach", "swim"])
+def test_warp_batch_follows_the_mujoco_batch(task):
+    kw = dict(n_segments=4, seed=3, time_limit=0.06)
+    warp = load_batch(task, 2, backend="warp", device="cpu", **kw)
+    ref = load_batch(task, 2, backend="mujoco", **kw)
+    assert warp.action_spec().shape == ref.action_spec().shape
+    for k, s in ref.observation_spec().items():
+        w = warp.observation_spec()[k]
+        assert w.shape == s.shape and np.array_equal(w.minimum, s.minimum), k
+    tw, tr = warp.reset(), ref.reset()
+    rng = np.random.default_rng(0)
+    spec = ref.action_spec()
+    seen = set()
+    for step in range(5):  # episodes of 3 control steps: a restart inside
+        for k in tr.observation:
+            scale = max(1.0, float(np.abs(tr.observation[k]).max()))
+            # float32 state, a few control steps of float32 dynamics (measured 3.9e-5 of the
+            # largest entry, a bend rate; rewards 3.5e-7)
+            np.testing.assert_allclose(tw.observation[k], tr.observation[k], rtol=0,
+                                       atol=1e-4 * scale, err_msg=f"{k} at step {step}")
+        assert np.array_equal(tw.step_type, tr.step_type)
+        np.testing.assert_allclose(tw.reward, tr.reward, atol=1e-4)
+        assert np.array_equal(tw.discount, tr.discount)
+        seen.update(int(x) for x in tr.step_type)
+        a = rng.uniform(spec.minimum, spec.maximum) * 0.5
+        tw, tr = warp.step(a), ref.step(a)
+    assert seen == {int(dm_env.StepType.FIRST), int(dm_env.StepType.MID),
+                    int(dm_env.StepType.LAST)}
+    warp.close()

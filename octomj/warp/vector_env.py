@@ -58,7 +58,7 @@ from ..env import ACTIVATION_TIME_S, CONTROL_DT, OctoTask
 from ..env.batch import (BatchPhysics, BatchState, batch_observation, batch_out_of_bounds,
                          batch_reward_terms)
 from ..env.gym import OctoGymEnv
-from ..env.task import flat_bounds, flatten_observation, observation_slices
+from ..env.task import flat_bounds, observation_slices
 from .batch import BatchSim
 from .suckers import BatchSuckers
 from .world import (WARP_TASKS, WorldPhysics, needs_suckers, warp_task, warp_task_config,
@@ -180,8 +180,8 @@ class WarpVectorEnv(VectorEnv):
         self._obs[rows] = np.nan_to_num(flat[rows], nan=0.0, posinf=0.0, neginf=0.0)
         self._terms[rows] = terms[rows]
         outside = batch_out_of_bounds(task, self.world.physics, obs)
-        return np.array(["" if ok and out is None else
-                         (f"physics diverged: {out}" if ok else "physics diverged: non-finite state")
+        return np.array([("" if out is None else f"physics diverged: {out}") if ok
+                         else "physics diverged: non-finite state"
                          for ok, out in zip(finite, outside)], dtype=object)
 
     def _reset_worlds(self, mask: np.ndarray) -> None:

@@ -48,6 +48,9 @@ class BatchEnvironment:
             raise ValueError(f"num_envs = {num_envs!r}: expected an integer >= 1")
         if backend not in BACKENDS:
             raise ValueError(f"backend = {backend!r}: expected one of {', '.join(BACKENDS)}")
+        if backend == "mujoco" and "device" in kwargs:
+            raise ValueError(f"device = {kwargs['device']!r}: a Warp device, expected with "
+                             "backend = 'warp' only")
         self.task, self.num_envs, self.backend = task, int(num_envs), backend
         self.seed = 0 if seed is None else int(seed)
         if backend == "warp":

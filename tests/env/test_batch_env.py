@@ -44,7 +44,8 @@ def test_worlds_are_the_single_environments_bit_for_bit():
 
 
 @pytest.mark.parametrize("kwargs, words", [
-    ({"backend": "jax"}, "backend = 'jax'"), ({"num_envs": 0}, "num_envs = 0")])
+    ({"backend": "jax"}, "backend = 'jax'"), ({"num_envs": 0}, "num_envs = 0"),
+    ({"device": "cuda:0"}, "device = 'cuda:0'")])
 def test_bad_arguments_are_named(kwargs, words):
     args = {"task": "reach", "num_envs": 2, "backend": "mujoco", **kwargs}
     with pytest.raises(ValueError, match=words):

@@ -123,12 +123,16 @@ class ActionMap:
         each arm's suckers, then attach any armed one within reach: one world."""
         s = physics.suckers
         data = physics.data.ptr
-        gain0 = s.cfg.gain
         segs = tuple(range(1, self.n + 1))
-        for m, v in enumerate(values, start=1):
-            gain = float(v) * gain0 if v >= self.sucker_threshold else 0.0
-            s.command(data, SuckerCommand(m, segs, gain))
+        for m, gain in enumerate(self.sucker_gains(values, s.cfg.gain), start=1):
+            s.command(data, SuckerCommand(m, segs, float(gain)))
         s.update(data)
+
+    def sucker_gains(self, values: np.ndarray, gain: float) -> np.ndarray:
+        """K_c of each arm's suckers for sucker action ``values`` (any leading axes): the
+        value times the configured ``gain`` at or above the threshold, else 0 (release)."""
+        values = np.asarray(values, dtype=np.float64)
+        return np.where(values >= self.sucker_threshold, values * gain, 0.0)
 
     def controls(self, actions) -> tuple[np.ndarray, np.ndarray]:
         """(ctrl (N, nu), sucker values (N, n_arms), clipped) of N worlds' actions in array

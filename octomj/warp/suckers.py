@@ -1,8 +1,12 @@
 """Suckers per world on a MuJoCo Warp batch: :class:`BatchSuckers`.
 
-Every world keeps its own :class:`octomj.suckers.Suckers` (gains K_c, which target each
-sucker holds), and the attach / release / pull-off decisions are that class's own code, run
-on the world's state: :class:`~octomj.warp.world.WorldPhysics` holds a float64 host copy of
+Two ways to decide. ``decisions="batch"`` (the vector environments' default): every world
+at once in array operations (:class:`octomj.sucker_batch.SuckerArrays`, the rules of
+:class:`octomj.suckers.Suckers` from the batch's poses; the same decisions as ``Suckers``
+on the same state, tested, with anchors from float32 poses). ``decisions="host"``, the
+reference: every world keeps its own :class:`octomj.suckers.Suckers` (gains K_c, which
+target each sucker holds), and the attach / release / pull-off decisions are that class's
+own code, run on the world's state: :class:`~octomj.warp.world.WorldPhysics` holds a float64 host copy of
 world ``i`` (its kinematics recomputed), :meth:`BatchSuckers.select` installs world ``i``'s
 ``Suckers`` in that Physics (``physics.suckers``, what the action map and the observations
 use) together with the world's sucker equality rows (``eq_active`` into the host data,
@@ -33,25 +37,37 @@ from __future__ import annotations
 import mujoco
 import numpy as np
 
+from ..sucker_batch import SuckerArrays
 from ..suckers import Suckers
 from .model import target_equality
 from .world import WorldPhysics
 
 
-class BatchSuckers:
-    """One :class:`~octomj.suckers.Suckers` per world of ``sim`` (module docstring)."""
+DECISIONS = ("batch", "host")
 
-    def __init__(self, sim, world: WorldPhysics):
+
+class BatchSuckers:
+    """The suckers of every world of ``sim`` (module docstring); ``decisions``: "batch"
+    (every world at once, :class:`octomj.sucker_batch.SuckerArrays`) or "host" (one
+    :class:`~octomj.suckers.Suckers` per world, run world by world on its host copy)."""
+
+    def __init__(self, sim, world: WorldPhysics, decisions: str = "batch"):
+        if decisions not in DECISIONS:
+            raise ValueError(f"sucker_decisions = {decisions!r}: expected one of "
+                             + ", ".join(map(repr, DECISIONS)))
         self.sim, self.world = sim, world
         cfg = world.physics.cfg
         model = world.model
         if model.neq != sim.mjm.neq:
             raise ValueError("BatchSuckers: the host model and the batch differ in equalities")
-        self.suckers = [Suckers(model, cfg) for _ in range(sim.nworld)]
-        s0 = self.suckers[0]
+        self.batched = decisions == "batch"
+        self.arrays = SuckerArrays(model, cfg, sim.nworld) if self.batched else None
+        self._worlds = None if self.batched else [Suckers(model, cfg) for _ in range(sim.nworld)]
+        self._host = s0 = Suckers(model, cfg)  # world i's, from the arrays, in batch mode
         self.eq = s0.eq.ravel().copy()  # the sucker equalities (MuJoCo C's), arm by arm
         self.bodies, self.target_eq = target_equalities(s0, self.eq)
-        self._column = {int(b): c for c, b in enumerate(self.bodies)}
+        self._lookup = np.full(model.nbody, -1, dtype=int)  # body id -> target column
+        self._lookup[self.bodies] = np.arange(len(self.bodies))
         self.active = np.zeros((sim.nworld, self.eq.size), bool)
         self.data = np.zeros((sim.nworld, self.eq.size, model.eq_data.shape[1]))
         self.solref = np.zeros((sim.nworld, self.eq.size, model.eq_solref.shape[1]))
@@ -59,12 +75,51 @@ class BatchSuckers:
         self._dirty: set[int] = set()
         self.sync()
 
+    # ------------------------------------------------------------------ state
+    @property
+    def suckers(self) -> list[Suckers]:
+        """Each world's Suckers (with batch decisions: snapshots made from the arrays)."""
+        if not self.batched:
+            return self._worlds
+        return [self._from_arrays(Suckers(self.world.model, self.world.physics.cfg), i)
+                for i in range(self.sim.nworld)]
+
+    def _from_arrays(self, s: Suckers, i: int) -> Suckers:
+        s.set_state(self.arrays.gain[i], self.arrays.target[i])
+        return s
+
+    def state_arrays(self) -> tuple[np.ndarray, np.ndarray]:
+        """(gain, target body or -1), each (nworld, arms, n), of every world's suckers."""
+        if self.batched:
+            return self.arrays.gain.copy(), self.arrays.target.copy()
+        return (np.stack([w.gain for w in self._worlds]),
+                np.stack([w.attached_to for w in self._worlds]))
+
+    def decide(self, worlds, gains: np.ndarray, poses: dict) -> None:
+        """Batch decisions: K_c per world and arm (len(worlds), arms) commanded, then every
+        world's pull-offs and attachments from its poses (arrays (len(worlds), ...) of
+        ``site_xpos``, ``geom_xpos``, ``geom_xmat``, ``xpos``, ``xmat``); the worlds whose
+        rows changed are written into the batch by the next :meth:`flush`."""
+        worlds = np.asarray(worlds, dtype=int)
+        self.arrays.command(worlds, gains)
+        self.arrays.update(worlds, poses)
+        active, data, solref, obj2 = self.arrays.rows(worlds)
+        changed = ((active != self.active[worlds]).any(axis=1)
+                   | (data != self.data[worlds]).any(axis=(1, 2))
+                   | (solref != self.solref[worlds]).any(axis=(1, 2))
+                   | (obj2 != self.obj2[worlds]).any(axis=1))
+        w = worlds[changed]
+        self.active[w], self.data[w] = active[changed], data[changed]
+        self.solref[w], self.obj2[w] = solref[changed], obj2[changed]
+        self._dirty.update(int(i) for i in w)
+
     # ------------------------------------------------------------------ per world, host side
     def select(self, i: int) -> Suckers:
         """World ``i``'s Suckers and equality rows into the host Physics (after
         ``world.load(state, i)``, which copies the world's state but not its equalities)."""
         physics, model = self.world.physics, self.world.model
-        physics._octo_suckers = s = self.suckers[i]
+        s = self._from_arrays(self._host, i) if self.batched else self._worlds[i]
+        physics._octo_suckers = s
         physics.data.ptr.eq_active[self.eq] = self.active[i]
         model.eq_data[self.eq] = self.data[i]
         model.eq_solref[self.eq] = self.solref[i]
@@ -76,10 +131,18 @@ class BatchSuckers:
         ``Suckers.command``, ``update``, or ``Physics.reset_suckers``); True if they
         changed, and the world is then written into the batch by the next :meth:`flush`."""
         physics, model = self.world.physics, self.world.model
-        self.suckers[i] = physics.suckers  # reset_suckers makes a fresh one
         active = physics.data.ptr.eq_active[self.eq].astype(bool)
         data, solref = model.eq_data[self.eq], model.eq_solref[self.eq]
         obj2 = model.eq_obj2id[self.eq]
+        s = physics.suckers  # reset_suckers makes a fresh one
+        if self.batched:
+            a = self.arrays
+            a.gain[i], a.target[i] = s.gain, s.attached_to
+            shape = a.gain.shape[1:]
+            a.eq_data[i] = data.reshape(shape + (-1,))
+            a.eq_solref[i], a.eq_obj2[i] = solref.reshape(shape + (2,)), obj2.reshape(shape)
+        else:
+            self._worlds[i] = s
         changed = not (np.array_equal(active, self.active[i])
                        and np.array_equal(data, self.data[i])
                        and np.array_equal(solref, self.solref[i])
@@ -102,35 +165,39 @@ class BatchSuckers:
         return events
 
     # ------------------------------------------------------------------ batch side
-    def batch_equalities(self, i: int) -> np.ndarray:
+    def batch_equalities(self, i) -> np.ndarray:
         """(n suckers,) the Warp equality of each sucker's target in world ``i`` (the
-        original one where the target is the world body, or for a sucker with no target)."""
-        col = [self._column.get(int(b), 0) for b in self.obj2[i]]
-        for k in np.flatnonzero(self.active[i]):
-            if int(self.obj2[i, k]) not in self._column:
-                raise ValueError(f"world {i}: sucker equality {self.eq[k]} holds body "
-                                 f"{self.obj2[i, k]}, which has no connect in the Warp model")
-        return self.target_eq[np.arange(self.eq.size), col]
+        original one where the target is the world body, or for a sucker with no target);
+        (len(i), n suckers) for an array of worlds."""
+        worlds = np.atleast_1d(np.asarray(i, dtype=int))
+        col = self._lookup[self.obj2[worlds]]
+        missing = (col < 0) & self.active[worlds]
+        if missing.any():
+            w, k = (int(x[0]) for x in np.nonzero(missing))
+            raise ValueError(f"world {int(worlds[w])}: sucker equality {self.eq[k]} holds body "
+                             f"{self.obj2[worlds[w], k]}, which has no connect in the Warp "
+                             "model")
+        eq = self.target_eq[np.arange(self.eq.size), np.maximum(col, 0)]
+        return eq if np.ndim(i) else eq[0]
 
     def flush(self) -> list[int]:
-        """The changed worlds' rows into the batch; returns those worlds."""
+        """The changed worlds' rows into the batch (all of them in one write per field);
+        returns those worlds."""
         worlds = sorted(self._dirty)
         if not worlds:
             return worlds
-        a = self.sim.get("eq_active")
-        d, r = self.sim.get_model("eq_data"), self.sim.get_model("eq_solref")
-        rows_a, rows_d, rows_r = {}, {}, {}
-        for w in worlds:
-            ra, rd, rr = a[w].copy(), d[w].copy(), r[w].copy()
-            eq = self.batch_equalities(w)
-            ra[self.target_eq] = False  # every target of every sucker off, then the held one
-            ra[eq] = self.active[w]
-            rd[eq] = self.data[w]
-            rr[eq] = self.solref[w]
-            rows_a[w], rows_d[w], rows_r[w] = ra, rd, rr
-        self.sim.set_worlds("eq_active", rows_a)
-        self.sim.set_model_worlds("eq_data", rows_d)
-        self.sim.set_model_worlds("eq_solref", rows_r)
+        w = np.asarray(worlds)
+        eq = self.batch_equalities(w)  # (W, n suckers)
+        a = self.sim.get("eq_active")[w].copy()
+        d, r = self.sim.get_model("eq_data")[w].copy(), self.sim.get_model("eq_solref")[w].copy()
+        a[:, self.target_eq.ravel()] = False  # every target of every sucker off, then the held
+        rows = np.arange(len(w))[:, None]
+        a[rows, eq] = self.active[w]
+        d[rows, eq] = self.data[w]
+        r[rows, eq] = self.solref[w]
+        self.sim.set_worlds("eq_active", dict(zip(worlds, a)))
+        self.sim.set_model_worlds("eq_data", dict(zip(worlds, d)))
+        self.sim.set_model_worlds("eq_solref", dict(zip(worlds, r)))
         self._dirty.clear()
         return worlds
 
@@ -150,12 +217,25 @@ class BatchSuckers:
             self.active[w] = a[w, eq]
             self.data[w], self.solref[w] = d[w, eq], r[w, eq]
             self.obj2[w] = self.sim.mjm.eq_obj2id[eq]
-            self.suckers[w] = Suckers(self.world.model, self.world.physics.cfg)
+            if self.batched:
+                arr = self.arrays
+                arr.reset([w])
+                shape = arr.gain.shape[1:]
+                arr.eq_data[w] = self.data[w].reshape(shape + (-1,))
+                arr.eq_solref[w] = self.solref[w].reshape(shape + (2,))
+                arr.eq_obj2[w] = self.obj2[w].reshape(shape)
+            else:
+                self._worlds[w] = Suckers(self.world.model, self.world.physics.cfg)
             self._dirty.discard(int(w))
 
     def holding(self, i: int) -> dict[tuple[int, int], str]:
         """World ``i``'s attached suckers, {(arm, segment): target} (1-based)."""
-        return self.suckers[i].holding()
+        if self.batched:
+            t = self.arrays.target[i]
+            names = self._host._by_body
+            return {(int(a) + 1, int(j) + 1): names[int(t[a, j])]
+                    for a, j in zip(*np.nonzero(t >= 0))}
+        return self._worlds[i].holding()
 
 
 def target_equalities(s: Suckers, eq: np.ndarray) -> tuple[np.ndarray, np.ndarray]:

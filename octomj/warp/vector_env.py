@@ -3,7 +3,7 @@
 ``WarpVectorEnv(task="swim", num_envs=4, n_segments=None, device=None, seed=None,
 control_dt=CONTROL_DT, time_limit=None, overrides=(), config=None,
 activation_time_s=ACTIVATION_TIME_S, action_level="muscle", joint_noise_rad=0.03,
-bend_width=0.3, **objective_kwargs)``: ``num_envs`` worlds of one :class:`BatchSim`, one
+bend_width=0.3, sucker_decisions="batch", **objective_kwargs)``: ``num_envs`` worlds of one :class:`BatchSim`, one
 environment each, of a task defined in :mod:`octomj.tasks` (reach, swim, crawl and fetch:
 :data:`octomj.warp.world.WARP_TASKS`). ``octomj.warp.make_vector_env(task, num_envs,
 backend="warp")`` picks this (``backend="mujoco"`` gives Gymnasium's SyncVectorEnv over the
@@ -23,15 +23,16 @@ control step is computed for all worlds at once in array operations: the actions
 (muscle or CNS level, :meth:`octomj.env.actions.ActionMap.controls`), one batched kinematics
 pass on the device, then the observations, their bounds and the reward terms of the same
 objective code over a world axis (:mod:`octomj.env.batch`, the objectives' episode state
-stacked). Only the suckers' decisions stay a host loop over the worlds (below).
+stacked), and the sucker decisions below.
 
-Suckers (crawl: the floor; fetch: the object or the floor): each world has its own
-:class:`octomj.suckers.Suckers`
-(:class:`octomj.warp.suckers.BatchSuckers`); the action's sucker values arm and release them
-through the action map exactly as in the Gymnasium environment (``Suckers.command`` and
-``Suckers.update`` on the world's state before the control step), and the worlds whose
-suckers changed get their equality rows written into the batch before it steps (onto the
-Warp model's connect of the target held, :mod:`octomj.warp.suckers`).
+Suckers (crawl: the floor; fetch: the object or the floor, :mod:`octomj.warp.suckers`): the
+action's sucker values arm and release them by the rules of the Gymnasium environment
+(``Suckers.command`` and ``Suckers.update`` on the state before the control step), and the
+worlds whose suckers changed get their equality rows written into the batch before it
+steps (onto the Warp model's connect of the target held). ``sucker_decisions="batch"`` (the
+default) decides for every world at once from one batched kinematics pass;
+``sucker_decisions="host"`` runs each world's own :class:`octomj.suckers.Suckers` on its
+float64 host copy, one world after another (the reference, bit for bit MuJoCo C's).
 
 Seeding: ``seed`` (constructor) or ``reset(seed=s)`` gives world ``i`` the random state
 ``RandomState(s + i)``, as Gymnasium's SyncVectorEnv seeds its sub-environments, so world
@@ -86,7 +87,8 @@ class WarpVectorEnv(VectorEnv):
                  time_limit: float | None = None, overrides=(), config=None,
                  activation_time_s: float | None = ACTIVATION_TIME_S,
                  action_level: str = "muscle", joint_noise_rad: float = 0.03,
-                 bend_width: float = 0.3, **objective_kwargs):
+                 bend_width: float = 0.3, sucker_decisions: str = "batch",
+                 **objective_kwargs):
         spec = warp_task(task).env
         self.task, self.num_envs = task, int(num_envs)
         self.cfg = warp_task_config(task, n_segments, overrides, config, activation_time_s)
@@ -97,7 +99,8 @@ class WarpVectorEnv(VectorEnv):
         self.sim = BatchSim(models=self.models, nworld=self.num_envs, device=device,
                             nconmax=nconmax, njmax=njmax)
         self.world = WorldPhysics(self.models)
-        self.suckers = BatchSuckers(self.sim, self.world) if self.uses_suckers else None
+        self.suckers = (BatchSuckers(self.sim, self.world, sucker_decisions)
+                        if self.uses_suckers else None)
         physics = self.world.physics
         self.tasks = [OctoTask(spec.objective(**objective_kwargs), action_level=action_level,
                                random=None if seed is None else int(seed) + i,
@@ -162,9 +165,16 @@ class WarpVectorEnv(VectorEnv):
                            site_xpos=sim.get("site_xpos").astype(np.float64),
                            act=None if act is None else act.astype(np.float64))
         if self.suckers is not None:
-            state.sucker_gain = np.stack([w.gain for w in self.suckers.suckers])
-            state.sucker_target = np.stack([w.attached_to for w in self.suckers.suckers])
+            state.sucker_gain, state.sucker_target = self.suckers.state_arrays()
         return BatchPhysics(self.world.physics, state)
+
+    def poses(self) -> dict[str, np.ndarray]:
+        """The poses of every world's current state (one batched kinematics pass, so that a
+        state written into the batch since is seen; float64 host copies), for the batched
+        sucker decisions."""
+        self.sim.kinematics()
+        return {k: self.sim.get(k).astype(np.float64)
+                for k in ("site_xpos", "geom_xpos", "geom_xmat", "xpos", "xmat")}
 
     def _observe_all(self, rows: np.ndarray) -> np.ndarray:
         """Observations and reward terms of every world at once into the buffers' ``rows``
@@ -236,12 +246,18 @@ class WarpVectorEnv(VectorEnv):
         actions_map = self.tasks[0].actions
         if live.any():  # every live world's controls at once (the ended ones' are ignored)
             ctrl[live], suck = actions_map.controls(a[live])
-        if self.suckers is not None:  # each world's suckers decide on its state (host)
-            before = self.world.read(self.sim)
-            for k, i in enumerate(np.flatnonzero(live)):
-                self._load(before, i)
-                actions_map.apply_suckers(suck[k], physics)
-                self.suckers.collect(i)
+        if self.suckers is not None and live.any():
+            if self.suckers.batched:  # every world's suckers at once, from the batch's poses
+                poses = {k: v[live] for k, v in self.poses().items()}
+                gains = actions_map.sucker_gains(suck, self.world.physics.suckers.cfg.gain)
+                self.suckers.decide(np.flatnonzero(live), gains, poses)
+            else:  # each world's Suckers on its float64 host copy
+                before = self.world.read(self.sim)
+                for k, i in enumerate(np.flatnonzero(live)):
+                    self._load(before, i)
+                    actions_map.apply_suckers(suck[k], physics)
+                    self.suckers.collect(i)
+        if self.suckers is not None:
             self.suckers.flush()
         self.sim.set_ctrl(ctrl)
         self.sim.step(self.substeps)

@@ -38,7 +38,8 @@ FREE_TOL = 1e-5  # no sucker holding (measured 4.3e-7)
 
 @pytest.fixture(scope="module")
 def crawl():
-    env = WarpVectorEnv("crawl", num_envs=3, n_segments=N, device="cpu", seed=0)
+    env = WarpVectorEnv("crawl", num_envs=3, n_segments=N, device="cpu", seed=0,
+                        sucker_decisions="host")
     yield env
     env.close()
 

@@ -35,7 +35,8 @@ FREE_TOL = 1e-5  # nothing held (measured 1.3e-7)
 
 @pytest.fixture(scope="module")
 def fetch():
-    env = WarpVectorEnv("fetch", num_envs=3, n_segments=N, device="cpu", seed=0)
+    env = WarpVectorEnv("fetch", num_envs=3, n_segments=N, device="cpu", seed=0,
+                        sucker_decisions="host")
     yield env
     env.close()
 

@@ -1,0 +1,79 @@
+"""Batched sucker decisions (octomj.sucker_batch) against octomj.suckers.Suckers on the same
+states: the same attachments, releases and pull-offs, and the same equality rows."""
+
+import numpy as np
+import pytest
+
+from octomj import env as octo_env
+from octomj.sucker_batch import SuckerArrays, scale_solrefs
+from octomj.suckers import scale_solref
+
+
+def _poses(d):
+    return {k: getattr(d, k)[None].copy() for k in ("site_xpos", "geom_xpos", "xpos")} | {
+        "geom_xmat": d.geom_xmat[None].copy(), "xmat": d.xmat[None].copy()}
+
+
+def _load(arrays, s, m, d):
+    """World 0 of ``arrays`` := the state of ``s`` (a Suckers) and its rows in model m."""
+    eq = s.eq
+    arrays.gain[0], arrays.target[0] = s.gain, s.attached_to
+    arrays.eq_data[0], arrays.eq_solref[0] = m.eq_data[eq], m.eq_solref[eq]
+    arrays.eq_obj2[0] = m.eq_obj2id[eq]
+
+
+def test_scaled_solrefs_are_the_scalar_ones():
+    rng = np.random.default_rng(0)
+    tau, zeta = rng.uniform(0.005, 0.05, 50), rng.uniform(0.3, 2.0, 50)
+    gain = np.concatenate([rng.uniform(0.0, 1.0, 48), [1.0, 1e-3]])
+    t, z = scale_solrefs(tau, zeta, gain, 0.0025)
+    for i in range(50):
+        assert (t[i], z[i]) == pytest.approx(scale_solref(tau[i], zeta[i], gain[i], 0.0025),
+                                             rel=1e-15)
+
+
+@pytest.mark.parametrize("task", ["crawl", "fetch"])
+def test_batched_decisions_equal_the_suckers_class(task):
+    """40 control steps of random actions (crawl: the floor; fetch: the floor and the
+    object; every 10th step every bend turned 0.3 rad, tearing held suckers off),
+    every step's sucker command and update made both ways on the same state."""
+    env = octo_env.load(task, seed=0, n_segments=4)
+    physics = env.physics
+    m, d = physics.model.ptr, physics.data.ptr
+    spec = env.action_spec()
+    actions = env.task.actions
+    arrays = SuckerArrays(m, physics.cfg, 1)
+    rng = np.random.default_rng(3)
+    env.reset()
+    seen = {"attach": 0, "release": 0, "pull_off": 0, "rescale": 0}
+    for step in range(40):
+        a = rng.uniform(spec.minimum, spec.maximum)
+        values = np.clip(a, actions.minimum, actions.maximum)[actions.n_main:]
+        s = physics.suckers
+        if step % 10 == 9 and (s.attached_to >= 0).any():  # tear the held suckers off
+            o = physics.observer
+            d.qpos[o.q["alpha"]] += 0.3  # every arm bent away from its anchors
+            physics.forward()
+        _load(arrays, s, m, d)
+        before, gain_before = s.attached_to.copy(), s.gain.copy()
+        gains = np.where(values >= actions.sucker_threshold, values * s.cfg.gain, 0.0)
+        actions.apply_suckers(values, physics)  # Suckers.command + update, MuJoCo C
+        arrays.command(np.array([0]), gains[None])
+        arrays.update(np.array([0]), _poses(d))
+        assert np.array_equal(arrays.gain[0], s.gain), step
+        assert np.array_equal(arrays.target[0], s.attached_to), step
+        active, data, solref, obj2 = arrays.rows([0])
+        eq = s.eq.ravel()
+        assert np.array_equal(active[0], d.eq_active[eq].astype(bool)), step
+        np.testing.assert_allclose(data[0], m.eq_data[eq], rtol=0, atol=1e-15)
+        np.testing.assert_allclose(solref[0], m.eq_solref[eq], rtol=1e-15)
+        assert np.array_equal(obj2[0], m.eq_obj2id[eq])
+        new, gone = (s.attached_to >= 0) & (before < 0), (before >= 0) & (s.attached_to < 0)
+        seen["attach"] += int(new.sum())
+        seen["release"] += int((gone & (s.gain == 0)).sum())
+        seen["pull_off"] += int((gone & (s.gain > 0)).sum())
+        seen["rescale"] += int(((before >= 0) & (s.attached_to >= 0)
+                                & (gain_before != s.gain)).sum())
+        env.step(a)
+    print(f"{task}: batched sucker decisions equal to Suckers': {seen}")
+    assert all(seen.values()), seen

@@ -50,7 +50,8 @@ from .config import Config
 from .errors import ControllerError
 from .io import atomic_write_bytes, atomic_write_text, json_safe
 from .controllers.base import Action, Controller, Idle
-from .mjcf_builder import damping_inertia_dt, to_xml
+from .mjcf_builder import to_xml
+from .mjcf_damping import damping_inertia_dt
 from .kinematics import volume_error
 from .divergence import (KE_REFERENCE_SPEED_M_S, KE_RUNAWAY_FACTOR, divergence_message,
                          suggest)
@@ -106,6 +107,12 @@ class Simulation:
             raise ValueError(f"model.opt.timestep = {dt:g} s, but the model's armature carries "
                              f"the damping for a {folded:g} s step: build it with "
                              f"sim.timestep_s = {dt:g} instead of changing the step")
+        if folded and (model.opt.integrator != mujoco.mjtIntegrator.mjINT_EULER or not
+                       model.opt.disableflags & mujoco.mjtDisableBit.mjDSBL_EULERDAMP):
+            raise ValueError("the model's armature carries its damping (Euler without its "
+                             "damping pass), but model.opt.integrator or its eulerdamp flag "
+                             "was changed: build it with sim.integrator and "
+                             "sim.implicit_damping = 'integrator' instead")
         if control_dt is None:
             self.substeps = 1
         else:

@@ -60,8 +60,9 @@ class SuckerArrays:
             t = s.targets[name]
             kinds = [int(model.geom_type[g]) for g in t.geoms]
             if any(k not in (_PLANE, _SPHERE) for k in kinds):
-                raise ValueError(f"sucker target {name!r}: batched decisions know planes and "
-                                 "spheres only (the object shapes octomj builds for suckers)")
+                raise ValueError(f"sucker target {name!r}: batched sucker decisions know "
+                                 "planes and spheres only; use sucker_decisions='host' for "
+                                 "other object shapes")
             self.geoms.append(list(zip(t.geoms, kinds)))
         base = np.zeros(s.eq.shape + (len(self.names), 2))
         saved = s.gain.copy()

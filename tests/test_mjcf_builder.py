@@ -351,3 +351,18 @@ def test_a_changed_step_or_added_damping_keeps_the_inertia_consistent():
     sim = Simulation(model, cfg)
     sim.run(0.2)
     assert not sim.diverged
+
+
+def test_damping_edits_and_integrator_changes_are_checked():
+    from octomj.mjcf_builder import add_dof_damping
+    from octomj.simulation import Simulation
+
+    cfg = load_config(overrides=["robot='arm'", "arm.n_segments=3"])
+    model = build_model(cfg)
+    for dof, damping, words in ((model.nv, 1.0, "dof = "), (True, 1.0, "dof = "),
+                                (0, -1e9, "damping = "), (0, float("nan"), "damping = ")):
+        with pytest.raises(ValueError, match=words):
+            add_dof_damping(model, dof, damping)
+    model.opt.integrator = mujoco.mjtIntegrator.mjINT_RK4
+    with pytest.raises(ValueError, match="sim.implicit_damping = 'integrator'"):
+        Simulation(model, cfg)

@@ -77,3 +77,12 @@ def test_batched_decisions_equal_the_suckers_class(task):
         env.step(a)
     print(f"{task}: batched sucker decisions equal to Suckers': {seen}")
     assert all(seen.values()), seen
+
+
+def test_an_object_shape_without_a_closed_form_is_refused_by_name():
+    from octomj.config import load_config
+    from octomj.mjcf_builder import build_model
+    cfg = load_config(overrides={"robot": "arm", "arm.n_segments": 3, "objects": [
+        {"name": "box", "shape": "box", "size_m": [0.02, 0.02, 0.02], "pos_m": [0.1, 0, 0.02]}]})
+    with pytest.raises(ValueError, match="sucker_decisions='host'"):
+        SuckerArrays(build_model(cfg), cfg, 2)

@@ -98,8 +98,8 @@ class ActionMap:
         a = np.asarray(action, dtype=np.float64)
         a = a.reshape(a.shape[0], -1) if batch else a.reshape(-1)
         if a.shape[-1:] != (self.size,):
-            raise ValueError(f"action of shape {a.shape}: expected "
-                             + ("(N, " if batch else "(") + f"{self.size},)")
+            raise ValueError(f"action of shape {np.shape(action)}: expected "
+                             + (f"(N, {self.size})" if batch else f"({self.size},)"))
         if not np.isfinite(a).all():
             raise ValueError("action has non-finite entries")
         return np.clip(a, self.minimum, self.maximum)

@@ -96,7 +96,10 @@ class BatchEnvironment:
                                np.ones(n), obs)
 
     def step(self, actions) -> dm_env.TimeStep:
-        a = np.asarray(actions, dtype=np.float64).reshape(self.num_envs, -1)
+        a = np.asarray(actions, dtype=np.float64)
+        if a.shape != self._action_spec.shape:
+            raise ValueError(f"actions of shape {a.shape}: expected {self._action_spec.shape} "
+                             "(num_envs, action size)")
         first = self._last.copy()
         if self.backend == "warp":
             _, reward, terminated, truncated, _ = self._vec.step(a)

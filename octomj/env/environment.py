@@ -83,6 +83,7 @@ from .. import tasks as _tasks
 from ..config import Config, deep_update, from_dict, parse_overrides
 from ..io import read_toml
 from ..tasks import Task
+from ..tasks.base import make_objective
 from .physics import make_physics
 from .task import OctoTask
 
@@ -214,7 +215,7 @@ def load(task: str, seed=None, action_level: str = "muscle", *, n_segments: int 
     cfg = task_config(task, n_segments, overrides, config, activation_time_s)
     physics = make_physics(spec, cfg)
     own = {k: task_kwargs.pop(k) for k in _TASK_KWARGS if k in task_kwargs}
-    objective = spec.env.objective(**task_kwargs)
+    objective = make_objective(spec.env, task_kwargs)
     task_obj = OctoTask(objective, action_level=action_level, random=seed, **own)
     limit = spec.env.time_limit_s if time_limit is None else float(time_limit)
     if not (math.isfinite(limit) and limit > 0):

@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import abc
 import copy
+import inspect
 import math
 from dataclasses import dataclass, field
 from typing import Any, Callable, Mapping, Sequence
@@ -51,6 +52,30 @@ class EnvSpec:
     robot: str                             # the robot the objective is written for
     markers: Callable[[mujoco.MjSpec, Config], None] = _no_markers  # world markers
     check: Callable[[Config], None] = lambda cfg: None  # further needs of the objective
+
+
+def objective_parameters(cls: type) -> list[str]:
+    """The keyword arguments an Objective subclass takes (its own and its bases')."""
+    names: list[str] = []
+    for klass in cls.__mro__:
+        init = klass.__dict__.get("__init__")
+        if init is None or klass is object:
+            continue
+        for p in inspect.signature(init).parameters.values():
+            if p.kind is p.KEYWORD_ONLY or p.kind is p.POSITIONAL_OR_KEYWORD:
+                if p.name != "self" and p.name not in names:
+                    names.append(p.name)
+    return names
+
+
+def make_objective(spec: "EnvSpec", kwargs: Mapping[str, Any]) -> "Objective":
+    """``spec.objective(**kwargs)``, an unknown keyword refused by name (ValueError)."""
+    allowed = objective_parameters(spec.objective)
+    for key in kwargs:
+        if key not in allowed:
+            raise ValueError(f"{key} = {kwargs[key]!r}: not an argument of this environment; "
+                             f"its task's objective takes {', '.join(allowed) or 'none'}")
+    return spec.objective(**kwargs)
 
 
 @dataclass(frozen=True)

@@ -47,12 +47,20 @@ class BatchSim:
 
     def __init__(self, cfg: Config | None = None, nworld: int = 1, device=None,
                  models: Models | None = None, nconmax: int | None = None,
-                 njmax: int | None = None):
+                 njmax: int | None = None, quiet: bool = True):
+        if quiet:  # Warp's module-load lines on stdout, one per kernel, are not the user's
+            wp.config.quiet = True
         wp.init()
+        try:
+            dev = wp.get_device(device)
+        except (ValueError, RuntimeError) as err:
+            here = ", ".join(str(d) for d in wp.get_devices())
+            raise ValueError(f"device = {device!r}: not available here ({err}); Warp's "
+                             f"devices: {here}") from None
         self.models = models or build(cfg, with_c=False)
         self.cfg = self.models.cfg
         mjm = self.mjm = self.models.bare
-        self.nworld, self.device = int(nworld), wp.get_device(device)
+        self.nworld, self.device = int(nworld), dev
         self.topo = topology(mjm)
         self.params = force_params(mjm, self.models.configs, self.topo)
         with wp.ScopedDevice(self.device):

@@ -60,6 +60,7 @@ from ..env.batch import (BatchPhysics, BatchState, batch_observation, batch_out_
                          batch_reward_terms)
 from ..env.gym import OctoGymEnv
 from ..env.task import flat_bounds, observation_slices
+from ..tasks.base import make_objective
 from .batch import BatchSim
 from .suckers import BatchSuckers
 from .world import (WARP_TASKS, WorldPhysics, needs_suckers, warp_task, warp_task_config,
@@ -102,7 +103,7 @@ class WarpVectorEnv(VectorEnv):
         self.suckers = (BatchSuckers(self.sim, self.world, sucker_decisions)
                         if self.uses_suckers else None)
         physics = self.world.physics
-        self.tasks = [OctoTask(spec.objective(**objective_kwargs), action_level=action_level,
+        self.tasks = [OctoTask(make_objective(spec, objective_kwargs), action_level=action_level,
                                random=None if seed is None else int(seed) + i,
                                joint_noise_rad=joint_noise_rad, bend_width=bend_width)
                       for i in range(self.num_envs)]
@@ -238,7 +239,11 @@ class WarpVectorEnv(VectorEnv):
                                                         [""] * self.num_envs)
 
     def step(self, actions):
-        a = np.asarray(actions, np.float64).reshape(self.num_envs, -1)
+        a = np.asarray(actions, np.float64)
+        want = (self.num_envs,) + self.single_action_space.shape
+        if a.shape != want:
+            raise ValueError(f"actions of shape {a.shape}: expected {want} (num_envs, action "
+                             "size)")
         restart = self._ended.copy()
         live = ~restart
         physics = self.world.physics
@@ -294,7 +299,7 @@ def make_vector_env(task: str = "swim", num_envs: int = 4, backend: str = "warp"
     if backend == "mujoco":
         return gymnasium.vector.SyncVectorEnv(
             [lambda: OctoGymEnv(task, **kwargs) for _ in range(num_envs)])
-    raise ValueError(f"backend = {backend!r}: expected 'warp' or 'mujoco'")
+    raise ValueError(f"backend = {backend!r}: expected one of mujoco, warp")
 
 
 __all__ = ["WarpVectorEnv", "make_vector_env", "WARP_TASKS"]

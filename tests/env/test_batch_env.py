@@ -50,3 +50,16 @@ def test_bad_arguments_are_named(kwargs, words):
     args = {"task": "reach", "num_envs": 2, "backend": "mujoco", **kwargs}
     with pytest.raises(ValueError, match=words):
         octo_env.load_batch(**args)
+
+
+def test_wrong_action_shapes_and_unknown_arguments_are_named():
+    batch = octo_env.load_batch("reach", 2, backend="mujoco", n_segments=N_SEG)
+    batch.reset()
+    size = batch.action_spec().shape[1]
+    for shape in ((size,), (2, size - 1), (2 * size,), (2, 1, size)):
+        with pytest.raises(ValueError, match=r"actions of shape .*: expected \(2, "):
+            batch.step(np.zeros(shape))
+    with pytest.raises(ValueError, match="tolerance_m = 1: not an argument"):
+        octo_env.load("reach", n_segments=N_SEG, tolerance_m=1)
+    with pytest.raises(ValueError, match="target_radius_m"):  # what it takes is listed
+        octo_env.load_batch("reach", 2, backend="mujoco", n_segments=N_SEG, radius=1)

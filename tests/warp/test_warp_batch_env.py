@@ -39,3 +39,18 @@ def test_warp_batch_follows_the_mujoco_batch(task):
     assert seen == {int(dm_env.StepType.FIRST), int(dm_env.StepType.MID),
                     int(dm_env.StepType.LAST)}
     warp.close()
+
+
+def test_vector_env_refuses_a_wrong_action_shape_and_an_unknown_argument():
+    from octomj.warp import make_vector_env
+    env = make_vector_env("reach", 2, backend="warp", device="cpu", n_segments=4)
+    env.reset(seed=0)
+    size = env.single_action_space.shape[0]
+    with pytest.raises(ValueError, match=rf"actions of shape \({size},\): expected \(2, {size}\)"):
+        env.step(np.zeros(size))
+    env.close()
+    with pytest.raises(ValueError, match="sucker_gain = 1: not an argument"):
+        make_vector_env("reach", 2, backend="warp", device="cpu", n_segments=4, sucker_gain=1)
+    with pytest.raises(ValueError, match="sucker_decisions = 'soon'"):
+        make_vector_env("crawl", 2, backend="warp", device="cpu", n_segments=4,
+                        sucker_decisions="soon")

@@ -65,13 +65,10 @@ class SuckerArrays:
                                  "other object shapes")
             self.geoms.append(list(zip(t.geoms, kinds)))
         base = np.zeros(s.eq.shape + (len(self.names), 2))
-        saved = s.gain.copy()
-        s.gain[:] = 1.0
-        for a in range(s.n_arms):
+        for a in range(s.n_arms):  # the fresh Suckers' K_c = 0 reads as 1 in solref
             for j in range(s.n):
                 for c, name in enumerate(self.names):
                     base[a, j, c] = s.solref(a, j, name)
-        s.gain[:] = saved
         self.base_solref = base
         self.dt = max(float(model.opt.timestep), 0.5 * s.cfg.min_timeconst_s)
 

@@ -83,6 +83,7 @@ class BatchSim:
                         if mjm.neq else {})
         self.dt = float(mjm.opt.timestep)
         self.steps = 0
+        self._kinematics_fresh = False  # poses of the current state (see kinematics)
 
     # ------------------------------------------------------------------ controls, state
     def set_ctrl(self, ctrl) -> None:
@@ -91,16 +92,22 @@ class BatchSim:
         self.d.ctrl.assign(np.ascontiguousarray(c))
 
     def step(self, n: int = 1) -> None:
+        self._kinematics_fresh = False
         with wp.ScopedDevice(self.device):
             for _ in range(int(n)):
                 mjw.step(self.m, self.d)
         self.steps += int(n)
 
-    def kinematics(self) -> None:
+    def kinematics(self, force: bool = False) -> None:
         """Body and site poses (xpos, xmat, site_xpos, ...) of every world's current qpos:
-        after :meth:`step` they are those of the state before the last update."""
+        after :meth:`step` they are those of the state before the last update. Skipped when
+        they are already those of the current state (nothing stepped, reset or written by
+        :meth:`set_worlds` since the last pass; ``force`` after writing ``d`` directly)."""
+        if self._kinematics_fresh and not force:
+            return
         with wp.ScopedDevice(self.device):
             mjw.kinematics(self.m, self.d)
+        self._kinematics_fresh = True
 
     def get(self, name: str, worlds=None) -> np.ndarray:
         """A Data field as a numpy array (nworld, ...), or only the chosen worlds."""
@@ -111,6 +118,7 @@ class BatchSim:
         """Write a Data field in chosen worlds only: ``rows`` = {world: value}."""
         if not rows:
             return
+        self._kinematics_fresh = False
         arr = getattr(self.d, name)
         a = arr.numpy().copy()
         for w, v in rows.items():
@@ -138,6 +146,7 @@ class BatchSim:
     def reset(self, worlds=None) -> None:
         """Home state (and home controls, welds off) in the chosen worlds only."""
         mask = self._mask(worlds)
+        self._kinematics_fresh = False
         with wp.ScopedDevice(self.device):
             mjw.reset_data(self.m, self.d, reset=wp.array(mask, dtype=bool))
         for k, v in self._init.items():  # the home keyframe (reset_data gives qpos0)

@@ -18,6 +18,11 @@ def _dof_of_qpos(model: mujoco.MjModel, qadr: np.ndarray) -> np.ndarray:
     return np.array([[lookup[int(a)] for a in row] for row in qadr], dtype=int).reshape(qadr.shape)
 
 
+def _take(a: np.ndarray, idx: np.ndarray) -> np.ndarray:
+    """``a[idx]`` of one state, ``a[:, idx]`` of a batch (N, size) of them."""
+    return a[idx] if a.ndim == 1 else a[:, idx]
+
+
 def free_joint(model: mujoco.MjModel, body: int) -> tuple[int, int] | None:
     """(qpos address, dof address) of a body's free joint, or None."""
     if model.body_jntnum[body] < 1:
@@ -82,10 +87,10 @@ class Observer:
         """Platform radii R_t and their rates, (n_arms, n) each, in either arm form (with a
         leading world axis for batched (N, nq), (N, nv) states)."""
         if not self.reduced:
-            return qpos[..., self.q["radius"]], qvel[..., self.v["radius_dot"]]
-        h = np.maximum(qpos[..., self.q["h"]], 1e-6 * self.nominal_struts)
+            return _take(qpos, self.q["radius"]), _take(qvel, self.v["radius_dot"])
+        h = np.maximum(_take(qpos, self.q["h"]), 1e-6 * self.nominal_struts)
         r = self.nominal_radii * reduced_radius_scale(h, self.nominal_struts)
-        return r, -0.5 * r / h * qvel[..., self.v["h_dot"]]  # dR/dt = (dR/dh) hdot = -R/2h hdot
+        return r, -0.5 * r / h * _take(qvel, self.v["h_dot"])  # dR/dt = (dR/dh) hdot = -R/2h hdot
 
     def __call__(self, data: mujoco.MjData, suckers: Suckers | None = None) -> dict:
         qpos, qvel = data.qpos, data.qvel

@@ -253,8 +253,8 @@ class SimConfig:
     jacobian: str = _f("auto", choices=("auto", "dense", "sparse"))
     # How the joints' damping C is stepped implicitly. "inertia": dt*C joins each joint's
     # inertia (armature) and MuJoCo's Euler steps without its own damping pass, so the
-    # step factorises the mass matrix once instead of twice (1.4-1.6x faster, the same
-    # update (M + dt C) dv = dt f as implicitfast's for joint damping; docs/performance.md);
+    # step factorises the mass matrix once instead of twice (1.45x for the full model; the
+    # same update (M + dt C) dv = dt f as implicitfast's for joint damping; performance.md);
     # the model is then built for its timestep. "integrator": left to `integrator`.
     # "auto": "inertia" where the damping is on joints alone (fixed tendons) and the
     # integrator is euler or implicitfast, "integrator" otherwise

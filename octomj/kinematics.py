@@ -283,6 +283,24 @@ def arm_world_transforms(model: mujoco.MjModel, qpos: np.ndarray, m: int) -> np.
     return world_transforms(outer, base_local, state.h, state.alpha, state.beta)
 
 
+def quat_to_mat(quat: np.ndarray) -> np.ndarray:
+    """(..., 4) quaternions (w, x, y, z; normalised here, as MuJoCo's kinematics does) to
+    (..., 3, 3) rotation matrices."""
+    q = quat / np.linalg.norm(quat, axis=-1, keepdims=True)
+    w, x, y, z = q[..., 0], q[..., 1], q[..., 2], q[..., 3]
+    out = np.empty(q.shape[:-1] + (3, 3))
+    out[..., 0, 0] = w * w + x * x - y * y - z * z
+    out[..., 0, 1] = 2 * (x * y - w * z)
+    out[..., 0, 2] = 2 * (x * z + w * y)
+    out[..., 1, 0] = 2 * (x * y + w * z)
+    out[..., 1, 1] = w * w - x * x + y * y - z * z
+    out[..., 1, 2] = 2 * (y * z - w * x)
+    out[..., 2, 0] = 2 * (x * z - w * y)
+    out[..., 2, 1] = 2 * (y * z + w * x)
+    out[..., 2, 2] = w * w - x * x - y * y + z * z
+    return out
+
+
 def _quat_mat(quat) -> np.ndarray:
     mat = np.zeros(9)
     mujoco.mju_quat2Mat(mat, np.asarray(quat, dtype=float))

@@ -78,13 +78,12 @@ class SuckerArrays:
         self.gain[worlds] = 0.0
         self.target[worlds] = -1
 
-    def _solref(self, worlds, mask, column) -> tuple:
-        """(index, (k, 2) solref) of the suckers ``mask`` of ``worlds`` on their targets'
-        columns ``column`` (both (len(worlds), arms, n)), at their gain."""
-        w, a, j = np.nonzero(mask)
-        base = self.base_solref[a, j, column[w, a, j]]
-        tau, zeta = scale_solrefs(base[:, 0], base[:, 1], self.gain[worlds][w, a, j], self.dt)
-        return (worlds[w], a, j), np.stack([tau, zeta], axis=1)
+    def _set_solref(self, w, a, j, column) -> None:
+        """The solref of suckers (w, a, j) (world, arm, segment index arrays) on the targets
+        of ``column``, at their gain."""
+        base = self.base_solref[a, j, column]
+        tau, zeta = scale_solrefs(base[:, 0], base[:, 1], self.gain[w, a, j], self.dt)
+        self.eq_solref[w, a, j] = np.stack([tau, zeta], axis=1)
 
     def command(self, worlds: np.ndarray, gains: np.ndarray) -> None:
         """K_c per world and arm, (len(worlds), arms), for every segment of the arm: a zero
@@ -101,9 +100,9 @@ class SuckerArrays:
             self.target[worlds] = t
         rescale = held & (new > 0.0) & changed
         if rescale.any():
-            idx, solref = self._solref(worlds, rescale, _column_of(self.bodies,
-                                                                   self.target[worlds]))
-            self.eq_solref[idx] = solref
+            w, a, j = np.nonzero(rescale)
+            w = worlds[w]
+            self._set_solref(w, a, j, _column_of(self.bodies, self.target[w, a, j]))
 
     def update(self, worlds: np.ndarray, poses: dict) -> None:
         """Pull-off, then attachment, for ``worlds`` from their ``poses``: arrays (len(worlds),
@@ -159,12 +158,7 @@ class SuckerArrays:
                 self.eq_obj2[ww, a, j] = b2
                 self.eq_data[ww, a, j, 0:3] = self.site_pos[a, j]
                 self.eq_data[ww, a, j, 3:6] = np.einsum("kji,kj->ki", rot, rel)
-                cols = np.zeros(self.gain.shape, dtype=int)
-                cols[ww, a, j] = c
-                mask = np.zeros(self.gain.shape, dtype=bool)
-                mask[ww, a, j] = True
-                idx, solref = self._solref(np.arange(self.n_worlds), mask, cols)
-                self.eq_solref[idx] = solref
+                self._set_solref(ww, a, j, c)
         self.target[worlds] = target
 
     # ------------------------------------------------------------------ what it leaves
@@ -180,6 +174,7 @@ class SuckerArrays:
 
 
 def _column_of(bodies: np.ndarray, target: np.ndarray) -> np.ndarray:
+    """The column of each held target's body in ``bodies``."""
     out = np.zeros(target.shape, dtype=int)
     for c, b in enumerate(bodies):
         out[target == b] = c

@@ -15,17 +15,9 @@ from __future__ import annotations
 import mujoco
 import numpy as np
 
+from ..kinematics import quat_to_mat
 from .cns import PUSH_CUTOFF, CrawlGait, Gait, SwimGait, _heading
 from .pns import RING, direction_weights, smoothstep
-
-
-def rotations(body_quat: np.ndarray) -> np.ndarray:
-    """(N, 3, 3) body -> world rotations of (N, 4) quaternions."""
-    q = np.asarray(body_quat, dtype=float).reshape(-1, 4)
-    out = np.zeros((len(q), 9))
-    for i, qi in enumerate(q):
-        mujoco.mju_quat2Mat(out[i], qi)
-    return out.reshape(-1, 3, 3)
 
 
 class BatchGait:
@@ -57,7 +49,7 @@ class BatchGait:
 
     def __call__(self, t, body_quat=None, body_pos=None) -> tuple[np.ndarray, np.ndarray]:
         t = np.broadcast_to(np.asarray(t, dtype=float), (self.n_worlds,))
-        rot = None if body_quat is None else rotations(body_quat)
+        rot = None if body_quat is None else quat_to_mat(np.asarray(body_quat, dtype=float))
         heading = self._headings(rot)
         ctrl = np.zeros((self.n_worlds, self.nu))
         gains = np.zeros((self.n_worlds, self.n_arms, self.n))

@@ -9,7 +9,7 @@ import mujoco
 import numpy as np
 from dm_env import specs
 
-from ..controllers.pns import PNS, RING, Bend, Elongate, Shorten
+from ..controllers.pns import PNS, Bend, Elongate, Shorten, direction_weights
 from ..kinematics import count_arms
 from ..suckers import SuckerCommand
 from .physics import Physics
@@ -74,13 +74,17 @@ class ActionMap:
 
     def bend_region(self, centre: float) -> tuple[int, int]:
         """1-based inclusive segment range of width ``bend_width`` centred at ``centre``."""
+        lo, hi = self.bend_regions(np.asarray(centre, dtype=float))
+        return int(lo), int(hi)
+
+    def bend_regions(self, centre: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """:meth:`bend_region` of every entry of ``centre`` (integer arrays lo, hi)."""
         n = self.n
         w = max(1, int(round(self.bend_width * n)))
-        jc = 1 + int(round(float(np.clip(centre, 0.0, 1.0)) * (n - 1)))
-        lo = max(1, jc - (w - 1) // 2)
-        hi = min(n, lo + w - 1)
-        lo = max(1, hi - w + 1)
-        return lo, hi
+        jc = 1 + np.round(np.clip(centre, 0.0, 1.0) * (n - 1)).astype(int)
+        lo = np.maximum(1, jc - (w - 1) // 2)
+        hi = np.minimum(n, lo + w - 1)
+        return np.maximum(1, hi - w + 1), hi
 
     def cns_commands(self, p: np.ndarray) -> tuple:
         """The PNS commands of one arm's six parameters, fully on (level = parameter)."""
@@ -148,15 +152,9 @@ class ActionMap:
             mag = np.minimum(1.0, np.hypot(c, s))
             level = bend * mag  # (N, arms)
             theta = np.degrees(np.arctan2(s, c)) % 360.0
-            weights = np.maximum(0.0, np.cos(np.radians(RING[None, None, :]
-                                                        - theta[..., None])))  # (N, arms, 4)
-            n = self.n
-            w = max(1, int(round(self.bend_width * n)))
-            jc = 1 + np.round(np.clip(centre, 0.0, 1.0) * (n - 1)).astype(int)
-            lo = np.maximum(1, jc - (w - 1) // 2)
-            hi = np.minimum(n, lo + w - 1)
-            lo = np.maximum(1, hi - w + 1)
-            j = np.arange(1, n + 1)
+            weights = direction_weights(theta[..., None])  # (N, arms, 4)
+            lo, hi = self.bend_regions(centre)
+            j = np.arange(1, self.n + 1)
             mask = ((j >= lo[..., None]) & (j <= hi[..., None])).astype(float)  # (N, arms, n)
             mask *= (level > 0.0)[..., None]
             long = short[..., None, None] + (level[..., None] * mask)[..., None] \

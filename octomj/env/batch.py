@@ -18,25 +18,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..kinematics import quat_to_mat
 from .physics import Physics
-
-
-def quat_to_mat(quat: np.ndarray) -> np.ndarray:
-    """(..., 4) quaternions (w, x, y, z; normalised here, as MuJoCo's kinematics does) to
-    (..., 3, 3) rotation matrices."""
-    q = quat / np.linalg.norm(quat, axis=-1, keepdims=True)
-    w, x, y, z = q[..., 0], q[..., 1], q[..., 2], q[..., 3]
-    out = np.empty(q.shape[:-1] + (3, 3))
-    out[..., 0, 0] = w * w + x * x - y * y - z * z
-    out[..., 0, 1] = 2 * (x * y - w * z)
-    out[..., 0, 2] = 2 * (x * z + w * y)
-    out[..., 1, 0] = 2 * (x * y + w * z)
-    out[..., 1, 1] = w * w - x * x + y * y - z * z
-    out[..., 1, 2] = 2 * (y * z - w * x)
-    out[..., 2, 0] = 2 * (x * z - w * y)
-    out[..., 2, 1] = 2 * (y * z + w * x)
-    out[..., 2, 2] = w * w - x * x - y * y + z * z
-    return out
 
 
 @dataclass
@@ -56,18 +39,15 @@ class BatchState:
 
 
 class BatchPhysics:
-    """The :class:`Physics` queries of N worlds: ``physics`` (one world of the same model)
-    gives the indices, configuration and suckers' layout; ``state`` the values."""
+    """The :class:`Physics` queries the tasks use, for N worlds: ``physics`` (one world of
+    the same model) gives the indices, configuration and suckers' layout; ``state`` the
+    values."""
 
     def __init__(self, physics: Physics, state: BatchState):
         self.one, self.state = physics, state
         self.cfg = physics.cfg
         self.observer = physics.observer
         self.n_worlds = state.qpos.shape[0]
-
-    @property
-    def n_arms(self) -> int:
-        return self.observer.n_arms
 
     # -- segment state
     def h(self):
@@ -117,9 +97,6 @@ class BatchPhysics:
         return (self.state.sucker_target == body).any(axis=(1, 2))
 
     # -- body, objects, mouth
-    def has_body(self) -> bool:
-        return self.observer.body_free is not None
-
     def body_position(self):
         qa, _ = self.observer.body_free
         return self.state.qpos[:, qa:qa + 3].copy()

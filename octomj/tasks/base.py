@@ -236,6 +236,16 @@ class Objective(abc.ABC):
             setattr(out, name, np.stack([np.asarray(getattr(o, name)) for o in objectives]))
         return out
 
+    def subset(self, rows) -> "Objective":
+        """This stacked objective for the worlds ``rows`` only (a mask or indices): a copy
+        whose episode state holds those rows."""
+        if not self.episode_state:
+            return self
+        out = copy.copy(self)
+        for name in self.episode_state:
+            setattr(out, name, getattr(self, name)[rows])
+        return out
+
     def restack(self, objectives: Sequence["Objective"], worlds) -> None:
         """Rows ``worlds`` of this stacked objective from those worlds' objectives (after
         their episodes were drawn anew)."""

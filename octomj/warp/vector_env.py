@@ -153,47 +153,55 @@ class WarpVectorEnv(VectorEnv):
         if self.suckers is not None:
             self.suckers.select(i)
 
-    def batch_physics(self) -> BatchPhysics:
-        """Every world's current state as a :class:`octomj.env.batch.BatchPhysics` (host
-        copies; the poses from one batched kinematics pass)."""
-        sim = self.sim
-        sim.kinematics()
-        act = sim.get("act") if self.world.data.act.size else None
-        state = BatchState(qpos=sim.get("qpos").astype(np.float64),
-                           qvel=sim.get("qvel").astype(np.float64),
-                           ctrl=sim.get("ctrl").astype(np.float64),
-                           xpos=sim.get("xpos").astype(np.float64),
-                           site_xpos=sim.get("site_xpos").astype(np.float64),
-                           act=None if act is None else act.astype(np.float64))
+    def _host(self, name: str, rows=slice(None)) -> np.ndarray:
+        """A Data field of the ``rows`` worlds as a float64 host array."""
+        return self.sim.get(name)[rows].astype(np.float64)
+
+    def batch_physics(self, rows=slice(None)) -> BatchPhysics:
+        """The current state of the ``rows`` worlds (a mask or indices; default all) as a
+        :class:`octomj.env.batch.BatchPhysics` (host copies; the poses from one batched
+        kinematics pass)."""
+        self.sim.kinematics()
+        state = BatchState(qpos=self._host("qpos", rows), qvel=self._host("qvel", rows),
+                           ctrl=self._host("ctrl", rows), xpos=self._host("xpos", rows),
+                           site_xpos=self._host("site_xpos", rows),
+                           act=self._host("act", rows) if self.world.data.act.size else None)
         if self.suckers is not None:
-            state.sucker_gain, state.sucker_target = self.suckers.state_arrays()
+            gain, target = self.suckers.state_arrays()
+            state.sucker_gain, state.sucker_target = gain[rows], target[rows]
         return BatchPhysics(self.world.physics, state)
 
-    def poses(self) -> dict[str, np.ndarray]:
-        """The poses of every world's current state (one batched kinematics pass, so that a
-        state written into the batch since is seen; float64 host copies), for the batched
-        sucker decisions."""
+    def poses(self, rows=slice(None)) -> dict[str, np.ndarray]:
+        """The poses of the ``rows`` worlds' current state (one batched kinematics pass, so
+        that a state written into the batch since is seen; float64 host copies), for the
+        batched sucker decisions."""
         self.sim.kinematics()
-        return {k: self.sim.get(k).astype(np.float64)
+        return {k: self._host(k, rows)
                 for k in ("site_xpos", "geom_xpos", "geom_xmat", "xpos", "xmat")}
 
     def _observe_all(self, rows: np.ndarray) -> np.ndarray:
-        """Observations and reward terms of every world at once into the buffers' ``rows``
-        (bool mask); returns (N,) the divergence message of each world ("" if none)."""
-        physics = self.batch_physics()
+        """Observations and reward terms of the ``rows`` worlds (bool mask) into the buffers,
+        all of them at once; returns (N,) each world's divergence message ("" if none or
+        not observed)."""
+        messages = np.full(self.num_envs, "", dtype=object)
+        if not rows.any():
+            return messages
+        physics = self.batch_physics(rows)
+        objective = self.objective.subset(rows)
         task = self.tasks[0]
         with np.errstate(all="ignore"):
             finite = physics.state_is_finite()
-            obs = batch_observation(task, self.objective, physics)
-            terms = batch_reward_terms(self.objective, physics, self.reward_names)
+            obs = batch_observation(task, objective, physics)
+            terms = batch_reward_terms(objective, physics, self.reward_names)
         flat = np.concatenate([obs[k].reshape(physics.n_worlds, -1) for k in self.obs_keys],
                               axis=1)
-        self._obs[rows] = np.nan_to_num(flat[rows], nan=0.0, posinf=0.0, neginf=0.0)
-        self._terms[rows] = terms[rows]
+        self._obs[rows] = np.nan_to_num(flat, nan=0.0, posinf=0.0, neginf=0.0)
+        self._terms[rows] = terms
         outside = batch_out_of_bounds(task, self.world.physics, obs)
-        return np.array([("" if out is None else f"physics diverged: {out}") if ok
-                         else "physics diverged: non-finite state"
-                         for ok, out in zip(finite, outside)], dtype=object)
+        messages[rows] = [("" if out is None else f"physics diverged: {out}") if ok
+                          else "physics diverged: non-finite state"
+                          for ok, out in zip(finite, outside)]
+        return messages
 
     def _reset_worlds(self, mask: np.ndarray) -> None:
         """Home state in the worlds of ``mask``, then each task's initial conditions (drawn
@@ -253,7 +261,7 @@ class WarpVectorEnv(VectorEnv):
             ctrl[live], suck = actions_map.controls(a[live])
         if self.suckers is not None and live.any():
             if self.suckers.batched:  # every world's suckers at once, from the batch's poses
-                poses = {k: v[live] for k, v in self.poses().items()}
+                poses = self.poses(live)
                 gains = actions_map.sucker_gains(suck, self.world.physics.suckers.cfg.gain)
                 self.suckers.decide(np.flatnonzero(live), gains, poses)
             else:  # each world's Suckers on its float64 host copy
@@ -267,7 +275,6 @@ class WarpVectorEnv(VectorEnv):
         self.sim.set_ctrl(ctrl)
         self.sim.step(self.substeps)
         messages = self._observe_all(live)
-        messages[restart] = ""
         terminated = messages != ""
         self._terms[terminated] = 0.0
         messages = list(messages)

@@ -9,7 +9,8 @@ import pytest
 
 from octomj import env as octo_env
 from octomj.env.batch import (BatchPhysics, BatchState, batch_observation, batch_out_of_bounds,
-                              batch_reward_terms, quat_to_mat)
+                              batch_reward_terms)
+from octomj.kinematics import quat_to_mat
 
 N_SEG = 4
 WORLDS = 3

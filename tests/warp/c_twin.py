@@ -3,6 +3,8 @@ configuration, and the copy of a world's state and sucker bookkeeping between th
 
 from __future__ import annotations
 
+import numpy as np
+
 from octomj.env import OctoTask, env_task
 from octomj.env.physics import make_physics
 
@@ -44,3 +46,21 @@ def load_c(physics, snap: dict, eq):
         m.eq_obj2id[eq] = snap["obj2"]
     physics.forward()
     return s
+
+
+def lockstep(env, gym_env, a, steps: int = 12):
+    """``steps`` control steps of action ``a`` in both worlds of the Warp vector env ``env``
+    and in the Gymnasium env ``gym_env`` (MuJoCo C), started from the same state: asserts
+    at every step the same suckers held and the two Warp worlds identical, and yields each
+    step's largest |x_warp - x_c| / L over bodies and the C env's observation."""
+    sl = env.observation_slices["sucker_attached"]
+    for _ in range(steps):
+        obs, *_ = env.step(np.stack([a, a]))
+        g_obs, *_ = gym_env.step(a)
+        assert np.array_equal(obs[0, sl], g_obs[sl])  # the same suckers hold
+        assert np.array_equal(obs[0], obs[1])  # worlds identical
+        if env.suckers is not None:
+            assert env.suckers.holding(0) == gym_env.physics.suckers.holding()
+        env.world.load(env.world.read(env.sim), 0)  # Warp's xpos lag a step: recompute
+        err = np.linalg.norm(env.world.data.xpos - gym_env.physics.data.xpos, axis=1)
+        yield float(err.max() / env.cfg.arm.length_m), g_obs

@@ -28,7 +28,7 @@ from octomj.warp.model import Models, split_plugins  # noqa: E402
 from octomj.warp.suckers import BatchSuckers  # noqa: E402
 from octomj.warp.vector_env import WarpVectorEnv  # noqa: E402
 
-from c_twin import c_twin, load_c, snapshot  # noqa: E402
+from c_twin import c_twin, load_c, lockstep, snapshot  # noqa: E402
 from octomj.warp.world import WorldPhysics, warp_task_config, warp_task_models  # noqa: E402
 
 N = 4  # segments per arm
@@ -123,14 +123,8 @@ def _rollout(env, gym_env, suckers):
     a[-8:] = [1.0, 0.0] * 4 if suckers else 0.0
     sl = env.observation_slices["sucker_attached"]
     worst, held = 0.0, 0
-    for _ in range(12):
-        obs, *_ = env.step(np.stack([a, a]))
-        g_obs, *_ = gym_env.step(a)
-        assert np.array_equal(obs[0, sl], g_obs[sl])  # the same suckers hold
-        assert np.array_equal(obs[0], obs[1])  # worlds identical
-        env.world.load(env.world.read(env.sim), 0)  # Warp's xpos lag a step: recompute
-        err = np.linalg.norm(env.world.data.xpos - gym_env.physics.data.xpos, axis=1)
-        worst = max(worst, float(err.max() / env.cfg.arm.length_m))
+    for err, g_obs in lockstep(env, gym_env, a):
+        worst = max(worst, err)
         held = max(held, int(g_obs[sl].sum()))
     return worst, held
 

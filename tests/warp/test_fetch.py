@@ -26,7 +26,7 @@ from octomj.tasks.fetch import FETCH_OBJECT  # noqa: E402
 from octomj.warp.model import target_equality  # noqa: E402
 from octomj.warp.vector_env import WarpVectorEnv  # noqa: E402
 
-from c_twin import c_twin, load_c, snapshot  # noqa: E402
+from c_twin import c_twin, load_c, lockstep, snapshot  # noqa: E402
 
 N = 4  # segments per arm
 ROLLOUT_TOL = 1e-3  # the object held (measured 1.1e-5)
@@ -202,17 +202,9 @@ def _rollout(env, gym_env, hold):
     physics.forward()
     a = np.full(env.single_action_space.shape, 0.3, np.float32)
     a[-1] = 1.0 if hold else 0.0
-    sl = env.observation_slices["sucker_attached"]
     worst, held = 0.0, 0
-    for _ in range(12):
-        obs, *_ = env.step(np.stack([a, a]))
-        g_obs, *_ = gym_env.step(a)
-        assert np.array_equal(obs[0, sl], g_obs[sl])  # the same suckers hold
-        assert np.array_equal(obs[0], obs[1])  # worlds identical
-        assert env.suckers.holding(0) == physics.suckers.holding()
-        env.world.load(env.world.read(env.sim), 0)  # Warp's xpos lag a step: recompute
-        err = np.linalg.norm(env.world.data.xpos - physics.data.xpos, axis=1)
-        worst = max(worst, float(err.max() / env.cfg.arm.length_m))
+    for err, _ in lockstep(env, gym_env, a):
+        worst = max(worst, err)
         held += FETCH_OBJECT in physics.suckers.holding().values()
     return worst, held
 

@@ -21,7 +21,8 @@ Measured:
   1/8 of the step, compared at common (control) times, as a fraction of arm length.
 * ``rollout``: ``mujoco.rollout.rollout`` of the full model with an open-loop control
   sequence on every core against one thread.
-* RL tasks: ``octomj.env.steps_per_second(task)``.
+* RL tasks: ``octomj.env.steps_per_second(task)``; swim and crawl also as a MuJoCo C batch
+  of one world per core on as many threads (``octomj.env.batch_steps_per_second``).
 """
 
 from __future__ import annotations
@@ -43,6 +44,7 @@ from mujoco import rollout
 from . import env as envs
 from . import naming as nm
 from . import plugins
+from .bench_table import format_table  # noqa: F401  re-exported: the bench's table
 from .config import Config
 from .errors import UsageError
 from .controllers.cns import Gait, Schedule, SwimGait
@@ -51,6 +53,7 @@ from .mjcf_builder import build_model, build_spec
 from .suckers import SuckerCommand, Suckers
 from .tasks import ENV_TASKS
 
+BATCH_TASKS = ("swim", "crawl")  # the eight-arm tasks, timed as a threaded batch too
 CONTROL_PERIOD_S = 0.01  # 100 Hz control, the rate of a real robot's controller
 REPEATS = 3
 
@@ -327,13 +330,14 @@ def rollout_speedup(cfg: Config, nbatch: int, nstep: int, repeats: int = REPEATS
             "speedup": out[threads] / out[1], "finite": finite}
 
 
-def env_steps_per_second(tasks=ENV_TASKS) -> dict:
-    """{task: environment steps per second} (:func:`octomj.env.steps_per_second`); a task
+def env_steps_per_second(tasks=ENV_TASKS, rate=None, **kwargs) -> dict:
+    """{task: environment steps per second} (``rate``: :func:`octomj.env.steps_per_second`,
+    or :func:`octomj.env.batch_steps_per_second` for world steps of a threaded batch); a task
     that cannot run here is reported as None."""
     out = {}
     for task in tasks:
         try:
-            out[task] = float(envs.steps_per_second(task))
+            out[task] = float((rate or envs.steps_per_second)(task, **kwargs))
         except Exception:  # noqa: BLE001 - reported as null, the rest of the bench goes on
             out[task] = None
     return out
@@ -371,6 +375,9 @@ def run_bench(quick: bool = False) -> dict:
     roll = rollout_speedup(cfg, nbatch=4 if quick else 16, nstep=4 if quick else 100,
                            repeats=reps)
     env = env_steps_per_second()
+    cores = envs.available_cores()  # a batch of one world per core, on one thread each
+    batch = env_steps_per_second(BATCH_TASKS, envs.batch_steps_per_second,
+                                 n_steps=10 if quick else 100)
     return {
         "full_realtime_factor": full["realtime_factor"],
         "bare_realtime_factor": bare["realtime_factor"],
@@ -387,6 +394,8 @@ def run_bench(quick: bool = False) -> dict:
         "full_stable": full["stable"] and roll["finite"],
         "single_arm_stable": arm["stable"],
         "env_steps_per_second": env,
+        "env_batch_world_steps_per_second": batch,
+        "env_batch_threads": cores,
         "timestep_s": sim.timestep_s,
         "integrator": sim.integrator,
         "implicit_damping": "inertia" if sim.damping_in_inertia() else "integrator",
@@ -399,45 +408,6 @@ def run_bench(quick: bool = False) -> dict:
         "bench_wall_s": time.perf_counter() - wall0,
         "machine": machine(),
     }
-
-
-def format_table(r: dict) -> str:
-    def f(x, spec):
-        return "n/a" if x is None or (isinstance(x, float) and not math.isfinite(x)) \
-            else format(x, spec)
-
-    m = r["machine"]
-    damping = " (damping in the inertia)" if r.get("implicit_damping") == "inertia" else ""
-    rows = [
-        f"octomj bench  (dt = {r['timestep_s'] * 1e3:g} ms, {r['integrator']}{damping}, "
-        f"{r['tendon_model']} tendons, volume {r['volume_mode']}, "
-        f"control every {r['control_period_s'] * 1e3:g} ms; median of {r['repeats']})",
-        f"machine: {m['cpu']}, {m['cores']} cores, python {m['python']}, "
-        f"mujoco {m['mujoco']}",
-        "",
-        f"{'model':<28}{'x real time':>12}{'us / step':>12}",
-        f"{'full eight-arm, swimming':<28}{f(r['full_realtime_factor'], '12.2f')}"
-        f"{f(r['full_step_us'], '12.0f')}",
-        f"{'bare tree':<28}{f(r['bare_realtime_factor'], '12.2f')}"
-        f"{f(r['bare_step_us'], '12.0f')}",
-        f"{'single arm, bending':<28}{f(r['single_arm_realtime_factor'], '12.2f')}"
-        f"{f(r['single_arm_step_us'], '12.0f')}",
-        "",
-        f"full / bare cost at the same step   {f(r['full_over_bare_cost'], '.2f')}",
-        f"tip deviation vs dt/8 (2 s swim)    {f(100 * r['accuracy_tip_deviation_frac'], '.3f')}"
-        " % of arm length",
-        f"rollout {r['rollout_threads']} threads / 1 thread       "
-        f"{f(r['rollout_speedup'], '.2f')}  ({f(r['rollout_steps_per_s_1_thread'], '.0f')} "
-        f"-> {f(r['rollout_steps_per_s_all_threads'], '.0f')} steps/s)",
-    ]
-    env = r.get("env_steps_per_second")
-    if env:
-        rows.append("")
-        rows += [f"env {task:<24}{f(v, '10.0f')} steps/s" for task, v in env.items()]
-    else:
-        rows.append("RL env steps/s                      n/a (octomj.env not available)")
-    rows.append(f"bench wall time {r['bench_wall_s']:.0f} s")
-    return "\n".join(rows)
 
 
 def run_backend_bench(backend: str = "mujoco", worlds: int = 4, steps: int | None = None,

@@ -127,6 +127,7 @@ class Suckers:
         self._armed_key: bytes | None = None  # gains and attachments the cache below is for
         self._armed: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None
         self._rows: dict[tuple[int, ...], np.ndarray] = {}  # checked segment tuples -> rows
+        self._unit_solref: dict[tuple, tuple[float, float]] = {}  # (target, mass, dt) -> K_c=1
         self.targets: dict[str, _Target] = {}
         floor = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_GEOM, nm.FLOOR)
         if floor >= 0:
@@ -153,16 +154,17 @@ class Suckers:
         if not self._held[a]:  # nothing held on this arm: gains only
             self.gain[a, rows] = cmd.gain
             return
-        for j in cmd.segments:
-            k = (a, j - 1)
-            changed = self.gain[k] != cmd.gain
-            self.gain[k] = cmd.gain
-            if self.attached_to[k] >= 0:
-                if cmd.gain == 0.0:
-                    self.release(data, *k)
-                elif changed:  # Eq. 25 scales with K_c: a held sucker follows its gain
-                    name = self._by_body[int(self.attached_to[k])]
-                    self.model.eq_solref[self.eq[k]] = self.solref(*k, name)
+        old = self.gain[a, rows]
+        self.gain[a, rows] = cmd.gain
+        held = self.attached_to[a, rows] >= 0
+        if cmd.gain == 0.0:
+            for s in rows[held]:
+                self.release(data, a, int(s))
+            return
+        for s in rows[held & (old != cmd.gain)]:  # Eq. 25 scales with K_c: a held sucker
+            s = int(s)                             # follows its gain
+            name = self._by_body[int(self.attached_to[a, s])]
+            self.model.eq_solref[self.eq[a, s]] = self.solref(a, s, name)
 
     def set_state(self, gain: np.ndarray, attached_to: np.ndarray) -> None:
         """Take another simulation's sucker state (gains, held targets' body ids); the model's
@@ -213,15 +215,25 @@ class Suckers:
         p2 = data.xpos[b2] + data.xmat[b2].reshape(3, 3) @ m.eq_data[eq, 3:6]
         return float(np.linalg.norm(data.site_xpos[self.site[a, s]] - p2))
 
+    def _stretches(self, data: mujoco.MjData, arms: np.ndarray, segs: np.ndarray) -> np.ndarray:
+        """:meth:`stretch` of the held suckers (arms[i], segs[i]), all at once."""
+        m = self.model
+        eq = self.eq[arms, segs]
+        b2 = m.eq_obj2id[eq]
+        anchor = data.xpos[b2] + np.einsum("nij,nj->ni", data.xmat[b2].reshape(-1, 3, 3),
+                                           m.eq_data[eq, 3:6])
+        return np.linalg.norm(data.site_xpos[self.site[arms, segs]] - anchor, axis=1)
+
     def update(self, data: mujoco.MjData) -> list[tuple[int, int, str]]:
         """Attach every armed, free sucker within A_d of a target, and let go of any that has
         been pulled off; returns the new attachments."""
         if not self.cfg.enabled:
             return []
         if any(self._held):
-            for a, s in zip(*np.nonzero(self.attached_to >= 0)):
-                if self.pulled_off(data, int(a), int(s)):
-                    self.release(data, int(a), int(s))
+            arms, segs = np.nonzero(self.attached_to >= 0)
+            for i in np.flatnonzero(self._stretches(data, arms, segs)
+                                    > 2.0 * self.cfg.activation_distance_m):
+                self.release(data, int(arms[i]), int(segs[i]))
         events = []
         cap = self.cfg.activation_distance_m
         arms, segs, geoms = self._armed_free()
@@ -294,12 +306,15 @@ class Suckers:
     def solref(self, a: int, s: int, target: str) -> tuple[float, float]:
         """The weld of Eq. 25 at K_c = 1 (stability-capped), then scaled by K_c, so that a
         fading K_c really weakens even a capped weld."""
-        t = self.targets[target]
-        k = series(self.cfg.stiffness_n_per_m, t.stiffness)
-        c = series(self.cfg.damping_n_s_per_m, t.damping)
         seg_mass = float(self.model.body_mass[self.body[a, s]])
-        mass = seg_mass if math.isinf(t.mass) else seg_mass * t.mass / (seg_mass + t.mass)
         # the cap is tau >= 2 dt; a floor on tau acts as a larger step would
         dt = max(float(self.model.opt.timestep), 0.5 * self.cfg.min_timeconst_s)
-        tau, zeta = weld_solref(k, c, mass, dt)
-        return scale_solref(tau, zeta, float(self.gain[a, s]) or 1.0, dt)
+        key = (target, seg_mass, dt)
+        base = self._unit_solref.get(key)
+        if base is None:  # the weld at K_c = 1 depends on these three only
+            t = self.targets[target]
+            k = series(self.cfg.stiffness_n_per_m, t.stiffness)
+            c = series(self.cfg.damping_n_s_per_m, t.damping)
+            mass = seg_mass if math.isinf(t.mass) else seg_mass * t.mass / (seg_mass + t.mass)
+            base = self._unit_solref[key] = weld_solref(k, c, mass, dt)
+        return scale_solref(*base, float(self.gain[a, s]) or 1.0, dt)

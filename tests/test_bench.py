@@ -39,11 +39,15 @@ def test_quick_bench_has_all_keys_finite(quick):
     assert quick["full_stable"] and quick["single_arm_stable"]
     env = quick["env_steps_per_second"]
     assert env is None or isinstance(env, dict)
+    batch = quick["env_batch_world_steps_per_second"]
+    assert set(batch) == set(bench.BATCH_TASKS) and quick["env_batch_threads"] >= 1
+    assert all(v is None or v > 0.0 for v in batch.values())
 
 
 def test_table_mentions_every_model(quick):
     text = bench.format_table(quick)
-    for word in ("full eight-arm", "bare tree", "single arm", "rollout", "tip deviation"):
+    for word in ("full eight-arm", "bare tree", "single arm", "rollout", "tip deviation",
+                 "world-steps/s"):
         assert word in text
 
 

@@ -85,7 +85,11 @@ def test_held_object_follows_a_fast_arm_then_flies_free():
         mujoco.mj_step(model, data)
         # each sucker point stays on its point of the object (the object may pivot about
         # them: point forces, Eq. 25)
-        worst = max(worst, *(suckers.stretch(data, a - 1, j - 1) for a, j in holders))
+        each = [suckers.stretch(data, a - 1, j - 1) for a, j in holders]
+        worst = max(worst, *each)
+        arms, segs = (np.array([h[i] - 1 for h in holders]) for i in (0, 1))
+        np.testing.assert_allclose(suckers._stretches(data, arms, segs), each, rtol=0,
+                                   atol=1e-15)  # the update's all-at-once form
         mujoco.mj_objectVelocity(model, data, mujoco.mjtObj.mjOBJ_BODY, tip, vel, 0)
         tip_speed = max(tip_speed, np.linalg.norm(vel[3:]))
     assert 0.5 < tip_speed < 1.2, "the test must move the arm at about 1 m/s"

@@ -50,6 +50,17 @@ class BatchPhysics:
         self.n_worlds = state.qpos.shape[0]
 
     # -- segment state
+    def arm_state(self) -> dict[str, np.ndarray]:
+        """:meth:`Physics.arm_state` with a leading world axis."""
+        o, qpos, qvel = self.observer, self.state.qpos, self.state.qvel
+        out = {k: qpos[:, o.q[k]] for k in ("h", "alpha", "beta")}
+        radius, radius_dot = o.radii(qpos, qvel)
+        out["radius"] = radius
+        out.update({k + "_dot": qvel[:, o.v[k + "_dot"]] for k in ("h", "alpha", "beta")})
+        out["radius_dot"] = radius_dot
+        out["tip_pos"] = self.tip_positions()
+        return out
+
     def h(self):
         return self.state.qpos[:, self.observer.q["h"]]
 

@@ -15,19 +15,33 @@ where the time limit cut it.
 
 Backends: ``"warp"`` steps the worlds together on MuJoCo Warp
 (:class:`octomj.warp.WarpVectorEnv`; the ``warp`` extra), ``"mujoco"`` steps N MuJoCo C
-environments one after another (no extra needed; the reference the Warp backend is tested
-against). World i of either starts the episode of ``load(task, seed=seed + i)``.
+environments (no extra needed; the reference the Warp backend is tested against) on
+``threads`` threads: MuJoCo's step releases Python's lock, so the worlds' physics runs in
+parallel while their Python parts (actions, suckers, observations) take turns. Each world
+owns its model and data, so the result is the same bit for bit on any number of threads.
+World i of either backend starts the episode of ``load(task, seed=seed + i)``.
 """
 
 from __future__ import annotations
 
 import collections
+import os
+import time
+from concurrent.futures import ThreadPoolExecutor
 
 import dm_env
 import numpy as np
 from dm_env import specs
 
 BACKENDS = ("mujoco", "warp")
+
+
+def available_cores() -> int:
+    """The CPU cores this process may run on."""
+    try:
+        return len(os.sched_getaffinity(0))
+    except AttributeError:  # not on every platform
+        return os.cpu_count() or 1
 
 
 def _batched(spec: specs.Array, n: int) -> specs.Array:
@@ -42,12 +56,23 @@ class BatchEnvironment:
     """N worlds of one task behind one dm_env-style interface (module docstring)."""
 
     def __init__(self, task: str = "swim", num_envs: int = 4, backend: str = "mujoco",
-                 seed: int | None = None, **kwargs):
+                 seed: int | None = None, threads: int | None = None, **kwargs):
         if isinstance(num_envs, bool) or not isinstance(num_envs, (int, np.integer)) \
                 or num_envs < 1:
             raise ValueError(f"num_envs = {num_envs!r}: expected an integer >= 1")
         if backend not in BACKENDS:
             raise ValueError(f"backend = {backend!r}: expected one of {', '.join(BACKENDS)}")
+        if threads is not None:
+            if isinstance(threads, bool) or not isinstance(threads, (int, np.integer)) \
+                    or threads < 1:
+                raise ValueError(f"threads = {threads!r}: expected an integer >= 1 or None "
+                                 "(one per core, at most one per world)")
+            if backend != "mujoco":
+                raise ValueError(f"threads = {threads!r}: the MuJoCo C backend's option "
+                                 "(backend = 'mujoco'); Warp steps its worlds together")
+        self.threads = 1 if backend != "mujoco" else \
+            min(int(num_envs), available_cores() if threads is None else int(threads))
+        self._pool = ThreadPoolExecutor(self.threads) if self.threads > 1 else None
         if backend == "mujoco" and "device" in kwargs:
             raise ValueError(f"device = {kwargs['device']!r}: a Warp device, expected with "
                              "backend = 'warp' only")
@@ -89,7 +114,7 @@ class BatchEnvironment:
             self._vec.reset()
             obs = self._vec.observation_dict()
         else:
-            steps = [e.reset() for e in self._envs]
+            steps = self._each(lambda e: e.reset())
             obs = self._stack([s.observation for s in steps])
         self._last[:] = False
         return dm_env.TimeStep(np.full(n, int(dm_env.StepType.FIRST)), np.zeros(n),
@@ -108,7 +133,7 @@ class BatchEnvironment:
             last = terminated | truncated
             discount = np.where(terminated, 0.0, 1.0)
         else:
-            steps = [e.step(a[i]) for i, e in enumerate(self._envs)]
+            steps = self._each(lambda e, i: e.step(a[i]), with_index=True)
             obs = self._stack([s.observation for s in steps])
             reward = np.array([0.0 if s.reward is None else s.reward for s in steps])
             discount = np.array([1.0 if s.discount is None else s.discount for s in steps])
@@ -118,6 +143,14 @@ class BatchEnvironment:
         reward[first], discount[first] = 0.0, 1.0
         self._last = last & ~first
         return dm_env.TimeStep(step_type, reward, discount, obs)
+
+    def _each(self, fn, with_index: bool = False) -> list:
+        """fn(env) (or fn(env, i)) of every MuJoCo C world, in world order, on the threads."""
+        envs = self._envs
+        call = (lambda i: fn(envs[i], i)) if with_index else (lambda i: fn(envs[i]))
+        if self._pool is None:
+            return [call(i) for i in range(len(envs))]
+        return list(self._pool.map(call, range(len(envs))))
 
     def _stack(self, observations) -> collections.OrderedDict:
         return collections.OrderedDict(
@@ -130,11 +163,37 @@ class BatchEnvironment:
         else:
             for e in self._envs:
                 e.close()
+        if self._pool is not None:
+            self._pool.shutdown()
+            self._pool = None
 
 
 def load_batch(task: str = "swim", num_envs: int = 4, backend: str = "mujoco",
-               seed: int | None = None, **kwargs) -> BatchEnvironment:
-    """A :class:`BatchEnvironment` of ``num_envs`` worlds of ``task``; other keyword arguments
-    (``n_segments``, ``action_level``, ``overrides``, ...) go to each world's environment as
-    for :func:`octomj.env.load`."""
-    return BatchEnvironment(task, num_envs, backend, seed, **kwargs)
+               seed: int | None = None, threads: int | None = None,
+               **kwargs) -> BatchEnvironment:
+    """A :class:`BatchEnvironment` of ``num_envs`` worlds of ``task``; ``threads`` (MuJoCo C
+    backend): how many worlds step at once (default: one per core, at most one per world;
+    1 steps them one after another). Other keyword arguments (``n_segments``,
+    ``action_level``, ``overrides``, ...) go to each world's environment as for
+    :func:`octomj.env.load`."""
+    return BatchEnvironment(task, num_envs, backend, seed, threads, **kwargs)
+
+
+def batch_steps_per_second(task: str, num_envs: int | None = None, threads: int | None = None,
+                           n_steps: int = 100, seed: int = 0, **kwargs) -> float:
+    """World steps per wall-clock second of a MuJoCo C batch (default: one world and one
+    thread per core) under a uniform random policy; build and the first reset not timed."""
+    if isinstance(n_steps, bool) or not isinstance(n_steps, (int, np.integer)) or n_steps < 1:
+        raise ValueError(f"n_steps = {n_steps!r}: expected a positive integer")
+    n = available_cores() if num_envs is None else num_envs
+    batch = load_batch(task, n, "mujoco", seed, threads, **kwargs)
+    spec = batch.action_spec()
+    actions = np.random.default_rng(seed).uniform(spec.minimum, spec.maximum,
+                                                   size=(n_steps,) + spec.shape)
+    batch.reset()
+    t0 = time.perf_counter()
+    for a in actions:
+        batch.step(a)
+    wall = time.perf_counter() - t0
+    batch.close()
+    return n_steps * batch.num_envs / wall

@@ -101,6 +101,20 @@ class Physics(dm_mujoco.Physics):
     def radius_dot(self) -> np.ndarray:
         return self.observer.radii(self.data.qpos, self.data.qvel)[1].copy()
 
+    def arm_state(self) -> dict[str, np.ndarray]:
+        """Every segment coordinate and rate at once (h, alpha, beta, radius and their
+        ``_dot``s, (n_arms, n) each, and ``tip_pos``): the arm observations of one step, read
+        from the state in one pass (the radii and their rates from one evaluation)."""
+        o, d = self.observer, self.data.ptr
+        qpos, qvel = d.qpos, d.qvel
+        out = {k: qpos[o.q[k]] for k in ("h", "alpha", "beta")}
+        radius, radius_dot = o.radii(qpos, qvel)
+        out["radius"] = radius.copy() if radius.base is not None else radius
+        out.update({k + "_dot": qvel[o.v[k + "_dot"]] for k in ("h", "alpha", "beta")})
+        out["radius_dot"] = radius_dot.copy() if radius_dot.base is not None else radius_dot
+        out["tip_pos"] = d.xpos[o.tip_bodies]
+        return out
+
     def tip_positions(self) -> np.ndarray:
         """World position of each arm's last segment body, (n_arms, 3)."""
         return self.data.xpos[self.observer.tip_bodies].copy()

@@ -70,6 +70,7 @@ class OctoTask(base.Task):
         self.actions: ActionMap | None = None
         self._terms: dict | None = None  # this state's reward terms
         self._bounds: tuple | None = None  # (model, {key: (low, high)})
+        self._flat_bounds: tuple | None = None  # (bounds, keys, flat low, flat high)
         self.last_observation: collections.OrderedDict | None = None
 
     def _actions(self, physics: Physics) -> ActionMap:
@@ -110,12 +111,7 @@ class OctoTask(base.Task):
         return self._terms
 
     def arm_observations(self, physics: Physics) -> collections.OrderedDict:
-        obs = collections.OrderedDict()
-        for key in ("h", "alpha", "beta", "radius"):
-            obs[key] = getattr(physics, key)()
-        for key in ("h_dot", "alpha_dot", "beta_dot", "radius_dot"):
-            obs[key] = getattr(physics, key)()
-        obs["tip_pos"] = physics.tip_positions()
+        obs = collections.OrderedDict(physics.arm_state())
         act = physics.activation()
         if act is not None:
             obs["activation"] = act
@@ -191,8 +187,19 @@ class OctoTask(base.Task):
         return out
 
     def out_of_bounds(self, physics: Physics, obs) -> str | None:
-        """The first observation entry outside its bounds, as text; None if all are in."""
+        """The first observation entry outside its bounds, as text; None if all are in (one
+        comparison of the whole observation; the entry is looked for only when one is out)."""
         bounds = self.observation_bounds(physics)
+        flat = self._flat_bounds
+        if flat is None or flat[0] is not bounds or flat[1] != tuple(obs):
+            lo = np.concatenate([np.broadcast_to(bounds[k][0], np.shape(v)).ravel()
+                                 for k, v in obs.items()])
+            hi = np.concatenate([np.broadcast_to(bounds[k][1], np.shape(v)).ravel()
+                                 for k, v in obs.items()])
+            flat = self._flat_bounds = (bounds, tuple(obs), lo, hi)
+        values = np.concatenate([np.ravel(v) for v in obs.values()])
+        if ((values >= flat[2]) & (values <= flat[3])).all():  # NaN fails both
+            return None
         for key, value in obs.items():
             lo, hi = bounds[key]
             bad = ~((value >= lo) & (value <= hi))

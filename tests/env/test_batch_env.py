@@ -12,7 +12,8 @@ N_SEG = 4
 
 def test_worlds_are_the_single_environments_bit_for_bit():
     batch = octo_env.load_batch("reach", 3, backend="mujoco", seed=7, n_segments=N_SEG,
-                                time_limit=0.05)
+                                time_limit=0.05, threads=1)
+    assert batch.threads == 1
     singles = [octo_env.load("reach", seed=7 + i, n_segments=N_SEG, time_limit=0.05)
                for i in range(3)]
     spec = batch.action_spec()
@@ -43,9 +44,35 @@ def test_worlds_are_the_single_environments_bit_for_bit():
     assert kinds == {dm_env.StepType.FIRST, dm_env.StepType.MID, dm_env.StepType.LAST}
 
 
+def test_threaded_worlds_equal_the_serial_ones_bit_for_bit():
+    """Worlds stepped on threads (suckers attaching and letting go, episodes restarting) give
+    the serial batch's time steps exactly: each world owns its model and data."""
+    kw = dict(seed=3, n_segments=N_SEG, time_limit=0.1)
+    serial = octo_env.load_batch("crawl", 3, backend="mujoco", threads=1, **kw)
+    threaded = octo_env.load_batch("crawl", 3, backend="mujoco", threads=3, **kw)
+    assert threaded.threads == 3 and octo_env.load_batch(
+        "reach", 2, backend="mujoco", n_segments=N_SEG, threads=8).threads == 2  # per world
+    spec = serial.action_spec()
+    rng = np.random.default_rng(1)
+    for ts in range(12):  # 0.1 s episodes of 5 steps: restarts inside the run
+        a = rng.uniform(spec.minimum, spec.maximum)
+        one, two = (serial.reset(), threaded.reset()) if ts == 0 else \
+            (serial.step(a), threaded.step(a))
+        for field in ("step_type", "reward", "discount"):
+            assert np.array_equal(getattr(one, field), getattr(two, field)), field
+        for k in one.observation:
+            assert np.array_equal(one.observation[k], two.observation[k]), k
+    assert threaded._envs[0].physics.suckers.active_mask().any() or \
+        serial._envs[1].physics.suckers.active_mask().any(), "the test must attach suckers"
+    threaded.close()
+    assert threaded._pool is None
+
+
 @pytest.mark.parametrize("kwargs, words", [
     ({"backend": "jax"}, "backend = 'jax'"), ({"num_envs": 0}, "num_envs = 0"),
-    ({"device": "cuda:0"}, "device = 'cuda:0'")])
+    ({"device": "cuda:0"}, "device = 'cuda:0'"), ({"threads": 0}, "threads = 0"),
+    ({"threads": 1.5}, "threads = 1.5"), ({"threads": True}, "threads = True"),
+    ({"backend": "warp", "threads": 2}, "threads = 2: the MuJoCo C backend's option")])
 def test_bad_arguments_are_named(kwargs, words):
     args = {"task": "reach", "num_envs": 2, "backend": "mujoco", **kwargs}
     with pytest.raises(ValueError, match=words):
@@ -63,3 +90,10 @@ def test_wrong_action_shapes_and_unknown_arguments_are_named():
         octo_env.load("reach", n_segments=N_SEG, tolerance_m=1)
     with pytest.raises(ValueError, match="target_radius_m"):  # what it takes is listed
         octo_env.load_batch("reach", 2, backend="mujoco", n_segments=N_SEG, radius=1)
+
+
+def test_batch_steps_per_second_runs_and_checks_its_arguments():
+    assert octo_env.batch_steps_per_second("reach", 2, threads=2, n_steps=2,
+                                           n_segments=N_SEG) > 0.0
+    with pytest.raises(ValueError, match="n_steps = 0"):
+        octo_env.batch_steps_per_second("reach", 2, n_steps=0)

@@ -310,6 +310,16 @@ def test_physics_named_queries():
     r0 = ph.model.ptr.numeric("arm1_nominal_radii").data[-1]
     np.testing.assert_allclose(ph.radius()[0, -1], r0 * np.sqrt(h0 / ph.h()[0, -1]))
     assert ph.radius_dot().shape == (8, 3)
+    # arm_state (the observations' one pass) gives what the named queries give, as copies
+    ph.data.qvel[:] = np.random.default_rng(1).normal(size=ph.model.nv)
+    state = ph.arm_state()
+    assert list(state) == ["h", "alpha", "beta", "radius", "h_dot", "alpha_dot", "beta_dot",
+                           "radius_dot", "tip_pos"]
+    for key, value in state.items():
+        query = ph.tip_positions() if key == "tip_pos" else getattr(ph, key)()
+        np.testing.assert_array_equal(value, query)
+        assert not np.shares_memory(value, ph.data.qpos) and \
+            not np.shares_memory(value, ph.data.qvel) and not np.shares_memory(value, ph.data.xpos)
 
 
 def test_steps_per_second():
@@ -345,6 +355,11 @@ def test_a_state_outside_the_bounds_ends_the_episode():
     obs["alpha_dot"] = obs["alpha_dot"].copy()
     obs["alpha_dot"][0, 1] = 1e6
     assert "alpha_dot[0, 1] = 1e+06 outside" in task.out_of_bounds(physics, obs)
+    obs["alpha_dot"][0, 1] = 0.0
+    assert task.out_of_bounds(physics, obs) is None
+    obs["tip_pos"] = obs["tip_pos"].copy()
+    obs["tip_pos"][0, 2] = np.nan  # NaN is outside every bound
+    assert "tip_pos[0, 2] = nan outside" in task.out_of_bounds(physics, obs)
     physics.data.qvel[physics.observer.v["alpha_dot"][0, 1]] = 1e6  # a runaway joint
     ts = env.step(np.zeros(env.action_spec().shape))
     assert ts.last() and ts.discount == 0.0 and env.diverged

@@ -21,11 +21,15 @@ def fixed_rest_length(sp: SegmentParams, k: int, j: int) -> float:
     return float(sp.long_rest[k] - taper)
 
 
+# (cos, sin) of the four muscles' ring angles 0, 90, 180, 270 deg, exactly: math.cos(pi / 2)
+# is 6e-17, a tendon wrap that only rounding made nonzero
+RING_COS_SIN = ((1.0, 0.0), (0.0, 1.0), (-1.0, 0.0), (0.0, -1.0))
+
+
 def add_muscles(spec, m, j, k, sp: SegmentParams, cfg: Config, classes) -> None:
     """The four longitudinal muscles (Eq. 7) and the radial muscle (Eq. 15) of one segment."""
     act_cfg = (cfg.muscles.longitudinal, cfg.muscles.radial)
-    angles = [0.5 * math.pi * q for q in range(4)]
-    for i, th in zip(nm.LONGITUDINAL, angles):
+    for i, (cos, sin) in zip(nm.LONGITUDINAL, RING_COS_SIN):
         name = nm.longitudinal(m, j, i)
         tendon = spec.add_tendon(name=name, default=classes["muscle"])
         if cfg.sim.tendon_model == "spatial":
@@ -37,11 +41,14 @@ def add_muscles(spec, m, j, k, sp: SegmentParams, cfg: Config, classes) -> None:
             tendon.wrap_site(nm.ring_site(m, j, i))
         else:
             # Eq. 4 linearised about the straight pose: L_i ~ h - R cos(th) alpha + R sin(th) beta;
-            # its spring, damper and mass are on the joints (_platform_passive)
+            # its spring, damper and mass are on the joints (_platform_passive). Each muscle
+            # lies on one bend axis, so it wraps the strut and one bend joint only.
             r = float(sp.radii[j])
             tendon.wrap_joint(nm.strut(m, j), 1.0)
-            tendon.wrap_joint(nm.bend_v(m, j), -r * math.cos(th))
-            tendon.wrap_joint(nm.bend_u(m, j), r * math.sin(th))
+            if cos:
+                tendon.wrap_joint(nm.bend_v(m, j), -r * cos)
+            if sin:
+                tendon.wrap_joint(nm.bend_u(m, j), r * sin)
         _add_muscle_actuator(spec, name, float(sp.long_max_force[k]), act_cfg[0], classes)
     if cfg.radius_joints:
         radial = spec.add_tendon(name=nm.radial(m, j), default=classes["muscle"])

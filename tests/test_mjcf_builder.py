@@ -214,6 +214,27 @@ def _tendon_moment(model, data, t):
     return moment
 
 
+def test_each_longitudinal_muscle_moves_its_strut_and_one_bend_joint():
+    """Muscles at 0, 90, 180, 270 deg lie on one bend axis each: the fixed tendon wraps the
+    strut (moment 1) and one bend joint (moment -R cos th or R sin th, exactly +-R); no wrap
+    is left that only rounding of cos(90 deg) made nonzero."""
+    cfg = load_config(overrides=["robot='arm'", "arm.n_segments=3"])
+    model = build_model(cfg)
+    data = mujoco.MjData(model)
+    mujoco.mj_forward(model, data)
+    sp = segment_params(cfg)
+    want = {1: ("bend_v", -1.0), 2: ("bend_u", 1.0), 3: ("bend_v", 1.0), 4: ("bend_u", -1.0)}
+    for j in range(1, 4):
+        for i, (axis, sign) in want.items():
+            t = model.tendon(nm.longitudinal(1, j, i)).id
+            assert model.tendon_num[t] == 2
+            moment = _tendon_moment(model, data, t)
+            strut = model.jnt_dofadr[model.joint(nm.strut(1, j)).id]
+            bend = model.jnt_dofadr[model.joint(getattr(nm, axis)(1, j)).id]
+            assert moment[strut] == 1.0 and np.count_nonzero(moment) == 2
+            np.testing.assert_allclose(moment[bend], sign * sp.radii[j], rtol=1e-6)
+
+
 @pytest.mark.parametrize("overrides, dense", [
     (["robot='arm'", "arm.n_segments=3"], True),
     (["arms.count=2", "arm.n_segments=3"], False),

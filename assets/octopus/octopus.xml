@@ -1563,3201 +1563,2561 @@
     <fixed name="arm1_seg01_long1" class="muscle" springlength="0.0125">
       <joint joint="arm1_seg01_strut" coef="1"/>
       <joint joint="arm1_seg01_bend_v" coef="-0.0115"/>
-      <joint joint="arm1_seg01_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm1_seg01_long2" class="muscle" springlength="0.0125">
       <joint joint="arm1_seg01_strut" coef="1"/>
-      <joint joint="arm1_seg01_bend_v" coef="-7.04172e-19"/>
       <joint joint="arm1_seg01_bend_u" coef="0.0115"/>
     </fixed>
     <fixed name="arm1_seg01_long3" class="muscle" springlength="0.0125">
       <joint joint="arm1_seg01_strut" coef="1"/>
       <joint joint="arm1_seg01_bend_v" coef="0.0115"/>
-      <joint joint="arm1_seg01_bend_u" coef="1.40834e-18"/>
     </fixed>
     <fixed name="arm1_seg01_long4" class="muscle" springlength="0.0125">
       <joint joint="arm1_seg01_strut" coef="1"/>
-      <joint joint="arm1_seg01_bend_v" coef="2.11252e-18"/>
       <joint joint="arm1_seg01_bend_u" coef="-0.0115"/>
     </fixed>
     <fixed name="arm1_seg02_long1" class="muscle" springlength="0.0125">
       <joint joint="arm1_seg02_strut" coef="1"/>
       <joint joint="arm1_seg02_bend_v" coef="-0.011"/>
-      <joint joint="arm1_seg02_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm1_seg02_long2" class="muscle" springlength="0.0125">
       <joint joint="arm1_seg02_strut" coef="1"/>
-      <joint joint="arm1_seg02_bend_v" coef="-6.73556e-19"/>
       <joint joint="arm1_seg02_bend_u" coef="0.011"/>
     </fixed>
     <fixed name="arm1_seg02_long3" class="muscle" springlength="0.0125">
       <joint joint="arm1_seg02_strut" coef="1"/>
       <joint joint="arm1_seg02_bend_v" coef="0.011"/>
-      <joint joint="arm1_seg02_bend_u" coef="1.34711e-18"/>
     </fixed>
     <fixed name="arm1_seg02_long4" class="muscle" springlength="0.0125">
       <joint joint="arm1_seg02_strut" coef="1"/>
-      <joint joint="arm1_seg02_bend_v" coef="2.02067e-18"/>
       <joint joint="arm1_seg02_bend_u" coef="-0.011"/>
     </fixed>
     <fixed name="arm1_seg03_long1" class="muscle" springlength="0.0125">
       <joint joint="arm1_seg03_strut" coef="1"/>
       <joint joint="arm1_seg03_bend_v" coef="-0.0105"/>
-      <joint joint="arm1_seg03_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm1_seg03_long2" class="muscle" springlength="0.0125">
       <joint joint="arm1_seg03_strut" coef="1"/>
-      <joint joint="arm1_seg03_bend_v" coef="-6.4294e-19"/>
       <joint joint="arm1_seg03_bend_u" coef="0.0105"/>
     </fixed>
     <fixed name="arm1_seg03_long3" class="muscle" springlength="0.0125">
       <joint joint="arm1_seg03_strut" coef="1"/>
       <joint joint="arm1_seg03_bend_v" coef="0.0105"/>
-      <joint joint="arm1_seg03_bend_u" coef="1.28588e-18"/>
     </fixed>
     <fixed name="arm1_seg03_long4" class="muscle" springlength="0.0125">
       <joint joint="arm1_seg03_strut" coef="1"/>
-      <joint joint="arm1_seg03_bend_v" coef="1.92882e-18"/>
       <joint joint="arm1_seg03_bend_u" coef="-0.0105"/>
     </fixed>
     <fixed name="arm1_seg04_long1" class="muscle" springlength="0.0125">
       <joint joint="arm1_seg04_strut" coef="1"/>
       <joint joint="arm1_seg04_bend_v" coef="-0.01"/>
-      <joint joint="arm1_seg04_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm1_seg04_long2" class="muscle" springlength="0.0125">
       <joint joint="arm1_seg04_strut" coef="1"/>
-      <joint joint="arm1_seg04_bend_v" coef="-6.12323e-19"/>
       <joint joint="arm1_seg04_bend_u" coef="0.01"/>
     </fixed>
     <fixed name="arm1_seg04_long3" class="muscle" springlength="0.0125">
       <joint joint="arm1_seg04_strut" coef="1"/>
       <joint joint="arm1_seg04_bend_v" coef="0.01"/>
-      <joint joint="arm1_seg04_bend_u" coef="1.22465e-18"/>
     </fixed>
     <fixed name="arm1_seg04_long4" class="muscle" springlength="0.0125">
       <joint joint="arm1_seg04_strut" coef="1"/>
-      <joint joint="arm1_seg04_bend_v" coef="1.83697e-18"/>
       <joint joint="arm1_seg04_bend_u" coef="-0.01"/>
     </fixed>
     <fixed name="arm1_seg05_long1" class="muscle" springlength="0.0125">
       <joint joint="arm1_seg05_strut" coef="1"/>
       <joint joint="arm1_seg05_bend_v" coef="-0.0095"/>
-      <joint joint="arm1_seg05_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm1_seg05_long2" class="muscle" springlength="0.0125">
       <joint joint="arm1_seg05_strut" coef="1"/>
-      <joint joint="arm1_seg05_bend_v" coef="-5.81707e-19"/>
       <joint joint="arm1_seg05_bend_u" coef="0.0095"/>
     </fixed>
     <fixed name="arm1_seg05_long3" class="muscle" springlength="0.0125">
       <joint joint="arm1_seg05_strut" coef="1"/>
       <joint joint="arm1_seg05_bend_v" coef="0.0095"/>
-      <joint joint="arm1_seg05_bend_u" coef="1.16341e-18"/>
     </fixed>
     <fixed name="arm1_seg05_long4" class="muscle" springlength="0.0125">
       <joint joint="arm1_seg05_strut" coef="1"/>
-      <joint joint="arm1_seg05_bend_v" coef="1.74512e-18"/>
       <joint joint="arm1_seg05_bend_u" coef="-0.0095"/>
     </fixed>
     <fixed name="arm1_seg06_long1" class="muscle" springlength="0.0125">
       <joint joint="arm1_seg06_strut" coef="1"/>
       <joint joint="arm1_seg06_bend_v" coef="-0.009"/>
-      <joint joint="arm1_seg06_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm1_seg06_long2" class="muscle" springlength="0.0125">
       <joint joint="arm1_seg06_strut" coef="1"/>
-      <joint joint="arm1_seg06_bend_v" coef="-5.51091e-19"/>
       <joint joint="arm1_seg06_bend_u" coef="0.009"/>
     </fixed>
     <fixed name="arm1_seg06_long3" class="muscle" springlength="0.0125">
       <joint joint="arm1_seg06_strut" coef="1"/>
       <joint joint="arm1_seg06_bend_v" coef="0.009"/>
-      <joint joint="arm1_seg06_bend_u" coef="1.10218e-18"/>
     </fixed>
     <fixed name="arm1_seg06_long4" class="muscle" springlength="0.0125">
       <joint joint="arm1_seg06_strut" coef="1"/>
-      <joint joint="arm1_seg06_bend_v" coef="1.65327e-18"/>
       <joint joint="arm1_seg06_bend_u" coef="-0.009"/>
     </fixed>
     <fixed name="arm1_seg07_long1" class="muscle" springlength="0.0125">
       <joint joint="arm1_seg07_strut" coef="1"/>
       <joint joint="arm1_seg07_bend_v" coef="-0.0085"/>
-      <joint joint="arm1_seg07_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm1_seg07_long2" class="muscle" springlength="0.0125">
       <joint joint="arm1_seg07_strut" coef="1"/>
-      <joint joint="arm1_seg07_bend_v" coef="-5.20475e-19"/>
       <joint joint="arm1_seg07_bend_u" coef="0.0085"/>
     </fixed>
     <fixed name="arm1_seg07_long3" class="muscle" springlength="0.0125">
       <joint joint="arm1_seg07_strut" coef="1"/>
       <joint joint="arm1_seg07_bend_v" coef="0.0085"/>
-      <joint joint="arm1_seg07_bend_u" coef="1.04095e-18"/>
     </fixed>
     <fixed name="arm1_seg07_long4" class="muscle" springlength="0.0125">
       <joint joint="arm1_seg07_strut" coef="1"/>
-      <joint joint="arm1_seg07_bend_v" coef="1.56142e-18"/>
       <joint joint="arm1_seg07_bend_u" coef="-0.0085"/>
     </fixed>
     <fixed name="arm1_seg08_long1" class="muscle" springlength="0.0125">
       <joint joint="arm1_seg08_strut" coef="1"/>
       <joint joint="arm1_seg08_bend_v" coef="-0.008"/>
-      <joint joint="arm1_seg08_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm1_seg08_long2" class="muscle" springlength="0.0125">
       <joint joint="arm1_seg08_strut" coef="1"/>
-      <joint joint="arm1_seg08_bend_v" coef="-4.89859e-19"/>
       <joint joint="arm1_seg08_bend_u" coef="0.008"/>
     </fixed>
     <fixed name="arm1_seg08_long3" class="muscle" springlength="0.0125">
       <joint joint="arm1_seg08_strut" coef="1"/>
       <joint joint="arm1_seg08_bend_v" coef="0.008"/>
-      <joint joint="arm1_seg08_bend_u" coef="9.79717e-19"/>
     </fixed>
     <fixed name="arm1_seg08_long4" class="muscle" springlength="0.0125">
       <joint joint="arm1_seg08_strut" coef="1"/>
-      <joint joint="arm1_seg08_bend_v" coef="1.46958e-18"/>
       <joint joint="arm1_seg08_bend_u" coef="-0.008"/>
     </fixed>
     <fixed name="arm1_seg09_long1" class="muscle" springlength="0.0125">
       <joint joint="arm1_seg09_strut" coef="1"/>
       <joint joint="arm1_seg09_bend_v" coef="-0.0075"/>
-      <joint joint="arm1_seg09_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm1_seg09_long2" class="muscle" springlength="0.0125">
       <joint joint="arm1_seg09_strut" coef="1"/>
-      <joint joint="arm1_seg09_bend_v" coef="-4.59243e-19"/>
       <joint joint="arm1_seg09_bend_u" coef="0.0075"/>
     </fixed>
     <fixed name="arm1_seg09_long3" class="muscle" springlength="0.0125">
       <joint joint="arm1_seg09_strut" coef="1"/>
       <joint joint="arm1_seg09_bend_v" coef="0.0075"/>
-      <joint joint="arm1_seg09_bend_u" coef="9.18485e-19"/>
     </fixed>
     <fixed name="arm1_seg09_long4" class="muscle" springlength="0.0125">
       <joint joint="arm1_seg09_strut" coef="1"/>
-      <joint joint="arm1_seg09_bend_v" coef="1.37773e-18"/>
       <joint joint="arm1_seg09_bend_u" coef="-0.0075"/>
     </fixed>
     <fixed name="arm1_seg10_long1" class="muscle" springlength="0.0125">
       <joint joint="arm1_seg10_strut" coef="1"/>
       <joint joint="arm1_seg10_bend_v" coef="-0.007"/>
-      <joint joint="arm1_seg10_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm1_seg10_long2" class="muscle" springlength="0.0125">
       <joint joint="arm1_seg10_strut" coef="1"/>
-      <joint joint="arm1_seg10_bend_v" coef="-4.28626e-19"/>
       <joint joint="arm1_seg10_bend_u" coef="0.007"/>
     </fixed>
     <fixed name="arm1_seg10_long3" class="muscle" springlength="0.0125">
       <joint joint="arm1_seg10_strut" coef="1"/>
       <joint joint="arm1_seg10_bend_v" coef="0.007"/>
-      <joint joint="arm1_seg10_bend_u" coef="8.57253e-19"/>
     </fixed>
     <fixed name="arm1_seg10_long4" class="muscle" springlength="0.0125">
       <joint joint="arm1_seg10_strut" coef="1"/>
-      <joint joint="arm1_seg10_bend_v" coef="1.28588e-18"/>
       <joint joint="arm1_seg10_bend_u" coef="-0.007"/>
     </fixed>
     <fixed name="arm1_seg11_long1" class="muscle" springlength="0.0125">
       <joint joint="arm1_seg11_strut" coef="1"/>
       <joint joint="arm1_seg11_bend_v" coef="-0.0065"/>
-      <joint joint="arm1_seg11_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm1_seg11_long2" class="muscle" springlength="0.0125">
       <joint joint="arm1_seg11_strut" coef="1"/>
-      <joint joint="arm1_seg11_bend_v" coef="-3.9801e-19"/>
       <joint joint="arm1_seg11_bend_u" coef="0.0065"/>
     </fixed>
     <fixed name="arm1_seg11_long3" class="muscle" springlength="0.0125">
       <joint joint="arm1_seg11_strut" coef="1"/>
       <joint joint="arm1_seg11_bend_v" coef="0.0065"/>
-      <joint joint="arm1_seg11_bend_u" coef="7.9602e-19"/>
     </fixed>
     <fixed name="arm1_seg11_long4" class="muscle" springlength="0.0125">
       <joint joint="arm1_seg11_strut" coef="1"/>
-      <joint joint="arm1_seg11_bend_v" coef="1.19403e-18"/>
       <joint joint="arm1_seg11_bend_u" coef="-0.0065"/>
     </fixed>
     <fixed name="arm1_seg12_long1" class="muscle" springlength="0.0125">
       <joint joint="arm1_seg12_strut" coef="1"/>
       <joint joint="arm1_seg12_bend_v" coef="-0.006"/>
-      <joint joint="arm1_seg12_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm1_seg12_long2" class="muscle" springlength="0.0125">
       <joint joint="arm1_seg12_strut" coef="1"/>
-      <joint joint="arm1_seg12_bend_v" coef="-3.67394e-19"/>
       <joint joint="arm1_seg12_bend_u" coef="0.006"/>
     </fixed>
     <fixed name="arm1_seg12_long3" class="muscle" springlength="0.0125">
       <joint joint="arm1_seg12_strut" coef="1"/>
       <joint joint="arm1_seg12_bend_v" coef="0.006"/>
-      <joint joint="arm1_seg12_bend_u" coef="7.34788e-19"/>
     </fixed>
     <fixed name="arm1_seg12_long4" class="muscle" springlength="0.0125">
       <joint joint="arm1_seg12_strut" coef="1"/>
-      <joint joint="arm1_seg12_bend_v" coef="1.10218e-18"/>
       <joint joint="arm1_seg12_bend_u" coef="-0.006"/>
     </fixed>
     <fixed name="arm1_seg13_long1" class="muscle" springlength="0.0125">
       <joint joint="arm1_seg13_strut" coef="1"/>
       <joint joint="arm1_seg13_bend_v" coef="-0.0055"/>
-      <joint joint="arm1_seg13_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm1_seg13_long2" class="muscle" springlength="0.0125">
       <joint joint="arm1_seg13_strut" coef="1"/>
-      <joint joint="arm1_seg13_bend_v" coef="-3.36778e-19"/>
       <joint joint="arm1_seg13_bend_u" coef="0.0055"/>
     </fixed>
     <fixed name="arm1_seg13_long3" class="muscle" springlength="0.0125">
       <joint joint="arm1_seg13_strut" coef="1"/>
       <joint joint="arm1_seg13_bend_v" coef="0.0055"/>
-      <joint joint="arm1_seg13_bend_u" coef="6.73556e-19"/>
     </fixed>
     <fixed name="arm1_seg13_long4" class="muscle" springlength="0.0125">
       <joint joint="arm1_seg13_strut" coef="1"/>
-      <joint joint="arm1_seg13_bend_v" coef="1.01033e-18"/>
       <joint joint="arm1_seg13_bend_u" coef="-0.0055"/>
     </fixed>
     <fixed name="arm1_seg14_long1" class="muscle" springlength="0.0125">
       <joint joint="arm1_seg14_strut" coef="1"/>
       <joint joint="arm1_seg14_bend_v" coef="-0.005"/>
-      <joint joint="arm1_seg14_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm1_seg14_long2" class="muscle" springlength="0.0125">
       <joint joint="arm1_seg14_strut" coef="1"/>
-      <joint joint="arm1_seg14_bend_v" coef="-3.06162e-19"/>
       <joint joint="arm1_seg14_bend_u" coef="0.005"/>
     </fixed>
     <fixed name="arm1_seg14_long3" class="muscle" springlength="0.0125">
       <joint joint="arm1_seg14_strut" coef="1"/>
       <joint joint="arm1_seg14_bend_v" coef="0.005"/>
-      <joint joint="arm1_seg14_bend_u" coef="6.12323e-19"/>
     </fixed>
     <fixed name="arm1_seg14_long4" class="muscle" springlength="0.0125">
       <joint joint="arm1_seg14_strut" coef="1"/>
-      <joint joint="arm1_seg14_bend_v" coef="9.18485e-19"/>
       <joint joint="arm1_seg14_bend_u" coef="-0.005"/>
     </fixed>
     <fixed name="arm1_seg15_long1" class="muscle" springlength="0.0125">
       <joint joint="arm1_seg15_strut" coef="1"/>
       <joint joint="arm1_seg15_bend_v" coef="-0.0045"/>
-      <joint joint="arm1_seg15_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm1_seg15_long2" class="muscle" springlength="0.0125">
       <joint joint="arm1_seg15_strut" coef="1"/>
-      <joint joint="arm1_seg15_bend_v" coef="-2.75546e-19"/>
       <joint joint="arm1_seg15_bend_u" coef="0.0045"/>
     </fixed>
     <fixed name="arm1_seg15_long3" class="muscle" springlength="0.0125">
       <joint joint="arm1_seg15_strut" coef="1"/>
       <joint joint="arm1_seg15_bend_v" coef="0.0045"/>
-      <joint joint="arm1_seg15_bend_u" coef="5.51091e-19"/>
     </fixed>
     <fixed name="arm1_seg15_long4" class="muscle" springlength="0.0125">
       <joint joint="arm1_seg15_strut" coef="1"/>
-      <joint joint="arm1_seg15_bend_v" coef="8.26637e-19"/>
       <joint joint="arm1_seg15_bend_u" coef="-0.0045"/>
     </fixed>
     <fixed name="arm1_seg16_long1" class="muscle" springlength="0.0125">
       <joint joint="arm1_seg16_strut" coef="1"/>
       <joint joint="arm1_seg16_bend_v" coef="-0.004"/>
-      <joint joint="arm1_seg16_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm1_seg16_long2" class="muscle" springlength="0.0125">
       <joint joint="arm1_seg16_strut" coef="1"/>
-      <joint joint="arm1_seg16_bend_v" coef="-2.44929e-19"/>
       <joint joint="arm1_seg16_bend_u" coef="0.004"/>
     </fixed>
     <fixed name="arm1_seg16_long3" class="muscle" springlength="0.0125">
       <joint joint="arm1_seg16_strut" coef="1"/>
       <joint joint="arm1_seg16_bend_v" coef="0.004"/>
-      <joint joint="arm1_seg16_bend_u" coef="4.89859e-19"/>
     </fixed>
     <fixed name="arm1_seg16_long4" class="muscle" springlength="0.0125">
       <joint joint="arm1_seg16_strut" coef="1"/>
-      <joint joint="arm1_seg16_bend_v" coef="7.34788e-19"/>
       <joint joint="arm1_seg16_bend_u" coef="-0.004"/>
     </fixed>
     <fixed name="arm1_seg17_long1" class="muscle" springlength="0.0125">
       <joint joint="arm1_seg17_strut" coef="1"/>
       <joint joint="arm1_seg17_bend_v" coef="-0.0035"/>
-      <joint joint="arm1_seg17_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm1_seg17_long2" class="muscle" springlength="0.0125">
       <joint joint="arm1_seg17_strut" coef="1"/>
-      <joint joint="arm1_seg17_bend_v" coef="-2.14313e-19"/>
       <joint joint="arm1_seg17_bend_u" coef="0.0035"/>
     </fixed>
     <fixed name="arm1_seg17_long3" class="muscle" springlength="0.0125">
       <joint joint="arm1_seg17_strut" coef="1"/>
       <joint joint="arm1_seg17_bend_v" coef="0.0035"/>
-      <joint joint="arm1_seg17_bend_u" coef="4.28626e-19"/>
     </fixed>
     <fixed name="arm1_seg17_long4" class="muscle" springlength="0.0125">
       <joint joint="arm1_seg17_strut" coef="1"/>
-      <joint joint="arm1_seg17_bend_v" coef="6.4294e-19"/>
       <joint joint="arm1_seg17_bend_u" coef="-0.0035"/>
     </fixed>
     <fixed name="arm1_seg18_long1" class="muscle" springlength="0.0125">
       <joint joint="arm1_seg18_strut" coef="1"/>
       <joint joint="arm1_seg18_bend_v" coef="-0.003"/>
-      <joint joint="arm1_seg18_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm1_seg18_long2" class="muscle" springlength="0.0125">
       <joint joint="arm1_seg18_strut" coef="1"/>
-      <joint joint="arm1_seg18_bend_v" coef="-1.83697e-19"/>
       <joint joint="arm1_seg18_bend_u" coef="0.003"/>
     </fixed>
     <fixed name="arm1_seg18_long3" class="muscle" springlength="0.0125">
       <joint joint="arm1_seg18_strut" coef="1"/>
       <joint joint="arm1_seg18_bend_v" coef="0.003"/>
-      <joint joint="arm1_seg18_bend_u" coef="3.67394e-19"/>
     </fixed>
     <fixed name="arm1_seg18_long4" class="muscle" springlength="0.0125">
       <joint joint="arm1_seg18_strut" coef="1"/>
-      <joint joint="arm1_seg18_bend_v" coef="5.51091e-19"/>
       <joint joint="arm1_seg18_bend_u" coef="-0.003"/>
     </fixed>
     <fixed name="arm1_seg19_long1" class="muscle" springlength="0.0125">
       <joint joint="arm1_seg19_strut" coef="1"/>
       <joint joint="arm1_seg19_bend_v" coef="-0.0025"/>
-      <joint joint="arm1_seg19_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm1_seg19_long2" class="muscle" springlength="0.0125">
       <joint joint="arm1_seg19_strut" coef="1"/>
-      <joint joint="arm1_seg19_bend_v" coef="-1.53081e-19"/>
       <joint joint="arm1_seg19_bend_u" coef="0.0025"/>
     </fixed>
     <fixed name="arm1_seg19_long3" class="muscle" springlength="0.0125">
       <joint joint="arm1_seg19_strut" coef="1"/>
       <joint joint="arm1_seg19_bend_v" coef="0.0025"/>
-      <joint joint="arm1_seg19_bend_u" coef="3.06162e-19"/>
     </fixed>
     <fixed name="arm1_seg19_long4" class="muscle" springlength="0.0125">
       <joint joint="arm1_seg19_strut" coef="1"/>
-      <joint joint="arm1_seg19_bend_v" coef="4.59243e-19"/>
       <joint joint="arm1_seg19_bend_u" coef="-0.0025"/>
     </fixed>
     <fixed name="arm1_seg20_long1" class="muscle" springlength="0.0125">
       <joint joint="arm1_seg20_strut" coef="1"/>
       <joint joint="arm1_seg20_bend_v" coef="-0.002"/>
-      <joint joint="arm1_seg20_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm1_seg20_long2" class="muscle" springlength="0.0125">
       <joint joint="arm1_seg20_strut" coef="1"/>
-      <joint joint="arm1_seg20_bend_v" coef="-1.22465e-19"/>
       <joint joint="arm1_seg20_bend_u" coef="0.002"/>
     </fixed>
     <fixed name="arm1_seg20_long3" class="muscle" springlength="0.0125">
       <joint joint="arm1_seg20_strut" coef="1"/>
       <joint joint="arm1_seg20_bend_v" coef="0.002"/>
-      <joint joint="arm1_seg20_bend_u" coef="2.44929e-19"/>
     </fixed>
     <fixed name="arm1_seg20_long4" class="muscle" springlength="0.0125">
       <joint joint="arm1_seg20_strut" coef="1"/>
-      <joint joint="arm1_seg20_bend_v" coef="3.67394e-19"/>
       <joint joint="arm1_seg20_bend_u" coef="-0.002"/>
     </fixed>
     <fixed name="arm2_seg01_long1" class="muscle" springlength="0.0125">
       <joint joint="arm2_seg01_strut" coef="1"/>
       <joint joint="arm2_seg01_bend_v" coef="-0.0115"/>
-      <joint joint="arm2_seg01_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm2_seg01_long2" class="muscle" springlength="0.0125">
       <joint joint="arm2_seg01_strut" coef="1"/>
-      <joint joint="arm2_seg01_bend_v" coef="-7.04172e-19"/>
       <joint joint="arm2_seg01_bend_u" coef="0.0115"/>
     </fixed>
     <fixed name="arm2_seg01_long3" class="muscle" springlength="0.0125">
       <joint joint="arm2_seg01_strut" coef="1"/>
       <joint joint="arm2_seg01_bend_v" coef="0.0115"/>
-      <joint joint="arm2_seg01_bend_u" coef="1.40834e-18"/>
     </fixed>
     <fixed name="arm2_seg01_long4" class="muscle" springlength="0.0125">
       <joint joint="arm2_seg01_strut" coef="1"/>
-      <joint joint="arm2_seg01_bend_v" coef="2.11252e-18"/>
       <joint joint="arm2_seg01_bend_u" coef="-0.0115"/>
     </fixed>
     <fixed name="arm2_seg02_long1" class="muscle" springlength="0.0125">
       <joint joint="arm2_seg02_strut" coef="1"/>
       <joint joint="arm2_seg02_bend_v" coef="-0.011"/>
-      <joint joint="arm2_seg02_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm2_seg02_long2" class="muscle" springlength="0.0125">
       <joint joint="arm2_seg02_strut" coef="1"/>
-      <joint joint="arm2_seg02_bend_v" coef="-6.73556e-19"/>
       <joint joint="arm2_seg02_bend_u" coef="0.011"/>
     </fixed>
     <fixed name="arm2_seg02_long3" class="muscle" springlength="0.0125">
       <joint joint="arm2_seg02_strut" coef="1"/>
       <joint joint="arm2_seg02_bend_v" coef="0.011"/>
-      <joint joint="arm2_seg02_bend_u" coef="1.34711e-18"/>
     </fixed>
     <fixed name="arm2_seg02_long4" class="muscle" springlength="0.0125">
       <joint joint="arm2_seg02_strut" coef="1"/>
-      <joint joint="arm2_seg02_bend_v" coef="2.02067e-18"/>
       <joint joint="arm2_seg02_bend_u" coef="-0.011"/>
     </fixed>
     <fixed name="arm2_seg03_long1" class="muscle" springlength="0.0125">
       <joint joint="arm2_seg03_strut" coef="1"/>
       <joint joint="arm2_seg03_bend_v" coef="-0.0105"/>
-      <joint joint="arm2_seg03_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm2_seg03_long2" class="muscle" springlength="0.0125">
       <joint joint="arm2_seg03_strut" coef="1"/>
-      <joint joint="arm2_seg03_bend_v" coef="-6.4294e-19"/>
       <joint joint="arm2_seg03_bend_u" coef="0.0105"/>
     </fixed>
     <fixed name="arm2_seg03_long3" class="muscle" springlength="0.0125">
       <joint joint="arm2_seg03_strut" coef="1"/>
       <joint joint="arm2_seg03_bend_v" coef="0.0105"/>
-      <joint joint="arm2_seg03_bend_u" coef="1.28588e-18"/>
     </fixed>
     <fixed name="arm2_seg03_long4" class="muscle" springlength="0.0125">
       <joint joint="arm2_seg03_strut" coef="1"/>
-      <joint joint="arm2_seg03_bend_v" coef="1.92882e-18"/>
       <joint joint="arm2_seg03_bend_u" coef="-0.0105"/>
     </fixed>
     <fixed name="arm2_seg04_long1" class="muscle" springlength="0.0125">
       <joint joint="arm2_seg04_strut" coef="1"/>
       <joint joint="arm2_seg04_bend_v" coef="-0.01"/>
-      <joint joint="arm2_seg04_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm2_seg04_long2" class="muscle" springlength="0.0125">
       <joint joint="arm2_seg04_strut" coef="1"/>
-      <joint joint="arm2_seg04_bend_v" coef="-6.12323e-19"/>
       <joint joint="arm2_seg04_bend_u" coef="0.01"/>
     </fixed>
     <fixed name="arm2_seg04_long3" class="muscle" springlength="0.0125">
       <joint joint="arm2_seg04_strut" coef="1"/>
       <joint joint="arm2_seg04_bend_v" coef="0.01"/>
-      <joint joint="arm2_seg04_bend_u" coef="1.22465e-18"/>
     </fixed>
     <fixed name="arm2_seg04_long4" class="muscle" springlength="0.0125">
       <joint joint="arm2_seg04_strut" coef="1"/>
-      <joint joint="arm2_seg04_bend_v" coef="1.83697e-18"/>
       <joint joint="arm2_seg04_bend_u" coef="-0.01"/>
     </fixed>
     <fixed name="arm2_seg05_long1" class="muscle" springlength="0.0125">
       <joint joint="arm2_seg05_strut" coef="1"/>
       <joint joint="arm2_seg05_bend_v" coef="-0.0095"/>
-      <joint joint="arm2_seg05_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm2_seg05_long2" class="muscle" springlength="0.0125">
       <joint joint="arm2_seg05_strut" coef="1"/>
-      <joint joint="arm2_seg05_bend_v" coef="-5.81707e-19"/>
       <joint joint="arm2_seg05_bend_u" coef="0.0095"/>
     </fixed>
     <fixed name="arm2_seg05_long3" class="muscle" springlength="0.0125">
       <joint joint="arm2_seg05_strut" coef="1"/>
       <joint joint="arm2_seg05_bend_v" coef="0.0095"/>
-      <joint joint="arm2_seg05_bend_u" coef="1.16341e-18"/>
     </fixed>
     <fixed name="arm2_seg05_long4" class="muscle" springlength="0.0125">
       <joint joint="arm2_seg05_strut" coef="1"/>
-      <joint joint="arm2_seg05_bend_v" coef="1.74512e-18"/>
       <joint joint="arm2_seg05_bend_u" coef="-0.0095"/>
     </fixed>
     <fixed name="arm2_seg06_long1" class="muscle" springlength="0.0125">
       <joint joint="arm2_seg06_strut" coef="1"/>
       <joint joint="arm2_seg06_bend_v" coef="-0.009"/>
-      <joint joint="arm2_seg06_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm2_seg06_long2" class="muscle" springlength="0.0125">
       <joint joint="arm2_seg06_strut" coef="1"/>
-      <joint joint="arm2_seg06_bend_v" coef="-5.51091e-19"/>
       <joint joint="arm2_seg06_bend_u" coef="0.009"/>
     </fixed>
     <fixed name="arm2_seg06_long3" class="muscle" springlength="0.0125">
       <joint joint="arm2_seg06_strut" coef="1"/>
       <joint joint="arm2_seg06_bend_v" coef="0.009"/>
-      <joint joint="arm2_seg06_bend_u" coef="1.10218e-18"/>
     </fixed>
     <fixed name="arm2_seg06_long4" class="muscle" springlength="0.0125">
       <joint joint="arm2_seg06_strut" coef="1"/>
-      <joint joint="arm2_seg06_bend_v" coef="1.65327e-18"/>
       <joint joint="arm2_seg06_bend_u" coef="-0.009"/>
     </fixed>
     <fixed name="arm2_seg07_long1" class="muscle" springlength="0.0125">
       <joint joint="arm2_seg07_strut" coef="1"/>
       <joint joint="arm2_seg07_bend_v" coef="-0.0085"/>
-      <joint joint="arm2_seg07_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm2_seg07_long2" class="muscle" springlength="0.0125">
       <joint joint="arm2_seg07_strut" coef="1"/>
-      <joint joint="arm2_seg07_bend_v" coef="-5.20475e-19"/>
       <joint joint="arm2_seg07_bend_u" coef="0.0085"/>
     </fixed>
     <fixed name="arm2_seg07_long3" class="muscle" springlength="0.0125">
       <joint joint="arm2_seg07_strut" coef="1"/>
       <joint joint="arm2_seg07_bend_v" coef="0.0085"/>
-      <joint joint="arm2_seg07_bend_u" coef="1.04095e-18"/>
     </fixed>
     <fixed name="arm2_seg07_long4" class="muscle" springlength="0.0125">
       <joint joint="arm2_seg07_strut" coef="1"/>
-      <joint joint="arm2_seg07_bend_v" coef="1.56142e-18"/>
       <joint joint="arm2_seg07_bend_u" coef="-0.0085"/>
     </fixed>
     <fixed name="arm2_seg08_long1" class="muscle" springlength="0.0125">
       <joint joint="arm2_seg08_strut" coef="1"/>
       <joint joint="arm2_seg08_bend_v" coef="-0.008"/>
-      <joint joint="arm2_seg08_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm2_seg08_long2" class="muscle" springlength="0.0125">
       <joint joint="arm2_seg08_strut" coef="1"/>
-      <joint joint="arm2_seg08_bend_v" coef="-4.89859e-19"/>
       <joint joint="arm2_seg08_bend_u" coef="0.008"/>
     </fixed>
     <fixed name="arm2_seg08_long3" class="muscle" springlength="0.0125">
       <joint joint="arm2_seg08_strut" coef="1"/>
       <joint joint="arm2_seg08_bend_v" coef="0.008"/>
-      <joint joint="arm2_seg08_bend_u" coef="9.79717e-19"/>
     </fixed>
     <fixed name="arm2_seg08_long4" class="muscle" springlength="0.0125">
       <joint joint="arm2_seg08_strut" coef="1"/>
-      <joint joint="arm2_seg08_bend_v" coef="1.46958e-18"/>
       <joint joint="arm2_seg08_bend_u" coef="-0.008"/>
     </fixed>
     <fixed name="arm2_seg09_long1" class="muscle" springlength="0.0125">
       <joint joint="arm2_seg09_strut" coef="1"/>
       <joint joint="arm2_seg09_bend_v" coef="-0.0075"/>
-      <joint joint="arm2_seg09_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm2_seg09_long2" class="muscle" springlength="0.0125">
       <joint joint="arm2_seg09_strut" coef="1"/>
-      <joint joint="arm2_seg09_bend_v" coef="-4.59243e-19"/>
       <joint joint="arm2_seg09_bend_u" coef="0.0075"/>
     </fixed>
     <fixed name="arm2_seg09_long3" class="muscle" springlength="0.0125">
       <joint joint="arm2_seg09_strut" coef="1"/>
       <joint joint="arm2_seg09_bend_v" coef="0.0075"/>
-      <joint joint="arm2_seg09_bend_u" coef="9.18485e-19"/>
     </fixed>
     <fixed name="arm2_seg09_long4" class="muscle" springlength="0.0125">
       <joint joint="arm2_seg09_strut" coef="1"/>
-      <joint joint="arm2_seg09_bend_v" coef="1.37773e-18"/>
       <joint joint="arm2_seg09_bend_u" coef="-0.0075"/>
     </fixed>
     <fixed name="arm2_seg10_long1" class="muscle" springlength="0.0125">
       <joint joint="arm2_seg10_strut" coef="1"/>
       <joint joint="arm2_seg10_bend_v" coef="-0.007"/>
-      <joint joint="arm2_seg10_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm2_seg10_long2" class="muscle" springlength="0.0125">
       <joint joint="arm2_seg10_strut" coef="1"/>
-      <joint joint="arm2_seg10_bend_v" coef="-4.28626e-19"/>
       <joint joint="arm2_seg10_bend_u" coef="0.007"/>
     </fixed>
     <fixed name="arm2_seg10_long3" class="muscle" springlength="0.0125">
       <joint joint="arm2_seg10_strut" coef="1"/>
       <joint joint="arm2_seg10_bend_v" coef="0.007"/>
-      <joint joint="arm2_seg10_bend_u" coef="8.57253e-19"/>
     </fixed>
     <fixed name="arm2_seg10_long4" class="muscle" springlength="0.0125">
       <joint joint="arm2_seg10_strut" coef="1"/>
-      <joint joint="arm2_seg10_bend_v" coef="1.28588e-18"/>
       <joint joint="arm2_seg10_bend_u" coef="-0.007"/>
     </fixed>
     <fixed name="arm2_seg11_long1" class="muscle" springlength="0.0125">
       <joint joint="arm2_seg11_strut" coef="1"/>
       <joint joint="arm2_seg11_bend_v" coef="-0.0065"/>
-      <joint joint="arm2_seg11_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm2_seg11_long2" class="muscle" springlength="0.0125">
       <joint joint="arm2_seg11_strut" coef="1"/>
-      <joint joint="arm2_seg11_bend_v" coef="-3.9801e-19"/>
       <joint joint="arm2_seg11_bend_u" coef="0.0065"/>
     </fixed>
     <fixed name="arm2_seg11_long3" class="muscle" springlength="0.0125">
       <joint joint="arm2_seg11_strut" coef="1"/>
       <joint joint="arm2_seg11_bend_v" coef="0.0065"/>
-      <joint joint="arm2_seg11_bend_u" coef="7.9602e-19"/>
     </fixed>
     <fixed name="arm2_seg11_long4" class="muscle" springlength="0.0125">
       <joint joint="arm2_seg11_strut" coef="1"/>
-      <joint joint="arm2_seg11_bend_v" coef="1.19403e-18"/>
       <joint joint="arm2_seg11_bend_u" coef="-0.0065"/>
     </fixed>
     <fixed name="arm2_seg12_long1" class="muscle" springlength="0.0125">
       <joint joint="arm2_seg12_strut" coef="1"/>
       <joint joint="arm2_seg12_bend_v" coef="-0.006"/>
-      <joint joint="arm2_seg12_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm2_seg12_long2" class="muscle" springlength="0.0125">
       <joint joint="arm2_seg12_strut" coef="1"/>
-      <joint joint="arm2_seg12_bend_v" coef="-3.67394e-19"/>
       <joint joint="arm2_seg12_bend_u" coef="0.006"/>
     </fixed>
     <fixed name="arm2_seg12_long3" class="muscle" springlength="0.0125">
       <joint joint="arm2_seg12_strut" coef="1"/>
       <joint joint="arm2_seg12_bend_v" coef="0.006"/>
-      <joint joint="arm2_seg12_bend_u" coef="7.34788e-19"/>
     </fixed>
     <fixed name="arm2_seg12_long4" class="muscle" springlength="0.0125">
       <joint joint="arm2_seg12_strut" coef="1"/>
-      <joint joint="arm2_seg12_bend_v" coef="1.10218e-18"/>
       <joint joint="arm2_seg12_bend_u" coef="-0.006"/>
     </fixed>
     <fixed name="arm2_seg13_long1" class="muscle" springlength="0.0125">
       <joint joint="arm2_seg13_strut" coef="1"/>
       <joint joint="arm2_seg13_bend_v" coef="-0.0055"/>
-      <joint joint="arm2_seg13_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm2_seg13_long2" class="muscle" springlength="0.0125">
       <joint joint="arm2_seg13_strut" coef="1"/>
-      <joint joint="arm2_seg13_bend_v" coef="-3.36778e-19"/>
       <joint joint="arm2_seg13_bend_u" coef="0.0055"/>
     </fixed>
     <fixed name="arm2_seg13_long3" class="muscle" springlength="0.0125">
       <joint joint="arm2_seg13_strut" coef="1"/>
       <joint joint="arm2_seg13_bend_v" coef="0.0055"/>
-      <joint joint="arm2_seg13_bend_u" coef="6.73556e-19"/>
     </fixed>
     <fixed name="arm2_seg13_long4" class="muscle" springlength="0.0125">
       <joint joint="arm2_seg13_strut" coef="1"/>
-      <joint joint="arm2_seg13_bend_v" coef="1.01033e-18"/>
       <joint joint="arm2_seg13_bend_u" coef="-0.0055"/>
     </fixed>
     <fixed name="arm2_seg14_long1" class="muscle" springlength="0.0125">
       <joint joint="arm2_seg14_strut" coef="1"/>
       <joint joint="arm2_seg14_bend_v" coef="-0.005"/>
-      <joint joint="arm2_seg14_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm2_seg14_long2" class="muscle" springlength="0.0125">
       <joint joint="arm2_seg14_strut" coef="1"/>
-      <joint joint="arm2_seg14_bend_v" coef="-3.06162e-19"/>
       <joint joint="arm2_seg14_bend_u" coef="0.005"/>
     </fixed>
     <fixed name="arm2_seg14_long3" class="muscle" springlength="0.0125">
       <joint joint="arm2_seg14_strut" coef="1"/>
       <joint joint="arm2_seg14_bend_v" coef="0.005"/>
-      <joint joint="arm2_seg14_bend_u" coef="6.12323e-19"/>
     </fixed>
     <fixed name="arm2_seg14_long4" class="muscle" springlength="0.0125">
       <joint joint="arm2_seg14_strut" coef="1"/>
-      <joint joint="arm2_seg14_bend_v" coef="9.18485e-19"/>
       <joint joint="arm2_seg14_bend_u" coef="-0.005"/>
     </fixed>
     <fixed name="arm2_seg15_long1" class="muscle" springlength="0.0125">
       <joint joint="arm2_seg15_strut" coef="1"/>
       <joint joint="arm2_seg15_bend_v" coef="-0.0045"/>
-      <joint joint="arm2_seg15_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm2_seg15_long2" class="muscle" springlength="0.0125">
       <joint joint="arm2_seg15_strut" coef="1"/>
-      <joint joint="arm2_seg15_bend_v" coef="-2.75546e-19"/>
       <joint joint="arm2_seg15_bend_u" coef="0.0045"/>
     </fixed>
     <fixed name="arm2_seg15_long3" class="muscle" springlength="0.0125">
       <joint joint="arm2_seg15_strut" coef="1"/>
       <joint joint="arm2_seg15_bend_v" coef="0.0045"/>
-      <joint joint="arm2_seg15_bend_u" coef="5.51091e-19"/>
     </fixed>
     <fixed name="arm2_seg15_long4" class="muscle" springlength="0.0125">
       <joint joint="arm2_seg15_strut" coef="1"/>
-      <joint joint="arm2_seg15_bend_v" coef="8.26637e-19"/>
       <joint joint="arm2_seg15_bend_u" coef="-0.0045"/>
     </fixed>
     <fixed name="arm2_seg16_long1" class="muscle" springlength="0.0125">
       <joint joint="arm2_seg16_strut" coef="1"/>
       <joint joint="arm2_seg16_bend_v" coef="-0.004"/>
-      <joint joint="arm2_seg16_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm2_seg16_long2" class="muscle" springlength="0.0125">
       <joint joint="arm2_seg16_strut" coef="1"/>
-      <joint joint="arm2_seg16_bend_v" coef="-2.44929e-19"/>
       <joint joint="arm2_seg16_bend_u" coef="0.004"/>
     </fixed>
     <fixed name="arm2_seg16_long3" class="muscle" springlength="0.0125">
       <joint joint="arm2_seg16_strut" coef="1"/>
       <joint joint="arm2_seg16_bend_v" coef="0.004"/>
-      <joint joint="arm2_seg16_bend_u" coef="4.89859e-19"/>
     </fixed>
     <fixed name="arm2_seg16_long4" class="muscle" springlength="0.0125">
       <joint joint="arm2_seg16_strut" coef="1"/>
-      <joint joint="arm2_seg16_bend_v" coef="7.34788e-19"/>
       <joint joint="arm2_seg16_bend_u" coef="-0.004"/>
     </fixed>
     <fixed name="arm2_seg17_long1" class="muscle" springlength="0.0125">
       <joint joint="arm2_seg17_strut" coef="1"/>
       <joint joint="arm2_seg17_bend_v" coef="-0.0035"/>
-      <joint joint="arm2_seg17_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm2_seg17_long2" class="muscle" springlength="0.0125">
       <joint joint="arm2_seg17_strut" coef="1"/>
-      <joint joint="arm2_seg17_bend_v" coef="-2.14313e-19"/>
       <joint joint="arm2_seg17_bend_u" coef="0.0035"/>
     </fixed>
     <fixed name="arm2_seg17_long3" class="muscle" springlength="0.0125">
       <joint joint="arm2_seg17_strut" coef="1"/>
       <joint joint="arm2_seg17_bend_v" coef="0.0035"/>
-      <joint joint="arm2_seg17_bend_u" coef="4.28626e-19"/>
     </fixed>
     <fixed name="arm2_seg17_long4" class="muscle" springlength="0.0125">
       <joint joint="arm2_seg17_strut" coef="1"/>
-      <joint joint="arm2_seg17_bend_v" coef="6.4294e-19"/>
       <joint joint="arm2_seg17_bend_u" coef="-0.0035"/>
     </fixed>
     <fixed name="arm2_seg18_long1" class="muscle" springlength="0.0125">
       <joint joint="arm2_seg18_strut" coef="1"/>
       <joint joint="arm2_seg18_bend_v" coef="-0.003"/>
-      <joint joint="arm2_seg18_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm2_seg18_long2" class="muscle" springlength="0.0125">
       <joint joint="arm2_seg18_strut" coef="1"/>
-      <joint joint="arm2_seg18_bend_v" coef="-1.83697e-19"/>
       <joint joint="arm2_seg18_bend_u" coef="0.003"/>
     </fixed>
     <fixed name="arm2_seg18_long3" class="muscle" springlength="0.0125">
       <joint joint="arm2_seg18_strut" coef="1"/>
       <joint joint="arm2_seg18_bend_v" coef="0.003"/>
-      <joint joint="arm2_seg18_bend_u" coef="3.67394e-19"/>
     </fixed>
     <fixed name="arm2_seg18_long4" class="muscle" springlength="0.0125">
       <joint joint="arm2_seg18_strut" coef="1"/>
-      <joint joint="arm2_seg18_bend_v" coef="5.51091e-19"/>
       <joint joint="arm2_seg18_bend_u" coef="-0.003"/>
     </fixed>
     <fixed name="arm2_seg19_long1" class="muscle" springlength="0.0125">
       <joint joint="arm2_seg19_strut" coef="1"/>
       <joint joint="arm2_seg19_bend_v" coef="-0.0025"/>
-      <joint joint="arm2_seg19_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm2_seg19_long2" class="muscle" springlength="0.0125">
       <joint joint="arm2_seg19_strut" coef="1"/>
-      <joint joint="arm2_seg19_bend_v" coef="-1.53081e-19"/>
       <joint joint="arm2_seg19_bend_u" coef="0.0025"/>
     </fixed>
     <fixed name="arm2_seg19_long3" class="muscle" springlength="0.0125">
       <joint joint="arm2_seg19_strut" coef="1"/>
       <joint joint="arm2_seg19_bend_v" coef="0.0025"/>
-      <joint joint="arm2_seg19_bend_u" coef="3.06162e-19"/>
     </fixed>
     <fixed name="arm2_seg19_long4" class="muscle" springlength="0.0125">
       <joint joint="arm2_seg19_strut" coef="1"/>
-      <joint joint="arm2_seg19_bend_v" coef="4.59243e-19"/>
       <joint joint="arm2_seg19_bend_u" coef="-0.0025"/>
     </fixed>
     <fixed name="arm2_seg20_long1" class="muscle" springlength="0.0125">
       <joint joint="arm2_seg20_strut" coef="1"/>
       <joint joint="arm2_seg20_bend_v" coef="-0.002"/>
-      <joint joint="arm2_seg20_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm2_seg20_long2" class="muscle" springlength="0.0125">
       <joint joint="arm2_seg20_strut" coef="1"/>
-      <joint joint="arm2_seg20_bend_v" coef="-1.22465e-19"/>
       <joint joint="arm2_seg20_bend_u" coef="0.002"/>
     </fixed>
     <fixed name="arm2_seg20_long3" class="muscle" springlength="0.0125">
       <joint joint="arm2_seg20_strut" coef="1"/>
       <joint joint="arm2_seg20_bend_v" coef="0.002"/>
-      <joint joint="arm2_seg20_bend_u" coef="2.44929e-19"/>
     </fixed>
     <fixed name="arm2_seg20_long4" class="muscle" springlength="0.0125">
       <joint joint="arm2_seg20_strut" coef="1"/>
-      <joint joint="arm2_seg20_bend_v" coef="3.67394e-19"/>
       <joint joint="arm2_seg20_bend_u" coef="-0.002"/>
     </fixed>
     <fixed name="arm3_seg01_long1" class="muscle" springlength="0.0125">
       <joint joint="arm3_seg01_strut" coef="1"/>
       <joint joint="arm3_seg01_bend_v" coef="-0.0115"/>
-      <joint joint="arm3_seg01_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm3_seg01_long2" class="muscle" springlength="0.0125">
       <joint joint="arm3_seg01_strut" coef="1"/>
-      <joint joint="arm3_seg01_bend_v" coef="-7.04172e-19"/>
       <joint joint="arm3_seg01_bend_u" coef="0.0115"/>
     </fixed>
     <fixed name="arm3_seg01_long3" class="muscle" springlength="0.0125">
       <joint joint="arm3_seg01_strut" coef="1"/>
       <joint joint="arm3_seg01_bend_v" coef="0.0115"/>
-      <joint joint="arm3_seg01_bend_u" coef="1.40834e-18"/>
     </fixed>
     <fixed name="arm3_seg01_long4" class="muscle" springlength="0.0125">
       <joint joint="arm3_seg01_strut" coef="1"/>
-      <joint joint="arm3_seg01_bend_v" coef="2.11252e-18"/>
       <joint joint="arm3_seg01_bend_u" coef="-0.0115"/>
     </fixed>
     <fixed name="arm3_seg02_long1" class="muscle" springlength="0.0125">
       <joint joint="arm3_seg02_strut" coef="1"/>
       <joint joint="arm3_seg02_bend_v" coef="-0.011"/>
-      <joint joint="arm3_seg02_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm3_seg02_long2" class="muscle" springlength="0.0125">
       <joint joint="arm3_seg02_strut" coef="1"/>
-      <joint joint="arm3_seg02_bend_v" coef="-6.73556e-19"/>
       <joint joint="arm3_seg02_bend_u" coef="0.011"/>
     </fixed>
     <fixed name="arm3_seg02_long3" class="muscle" springlength="0.0125">
       <joint joint="arm3_seg02_strut" coef="1"/>
       <joint joint="arm3_seg02_bend_v" coef="0.011"/>
-      <joint joint="arm3_seg02_bend_u" coef="1.34711e-18"/>
     </fixed>
     <fixed name="arm3_seg02_long4" class="muscle" springlength="0.0125">
       <joint joint="arm3_seg02_strut" coef="1"/>
-      <joint joint="arm3_seg02_bend_v" coef="2.02067e-18"/>
       <joint joint="arm3_seg02_bend_u" coef="-0.011"/>
     </fixed>
     <fixed name="arm3_seg03_long1" class="muscle" springlength="0.0125">
       <joint joint="arm3_seg03_strut" coef="1"/>
       <joint joint="arm3_seg03_bend_v" coef="-0.0105"/>
-      <joint joint="arm3_seg03_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm3_seg03_long2" class="muscle" springlength="0.0125">
       <joint joint="arm3_seg03_strut" coef="1"/>
-      <joint joint="arm3_seg03_bend_v" coef="-6.4294e-19"/>
       <joint joint="arm3_seg03_bend_u" coef="0.0105"/>
     </fixed>
     <fixed name="arm3_seg03_long3" class="muscle" springlength="0.0125">
       <joint joint="arm3_seg03_strut" coef="1"/>
       <joint joint="arm3_seg03_bend_v" coef="0.0105"/>
-      <joint joint="arm3_seg03_bend_u" coef="1.28588e-18"/>
     </fixed>
     <fixed name="arm3_seg03_long4" class="muscle" springlength="0.0125">
       <joint joint="arm3_seg03_strut" coef="1"/>
-      <joint joint="arm3_seg03_bend_v" coef="1.92882e-18"/>
       <joint joint="arm3_seg03_bend_u" coef="-0.0105"/>
     </fixed>
     <fixed name="arm3_seg04_long1" class="muscle" springlength="0.0125">
       <joint joint="arm3_seg04_strut" coef="1"/>
       <joint joint="arm3_seg04_bend_v" coef="-0.01"/>
-      <joint joint="arm3_seg04_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm3_seg04_long2" class="muscle" springlength="0.0125">
       <joint joint="arm3_seg04_strut" coef="1"/>
-      <joint joint="arm3_seg04_bend_v" coef="-6.12323e-19"/>
       <joint joint="arm3_seg04_bend_u" coef="0.01"/>
     </fixed>
     <fixed name="arm3_seg04_long3" class="muscle" springlength="0.0125">
       <joint joint="arm3_seg04_strut" coef="1"/>
       <joint joint="arm3_seg04_bend_v" coef="0.01"/>
-      <joint joint="arm3_seg04_bend_u" coef="1.22465e-18"/>
     </fixed>
     <fixed name="arm3_seg04_long4" class="muscle" springlength="0.0125">
       <joint joint="arm3_seg04_strut" coef="1"/>
-      <joint joint="arm3_seg04_bend_v" coef="1.83697e-18"/>
       <joint joint="arm3_seg04_bend_u" coef="-0.01"/>
     </fixed>
     <fixed name="arm3_seg05_long1" class="muscle" springlength="0.0125">
       <joint joint="arm3_seg05_strut" coef="1"/>
       <joint joint="arm3_seg05_bend_v" coef="-0.0095"/>
-      <joint joint="arm3_seg05_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm3_seg05_long2" class="muscle" springlength="0.0125">
       <joint joint="arm3_seg05_strut" coef="1"/>
-      <joint joint="arm3_seg05_bend_v" coef="-5.81707e-19"/>
       <joint joint="arm3_seg05_bend_u" coef="0.0095"/>
     </fixed>
     <fixed name="arm3_seg05_long3" class="muscle" springlength="0.0125">
       <joint joint="arm3_seg05_strut" coef="1"/>
       <joint joint="arm3_seg05_bend_v" coef="0.0095"/>
-      <joint joint="arm3_seg05_bend_u" coef="1.16341e-18"/>
     </fixed>
     <fixed name="arm3_seg05_long4" class="muscle" springlength="0.0125">
       <joint joint="arm3_seg05_strut" coef="1"/>
-      <joint joint="arm3_seg05_bend_v" coef="1.74512e-18"/>
       <joint joint="arm3_seg05_bend_u" coef="-0.0095"/>
     </fixed>
     <fixed name="arm3_seg06_long1" class="muscle" springlength="0.0125">
       <joint joint="arm3_seg06_strut" coef="1"/>
       <joint joint="arm3_seg06_bend_v" coef="-0.009"/>
-      <joint joint="arm3_seg06_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm3_seg06_long2" class="muscle" springlength="0.0125">
       <joint joint="arm3_seg06_strut" coef="1"/>
-      <joint joint="arm3_seg06_bend_v" coef="-5.51091e-19"/>
       <joint joint="arm3_seg06_bend_u" coef="0.009"/>
     </fixed>
     <fixed name="arm3_seg06_long3" class="muscle" springlength="0.0125">
       <joint joint="arm3_seg06_strut" coef="1"/>
       <joint joint="arm3_seg06_bend_v" coef="0.009"/>
-      <joint joint="arm3_seg06_bend_u" coef="1.10218e-18"/>
     </fixed>
     <fixed name="arm3_seg06_long4" class="muscle" springlength="0.0125">
       <joint joint="arm3_seg06_strut" coef="1"/>
-      <joint joint="arm3_seg06_bend_v" coef="1.65327e-18"/>
       <joint joint="arm3_seg06_bend_u" coef="-0.009"/>
     </fixed>
     <fixed name="arm3_seg07_long1" class="muscle" springlength="0.0125">
       <joint joint="arm3_seg07_strut" coef="1"/>
       <joint joint="arm3_seg07_bend_v" coef="-0.0085"/>
-      <joint joint="arm3_seg07_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm3_seg07_long2" class="muscle" springlength="0.0125">
       <joint joint="arm3_seg07_strut" coef="1"/>
-      <joint joint="arm3_seg07_bend_v" coef="-5.20475e-19"/>
       <joint joint="arm3_seg07_bend_u" coef="0.0085"/>
     </fixed>
     <fixed name="arm3_seg07_long3" class="muscle" springlength="0.0125">
       <joint joint="arm3_seg07_strut" coef="1"/>
       <joint joint="arm3_seg07_bend_v" coef="0.0085"/>
-      <joint joint="arm3_seg07_bend_u" coef="1.04095e-18"/>
     </fixed>
     <fixed name="arm3_seg07_long4" class="muscle" springlength="0.0125">
       <joint joint="arm3_seg07_strut" coef="1"/>
-      <joint joint="arm3_seg07_bend_v" coef="1.56142e-18"/>
       <joint joint="arm3_seg07_bend_u" coef="-0.0085"/>
     </fixed>
     <fixed name="arm3_seg08_long1" class="muscle" springlength="0.0125">
       <joint joint="arm3_seg08_strut" coef="1"/>
       <joint joint="arm3_seg08_bend_v" coef="-0.008"/>
-      <joint joint="arm3_seg08_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm3_seg08_long2" class="muscle" springlength="0.0125">
       <joint joint="arm3_seg08_strut" coef="1"/>
-      <joint joint="arm3_seg08_bend_v" coef="-4.89859e-19"/>
       <joint joint="arm3_seg08_bend_u" coef="0.008"/>
     </fixed>
     <fixed name="arm3_seg08_long3" class="muscle" springlength="0.0125">
       <joint joint="arm3_seg08_strut" coef="1"/>
       <joint joint="arm3_seg08_bend_v" coef="0.008"/>
-      <joint joint="arm3_seg08_bend_u" coef="9.79717e-19"/>
     </fixed>
     <fixed name="arm3_seg08_long4" class="muscle" springlength="0.0125">
       <joint joint="arm3_seg08_strut" coef="1"/>
-      <joint joint="arm3_seg08_bend_v" coef="1.46958e-18"/>
       <joint joint="arm3_seg08_bend_u" coef="-0.008"/>
     </fixed>
     <fixed name="arm3_seg09_long1" class="muscle" springlength="0.0125">
       <joint joint="arm3_seg09_strut" coef="1"/>
       <joint joint="arm3_seg09_bend_v" coef="-0.0075"/>
-      <joint joint="arm3_seg09_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm3_seg09_long2" class="muscle" springlength="0.0125">
       <joint joint="arm3_seg09_strut" coef="1"/>
-      <joint joint="arm3_seg09_bend_v" coef="-4.59243e-19"/>
       <joint joint="arm3_seg09_bend_u" coef="0.0075"/>
     </fixed>
     <fixed name="arm3_seg09_long3" class="muscle" springlength="0.0125">
       <joint joint="arm3_seg09_strut" coef="1"/>
       <joint joint="arm3_seg09_bend_v" coef="0.0075"/>
-      <joint joint="arm3_seg09_bend_u" coef="9.18485e-19"/>
     </fixed>
     <fixed name="arm3_seg09_long4" class="muscle" springlength="0.0125">
       <joint joint="arm3_seg09_strut" coef="1"/>
-      <joint joint="arm3_seg09_bend_v" coef="1.37773e-18"/>
       <joint joint="arm3_seg09_bend_u" coef="-0.0075"/>
     </fixed>
     <fixed name="arm3_seg10_long1" class="muscle" springlength="0.0125">
       <joint joint="arm3_seg10_strut" coef="1"/>
       <joint joint="arm3_seg10_bend_v" coef="-0.007"/>
-      <joint joint="arm3_seg10_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm3_seg10_long2" class="muscle" springlength="0.0125">
       <joint joint="arm3_seg10_strut" coef="1"/>
-      <joint joint="arm3_seg10_bend_v" coef="-4.28626e-19"/>
       <joint joint="arm3_seg10_bend_u" coef="0.007"/>
     </fixed>
     <fixed name="arm3_seg10_long3" class="muscle" springlength="0.0125">
       <joint joint="arm3_seg10_strut" coef="1"/>
       <joint joint="arm3_seg10_bend_v" coef="0.007"/>
-      <joint joint="arm3_seg10_bend_u" coef="8.57253e-19"/>
     </fixed>
     <fixed name="arm3_seg10_long4" class="muscle" springlength="0.0125">
       <joint joint="arm3_seg10_strut" coef="1"/>
-      <joint joint="arm3_seg10_bend_v" coef="1.28588e-18"/>
       <joint joint="arm3_seg10_bend_u" coef="-0.007"/>
     </fixed>
     <fixed name="arm3_seg11_long1" class="muscle" springlength="0.0125">
       <joint joint="arm3_seg11_strut" coef="1"/>
       <joint joint="arm3_seg11_bend_v" coef="-0.0065"/>
-      <joint joint="arm3_seg11_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm3_seg11_long2" class="muscle" springlength="0.0125">
       <joint joint="arm3_seg11_strut" coef="1"/>
-      <joint joint="arm3_seg11_bend_v" coef="-3.9801e-19"/>
       <joint joint="arm3_seg11_bend_u" coef="0.0065"/>
     </fixed>
     <fixed name="arm3_seg11_long3" class="muscle" springlength="0.0125">
       <joint joint="arm3_seg11_strut" coef="1"/>
       <joint joint="arm3_seg11_bend_v" coef="0.0065"/>
-      <joint joint="arm3_seg11_bend_u" coef="7.9602e-19"/>
     </fixed>
     <fixed name="arm3_seg11_long4" class="muscle" springlength="0.0125">
       <joint joint="arm3_seg11_strut" coef="1"/>
-      <joint joint="arm3_seg11_bend_v" coef="1.19403e-18"/>
       <joint joint="arm3_seg11_bend_u" coef="-0.0065"/>
     </fixed>
     <fixed name="arm3_seg12_long1" class="muscle" springlength="0.0125">
       <joint joint="arm3_seg12_strut" coef="1"/>
       <joint joint="arm3_seg12_bend_v" coef="-0.006"/>
-      <joint joint="arm3_seg12_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm3_seg12_long2" class="muscle" springlength="0.0125">
       <joint joint="arm3_seg12_strut" coef="1"/>
-      <joint joint="arm3_seg12_bend_v" coef="-3.67394e-19"/>
       <joint joint="arm3_seg12_bend_u" coef="0.006"/>
     </fixed>
     <fixed name="arm3_seg12_long3" class="muscle" springlength="0.0125">
       <joint joint="arm3_seg12_strut" coef="1"/>
       <joint joint="arm3_seg12_bend_v" coef="0.006"/>
-      <joint joint="arm3_seg12_bend_u" coef="7.34788e-19"/>
     </fixed>
     <fixed name="arm3_seg12_long4" class="muscle" springlength="0.0125">
       <joint joint="arm3_seg12_strut" coef="1"/>
-      <joint joint="arm3_seg12_bend_v" coef="1.10218e-18"/>
       <joint joint="arm3_seg12_bend_u" coef="-0.006"/>
     </fixed>
     <fixed name="arm3_seg13_long1" class="muscle" springlength="0.0125">
       <joint joint="arm3_seg13_strut" coef="1"/>
       <joint joint="arm3_seg13_bend_v" coef="-0.0055"/>
-      <joint joint="arm3_seg13_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm3_seg13_long2" class="muscle" springlength="0.0125">
       <joint joint="arm3_seg13_strut" coef="1"/>
-      <joint joint="arm3_seg13_bend_v" coef="-3.36778e-19"/>
       <joint joint="arm3_seg13_bend_u" coef="0.0055"/>
     </fixed>
     <fixed name="arm3_seg13_long3" class="muscle" springlength="0.0125">
       <joint joint="arm3_seg13_strut" coef="1"/>
       <joint joint="arm3_seg13_bend_v" coef="0.0055"/>
-      <joint joint="arm3_seg13_bend_u" coef="6.73556e-19"/>
     </fixed>
     <fixed name="arm3_seg13_long4" class="muscle" springlength="0.0125">
       <joint joint="arm3_seg13_strut" coef="1"/>
-      <joint joint="arm3_seg13_bend_v" coef="1.01033e-18"/>
       <joint joint="arm3_seg13_bend_u" coef="-0.0055"/>
     </fixed>
     <fixed name="arm3_seg14_long1" class="muscle" springlength="0.0125">
       <joint joint="arm3_seg14_strut" coef="1"/>
       <joint joint="arm3_seg14_bend_v" coef="-0.005"/>
-      <joint joint="arm3_seg14_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm3_seg14_long2" class="muscle" springlength="0.0125">
       <joint joint="arm3_seg14_strut" coef="1"/>
-      <joint joint="arm3_seg14_bend_v" coef="-3.06162e-19"/>
       <joint joint="arm3_seg14_bend_u" coef="0.005"/>
     </fixed>
     <fixed name="arm3_seg14_long3" class="muscle" springlength="0.0125">
       <joint joint="arm3_seg14_strut" coef="1"/>
       <joint joint="arm3_seg14_bend_v" coef="0.005"/>
-      <joint joint="arm3_seg14_bend_u" coef="6.12323e-19"/>
     </fixed>
     <fixed name="arm3_seg14_long4" class="muscle" springlength="0.0125">
       <joint joint="arm3_seg14_strut" coef="1"/>
-      <joint joint="arm3_seg14_bend_v" coef="9.18485e-19"/>
       <joint joint="arm3_seg14_bend_u" coef="-0.005"/>
     </fixed>
     <fixed name="arm3_seg15_long1" class="muscle" springlength="0.0125">
       <joint joint="arm3_seg15_strut" coef="1"/>
       <joint joint="arm3_seg15_bend_v" coef="-0.0045"/>
-      <joint joint="arm3_seg15_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm3_seg15_long2" class="muscle" springlength="0.0125">
       <joint joint="arm3_seg15_strut" coef="1"/>
-      <joint joint="arm3_seg15_bend_v" coef="-2.75546e-19"/>
       <joint joint="arm3_seg15_bend_u" coef="0.0045"/>
     </fixed>
     <fixed name="arm3_seg15_long3" class="muscle" springlength="0.0125">
       <joint joint="arm3_seg15_strut" coef="1"/>
       <joint joint="arm3_seg15_bend_v" coef="0.0045"/>
-      <joint joint="arm3_seg15_bend_u" coef="5.51091e-19"/>
     </fixed>
     <fixed name="arm3_seg15_long4" class="muscle" springlength="0.0125">
       <joint joint="arm3_seg15_strut" coef="1"/>
-      <joint joint="arm3_seg15_bend_v" coef="8.26637e-19"/>
       <joint joint="arm3_seg15_bend_u" coef="-0.0045"/>
     </fixed>
     <fixed name="arm3_seg16_long1" class="muscle" springlength="0.0125">
       <joint joint="arm3_seg16_strut" coef="1"/>
       <joint joint="arm3_seg16_bend_v" coef="-0.004"/>
-      <joint joint="arm3_seg16_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm3_seg16_long2" class="muscle" springlength="0.0125">
       <joint joint="arm3_seg16_strut" coef="1"/>
-      <joint joint="arm3_seg16_bend_v" coef="-2.44929e-19"/>
       <joint joint="arm3_seg16_bend_u" coef="0.004"/>
     </fixed>
     <fixed name="arm3_seg16_long3" class="muscle" springlength="0.0125">
       <joint joint="arm3_seg16_strut" coef="1"/>
       <joint joint="arm3_seg16_bend_v" coef="0.004"/>
-      <joint joint="arm3_seg16_bend_u" coef="4.89859e-19"/>
     </fixed>
     <fixed name="arm3_seg16_long4" class="muscle" springlength="0.0125">
       <joint joint="arm3_seg16_strut" coef="1"/>
-      <joint joint="arm3_seg16_bend_v" coef="7.34788e-19"/>
       <joint joint="arm3_seg16_bend_u" coef="-0.004"/>
     </fixed>
     <fixed name="arm3_seg17_long1" class="muscle" springlength="0.0125">
       <joint joint="arm3_seg17_strut" coef="1"/>
       <joint joint="arm3_seg17_bend_v" coef="-0.0035"/>
-      <joint joint="arm3_seg17_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm3_seg17_long2" class="muscle" springlength="0.0125">
       <joint joint="arm3_seg17_strut" coef="1"/>
-      <joint joint="arm3_seg17_bend_v" coef="-2.14313e-19"/>
       <joint joint="arm3_seg17_bend_u" coef="0.0035"/>
     </fixed>
     <fixed name="arm3_seg17_long3" class="muscle" springlength="0.0125">
       <joint joint="arm3_seg17_strut" coef="1"/>
       <joint joint="arm3_seg17_bend_v" coef="0.0035"/>
-      <joint joint="arm3_seg17_bend_u" coef="4.28626e-19"/>
     </fixed>
     <fixed name="arm3_seg17_long4" class="muscle" springlength="0.0125">
       <joint joint="arm3_seg17_strut" coef="1"/>
-      <joint joint="arm3_seg17_bend_v" coef="6.4294e-19"/>
       <joint joint="arm3_seg17_bend_u" coef="-0.0035"/>
     </fixed>
     <fixed name="arm3_seg18_long1" class="muscle" springlength="0.0125">
       <joint joint="arm3_seg18_strut" coef="1"/>
       <joint joint="arm3_seg18_bend_v" coef="-0.003"/>
-      <joint joint="arm3_seg18_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm3_seg18_long2" class="muscle" springlength="0.0125">
       <joint joint="arm3_seg18_strut" coef="1"/>
-      <joint joint="arm3_seg18_bend_v" coef="-1.83697e-19"/>
       <joint joint="arm3_seg18_bend_u" coef="0.003"/>
     </fixed>
     <fixed name="arm3_seg18_long3" class="muscle" springlength="0.0125">
       <joint joint="arm3_seg18_strut" coef="1"/>
       <joint joint="arm3_seg18_bend_v" coef="0.003"/>
-      <joint joint="arm3_seg18_bend_u" coef="3.67394e-19"/>
     </fixed>
     <fixed name="arm3_seg18_long4" class="muscle" springlength="0.0125">
       <joint joint="arm3_seg18_strut" coef="1"/>
-      <joint joint="arm3_seg18_bend_v" coef="5.51091e-19"/>
       <joint joint="arm3_seg18_bend_u" coef="-0.003"/>
     </fixed>
     <fixed name="arm3_seg19_long1" class="muscle" springlength="0.0125">
       <joint joint="arm3_seg19_strut" coef="1"/>
       <joint joint="arm3_seg19_bend_v" coef="-0.0025"/>
-      <joint joint="arm3_seg19_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm3_seg19_long2" class="muscle" springlength="0.0125">
       <joint joint="arm3_seg19_strut" coef="1"/>
-      <joint joint="arm3_seg19_bend_v" coef="-1.53081e-19"/>
       <joint joint="arm3_seg19_bend_u" coef="0.0025"/>
     </fixed>
     <fixed name="arm3_seg19_long3" class="muscle" springlength="0.0125">
       <joint joint="arm3_seg19_strut" coef="1"/>
       <joint joint="arm3_seg19_bend_v" coef="0.0025"/>
-      <joint joint="arm3_seg19_bend_u" coef="3.06162e-19"/>
     </fixed>
     <fixed name="arm3_seg19_long4" class="muscle" springlength="0.0125">
       <joint joint="arm3_seg19_strut" coef="1"/>
-      <joint joint="arm3_seg19_bend_v" coef="4.59243e-19"/>
       <joint joint="arm3_seg19_bend_u" coef="-0.0025"/>
     </fixed>
     <fixed name="arm3_seg20_long1" class="muscle" springlength="0.0125">
       <joint joint="arm3_seg20_strut" coef="1"/>
       <joint joint="arm3_seg20_bend_v" coef="-0.002"/>
-      <joint joint="arm3_seg20_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm3_seg20_long2" class="muscle" springlength="0.0125">
       <joint joint="arm3_seg20_strut" coef="1"/>
-      <joint joint="arm3_seg20_bend_v" coef="-1.22465e-19"/>
       <joint joint="arm3_seg20_bend_u" coef="0.002"/>
     </fixed>
     <fixed name="arm3_seg20_long3" class="muscle" springlength="0.0125">
       <joint joint="arm3_seg20_strut" coef="1"/>
       <joint joint="arm3_seg20_bend_v" coef="0.002"/>
-      <joint joint="arm3_seg20_bend_u" coef="2.44929e-19"/>
     </fixed>
     <fixed name="arm3_seg20_long4" class="muscle" springlength="0.0125">
       <joint joint="arm3_seg20_strut" coef="1"/>
-      <joint joint="arm3_seg20_bend_v" coef="3.67394e-19"/>
       <joint joint="arm3_seg20_bend_u" coef="-0.002"/>
     </fixed>
     <fixed name="arm4_seg01_long1" class="muscle" springlength="0.0125">
       <joint joint="arm4_seg01_strut" coef="1"/>
       <joint joint="arm4_seg01_bend_v" coef="-0.0115"/>
-      <joint joint="arm4_seg01_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm4_seg01_long2" class="muscle" springlength="0.0125">
       <joint joint="arm4_seg01_strut" coef="1"/>
-      <joint joint="arm4_seg01_bend_v" coef="-7.04172e-19"/>
       <joint joint="arm4_seg01_bend_u" coef="0.0115"/>
     </fixed>
     <fixed name="arm4_seg01_long3" class="muscle" springlength="0.0125">
       <joint joint="arm4_seg01_strut" coef="1"/>
       <joint joint="arm4_seg01_bend_v" coef="0.0115"/>
-      <joint joint="arm4_seg01_bend_u" coef="1.40834e-18"/>
     </fixed>
     <fixed name="arm4_seg01_long4" class="muscle" springlength="0.0125">
       <joint joint="arm4_seg01_strut" coef="1"/>
-      <joint joint="arm4_seg01_bend_v" coef="2.11252e-18"/>
       <joint joint="arm4_seg01_bend_u" coef="-0.0115"/>
     </fixed>
     <fixed name="arm4_seg02_long1" class="muscle" springlength="0.0125">
       <joint joint="arm4_seg02_strut" coef="1"/>
       <joint joint="arm4_seg02_bend_v" coef="-0.011"/>
-      <joint joint="arm4_seg02_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm4_seg02_long2" class="muscle" springlength="0.0125">
       <joint joint="arm4_seg02_strut" coef="1"/>
-      <joint joint="arm4_seg02_bend_v" coef="-6.73556e-19"/>
       <joint joint="arm4_seg02_bend_u" coef="0.011"/>
     </fixed>
     <fixed name="arm4_seg02_long3" class="muscle" springlength="0.0125">
       <joint joint="arm4_seg02_strut" coef="1"/>
       <joint joint="arm4_seg02_bend_v" coef="0.011"/>
-      <joint joint="arm4_seg02_bend_u" coef="1.34711e-18"/>
     </fixed>
     <fixed name="arm4_seg02_long4" class="muscle" springlength="0.0125">
       <joint joint="arm4_seg02_strut" coef="1"/>
-      <joint joint="arm4_seg02_bend_v" coef="2.02067e-18"/>
       <joint joint="arm4_seg02_bend_u" coef="-0.011"/>
     </fixed>
     <fixed name="arm4_seg03_long1" class="muscle" springlength="0.0125">
       <joint joint="arm4_seg03_strut" coef="1"/>
       <joint joint="arm4_seg03_bend_v" coef="-0.0105"/>
-      <joint joint="arm4_seg03_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm4_seg03_long2" class="muscle" springlength="0.0125">
       <joint joint="arm4_seg03_strut" coef="1"/>
-      <joint joint="arm4_seg03_bend_v" coef="-6.4294e-19"/>
       <joint joint="arm4_seg03_bend_u" coef="0.0105"/>
     </fixed>
     <fixed name="arm4_seg03_long3" class="muscle" springlength="0.0125">
       <joint joint="arm4_seg03_strut" coef="1"/>
       <joint joint="arm4_seg03_bend_v" coef="0.0105"/>
-      <joint joint="arm4_seg03_bend_u" coef="1.28588e-18"/>
     </fixed>
     <fixed name="arm4_seg03_long4" class="muscle" springlength="0.0125">
       <joint joint="arm4_seg03_strut" coef="1"/>
-      <joint joint="arm4_seg03_bend_v" coef="1.92882e-18"/>
       <joint joint="arm4_seg03_bend_u" coef="-0.0105"/>
     </fixed>
     <fixed name="arm4_seg04_long1" class="muscle" springlength="0.0125">
       <joint joint="arm4_seg04_strut" coef="1"/>
       <joint joint="arm4_seg04_bend_v" coef="-0.01"/>
-      <joint joint="arm4_seg04_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm4_seg04_long2" class="muscle" springlength="0.0125">
       <joint joint="arm4_seg04_strut" coef="1"/>
-      <joint joint="arm4_seg04_bend_v" coef="-6.12323e-19"/>
       <joint joint="arm4_seg04_bend_u" coef="0.01"/>
     </fixed>
     <fixed name="arm4_seg04_long3" class="muscle" springlength="0.0125">
       <joint joint="arm4_seg04_strut" coef="1"/>
       <joint joint="arm4_seg04_bend_v" coef="0.01"/>
-      <joint joint="arm4_seg04_bend_u" coef="1.22465e-18"/>
     </fixed>
     <fixed name="arm4_seg04_long4" class="muscle" springlength="0.0125">
       <joint joint="arm4_seg04_strut" coef="1"/>
-      <joint joint="arm4_seg04_bend_v" coef="1.83697e-18"/>
       <joint joint="arm4_seg04_bend_u" coef="-0.01"/>
     </fixed>
     <fixed name="arm4_seg05_long1" class="muscle" springlength="0.0125">
       <joint joint="arm4_seg05_strut" coef="1"/>
       <joint joint="arm4_seg05_bend_v" coef="-0.0095"/>
-      <joint joint="arm4_seg05_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm4_seg05_long2" class="muscle" springlength="0.0125">
       <joint joint="arm4_seg05_strut" coef="1"/>
-      <joint joint="arm4_seg05_bend_v" coef="-5.81707e-19"/>
       <joint joint="arm4_seg05_bend_u" coef="0.0095"/>
     </fixed>
     <fixed name="arm4_seg05_long3" class="muscle" springlength="0.0125">
       <joint joint="arm4_seg05_strut" coef="1"/>
       <joint joint="arm4_seg05_bend_v" coef="0.0095"/>
-      <joint joint="arm4_seg05_bend_u" coef="1.16341e-18"/>
     </fixed>
     <fixed name="arm4_seg05_long4" class="muscle" springlength="0.0125">
       <joint joint="arm4_seg05_strut" coef="1"/>
-      <joint joint="arm4_seg05_bend_v" coef="1.74512e-18"/>
       <joint joint="arm4_seg05_bend_u" coef="-0.0095"/>
     </fixed>
     <fixed name="arm4_seg06_long1" class="muscle" springlength="0.0125">
       <joint joint="arm4_seg06_strut" coef="1"/>
       <joint joint="arm4_seg06_bend_v" coef="-0.009"/>
-      <joint joint="arm4_seg06_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm4_seg06_long2" class="muscle" springlength="0.0125">
       <joint joint="arm4_seg06_strut" coef="1"/>
-      <joint joint="arm4_seg06_bend_v" coef="-5.51091e-19"/>
       <joint joint="arm4_seg06_bend_u" coef="0.009"/>
     </fixed>
     <fixed name="arm4_seg06_long3" class="muscle" springlength="0.0125">
       <joint joint="arm4_seg06_strut" coef="1"/>
       <joint joint="arm4_seg06_bend_v" coef="0.009"/>
-      <joint joint="arm4_seg06_bend_u" coef="1.10218e-18"/>
     </fixed>
     <fixed name="arm4_seg06_long4" class="muscle" springlength="0.0125">
       <joint joint="arm4_seg06_strut" coef="1"/>
-      <joint joint="arm4_seg06_bend_v" coef="1.65327e-18"/>
       <joint joint="arm4_seg06_bend_u" coef="-0.009"/>
     </fixed>
     <fixed name="arm4_seg07_long1" class="muscle" springlength="0.0125">
       <joint joint="arm4_seg07_strut" coef="1"/>
       <joint joint="arm4_seg07_bend_v" coef="-0.0085"/>
-      <joint joint="arm4_seg07_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm4_seg07_long2" class="muscle" springlength="0.0125">
       <joint joint="arm4_seg07_strut" coef="1"/>
-      <joint joint="arm4_seg07_bend_v" coef="-5.20475e-19"/>
       <joint joint="arm4_seg07_bend_u" coef="0.0085"/>
     </fixed>
     <fixed name="arm4_seg07_long3" class="muscle" springlength="0.0125">
       <joint joint="arm4_seg07_strut" coef="1"/>
       <joint joint="arm4_seg07_bend_v" coef="0.0085"/>
-      <joint joint="arm4_seg07_bend_u" coef="1.04095e-18"/>
     </fixed>
     <fixed name="arm4_seg07_long4" class="muscle" springlength="0.0125">
       <joint joint="arm4_seg07_strut" coef="1"/>
-      <joint joint="arm4_seg07_bend_v" coef="1.56142e-18"/>
       <joint joint="arm4_seg07_bend_u" coef="-0.0085"/>
     </fixed>
     <fixed name="arm4_seg08_long1" class="muscle" springlength="0.0125">
       <joint joint="arm4_seg08_strut" coef="1"/>
       <joint joint="arm4_seg08_bend_v" coef="-0.008"/>
-      <joint joint="arm4_seg08_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm4_seg08_long2" class="muscle" springlength="0.0125">
       <joint joint="arm4_seg08_strut" coef="1"/>
-      <joint joint="arm4_seg08_bend_v" coef="-4.89859e-19"/>
       <joint joint="arm4_seg08_bend_u" coef="0.008"/>
     </fixed>
     <fixed name="arm4_seg08_long3" class="muscle" springlength="0.0125">
       <joint joint="arm4_seg08_strut" coef="1"/>
       <joint joint="arm4_seg08_bend_v" coef="0.008"/>
-      <joint joint="arm4_seg08_bend_u" coef="9.79717e-19"/>
     </fixed>
     <fixed name="arm4_seg08_long4" class="muscle" springlength="0.0125">
       <joint joint="arm4_seg08_strut" coef="1"/>
-      <joint joint="arm4_seg08_bend_v" coef="1.46958e-18"/>
       <joint joint="arm4_seg08_bend_u" coef="-0.008"/>
     </fixed>
     <fixed name="arm4_seg09_long1" class="muscle" springlength="0.0125">
       <joint joint="arm4_seg09_strut" coef="1"/>
       <joint joint="arm4_seg09_bend_v" coef="-0.0075"/>
-      <joint joint="arm4_seg09_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm4_seg09_long2" class="muscle" springlength="0.0125">
       <joint joint="arm4_seg09_strut" coef="1"/>
-      <joint joint="arm4_seg09_bend_v" coef="-4.59243e-19"/>
       <joint joint="arm4_seg09_bend_u" coef="0.0075"/>
     </fixed>
     <fixed name="arm4_seg09_long3" class="muscle" springlength="0.0125">
       <joint joint="arm4_seg09_strut" coef="1"/>
       <joint joint="arm4_seg09_bend_v" coef="0.0075"/>
-      <joint joint="arm4_seg09_bend_u" coef="9.18485e-19"/>
     </fixed>
     <fixed name="arm4_seg09_long4" class="muscle" springlength="0.0125">
       <joint joint="arm4_seg09_strut" coef="1"/>
-      <joint joint="arm4_seg09_bend_v" coef="1.37773e-18"/>
       <joint joint="arm4_seg09_bend_u" coef="-0.0075"/>
     </fixed>
     <fixed name="arm4_seg10_long1" class="muscle" springlength="0.0125">
       <joint joint="arm4_seg10_strut" coef="1"/>
       <joint joint="arm4_seg10_bend_v" coef="-0.007"/>
-      <joint joint="arm4_seg10_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm4_seg10_long2" class="muscle" springlength="0.0125">
       <joint joint="arm4_seg10_strut" coef="1"/>
-      <joint joint="arm4_seg10_bend_v" coef="-4.28626e-19"/>
       <joint joint="arm4_seg10_bend_u" coef="0.007"/>
     </fixed>
     <fixed name="arm4_seg10_long3" class="muscle" springlength="0.0125">
       <joint joint="arm4_seg10_strut" coef="1"/>
       <joint joint="arm4_seg10_bend_v" coef="0.007"/>
-      <joint joint="arm4_seg10_bend_u" coef="8.57253e-19"/>
     </fixed>
     <fixed name="arm4_seg10_long4" class="muscle" springlength="0.0125">
       <joint joint="arm4_seg10_strut" coef="1"/>
-      <joint joint="arm4_seg10_bend_v" coef="1.28588e-18"/>
       <joint joint="arm4_seg10_bend_u" coef="-0.007"/>
     </fixed>
     <fixed name="arm4_seg11_long1" class="muscle" springlength="0.0125">
       <joint joint="arm4_seg11_strut" coef="1"/>
       <joint joint="arm4_seg11_bend_v" coef="-0.0065"/>
-      <joint joint="arm4_seg11_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm4_seg11_long2" class="muscle" springlength="0.0125">
       <joint joint="arm4_seg11_strut" coef="1"/>
-      <joint joint="arm4_seg11_bend_v" coef="-3.9801e-19"/>
       <joint joint="arm4_seg11_bend_u" coef="0.0065"/>
     </fixed>
     <fixed name="arm4_seg11_long3" class="muscle" springlength="0.0125">
       <joint joint="arm4_seg11_strut" coef="1"/>
       <joint joint="arm4_seg11_bend_v" coef="0.0065"/>
-      <joint joint="arm4_seg11_bend_u" coef="7.9602e-19"/>
     </fixed>
     <fixed name="arm4_seg11_long4" class="muscle" springlength="0.0125">
       <joint joint="arm4_seg11_strut" coef="1"/>
-      <joint joint="arm4_seg11_bend_v" coef="1.19403e-18"/>
       <joint joint="arm4_seg11_bend_u" coef="-0.0065"/>
     </fixed>
     <fixed name="arm4_seg12_long1" class="muscle" springlength="0.0125">
       <joint joint="arm4_seg12_strut" coef="1"/>
       <joint joint="arm4_seg12_bend_v" coef="-0.006"/>
-      <joint joint="arm4_seg12_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm4_seg12_long2" class="muscle" springlength="0.0125">
       <joint joint="arm4_seg12_strut" coef="1"/>
-      <joint joint="arm4_seg12_bend_v" coef="-3.67394e-19"/>
       <joint joint="arm4_seg12_bend_u" coef="0.006"/>
     </fixed>
     <fixed name="arm4_seg12_long3" class="muscle" springlength="0.0125">
       <joint joint="arm4_seg12_strut" coef="1"/>
       <joint joint="arm4_seg12_bend_v" coef="0.006"/>
-      <joint joint="arm4_seg12_bend_u" coef="7.34788e-19"/>
     </fixed>
     <fixed name="arm4_seg12_long4" class="muscle" springlength="0.0125">
       <joint joint="arm4_seg12_strut" coef="1"/>
-      <joint joint="arm4_seg12_bend_v" coef="1.10218e-18"/>
       <joint joint="arm4_seg12_bend_u" coef="-0.006"/>
     </fixed>
     <fixed name="arm4_seg13_long1" class="muscle" springlength="0.0125">
       <joint joint="arm4_seg13_strut" coef="1"/>
       <joint joint="arm4_seg13_bend_v" coef="-0.0055"/>
-      <joint joint="arm4_seg13_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm4_seg13_long2" class="muscle" springlength="0.0125">
       <joint joint="arm4_seg13_strut" coef="1"/>
-      <joint joint="arm4_seg13_bend_v" coef="-3.36778e-19"/>
       <joint joint="arm4_seg13_bend_u" coef="0.0055"/>
     </fixed>
     <fixed name="arm4_seg13_long3" class="muscle" springlength="0.0125">
       <joint joint="arm4_seg13_strut" coef="1"/>
       <joint joint="arm4_seg13_bend_v" coef="0.0055"/>
-      <joint joint="arm4_seg13_bend_u" coef="6.73556e-19"/>
     </fixed>
     <fixed name="arm4_seg13_long4" class="muscle" springlength="0.0125">
       <joint joint="arm4_seg13_strut" coef="1"/>
-      <joint joint="arm4_seg13_bend_v" coef="1.01033e-18"/>
       <joint joint="arm4_seg13_bend_u" coef="-0.0055"/>
     </fixed>
     <fixed name="arm4_seg14_long1" class="muscle" springlength="0.0125">
       <joint joint="arm4_seg14_strut" coef="1"/>
       <joint joint="arm4_seg14_bend_v" coef="-0.005"/>
-      <joint joint="arm4_seg14_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm4_seg14_long2" class="muscle" springlength="0.0125">
       <joint joint="arm4_seg14_strut" coef="1"/>
-      <joint joint="arm4_seg14_bend_v" coef="-3.06162e-19"/>
       <joint joint="arm4_seg14_bend_u" coef="0.005"/>
     </fixed>
     <fixed name="arm4_seg14_long3" class="muscle" springlength="0.0125">
       <joint joint="arm4_seg14_strut" coef="1"/>
       <joint joint="arm4_seg14_bend_v" coef="0.005"/>
-      <joint joint="arm4_seg14_bend_u" coef="6.12323e-19"/>
     </fixed>
     <fixed name="arm4_seg14_long4" class="muscle" springlength="0.0125">
       <joint joint="arm4_seg14_strut" coef="1"/>
-      <joint joint="arm4_seg14_bend_v" coef="9.18485e-19"/>
       <joint joint="arm4_seg14_bend_u" coef="-0.005"/>
     </fixed>
     <fixed name="arm4_seg15_long1" class="muscle" springlength="0.0125">
       <joint joint="arm4_seg15_strut" coef="1"/>
       <joint joint="arm4_seg15_bend_v" coef="-0.0045"/>
-      <joint joint="arm4_seg15_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm4_seg15_long2" class="muscle" springlength="0.0125">
       <joint joint="arm4_seg15_strut" coef="1"/>
-      <joint joint="arm4_seg15_bend_v" coef="-2.75546e-19"/>
       <joint joint="arm4_seg15_bend_u" coef="0.0045"/>
     </fixed>
     <fixed name="arm4_seg15_long3" class="muscle" springlength="0.0125">
       <joint joint="arm4_seg15_strut" coef="1"/>
       <joint joint="arm4_seg15_bend_v" coef="0.0045"/>
-      <joint joint="arm4_seg15_bend_u" coef="5.51091e-19"/>
     </fixed>
     <fixed name="arm4_seg15_long4" class="muscle" springlength="0.0125">
       <joint joint="arm4_seg15_strut" coef="1"/>
-      <joint joint="arm4_seg15_bend_v" coef="8.26637e-19"/>
       <joint joint="arm4_seg15_bend_u" coef="-0.0045"/>
     </fixed>
     <fixed name="arm4_seg16_long1" class="muscle" springlength="0.0125">
       <joint joint="arm4_seg16_strut" coef="1"/>
       <joint joint="arm4_seg16_bend_v" coef="-0.004"/>
-      <joint joint="arm4_seg16_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm4_seg16_long2" class="muscle" springlength="0.0125">
       <joint joint="arm4_seg16_strut" coef="1"/>
-      <joint joint="arm4_seg16_bend_v" coef="-2.44929e-19"/>
       <joint joint="arm4_seg16_bend_u" coef="0.004"/>
     </fixed>
     <fixed name="arm4_seg16_long3" class="muscle" springlength="0.0125">
       <joint joint="arm4_seg16_strut" coef="1"/>
       <joint joint="arm4_seg16_bend_v" coef="0.004"/>
-      <joint joint="arm4_seg16_bend_u" coef="4.89859e-19"/>
     </fixed>
     <fixed name="arm4_seg16_long4" class="muscle" springlength="0.0125">
       <joint joint="arm4_seg16_strut" coef="1"/>
-      <joint joint="arm4_seg16_bend_v" coef="7.34788e-19"/>
       <joint joint="arm4_seg16_bend_u" coef="-0.004"/>
     </fixed>
     <fixed name="arm4_seg17_long1" class="muscle" springlength="0.0125">
       <joint joint="arm4_seg17_strut" coef="1"/>
       <joint joint="arm4_seg17_bend_v" coef="-0.0035"/>
-      <joint joint="arm4_seg17_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm4_seg17_long2" class="muscle" springlength="0.0125">
       <joint joint="arm4_seg17_strut" coef="1"/>
-      <joint joint="arm4_seg17_bend_v" coef="-2.14313e-19"/>
       <joint joint="arm4_seg17_bend_u" coef="0.0035"/>
     </fixed>
     <fixed name="arm4_seg17_long3" class="muscle" springlength="0.0125">
       <joint joint="arm4_seg17_strut" coef="1"/>
       <joint joint="arm4_seg17_bend_v" coef="0.0035"/>
-      <joint joint="arm4_seg17_bend_u" coef="4.28626e-19"/>
     </fixed>
     <fixed name="arm4_seg17_long4" class="muscle" springlength="0.0125">
       <joint joint="arm4_seg17_strut" coef="1"/>
-      <joint joint="arm4_seg17_bend_v" coef="6.4294e-19"/>
       <joint joint="arm4_seg17_bend_u" coef="-0.0035"/>
     </fixed>
     <fixed name="arm4_seg18_long1" class="muscle" springlength="0.0125">
       <joint joint="arm4_seg18_strut" coef="1"/>
       <joint joint="arm4_seg18_bend_v" coef="-0.003"/>
-      <joint joint="arm4_seg18_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm4_seg18_long2" class="muscle" springlength="0.0125">
       <joint joint="arm4_seg18_strut" coef="1"/>
-      <joint joint="arm4_seg18_bend_v" coef="-1.83697e-19"/>
       <joint joint="arm4_seg18_bend_u" coef="0.003"/>
     </fixed>
     <fixed name="arm4_seg18_long3" class="muscle" springlength="0.0125">
       <joint joint="arm4_seg18_strut" coef="1"/>
       <joint joint="arm4_seg18_bend_v" coef="0.003"/>
-      <joint joint="arm4_seg18_bend_u" coef="3.67394e-19"/>
     </fixed>
     <fixed name="arm4_seg18_long4" class="muscle" springlength="0.0125">
       <joint joint="arm4_seg18_strut" coef="1"/>
-      <joint joint="arm4_seg18_bend_v" coef="5.51091e-19"/>
       <joint joint="arm4_seg18_bend_u" coef="-0.003"/>
     </fixed>
     <fixed name="arm4_seg19_long1" class="muscle" springlength="0.0125">
       <joint joint="arm4_seg19_strut" coef="1"/>
       <joint joint="arm4_seg19_bend_v" coef="-0.0025"/>
-      <joint joint="arm4_seg19_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm4_seg19_long2" class="muscle" springlength="0.0125">
       <joint joint="arm4_seg19_strut" coef="1"/>
-      <joint joint="arm4_seg19_bend_v" coef="-1.53081e-19"/>
       <joint joint="arm4_seg19_bend_u" coef="0.0025"/>
     </fixed>
     <fixed name="arm4_seg19_long3" class="muscle" springlength="0.0125">
       <joint joint="arm4_seg19_strut" coef="1"/>
       <joint joint="arm4_seg19_bend_v" coef="0.0025"/>
-      <joint joint="arm4_seg19_bend_u" coef="3.06162e-19"/>
     </fixed>
     <fixed name="arm4_seg19_long4" class="muscle" springlength="0.0125">
       <joint joint="arm4_seg19_strut" coef="1"/>
-      <joint joint="arm4_seg19_bend_v" coef="4.59243e-19"/>
       <joint joint="arm4_seg19_bend_u" coef="-0.0025"/>
     </fixed>
     <fixed name="arm4_seg20_long1" class="muscle" springlength="0.0125">
       <joint joint="arm4_seg20_strut" coef="1"/>
       <joint joint="arm4_seg20_bend_v" coef="-0.002"/>
-      <joint joint="arm4_seg20_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm4_seg20_long2" class="muscle" springlength="0.0125">
       <joint joint="arm4_seg20_strut" coef="1"/>
-      <joint joint="arm4_seg20_bend_v" coef="-1.22465e-19"/>
       <joint joint="arm4_seg20_bend_u" coef="0.002"/>
     </fixed>
     <fixed name="arm4_seg20_long3" class="muscle" springlength="0.0125">
       <joint joint="arm4_seg20_strut" coef="1"/>
       <joint joint="arm4_seg20_bend_v" coef="0.002"/>
-      <joint joint="arm4_seg20_bend_u" coef="2.44929e-19"/>
     </fixed>
     <fixed name="arm4_seg20_long4" class="muscle" springlength="0.0125">
       <joint joint="arm4_seg20_strut" coef="1"/>
-      <joint joint="arm4_seg20_bend_v" coef="3.67394e-19"/>
       <joint joint="arm4_seg20_bend_u" coef="-0.002"/>
     </fixed>
     <fixed name="arm5_seg01_long1" class="muscle" springlength="0.0125">
       <joint joint="arm5_seg01_strut" coef="1"/>
       <joint joint="arm5_seg01_bend_v" coef="-0.0115"/>
-      <joint joint="arm5_seg01_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm5_seg01_long2" class="muscle" springlength="0.0125">
       <joint joint="arm5_seg01_strut" coef="1"/>
-      <joint joint="arm5_seg01_bend_v" coef="-7.04172e-19"/>
       <joint joint="arm5_seg01_bend_u" coef="0.0115"/>
     </fixed>
     <fixed name="arm5_seg01_long3" class="muscle" springlength="0.0125">
       <joint joint="arm5_seg01_strut" coef="1"/>
       <joint joint="arm5_seg01_bend_v" coef="0.0115"/>
-      <joint joint="arm5_seg01_bend_u" coef="1.40834e-18"/>
     </fixed>
     <fixed name="arm5_seg01_long4" class="muscle" springlength="0.0125">
       <joint joint="arm5_seg01_strut" coef="1"/>
-      <joint joint="arm5_seg01_bend_v" coef="2.11252e-18"/>
       <joint joint="arm5_seg01_bend_u" coef="-0.0115"/>
     </fixed>
     <fixed name="arm5_seg02_long1" class="muscle" springlength="0.0125">
       <joint joint="arm5_seg02_strut" coef="1"/>
       <joint joint="arm5_seg02_bend_v" coef="-0.011"/>
-      <joint joint="arm5_seg02_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm5_seg02_long2" class="muscle" springlength="0.0125">
       <joint joint="arm5_seg02_strut" coef="1"/>
-      <joint joint="arm5_seg02_bend_v" coef="-6.73556e-19"/>
       <joint joint="arm5_seg02_bend_u" coef="0.011"/>
     </fixed>
     <fixed name="arm5_seg02_long3" class="muscle" springlength="0.0125">
       <joint joint="arm5_seg02_strut" coef="1"/>
       <joint joint="arm5_seg02_bend_v" coef="0.011"/>
-      <joint joint="arm5_seg02_bend_u" coef="1.34711e-18"/>
     </fixed>
     <fixed name="arm5_seg02_long4" class="muscle" springlength="0.0125">
       <joint joint="arm5_seg02_strut" coef="1"/>
-      <joint joint="arm5_seg02_bend_v" coef="2.02067e-18"/>
       <joint joint="arm5_seg02_bend_u" coef="-0.011"/>
     </fixed>
     <fixed name="arm5_seg03_long1" class="muscle" springlength="0.0125">
       <joint joint="arm5_seg03_strut" coef="1"/>
       <joint joint="arm5_seg03_bend_v" coef="-0.0105"/>
-      <joint joint="arm5_seg03_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm5_seg03_long2" class="muscle" springlength="0.0125">
       <joint joint="arm5_seg03_strut" coef="1"/>
-      <joint joint="arm5_seg03_bend_v" coef="-6.4294e-19"/>
       <joint joint="arm5_seg03_bend_u" coef="0.0105"/>
     </fixed>
     <fixed name="arm5_seg03_long3" class="muscle" springlength="0.0125">
       <joint joint="arm5_seg03_strut" coef="1"/>
       <joint joint="arm5_seg03_bend_v" coef="0.0105"/>
-      <joint joint="arm5_seg03_bend_u" coef="1.28588e-18"/>
     </fixed>
     <fixed name="arm5_seg03_long4" class="muscle" springlength="0.0125">
       <joint joint="arm5_seg03_strut" coef="1"/>
-      <joint joint="arm5_seg03_bend_v" coef="1.92882e-18"/>
       <joint joint="arm5_seg03_bend_u" coef="-0.0105"/>
     </fixed>
     <fixed name="arm5_seg04_long1" class="muscle" springlength="0.0125">
       <joint joint="arm5_seg04_strut" coef="1"/>
       <joint joint="arm5_seg04_bend_v" coef="-0.01"/>
-      <joint joint="arm5_seg04_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm5_seg04_long2" class="muscle" springlength="0.0125">
       <joint joint="arm5_seg04_strut" coef="1"/>
-      <joint joint="arm5_seg04_bend_v" coef="-6.12323e-19"/>
       <joint joint="arm5_seg04_bend_u" coef="0.01"/>
     </fixed>
     <fixed name="arm5_seg04_long3" class="muscle" springlength="0.0125">
       <joint joint="arm5_seg04_strut" coef="1"/>
       <joint joint="arm5_seg04_bend_v" coef="0.01"/>
-      <joint joint="arm5_seg04_bend_u" coef="1.22465e-18"/>
     </fixed>
     <fixed name="arm5_seg04_long4" class="muscle" springlength="0.0125">
       <joint joint="arm5_seg04_strut" coef="1"/>
-      <joint joint="arm5_seg04_bend_v" coef="1.83697e-18"/>
       <joint joint="arm5_seg04_bend_u" coef="-0.01"/>
     </fixed>
     <fixed name="arm5_seg05_long1" class="muscle" springlength="0.0125">
       <joint joint="arm5_seg05_strut" coef="1"/>
       <joint joint="arm5_seg05_bend_v" coef="-0.0095"/>
-      <joint joint="arm5_seg05_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm5_seg05_long2" class="muscle" springlength="0.0125">
       <joint joint="arm5_seg05_strut" coef="1"/>
-      <joint joint="arm5_seg05_bend_v" coef="-5.81707e-19"/>
       <joint joint="arm5_seg05_bend_u" coef="0.0095"/>
     </fixed>
     <fixed name="arm5_seg05_long3" class="muscle" springlength="0.0125">
       <joint joint="arm5_seg05_strut" coef="1"/>
       <joint joint="arm5_seg05_bend_v" coef="0.0095"/>
-      <joint joint="arm5_seg05_bend_u" coef="1.16341e-18"/>
     </fixed>
     <fixed name="arm5_seg05_long4" class="muscle" springlength="0.0125">
       <joint joint="arm5_seg05_strut" coef="1"/>
-      <joint joint="arm5_seg05_bend_v" coef="1.74512e-18"/>
       <joint joint="arm5_seg05_bend_u" coef="-0.0095"/>
     </fixed>
     <fixed name="arm5_seg06_long1" class="muscle" springlength="0.0125">
       <joint joint="arm5_seg06_strut" coef="1"/>
       <joint joint="arm5_seg06_bend_v" coef="-0.009"/>
-      <joint joint="arm5_seg06_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm5_seg06_long2" class="muscle" springlength="0.0125">
       <joint joint="arm5_seg06_strut" coef="1"/>
-      <joint joint="arm5_seg06_bend_v" coef="-5.51091e-19"/>
       <joint joint="arm5_seg06_bend_u" coef="0.009"/>
     </fixed>
     <fixed name="arm5_seg06_long3" class="muscle" springlength="0.0125">
       <joint joint="arm5_seg06_strut" coef="1"/>
       <joint joint="arm5_seg06_bend_v" coef="0.009"/>
-      <joint joint="arm5_seg06_bend_u" coef="1.10218e-18"/>
     </fixed>
     <fixed name="arm5_seg06_long4" class="muscle" springlength="0.0125">
       <joint joint="arm5_seg06_strut" coef="1"/>
-      <joint joint="arm5_seg06_bend_v" coef="1.65327e-18"/>
       <joint joint="arm5_seg06_bend_u" coef="-0.009"/>
     </fixed>
     <fixed name="arm5_seg07_long1" class="muscle" springlength="0.0125">
       <joint joint="arm5_seg07_strut" coef="1"/>
       <joint joint="arm5_seg07_bend_v" coef="-0.0085"/>
-      <joint joint="arm5_seg07_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm5_seg07_long2" class="muscle" springlength="0.0125">
       <joint joint="arm5_seg07_strut" coef="1"/>
-      <joint joint="arm5_seg07_bend_v" coef="-5.20475e-19"/>
       <joint joint="arm5_seg07_bend_u" coef="0.0085"/>
     </fixed>
     <fixed name="arm5_seg07_long3" class="muscle" springlength="0.0125">
       <joint joint="arm5_seg07_strut" coef="1"/>
       <joint joint="arm5_seg07_bend_v" coef="0.0085"/>
-      <joint joint="arm5_seg07_bend_u" coef="1.04095e-18"/>
     </fixed>
     <fixed name="arm5_seg07_long4" class="muscle" springlength="0.0125">
       <joint joint="arm5_seg07_strut" coef="1"/>
-      <joint joint="arm5_seg07_bend_v" coef="1.56142e-18"/>
       <joint joint="arm5_seg07_bend_u" coef="-0.0085"/>
     </fixed>
     <fixed name="arm5_seg08_long1" class="muscle" springlength="0.0125">
       <joint joint="arm5_seg08_strut" coef="1"/>
       <joint joint="arm5_seg08_bend_v" coef="-0.008"/>
-      <joint joint="arm5_seg08_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm5_seg08_long2" class="muscle" springlength="0.0125">
       <joint joint="arm5_seg08_strut" coef="1"/>
-      <joint joint="arm5_seg08_bend_v" coef="-4.89859e-19"/>
       <joint joint="arm5_seg08_bend_u" coef="0.008"/>
     </fixed>
     <fixed name="arm5_seg08_long3" class="muscle" springlength="0.0125">
       <joint joint="arm5_seg08_strut" coef="1"/>
       <joint joint="arm5_seg08_bend_v" coef="0.008"/>
-      <joint joint="arm5_seg08_bend_u" coef="9.79717e-19"/>
     </fixed>
     <fixed name="arm5_seg08_long4" class="muscle" springlength="0.0125">
       <joint joint="arm5_seg08_strut" coef="1"/>
-      <joint joint="arm5_seg08_bend_v" coef="1.46958e-18"/>
       <joint joint="arm5_seg08_bend_u" coef="-0.008"/>
     </fixed>
     <fixed name="arm5_seg09_long1" class="muscle" springlength="0.0125">
       <joint joint="arm5_seg09_strut" coef="1"/>
       <joint joint="arm5_seg09_bend_v" coef="-0.0075"/>
-      <joint joint="arm5_seg09_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm5_seg09_long2" class="muscle" springlength="0.0125">
       <joint joint="arm5_seg09_strut" coef="1"/>
-      <joint joint="arm5_seg09_bend_v" coef="-4.59243e-19"/>
       <joint joint="arm5_seg09_bend_u" coef="0.0075"/>
     </fixed>
     <fixed name="arm5_seg09_long3" class="muscle" springlength="0.0125">
       <joint joint="arm5_seg09_strut" coef="1"/>
       <joint joint="arm5_seg09_bend_v" coef="0.0075"/>
-      <joint joint="arm5_seg09_bend_u" coef="9.18485e-19"/>
     </fixed>
     <fixed name="arm5_seg09_long4" class="muscle" springlength="0.0125">
       <joint joint="arm5_seg09_strut" coef="1"/>
-      <joint joint="arm5_seg09_bend_v" coef="1.37773e-18"/>
       <joint joint="arm5_seg09_bend_u" coef="-0.0075"/>
     </fixed>
     <fixed name="arm5_seg10_long1" class="muscle" springlength="0.0125">
       <joint joint="arm5_seg10_strut" coef="1"/>
       <joint joint="arm5_seg10_bend_v" coef="-0.007"/>
-      <joint joint="arm5_seg10_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm5_seg10_long2" class="muscle" springlength="0.0125">
       <joint joint="arm5_seg10_strut" coef="1"/>
-      <joint joint="arm5_seg10_bend_v" coef="-4.28626e-19"/>
       <joint joint="arm5_seg10_bend_u" coef="0.007"/>
     </fixed>
     <fixed name="arm5_seg10_long3" class="muscle" springlength="0.0125">
       <joint joint="arm5_seg10_strut" coef="1"/>
       <joint joint="arm5_seg10_bend_v" coef="0.007"/>
-      <joint joint="arm5_seg10_bend_u" coef="8.57253e-19"/>
     </fixed>
     <fixed name="arm5_seg10_long4" class="muscle" springlength="0.0125">
       <joint joint="arm5_seg10_strut" coef="1"/>
-      <joint joint="arm5_seg10_bend_v" coef="1.28588e-18"/>
       <joint joint="arm5_seg10_bend_u" coef="-0.007"/>
     </fixed>
     <fixed name="arm5_seg11_long1" class="muscle" springlength="0.0125">
       <joint joint="arm5_seg11_strut" coef="1"/>
       <joint joint="arm5_seg11_bend_v" coef="-0.0065"/>
-      <joint joint="arm5_seg11_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm5_seg11_long2" class="muscle" springlength="0.0125">
       <joint joint="arm5_seg11_strut" coef="1"/>
-      <joint joint="arm5_seg11_bend_v" coef="-3.9801e-19"/>
       <joint joint="arm5_seg11_bend_u" coef="0.0065"/>
     </fixed>
     <fixed name="arm5_seg11_long3" class="muscle" springlength="0.0125">
       <joint joint="arm5_seg11_strut" coef="1"/>
       <joint joint="arm5_seg11_bend_v" coef="0.0065"/>
-      <joint joint="arm5_seg11_bend_u" coef="7.9602e-19"/>
     </fixed>
     <fixed name="arm5_seg11_long4" class="muscle" springlength="0.0125">
       <joint joint="arm5_seg11_strut" coef="1"/>
-      <joint joint="arm5_seg11_bend_v" coef="1.19403e-18"/>
       <joint joint="arm5_seg11_bend_u" coef="-0.0065"/>
     </fixed>
     <fixed name="arm5_seg12_long1" class="muscle" springlength="0.0125">
       <joint joint="arm5_seg12_strut" coef="1"/>
       <joint joint="arm5_seg12_bend_v" coef="-0.006"/>
-      <joint joint="arm5_seg12_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm5_seg12_long2" class="muscle" springlength="0.0125">
       <joint joint="arm5_seg12_strut" coef="1"/>
-      <joint joint="arm5_seg12_bend_v" coef="-3.67394e-19"/>
       <joint joint="arm5_seg12_bend_u" coef="0.006"/>
     </fixed>
     <fixed name="arm5_seg12_long3" class="muscle" springlength="0.0125">
       <joint joint="arm5_seg12_strut" coef="1"/>
       <joint joint="arm5_seg12_bend_v" coef="0.006"/>
-      <joint joint="arm5_seg12_bend_u" coef="7.34788e-19"/>
     </fixed>
     <fixed name="arm5_seg12_long4" class="muscle" springlength="0.0125">
       <joint joint="arm5_seg12_strut" coef="1"/>
-      <joint joint="arm5_seg12_bend_v" coef="1.10218e-18"/>
       <joint joint="arm5_seg12_bend_u" coef="-0.006"/>
     </fixed>
     <fixed name="arm5_seg13_long1" class="muscle" springlength="0.0125">
       <joint joint="arm5_seg13_strut" coef="1"/>
       <joint joint="arm5_seg13_bend_v" coef="-0.0055"/>
-      <joint joint="arm5_seg13_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm5_seg13_long2" class="muscle" springlength="0.0125">
       <joint joint="arm5_seg13_strut" coef="1"/>
-      <joint joint="arm5_seg13_bend_v" coef="-3.36778e-19"/>
       <joint joint="arm5_seg13_bend_u" coef="0.0055"/>
     </fixed>
     <fixed name="arm5_seg13_long3" class="muscle" springlength="0.0125">
       <joint joint="arm5_seg13_strut" coef="1"/>
       <joint joint="arm5_seg13_bend_v" coef="0.0055"/>
-      <joint joint="arm5_seg13_bend_u" coef="6.73556e-19"/>
     </fixed>
     <fixed name="arm5_seg13_long4" class="muscle" springlength="0.0125">
       <joint joint="arm5_seg13_strut" coef="1"/>
-      <joint joint="arm5_seg13_bend_v" coef="1.01033e-18"/>
       <joint joint="arm5_seg13_bend_u" coef="-0.0055"/>
     </fixed>
     <fixed name="arm5_seg14_long1" class="muscle" springlength="0.0125">
       <joint joint="arm5_seg14_strut" coef="1"/>
       <joint joint="arm5_seg14_bend_v" coef="-0.005"/>
-      <joint joint="arm5_seg14_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm5_seg14_long2" class="muscle" springlength="0.0125">
       <joint joint="arm5_seg14_strut" coef="1"/>
-      <joint joint="arm5_seg14_bend_v" coef="-3.06162e-19"/>
       <joint joint="arm5_seg14_bend_u" coef="0.005"/>
     </fixed>
     <fixed name="arm5_seg14_long3" class="muscle" springlength="0.0125">
       <joint joint="arm5_seg14_strut" coef="1"/>
       <joint joint="arm5_seg14_bend_v" coef="0.005"/>
-      <joint joint="arm5_seg14_bend_u" coef="6.12323e-19"/>
     </fixed>
     <fixed name="arm5_seg14_long4" class="muscle" springlength="0.0125">
       <joint joint="arm5_seg14_strut" coef="1"/>
-      <joint joint="arm5_seg14_bend_v" coef="9.18485e-19"/>
       <joint joint="arm5_seg14_bend_u" coef="-0.005"/>
     </fixed>
     <fixed name="arm5_seg15_long1" class="muscle" springlength="0.0125">
       <joint joint="arm5_seg15_strut" coef="1"/>
       <joint joint="arm5_seg15_bend_v" coef="-0.0045"/>
-      <joint joint="arm5_seg15_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm5_seg15_long2" class="muscle" springlength="0.0125">
       <joint joint="arm5_seg15_strut" coef="1"/>
-      <joint joint="arm5_seg15_bend_v" coef="-2.75546e-19"/>
       <joint joint="arm5_seg15_bend_u" coef="0.0045"/>
     </fixed>
     <fixed name="arm5_seg15_long3" class="muscle" springlength="0.0125">
       <joint joint="arm5_seg15_strut" coef="1"/>
       <joint joint="arm5_seg15_bend_v" coef="0.0045"/>
-      <joint joint="arm5_seg15_bend_u" coef="5.51091e-19"/>
     </fixed>
     <fixed name="arm5_seg15_long4" class="muscle" springlength="0.0125">
       <joint joint="arm5_seg15_strut" coef="1"/>
-      <joint joint="arm5_seg15_bend_v" coef="8.26637e-19"/>
       <joint joint="arm5_seg15_bend_u" coef="-0.0045"/>
     </fixed>
     <fixed name="arm5_seg16_long1" class="muscle" springlength="0.0125">
       <joint joint="arm5_seg16_strut" coef="1"/>
       <joint joint="arm5_seg16_bend_v" coef="-0.004"/>
-      <joint joint="arm5_seg16_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm5_seg16_long2" class="muscle" springlength="0.0125">
       <joint joint="arm5_seg16_strut" coef="1"/>
-      <joint joint="arm5_seg16_bend_v" coef="-2.44929e-19"/>
       <joint joint="arm5_seg16_bend_u" coef="0.004"/>
     </fixed>
     <fixed name="arm5_seg16_long3" class="muscle" springlength="0.0125">
       <joint joint="arm5_seg16_strut" coef="1"/>
       <joint joint="arm5_seg16_bend_v" coef="0.004"/>
-      <joint joint="arm5_seg16_bend_u" coef="4.89859e-19"/>
     </fixed>
     <fixed name="arm5_seg16_long4" class="muscle" springlength="0.0125">
       <joint joint="arm5_seg16_strut" coef="1"/>
-      <joint joint="arm5_seg16_bend_v" coef="7.34788e-19"/>
       <joint joint="arm5_seg16_bend_u" coef="-0.004"/>
     </fixed>
     <fixed name="arm5_seg17_long1" class="muscle" springlength="0.0125">
       <joint joint="arm5_seg17_strut" coef="1"/>
       <joint joint="arm5_seg17_bend_v" coef="-0.0035"/>
-      <joint joint="arm5_seg17_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm5_seg17_long2" class="muscle" springlength="0.0125">
       <joint joint="arm5_seg17_strut" coef="1"/>
-      <joint joint="arm5_seg17_bend_v" coef="-2.14313e-19"/>
       <joint joint="arm5_seg17_bend_u" coef="0.0035"/>
     </fixed>
     <fixed name="arm5_seg17_long3" class="muscle" springlength="0.0125">
       <joint joint="arm5_seg17_strut" coef="1"/>
       <joint joint="arm5_seg17_bend_v" coef="0.0035"/>
-      <joint joint="arm5_seg17_bend_u" coef="4.28626e-19"/>
     </fixed>
     <fixed name="arm5_seg17_long4" class="muscle" springlength="0.0125">
       <joint joint="arm5_seg17_strut" coef="1"/>
-      <joint joint="arm5_seg17_bend_v" coef="6.4294e-19"/>
       <joint joint="arm5_seg17_bend_u" coef="-0.0035"/>
     </fixed>
     <fixed name="arm5_seg18_long1" class="muscle" springlength="0.0125">
       <joint joint="arm5_seg18_strut" coef="1"/>
       <joint joint="arm5_seg18_bend_v" coef="-0.003"/>
-      <joint joint="arm5_seg18_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm5_seg18_long2" class="muscle" springlength="0.0125">
       <joint joint="arm5_seg18_strut" coef="1"/>
-      <joint joint="arm5_seg18_bend_v" coef="-1.83697e-19"/>
       <joint joint="arm5_seg18_bend_u" coef="0.003"/>
     </fixed>
     <fixed name="arm5_seg18_long3" class="muscle" springlength="0.0125">
       <joint joint="arm5_seg18_strut" coef="1"/>
       <joint joint="arm5_seg18_bend_v" coef="0.003"/>
-      <joint joint="arm5_seg18_bend_u" coef="3.67394e-19"/>
     </fixed>
     <fixed name="arm5_seg18_long4" class="muscle" springlength="0.0125">
       <joint joint="arm5_seg18_strut" coef="1"/>
-      <joint joint="arm5_seg18_bend_v" coef="5.51091e-19"/>
       <joint joint="arm5_seg18_bend_u" coef="-0.003"/>
     </fixed>
     <fixed name="arm5_seg19_long1" class="muscle" springlength="0.0125">
       <joint joint="arm5_seg19_strut" coef="1"/>
       <joint joint="arm5_seg19_bend_v" coef="-0.0025"/>
-      <joint joint="arm5_seg19_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm5_seg19_long2" class="muscle" springlength="0.0125">
       <joint joint="arm5_seg19_strut" coef="1"/>
-      <joint joint="arm5_seg19_bend_v" coef="-1.53081e-19"/>
       <joint joint="arm5_seg19_bend_u" coef="0.0025"/>
     </fixed>
     <fixed name="arm5_seg19_long3" class="muscle" springlength="0.0125">
       <joint joint="arm5_seg19_strut" coef="1"/>
       <joint joint="arm5_seg19_bend_v" coef="0.0025"/>
-      <joint joint="arm5_seg19_bend_u" coef="3.06162e-19"/>
     </fixed>
     <fixed name="arm5_seg19_long4" class="muscle" springlength="0.0125">
       <joint joint="arm5_seg19_strut" coef="1"/>
-      <joint joint="arm5_seg19_bend_v" coef="4.59243e-19"/>
       <joint joint="arm5_seg19_bend_u" coef="-0.0025"/>
     </fixed>
     <fixed name="arm5_seg20_long1" class="muscle" springlength="0.0125">
       <joint joint="arm5_seg20_strut" coef="1"/>
       <joint joint="arm5_seg20_bend_v" coef="-0.002"/>
-      <joint joint="arm5_seg20_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm5_seg20_long2" class="muscle" springlength="0.0125">
       <joint joint="arm5_seg20_strut" coef="1"/>
-      <joint joint="arm5_seg20_bend_v" coef="-1.22465e-19"/>
       <joint joint="arm5_seg20_bend_u" coef="0.002"/>
     </fixed>
     <fixed name="arm5_seg20_long3" class="muscle" springlength="0.0125">
       <joint joint="arm5_seg20_strut" coef="1"/>
       <joint joint="arm5_seg20_bend_v" coef="0.002"/>
-      <joint joint="arm5_seg20_bend_u" coef="2.44929e-19"/>
     </fixed>
     <fixed name="arm5_seg20_long4" class="muscle" springlength="0.0125">
       <joint joint="arm5_seg20_strut" coef="1"/>
-      <joint joint="arm5_seg20_bend_v" coef="3.67394e-19"/>
       <joint joint="arm5_seg20_bend_u" coef="-0.002"/>
     </fixed>
     <fixed name="arm6_seg01_long1" class="muscle" springlength="0.0125">
       <joint joint="arm6_seg01_strut" coef="1"/>
       <joint joint="arm6_seg01_bend_v" coef="-0.0115"/>
-      <joint joint="arm6_seg01_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm6_seg01_long2" class="muscle" springlength="0.0125">
       <joint joint="arm6_seg01_strut" coef="1"/>
-      <joint joint="arm6_seg01_bend_v" coef="-7.04172e-19"/>
       <joint joint="arm6_seg01_bend_u" coef="0.0115"/>
     </fixed>
     <fixed name="arm6_seg01_long3" class="muscle" springlength="0.0125">
       <joint joint="arm6_seg01_strut" coef="1"/>
       <joint joint="arm6_seg01_bend_v" coef="0.0115"/>
-      <joint joint="arm6_seg01_bend_u" coef="1.40834e-18"/>
     </fixed>
     <fixed name="arm6_seg01_long4" class="muscle" springlength="0.0125">
       <joint joint="arm6_seg01_strut" coef="1"/>
-      <joint joint="arm6_seg01_bend_v" coef="2.11252e-18"/>
       <joint joint="arm6_seg01_bend_u" coef="-0.0115"/>
     </fixed>
     <fixed name="arm6_seg02_long1" class="muscle" springlength="0.0125">
       <joint joint="arm6_seg02_strut" coef="1"/>
       <joint joint="arm6_seg02_bend_v" coef="-0.011"/>
-      <joint joint="arm6_seg02_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm6_seg02_long2" class="muscle" springlength="0.0125">
       <joint joint="arm6_seg02_strut" coef="1"/>
-      <joint joint="arm6_seg02_bend_v" coef="-6.73556e-19"/>
       <joint joint="arm6_seg02_bend_u" coef="0.011"/>
     </fixed>
     <fixed name="arm6_seg02_long3" class="muscle" springlength="0.0125">
       <joint joint="arm6_seg02_strut" coef="1"/>
       <joint joint="arm6_seg02_bend_v" coef="0.011"/>
-      <joint joint="arm6_seg02_bend_u" coef="1.34711e-18"/>
     </fixed>
     <fixed name="arm6_seg02_long4" class="muscle" springlength="0.0125">
       <joint joint="arm6_seg02_strut" coef="1"/>
-      <joint joint="arm6_seg02_bend_v" coef="2.02067e-18"/>
       <joint joint="arm6_seg02_bend_u" coef="-0.011"/>
     </fixed>
     <fixed name="arm6_seg03_long1" class="muscle" springlength="0.0125">
       <joint joint="arm6_seg03_strut" coef="1"/>
       <joint joint="arm6_seg03_bend_v" coef="-0.0105"/>
-      <joint joint="arm6_seg03_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm6_seg03_long2" class="muscle" springlength="0.0125">
       <joint joint="arm6_seg03_strut" coef="1"/>
-      <joint joint="arm6_seg03_bend_v" coef="-6.4294e-19"/>
       <joint joint="arm6_seg03_bend_u" coef="0.0105"/>
     </fixed>
     <fixed name="arm6_seg03_long3" class="muscle" springlength="0.0125">
       <joint joint="arm6_seg03_strut" coef="1"/>
       <joint joint="arm6_seg03_bend_v" coef="0.0105"/>
-      <joint joint="arm6_seg03_bend_u" coef="1.28588e-18"/>
     </fixed>
     <fixed name="arm6_seg03_long4" class="muscle" springlength="0.0125">
       <joint joint="arm6_seg03_strut" coef="1"/>
-      <joint joint="arm6_seg03_bend_v" coef="1.92882e-18"/>
       <joint joint="arm6_seg03_bend_u" coef="-0.0105"/>
     </fixed>
     <fixed name="arm6_seg04_long1" class="muscle" springlength="0.0125">
       <joint joint="arm6_seg04_strut" coef="1"/>
       <joint joint="arm6_seg04_bend_v" coef="-0.01"/>
-      <joint joint="arm6_seg04_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm6_seg04_long2" class="muscle" springlength="0.0125">
       <joint joint="arm6_seg04_strut" coef="1"/>
-      <joint joint="arm6_seg04_bend_v" coef="-6.12323e-19"/>
       <joint joint="arm6_seg04_bend_u" coef="0.01"/>
     </fixed>
     <fixed name="arm6_seg04_long3" class="muscle" springlength="0.0125">
       <joint joint="arm6_seg04_strut" coef="1"/>
       <joint joint="arm6_seg04_bend_v" coef="0.01"/>
-      <joint joint="arm6_seg04_bend_u" coef="1.22465e-18"/>
     </fixed>
     <fixed name="arm6_seg04_long4" class="muscle" springlength="0.0125">
       <joint joint="arm6_seg04_strut" coef="1"/>
-      <joint joint="arm6_seg04_bend_v" coef="1.83697e-18"/>
       <joint joint="arm6_seg04_bend_u" coef="-0.01"/>
     </fixed>
     <fixed name="arm6_seg05_long1" class="muscle" springlength="0.0125">
       <joint joint="arm6_seg05_strut" coef="1"/>
       <joint joint="arm6_seg05_bend_v" coef="-0.0095"/>
-      <joint joint="arm6_seg05_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm6_seg05_long2" class="muscle" springlength="0.0125">
       <joint joint="arm6_seg05_strut" coef="1"/>
-      <joint joint="arm6_seg05_bend_v" coef="-5.81707e-19"/>
       <joint joint="arm6_seg05_bend_u" coef="0.0095"/>
     </fixed>
     <fixed name="arm6_seg05_long3" class="muscle" springlength="0.0125">
       <joint joint="arm6_seg05_strut" coef="1"/>
       <joint joint="arm6_seg05_bend_v" coef="0.0095"/>
-      <joint joint="arm6_seg05_bend_u" coef="1.16341e-18"/>
     </fixed>
     <fixed name="arm6_seg05_long4" class="muscle" springlength="0.0125">
       <joint joint="arm6_seg05_strut" coef="1"/>
-      <joint joint="arm6_seg05_bend_v" coef="1.74512e-18"/>
       <joint joint="arm6_seg05_bend_u" coef="-0.0095"/>
     </fixed>
     <fixed name="arm6_seg06_long1" class="muscle" springlength="0.0125">
       <joint joint="arm6_seg06_strut" coef="1"/>
       <joint joint="arm6_seg06_bend_v" coef="-0.009"/>
-      <joint joint="arm6_seg06_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm6_seg06_long2" class="muscle" springlength="0.0125">
       <joint joint="arm6_seg06_strut" coef="1"/>
-      <joint joint="arm6_seg06_bend_v" coef="-5.51091e-19"/>
       <joint joint="arm6_seg06_bend_u" coef="0.009"/>
     </fixed>
     <fixed name="arm6_seg06_long3" class="muscle" springlength="0.0125">
       <joint joint="arm6_seg06_strut" coef="1"/>
       <joint joint="arm6_seg06_bend_v" coef="0.009"/>
-      <joint joint="arm6_seg06_bend_u" coef="1.10218e-18"/>
     </fixed>
     <fixed name="arm6_seg06_long4" class="muscle" springlength="0.0125">
       <joint joint="arm6_seg06_strut" coef="1"/>
-      <joint joint="arm6_seg06_bend_v" coef="1.65327e-18"/>
       <joint joint="arm6_seg06_bend_u" coef="-0.009"/>
     </fixed>
     <fixed name="arm6_seg07_long1" class="muscle" springlength="0.0125">
       <joint joint="arm6_seg07_strut" coef="1"/>
       <joint joint="arm6_seg07_bend_v" coef="-0.0085"/>
-      <joint joint="arm6_seg07_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm6_seg07_long2" class="muscle" springlength="0.0125">
       <joint joint="arm6_seg07_strut" coef="1"/>
-      <joint joint="arm6_seg07_bend_v" coef="-5.20475e-19"/>
       <joint joint="arm6_seg07_bend_u" coef="0.0085"/>
     </fixed>
     <fixed name="arm6_seg07_long3" class="muscle" springlength="0.0125">
       <joint joint="arm6_seg07_strut" coef="1"/>
       <joint joint="arm6_seg07_bend_v" coef="0.0085"/>
-      <joint joint="arm6_seg07_bend_u" coef="1.04095e-18"/>
     </fixed>
     <fixed name="arm6_seg07_long4" class="muscle" springlength="0.0125">
       <joint joint="arm6_seg07_strut" coef="1"/>
-      <joint joint="arm6_seg07_bend_v" coef="1.56142e-18"/>
       <joint joint="arm6_seg07_bend_u" coef="-0.0085"/>
     </fixed>
     <fixed name="arm6_seg08_long1" class="muscle" springlength="0.0125">
       <joint joint="arm6_seg08_strut" coef="1"/>
       <joint joint="arm6_seg08_bend_v" coef="-0.008"/>
-      <joint joint="arm6_seg08_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm6_seg08_long2" class="muscle" springlength="0.0125">
       <joint joint="arm6_seg08_strut" coef="1"/>
-      <joint joint="arm6_seg08_bend_v" coef="-4.89859e-19"/>
       <joint joint="arm6_seg08_bend_u" coef="0.008"/>
     </fixed>
     <fixed name="arm6_seg08_long3" class="muscle" springlength="0.0125">
       <joint joint="arm6_seg08_strut" coef="1"/>
       <joint joint="arm6_seg08_bend_v" coef="0.008"/>
-      <joint joint="arm6_seg08_bend_u" coef="9.79717e-19"/>
     </fixed>
     <fixed name="arm6_seg08_long4" class="muscle" springlength="0.0125">
       <joint joint="arm6_seg08_strut" coef="1"/>
-      <joint joint="arm6_seg08_bend_v" coef="1.46958e-18"/>
       <joint joint="arm6_seg08_bend_u" coef="-0.008"/>
     </fixed>
     <fixed name="arm6_seg09_long1" class="muscle" springlength="0.0125">
       <joint joint="arm6_seg09_strut" coef="1"/>
       <joint joint="arm6_seg09_bend_v" coef="-0.0075"/>
-      <joint joint="arm6_seg09_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm6_seg09_long2" class="muscle" springlength="0.0125">
       <joint joint="arm6_seg09_strut" coef="1"/>
-      <joint joint="arm6_seg09_bend_v" coef="-4.59243e-19"/>
       <joint joint="arm6_seg09_bend_u" coef="0.0075"/>
     </fixed>
     <fixed name="arm6_seg09_long3" class="muscle" springlength="0.0125">
       <joint joint="arm6_seg09_strut" coef="1"/>
       <joint joint="arm6_seg09_bend_v" coef="0.0075"/>
-      <joint joint="arm6_seg09_bend_u" coef="9.18485e-19"/>
     </fixed>
     <fixed name="arm6_seg09_long4" class="muscle" springlength="0.0125">
       <joint joint="arm6_seg09_strut" coef="1"/>
-      <joint joint="arm6_seg09_bend_v" coef="1.37773e-18"/>
       <joint joint="arm6_seg09_bend_u" coef="-0.0075"/>
     </fixed>
     <fixed name="arm6_seg10_long1" class="muscle" springlength="0.0125">
       <joint joint="arm6_seg10_strut" coef="1"/>
       <joint joint="arm6_seg10_bend_v" coef="-0.007"/>
-      <joint joint="arm6_seg10_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm6_seg10_long2" class="muscle" springlength="0.0125">
       <joint joint="arm6_seg10_strut" coef="1"/>
-      <joint joint="arm6_seg10_bend_v" coef="-4.28626e-19"/>
       <joint joint="arm6_seg10_bend_u" coef="0.007"/>
     </fixed>
     <fixed name="arm6_seg10_long3" class="muscle" springlength="0.0125">
       <joint joint="arm6_seg10_strut" coef="1"/>
       <joint joint="arm6_seg10_bend_v" coef="0.007"/>
-      <joint joint="arm6_seg10_bend_u" coef="8.57253e-19"/>
     </fixed>
     <fixed name="arm6_seg10_long4" class="muscle" springlength="0.0125">
       <joint joint="arm6_seg10_strut" coef="1"/>
-      <joint joint="arm6_seg10_bend_v" coef="1.28588e-18"/>
       <joint joint="arm6_seg10_bend_u" coef="-0.007"/>
     </fixed>
     <fixed name="arm6_seg11_long1" class="muscle" springlength="0.0125">
       <joint joint="arm6_seg11_strut" coef="1"/>
       <joint joint="arm6_seg11_bend_v" coef="-0.0065"/>
-      <joint joint="arm6_seg11_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm6_seg11_long2" class="muscle" springlength="0.0125">
       <joint joint="arm6_seg11_strut" coef="1"/>
-      <joint joint="arm6_seg11_bend_v" coef="-3.9801e-19"/>
       <joint joint="arm6_seg11_bend_u" coef="0.0065"/>
     </fixed>
     <fixed name="arm6_seg11_long3" class="muscle" springlength="0.0125">
       <joint joint="arm6_seg11_strut" coef="1"/>
       <joint joint="arm6_seg11_bend_v" coef="0.0065"/>
-      <joint joint="arm6_seg11_bend_u" coef="7.9602e-19"/>
     </fixed>
     <fixed name="arm6_seg11_long4" class="muscle" springlength="0.0125">
       <joint joint="arm6_seg11_strut" coef="1"/>
-      <joint joint="arm6_seg11_bend_v" coef="1.19403e-18"/>
       <joint joint="arm6_seg11_bend_u" coef="-0.0065"/>
     </fixed>
     <fixed name="arm6_seg12_long1" class="muscle" springlength="0.0125">
       <joint joint="arm6_seg12_strut" coef="1"/>
       <joint joint="arm6_seg12_bend_v" coef="-0.006"/>
-      <joint joint="arm6_seg12_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm6_seg12_long2" class="muscle" springlength="0.0125">
       <joint joint="arm6_seg12_strut" coef="1"/>
-      <joint joint="arm6_seg12_bend_v" coef="-3.67394e-19"/>
       <joint joint="arm6_seg12_bend_u" coef="0.006"/>
     </fixed>
     <fixed name="arm6_seg12_long3" class="muscle" springlength="0.0125">
       <joint joint="arm6_seg12_strut" coef="1"/>
       <joint joint="arm6_seg12_bend_v" coef="0.006"/>
-      <joint joint="arm6_seg12_bend_u" coef="7.34788e-19"/>
     </fixed>
     <fixed name="arm6_seg12_long4" class="muscle" springlength="0.0125">
       <joint joint="arm6_seg12_strut" coef="1"/>
-      <joint joint="arm6_seg12_bend_v" coef="1.10218e-18"/>
       <joint joint="arm6_seg12_bend_u" coef="-0.006"/>
     </fixed>
     <fixed name="arm6_seg13_long1" class="muscle" springlength="0.0125">
       <joint joint="arm6_seg13_strut" coef="1"/>
       <joint joint="arm6_seg13_bend_v" coef="-0.0055"/>
-      <joint joint="arm6_seg13_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm6_seg13_long2" class="muscle" springlength="0.0125">
       <joint joint="arm6_seg13_strut" coef="1"/>
-      <joint joint="arm6_seg13_bend_v" coef="-3.36778e-19"/>
       <joint joint="arm6_seg13_bend_u" coef="0.0055"/>
     </fixed>
     <fixed name="arm6_seg13_long3" class="muscle" springlength="0.0125">
       <joint joint="arm6_seg13_strut" coef="1"/>
       <joint joint="arm6_seg13_bend_v" coef="0.0055"/>
-      <joint joint="arm6_seg13_bend_u" coef="6.73556e-19"/>
     </fixed>
     <fixed name="arm6_seg13_long4" class="muscle" springlength="0.0125">
       <joint joint="arm6_seg13_strut" coef="1"/>
-      <joint joint="arm6_seg13_bend_v" coef="1.01033e-18"/>
       <joint joint="arm6_seg13_bend_u" coef="-0.0055"/>
     </fixed>
     <fixed name="arm6_seg14_long1" class="muscle" springlength="0.0125">
       <joint joint="arm6_seg14_strut" coef="1"/>
       <joint joint="arm6_seg14_bend_v" coef="-0.005"/>
-      <joint joint="arm6_seg14_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm6_seg14_long2" class="muscle" springlength="0.0125">
       <joint joint="arm6_seg14_strut" coef="1"/>
-      <joint joint="arm6_seg14_bend_v" coef="-3.06162e-19"/>
       <joint joint="arm6_seg14_bend_u" coef="0.005"/>
     </fixed>
     <fixed name="arm6_seg14_long3" class="muscle" springlength="0.0125">
       <joint joint="arm6_seg14_strut" coef="1"/>
       <joint joint="arm6_seg14_bend_v" coef="0.005"/>
-      <joint joint="arm6_seg14_bend_u" coef="6.12323e-19"/>
     </fixed>
     <fixed name="arm6_seg14_long4" class="muscle" springlength="0.0125">
       <joint joint="arm6_seg14_strut" coef="1"/>
-      <joint joint="arm6_seg14_bend_v" coef="9.18485e-19"/>
       <joint joint="arm6_seg14_bend_u" coef="-0.005"/>
     </fixed>
     <fixed name="arm6_seg15_long1" class="muscle" springlength="0.0125">
       <joint joint="arm6_seg15_strut" coef="1"/>
       <joint joint="arm6_seg15_bend_v" coef="-0.0045"/>
-      <joint joint="arm6_seg15_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm6_seg15_long2" class="muscle" springlength="0.0125">
       <joint joint="arm6_seg15_strut" coef="1"/>
-      <joint joint="arm6_seg15_bend_v" coef="-2.75546e-19"/>
       <joint joint="arm6_seg15_bend_u" coef="0.0045"/>
     </fixed>
     <fixed name="arm6_seg15_long3" class="muscle" springlength="0.0125">
       <joint joint="arm6_seg15_strut" coef="1"/>
       <joint joint="arm6_seg15_bend_v" coef="0.0045"/>
-      <joint joint="arm6_seg15_bend_u" coef="5.51091e-19"/>
     </fixed>
     <fixed name="arm6_seg15_long4" class="muscle" springlength="0.0125">
       <joint joint="arm6_seg15_strut" coef="1"/>
-      <joint joint="arm6_seg15_bend_v" coef="8.26637e-19"/>
       <joint joint="arm6_seg15_bend_u" coef="-0.0045"/>
     </fixed>
     <fixed name="arm6_seg16_long1" class="muscle" springlength="0.0125">
       <joint joint="arm6_seg16_strut" coef="1"/>
       <joint joint="arm6_seg16_bend_v" coef="-0.004"/>
-      <joint joint="arm6_seg16_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm6_seg16_long2" class="muscle" springlength="0.0125">
       <joint joint="arm6_seg16_strut" coef="1"/>
-      <joint joint="arm6_seg16_bend_v" coef="-2.44929e-19"/>
       <joint joint="arm6_seg16_bend_u" coef="0.004"/>
     </fixed>
     <fixed name="arm6_seg16_long3" class="muscle" springlength="0.0125">
       <joint joint="arm6_seg16_strut" coef="1"/>
       <joint joint="arm6_seg16_bend_v" coef="0.004"/>
-      <joint joint="arm6_seg16_bend_u" coef="4.89859e-19"/>
     </fixed>
     <fixed name="arm6_seg16_long4" class="muscle" springlength="0.0125">
       <joint joint="arm6_seg16_strut" coef="1"/>
-      <joint joint="arm6_seg16_bend_v" coef="7.34788e-19"/>
       <joint joint="arm6_seg16_bend_u" coef="-0.004"/>
     </fixed>
     <fixed name="arm6_seg17_long1" class="muscle" springlength="0.0125">
       <joint joint="arm6_seg17_strut" coef="1"/>
       <joint joint="arm6_seg17_bend_v" coef="-0.0035"/>
-      <joint joint="arm6_seg17_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm6_seg17_long2" class="muscle" springlength="0.0125">
       <joint joint="arm6_seg17_strut" coef="1"/>
-      <joint joint="arm6_seg17_bend_v" coef="-2.14313e-19"/>
       <joint joint="arm6_seg17_bend_u" coef="0.0035"/>
     </fixed>
     <fixed name="arm6_seg17_long3" class="muscle" springlength="0.0125">
       <joint joint="arm6_seg17_strut" coef="1"/>
       <joint joint="arm6_seg17_bend_v" coef="0.0035"/>
-      <joint joint="arm6_seg17_bend_u" coef="4.28626e-19"/>
     </fixed>
     <fixed name="arm6_seg17_long4" class="muscle" springlength="0.0125">
       <joint joint="arm6_seg17_strut" coef="1"/>
-      <joint joint="arm6_seg17_bend_v" coef="6.4294e-19"/>
       <joint joint="arm6_seg17_bend_u" coef="-0.0035"/>
     </fixed>
     <fixed name="arm6_seg18_long1" class="muscle" springlength="0.0125">
       <joint joint="arm6_seg18_strut" coef="1"/>
       <joint joint="arm6_seg18_bend_v" coef="-0.003"/>
-      <joint joint="arm6_seg18_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm6_seg18_long2" class="muscle" springlength="0.0125">
       <joint joint="arm6_seg18_strut" coef="1"/>
-      <joint joint="arm6_seg18_bend_v" coef="-1.83697e-19"/>
       <joint joint="arm6_seg18_bend_u" coef="0.003"/>
     </fixed>
     <fixed name="arm6_seg18_long3" class="muscle" springlength="0.0125">
       <joint joint="arm6_seg18_strut" coef="1"/>
       <joint joint="arm6_seg18_bend_v" coef="0.003"/>
-      <joint joint="arm6_seg18_bend_u" coef="3.67394e-19"/>
     </fixed>
     <fixed name="arm6_seg18_long4" class="muscle" springlength="0.0125">
       <joint joint="arm6_seg18_strut" coef="1"/>
-      <joint joint="arm6_seg18_bend_v" coef="5.51091e-19"/>
       <joint joint="arm6_seg18_bend_u" coef="-0.003"/>
     </fixed>
     <fixed name="arm6_seg19_long1" class="muscle" springlength="0.0125">
       <joint joint="arm6_seg19_strut" coef="1"/>
       <joint joint="arm6_seg19_bend_v" coef="-0.0025"/>
-      <joint joint="arm6_seg19_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm6_seg19_long2" class="muscle" springlength="0.0125">
       <joint joint="arm6_seg19_strut" coef="1"/>
-      <joint joint="arm6_seg19_bend_v" coef="-1.53081e-19"/>
       <joint joint="arm6_seg19_bend_u" coef="0.0025"/>
     </fixed>
     <fixed name="arm6_seg19_long3" class="muscle" springlength="0.0125">
       <joint joint="arm6_seg19_strut" coef="1"/>
       <joint joint="arm6_seg19_bend_v" coef="0.0025"/>
-      <joint joint="arm6_seg19_bend_u" coef="3.06162e-19"/>
     </fixed>
     <fixed name="arm6_seg19_long4" class="muscle" springlength="0.0125">
       <joint joint="arm6_seg19_strut" coef="1"/>
-      <joint joint="arm6_seg19_bend_v" coef="4.59243e-19"/>
       <joint joint="arm6_seg19_bend_u" coef="-0.0025"/>
     </fixed>
     <fixed name="arm6_seg20_long1" class="muscle" springlength="0.0125">
       <joint joint="arm6_seg20_strut" coef="1"/>
       <joint joint="arm6_seg20_bend_v" coef="-0.002"/>
-      <joint joint="arm6_seg20_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm6_seg20_long2" class="muscle" springlength="0.0125">
       <joint joint="arm6_seg20_strut" coef="1"/>
-      <joint joint="arm6_seg20_bend_v" coef="-1.22465e-19"/>
       <joint joint="arm6_seg20_bend_u" coef="0.002"/>
     </fixed>
     <fixed name="arm6_seg20_long3" class="muscle" springlength="0.0125">
       <joint joint="arm6_seg20_strut" coef="1"/>
       <joint joint="arm6_seg20_bend_v" coef="0.002"/>
-      <joint joint="arm6_seg20_bend_u" coef="2.44929e-19"/>
     </fixed>
     <fixed name="arm6_seg20_long4" class="muscle" springlength="0.0125">
       <joint joint="arm6_seg20_strut" coef="1"/>
-      <joint joint="arm6_seg20_bend_v" coef="3.67394e-19"/>
       <joint joint="arm6_seg20_bend_u" coef="-0.002"/>
     </fixed>
     <fixed name="arm7_seg01_long1" class="muscle" springlength="0.0125">
       <joint joint="arm7_seg01_strut" coef="1"/>
       <joint joint="arm7_seg01_bend_v" coef="-0.0115"/>
-      <joint joint="arm7_seg01_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm7_seg01_long2" class="muscle" springlength="0.0125">
       <joint joint="arm7_seg01_strut" coef="1"/>
-      <joint joint="arm7_seg01_bend_v" coef="-7.04172e-19"/>
       <joint joint="arm7_seg01_bend_u" coef="0.0115"/>
     </fixed>
     <fixed name="arm7_seg01_long3" class="muscle" springlength="0.0125">
       <joint joint="arm7_seg01_strut" coef="1"/>
       <joint joint="arm7_seg01_bend_v" coef="0.0115"/>
-      <joint joint="arm7_seg01_bend_u" coef="1.40834e-18"/>
     </fixed>
     <fixed name="arm7_seg01_long4" class="muscle" springlength="0.0125">
       <joint joint="arm7_seg01_strut" coef="1"/>
-      <joint joint="arm7_seg01_bend_v" coef="2.11252e-18"/>
       <joint joint="arm7_seg01_bend_u" coef="-0.0115"/>
     </fixed>
     <fixed name="arm7_seg02_long1" class="muscle" springlength="0.0125">
       <joint joint="arm7_seg02_strut" coef="1"/>
       <joint joint="arm7_seg02_bend_v" coef="-0.011"/>
-      <joint joint="arm7_seg02_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm7_seg02_long2" class="muscle" springlength="0.0125">
       <joint joint="arm7_seg02_strut" coef="1"/>
-      <joint joint="arm7_seg02_bend_v" coef="-6.73556e-19"/>
       <joint joint="arm7_seg02_bend_u" coef="0.011"/>
     </fixed>
     <fixed name="arm7_seg02_long3" class="muscle" springlength="0.0125">
       <joint joint="arm7_seg02_strut" coef="1"/>
       <joint joint="arm7_seg02_bend_v" coef="0.011"/>
-      <joint joint="arm7_seg02_bend_u" coef="1.34711e-18"/>
     </fixed>
     <fixed name="arm7_seg02_long4" class="muscle" springlength="0.0125">
       <joint joint="arm7_seg02_strut" coef="1"/>
-      <joint joint="arm7_seg02_bend_v" coef="2.02067e-18"/>
       <joint joint="arm7_seg02_bend_u" coef="-0.011"/>
     </fixed>
     <fixed name="arm7_seg03_long1" class="muscle" springlength="0.0125">
       <joint joint="arm7_seg03_strut" coef="1"/>
       <joint joint="arm7_seg03_bend_v" coef="-0.0105"/>
-      <joint joint="arm7_seg03_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm7_seg03_long2" class="muscle" springlength="0.0125">
       <joint joint="arm7_seg03_strut" coef="1"/>
-      <joint joint="arm7_seg03_bend_v" coef="-6.4294e-19"/>
       <joint joint="arm7_seg03_bend_u" coef="0.0105"/>
     </fixed>
     <fixed name="arm7_seg03_long3" class="muscle" springlength="0.0125">
       <joint joint="arm7_seg03_strut" coef="1"/>
       <joint joint="arm7_seg03_bend_v" coef="0.0105"/>
-      <joint joint="arm7_seg03_bend_u" coef="1.28588e-18"/>
     </fixed>
     <fixed name="arm7_seg03_long4" class="muscle" springlength="0.0125">
       <joint joint="arm7_seg03_strut" coef="1"/>
-      <joint joint="arm7_seg03_bend_v" coef="1.92882e-18"/>
       <joint joint="arm7_seg03_bend_u" coef="-0.0105"/>
     </fixed>
     <fixed name="arm7_seg04_long1" class="muscle" springlength="0.0125">
       <joint joint="arm7_seg04_strut" coef="1"/>
       <joint joint="arm7_seg04_bend_v" coef="-0.01"/>
-      <joint joint="arm7_seg04_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm7_seg04_long2" class="muscle" springlength="0.0125">
       <joint joint="arm7_seg04_strut" coef="1"/>
-      <joint joint="arm7_seg04_bend_v" coef="-6.12323e-19"/>
       <joint joint="arm7_seg04_bend_u" coef="0.01"/>
     </fixed>
     <fixed name="arm7_seg04_long3" class="muscle" springlength="0.0125">
       <joint joint="arm7_seg04_strut" coef="1"/>
       <joint joint="arm7_seg04_bend_v" coef="0.01"/>
-      <joint joint="arm7_seg04_bend_u" coef="1.22465e-18"/>
     </fixed>
     <fixed name="arm7_seg04_long4" class="muscle" springlength="0.0125">
       <joint joint="arm7_seg04_strut" coef="1"/>
-      <joint joint="arm7_seg04_bend_v" coef="1.83697e-18"/>
       <joint joint="arm7_seg04_bend_u" coef="-0.01"/>
     </fixed>
     <fixed name="arm7_seg05_long1" class="muscle" springlength="0.0125">
       <joint joint="arm7_seg05_strut" coef="1"/>
       <joint joint="arm7_seg05_bend_v" coef="-0.0095"/>
-      <joint joint="arm7_seg05_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm7_seg05_long2" class="muscle" springlength="0.0125">
       <joint joint="arm7_seg05_strut" coef="1"/>
-      <joint joint="arm7_seg05_bend_v" coef="-5.81707e-19"/>
       <joint joint="arm7_seg05_bend_u" coef="0.0095"/>
     </fixed>
     <fixed name="arm7_seg05_long3" class="muscle" springlength="0.0125">
       <joint joint="arm7_seg05_strut" coef="1"/>
       <joint joint="arm7_seg05_bend_v" coef="0.0095"/>
-      <joint joint="arm7_seg05_bend_u" coef="1.16341e-18"/>
     </fixed>
     <fixed name="arm7_seg05_long4" class="muscle" springlength="0.0125">
       <joint joint="arm7_seg05_strut" coef="1"/>
-      <joint joint="arm7_seg05_bend_v" coef="1.74512e-18"/>
       <joint joint="arm7_seg05_bend_u" coef="-0.0095"/>
     </fixed>
     <fixed name="arm7_seg06_long1" class="muscle" springlength="0.0125">
       <joint joint="arm7_seg06_strut" coef="1"/>
       <joint joint="arm7_seg06_bend_v" coef="-0.009"/>
-      <joint joint="arm7_seg06_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm7_seg06_long2" class="muscle" springlength="0.0125">
       <joint joint="arm7_seg06_strut" coef="1"/>
-      <joint joint="arm7_seg06_bend_v" coef="-5.51091e-19"/>
       <joint joint="arm7_seg06_bend_u" coef="0.009"/>
     </fixed>
     <fixed name="arm7_seg06_long3" class="muscle" springlength="0.0125">
       <joint joint="arm7_seg06_strut" coef="1"/>
       <joint joint="arm7_seg06_bend_v" coef="0.009"/>
-      <joint joint="arm7_seg06_bend_u" coef="1.10218e-18"/>
     </fixed>
     <fixed name="arm7_seg06_long4" class="muscle" springlength="0.0125">
       <joint joint="arm7_seg06_strut" coef="1"/>
-      <joint joint="arm7_seg06_bend_v" coef="1.65327e-18"/>
       <joint joint="arm7_seg06_bend_u" coef="-0.009"/>
     </fixed>
     <fixed name="arm7_seg07_long1" class="muscle" springlength="0.0125">
       <joint joint="arm7_seg07_strut" coef="1"/>
       <joint joint="arm7_seg07_bend_v" coef="-0.0085"/>
-      <joint joint="arm7_seg07_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm7_seg07_long2" class="muscle" springlength="0.0125">
       <joint joint="arm7_seg07_strut" coef="1"/>
-      <joint joint="arm7_seg07_bend_v" coef="-5.20475e-19"/>
       <joint joint="arm7_seg07_bend_u" coef="0.0085"/>
     </fixed>
     <fixed name="arm7_seg07_long3" class="muscle" springlength="0.0125">
       <joint joint="arm7_seg07_strut" coef="1"/>
       <joint joint="arm7_seg07_bend_v" coef="0.0085"/>
-      <joint joint="arm7_seg07_bend_u" coef="1.04095e-18"/>
     </fixed>
     <fixed name="arm7_seg07_long4" class="muscle" springlength="0.0125">
       <joint joint="arm7_seg07_strut" coef="1"/>
-      <joint joint="arm7_seg07_bend_v" coef="1.56142e-18"/>
       <joint joint="arm7_seg07_bend_u" coef="-0.0085"/>
     </fixed>
     <fixed name="arm7_seg08_long1" class="muscle" springlength="0.0125">
       <joint joint="arm7_seg08_strut" coef="1"/>
       <joint joint="arm7_seg08_bend_v" coef="-0.008"/>
-      <joint joint="arm7_seg08_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm7_seg08_long2" class="muscle" springlength="0.0125">
       <joint joint="arm7_seg08_strut" coef="1"/>
-      <joint joint="arm7_seg08_bend_v" coef="-4.89859e-19"/>
       <joint joint="arm7_seg08_bend_u" coef="0.008"/>
     </fixed>
     <fixed name="arm7_seg08_long3" class="muscle" springlength="0.0125">
       <joint joint="arm7_seg08_strut" coef="1"/>
       <joint joint="arm7_seg08_bend_v" coef="0.008"/>
-      <joint joint="arm7_seg08_bend_u" coef="9.79717e-19"/>
     </fixed>
     <fixed name="arm7_seg08_long4" class="muscle" springlength="0.0125">
       <joint joint="arm7_seg08_strut" coef="1"/>
-      <joint joint="arm7_seg08_bend_v" coef="1.46958e-18"/>
       <joint joint="arm7_seg08_bend_u" coef="-0.008"/>
     </fixed>
     <fixed name="arm7_seg09_long1" class="muscle" springlength="0.0125">
       <joint joint="arm7_seg09_strut" coef="1"/>
       <joint joint="arm7_seg09_bend_v" coef="-0.0075"/>
-      <joint joint="arm7_seg09_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm7_seg09_long2" class="muscle" springlength="0.0125">
       <joint joint="arm7_seg09_strut" coef="1"/>
-      <joint joint="arm7_seg09_bend_v" coef="-4.59243e-19"/>
       <joint joint="arm7_seg09_bend_u" coef="0.0075"/>
     </fixed>
     <fixed name="arm7_seg09_long3" class="muscle" springlength="0.0125">
       <joint joint="arm7_seg09_strut" coef="1"/>
       <joint joint="arm7_seg09_bend_v" coef="0.0075"/>
-      <joint joint="arm7_seg09_bend_u" coef="9.18485e-19"/>
     </fixed>
     <fixed name="arm7_seg09_long4" class="muscle" springlength="0.0125">
       <joint joint="arm7_seg09_strut" coef="1"/>
-      <joint joint="arm7_seg09_bend_v" coef="1.37773e-18"/>
       <joint joint="arm7_seg09_bend_u" coef="-0.0075"/>
     </fixed>
     <fixed name="arm7_seg10_long1" class="muscle" springlength="0.0125">
       <joint joint="arm7_seg10_strut" coef="1"/>
       <joint joint="arm7_seg10_bend_v" coef="-0.007"/>
-      <joint joint="arm7_seg10_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm7_seg10_long2" class="muscle" springlength="0.0125">
       <joint joint="arm7_seg10_strut" coef="1"/>
-      <joint joint="arm7_seg10_bend_v" coef="-4.28626e-19"/>
       <joint joint="arm7_seg10_bend_u" coef="0.007"/>
     </fixed>
     <fixed name="arm7_seg10_long3" class="muscle" springlength="0.0125">
       <joint joint="arm7_seg10_strut" coef="1"/>
       <joint joint="arm7_seg10_bend_v" coef="0.007"/>
-      <joint joint="arm7_seg10_bend_u" coef="8.57253e-19"/>
     </fixed>
     <fixed name="arm7_seg10_long4" class="muscle" springlength="0.0125">
       <joint joint="arm7_seg10_strut" coef="1"/>
-      <joint joint="arm7_seg10_bend_v" coef="1.28588e-18"/>
       <joint joint="arm7_seg10_bend_u" coef="-0.007"/>
     </fixed>
     <fixed name="arm7_seg11_long1" class="muscle" springlength="0.0125">
       <joint joint="arm7_seg11_strut" coef="1"/>
       <joint joint="arm7_seg11_bend_v" coef="-0.0065"/>
-      <joint joint="arm7_seg11_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm7_seg11_long2" class="muscle" springlength="0.0125">
       <joint joint="arm7_seg11_strut" coef="1"/>
-      <joint joint="arm7_seg11_bend_v" coef="-3.9801e-19"/>
       <joint joint="arm7_seg11_bend_u" coef="0.0065"/>
     </fixed>
     <fixed name="arm7_seg11_long3" class="muscle" springlength="0.0125">
       <joint joint="arm7_seg11_strut" coef="1"/>
       <joint joint="arm7_seg11_bend_v" coef="0.0065"/>
-      <joint joint="arm7_seg11_bend_u" coef="7.9602e-19"/>
     </fixed>
     <fixed name="arm7_seg11_long4" class="muscle" springlength="0.0125">
       <joint joint="arm7_seg11_strut" coef="1"/>
-      <joint joint="arm7_seg11_bend_v" coef="1.19403e-18"/>
       <joint joint="arm7_seg11_bend_u" coef="-0.0065"/>
     </fixed>
     <fixed name="arm7_seg12_long1" class="muscle" springlength="0.0125">
       <joint joint="arm7_seg12_strut" coef="1"/>
       <joint joint="arm7_seg12_bend_v" coef="-0.006"/>
-      <joint joint="arm7_seg12_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm7_seg12_long2" class="muscle" springlength="0.0125">
       <joint joint="arm7_seg12_strut" coef="1"/>
-      <joint joint="arm7_seg12_bend_v" coef="-3.67394e-19"/>
       <joint joint="arm7_seg12_bend_u" coef="0.006"/>
     </fixed>
     <fixed name="arm7_seg12_long3" class="muscle" springlength="0.0125">
       <joint joint="arm7_seg12_strut" coef="1"/>
       <joint joint="arm7_seg12_bend_v" coef="0.006"/>
-      <joint joint="arm7_seg12_bend_u" coef="7.34788e-19"/>
     </fixed>
     <fixed name="arm7_seg12_long4" class="muscle" springlength="0.0125">
       <joint joint="arm7_seg12_strut" coef="1"/>
-      <joint joint="arm7_seg12_bend_v" coef="1.10218e-18"/>
       <joint joint="arm7_seg12_bend_u" coef="-0.006"/>
     </fixed>
     <fixed name="arm7_seg13_long1" class="muscle" springlength="0.0125">
       <joint joint="arm7_seg13_strut" coef="1"/>
       <joint joint="arm7_seg13_bend_v" coef="-0.0055"/>
-      <joint joint="arm7_seg13_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm7_seg13_long2" class="muscle" springlength="0.0125">
       <joint joint="arm7_seg13_strut" coef="1"/>
-      <joint joint="arm7_seg13_bend_v" coef="-3.36778e-19"/>
       <joint joint="arm7_seg13_bend_u" coef="0.0055"/>
     </fixed>
     <fixed name="arm7_seg13_long3" class="muscle" springlength="0.0125">
       <joint joint="arm7_seg13_strut" coef="1"/>
       <joint joint="arm7_seg13_bend_v" coef="0.0055"/>
-      <joint joint="arm7_seg13_bend_u" coef="6.73556e-19"/>
     </fixed>
     <fixed name="arm7_seg13_long4" class="muscle" springlength="0.0125">
       <joint joint="arm7_seg13_strut" coef="1"/>
-      <joint joint="arm7_seg13_bend_v" coef="1.01033e-18"/>
       <joint joint="arm7_seg13_bend_u" coef="-0.0055"/>
     </fixed>
     <fixed name="arm7_seg14_long1" class="muscle" springlength="0.0125">
       <joint joint="arm7_seg14_strut" coef="1"/>
       <joint joint="arm7_seg14_bend_v" coef="-0.005"/>
-      <joint joint="arm7_seg14_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm7_seg14_long2" class="muscle" springlength="0.0125">
       <joint joint="arm7_seg14_strut" coef="1"/>
-      <joint joint="arm7_seg14_bend_v" coef="-3.06162e-19"/>
       <joint joint="arm7_seg14_bend_u" coef="0.005"/>
     </fixed>
     <fixed name="arm7_seg14_long3" class="muscle" springlength="0.0125">
       <joint joint="arm7_seg14_strut" coef="1"/>
       <joint joint="arm7_seg14_bend_v" coef="0.005"/>
-      <joint joint="arm7_seg14_bend_u" coef="6.12323e-19"/>
     </fixed>
     <fixed name="arm7_seg14_long4" class="muscle" springlength="0.0125">
       <joint joint="arm7_seg14_strut" coef="1"/>
-      <joint joint="arm7_seg14_bend_v" coef="9.18485e-19"/>
       <joint joint="arm7_seg14_bend_u" coef="-0.005"/>
     </fixed>
     <fixed name="arm7_seg15_long1" class="muscle" springlength="0.0125">
       <joint joint="arm7_seg15_strut" coef="1"/>
       <joint joint="arm7_seg15_bend_v" coef="-0.0045"/>
-      <joint joint="arm7_seg15_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm7_seg15_long2" class="muscle" springlength="0.0125">
       <joint joint="arm7_seg15_strut" coef="1"/>
-      <joint joint="arm7_seg15_bend_v" coef="-2.75546e-19"/>
       <joint joint="arm7_seg15_bend_u" coef="0.0045"/>
     </fixed>
     <fixed name="arm7_seg15_long3" class="muscle" springlength="0.0125">
       <joint joint="arm7_seg15_strut" coef="1"/>
       <joint joint="arm7_seg15_bend_v" coef="0.0045"/>
-      <joint joint="arm7_seg15_bend_u" coef="5.51091e-19"/>
     </fixed>
     <fixed name="arm7_seg15_long4" class="muscle" springlength="0.0125">
       <joint joint="arm7_seg15_strut" coef="1"/>
-      <joint joint="arm7_seg15_bend_v" coef="8.26637e-19"/>
       <joint joint="arm7_seg15_bend_u" coef="-0.0045"/>
     </fixed>
     <fixed name="arm7_seg16_long1" class="muscle" springlength="0.0125">
       <joint joint="arm7_seg16_strut" coef="1"/>
       <joint joint="arm7_seg16_bend_v" coef="-0.004"/>
-      <joint joint="arm7_seg16_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm7_seg16_long2" class="muscle" springlength="0.0125">
       <joint joint="arm7_seg16_strut" coef="1"/>
-      <joint joint="arm7_seg16_bend_v" coef="-2.44929e-19"/>
       <joint joint="arm7_seg16_bend_u" coef="0.004"/>
     </fixed>
     <fixed name="arm7_seg16_long3" class="muscle" springlength="0.0125">
       <joint joint="arm7_seg16_strut" coef="1"/>
       <joint joint="arm7_seg16_bend_v" coef="0.004"/>
-      <joint joint="arm7_seg16_bend_u" coef="4.89859e-19"/>
     </fixed>
     <fixed name="arm7_seg16_long4" class="muscle" springlength="0.0125">
       <joint joint="arm7_seg16_strut" coef="1"/>
-      <joint joint="arm7_seg16_bend_v" coef="7.34788e-19"/>
       <joint joint="arm7_seg16_bend_u" coef="-0.004"/>
     </fixed>
     <fixed name="arm7_seg17_long1" class="muscle" springlength="0.0125">
       <joint joint="arm7_seg17_strut" coef="1"/>
       <joint joint="arm7_seg17_bend_v" coef="-0.0035"/>
-      <joint joint="arm7_seg17_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm7_seg17_long2" class="muscle" springlength="0.0125">
       <joint joint="arm7_seg17_strut" coef="1"/>
-      <joint joint="arm7_seg17_bend_v" coef="-2.14313e-19"/>
       <joint joint="arm7_seg17_bend_u" coef="0.0035"/>
     </fixed>
     <fixed name="arm7_seg17_long3" class="muscle" springlength="0.0125">
       <joint joint="arm7_seg17_strut" coef="1"/>
       <joint joint="arm7_seg17_bend_v" coef="0.0035"/>
-      <joint joint="arm7_seg17_bend_u" coef="4.28626e-19"/>
     </fixed>
     <fixed name="arm7_seg17_long4" class="muscle" springlength="0.0125">
       <joint joint="arm7_seg17_strut" coef="1"/>
-      <joint joint="arm7_seg17_bend_v" coef="6.4294e-19"/>
       <joint joint="arm7_seg17_bend_u" coef="-0.0035"/>
     </fixed>
     <fixed name="arm7_seg18_long1" class="muscle" springlength="0.0125">
       <joint joint="arm7_seg18_strut" coef="1"/>
       <joint joint="arm7_seg18_bend_v" coef="-0.003"/>
-      <joint joint="arm7_seg18_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm7_seg18_long2" class="muscle" springlength="0.0125">
       <joint joint="arm7_seg18_strut" coef="1"/>
-      <joint joint="arm7_seg18_bend_v" coef="-1.83697e-19"/>
       <joint joint="arm7_seg18_bend_u" coef="0.003"/>
     </fixed>
     <fixed name="arm7_seg18_long3" class="muscle" springlength="0.0125">
       <joint joint="arm7_seg18_strut" coef="1"/>
       <joint joint="arm7_seg18_bend_v" coef="0.003"/>
-      <joint joint="arm7_seg18_bend_u" coef="3.67394e-19"/>
     </fixed>
     <fixed name="arm7_seg18_long4" class="muscle" springlength="0.0125">
       <joint joint="arm7_seg18_strut" coef="1"/>
-      <joint joint="arm7_seg18_bend_v" coef="5.51091e-19"/>
       <joint joint="arm7_seg18_bend_u" coef="-0.003"/>
     </fixed>
     <fixed name="arm7_seg19_long1" class="muscle" springlength="0.0125">
       <joint joint="arm7_seg19_strut" coef="1"/>
       <joint joint="arm7_seg19_bend_v" coef="-0.0025"/>
-      <joint joint="arm7_seg19_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm7_seg19_long2" class="muscle" springlength="0.0125">
       <joint joint="arm7_seg19_strut" coef="1"/>
-      <joint joint="arm7_seg19_bend_v" coef="-1.53081e-19"/>
       <joint joint="arm7_seg19_bend_u" coef="0.0025"/>
     </fixed>
     <fixed name="arm7_seg19_long3" class="muscle" springlength="0.0125">
       <joint joint="arm7_seg19_strut" coef="1"/>
       <joint joint="arm7_seg19_bend_v" coef="0.0025"/>
-      <joint joint="arm7_seg19_bend_u" coef="3.06162e-19"/>
     </fixed>
     <fixed name="arm7_seg19_long4" class="muscle" springlength="0.0125">
       <joint joint="arm7_seg19_strut" coef="1"/>
-      <joint joint="arm7_seg19_bend_v" coef="4.59243e-19"/>
       <joint joint="arm7_seg19_bend_u" coef="-0.0025"/>
     </fixed>
     <fixed name="arm7_seg20_long1" class="muscle" springlength="0.0125">
       <joint joint="arm7_seg20_strut" coef="1"/>
       <joint joint="arm7_seg20_bend_v" coef="-0.002"/>
-      <joint joint="arm7_seg20_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm7_seg20_long2" class="muscle" springlength="0.0125">
       <joint joint="arm7_seg20_strut" coef="1"/>
-      <joint joint="arm7_seg20_bend_v" coef="-1.22465e-19"/>
       <joint joint="arm7_seg20_bend_u" coef="0.002"/>
     </fixed>
     <fixed name="arm7_seg20_long3" class="muscle" springlength="0.0125">
       <joint joint="arm7_seg20_strut" coef="1"/>
       <joint joint="arm7_seg20_bend_v" coef="0.002"/>
-      <joint joint="arm7_seg20_bend_u" coef="2.44929e-19"/>
     </fixed>
     <fixed name="arm7_seg20_long4" class="muscle" springlength="0.0125">
       <joint joint="arm7_seg20_strut" coef="1"/>
-      <joint joint="arm7_seg20_bend_v" coef="3.67394e-19"/>
       <joint joint="arm7_seg20_bend_u" coef="-0.002"/>
     </fixed>
     <fixed name="arm8_seg01_long1" class="muscle" springlength="0.0125">
       <joint joint="arm8_seg01_strut" coef="1"/>
       <joint joint="arm8_seg01_bend_v" coef="-0.0115"/>
-      <joint joint="arm8_seg01_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm8_seg01_long2" class="muscle" springlength="0.0125">
       <joint joint="arm8_seg01_strut" coef="1"/>
-      <joint joint="arm8_seg01_bend_v" coef="-7.04172e-19"/>
       <joint joint="arm8_seg01_bend_u" coef="0.0115"/>
     </fixed>
     <fixed name="arm8_seg01_long3" class="muscle" springlength="0.0125">
       <joint joint="arm8_seg01_strut" coef="1"/>
       <joint joint="arm8_seg01_bend_v" coef="0.0115"/>
-      <joint joint="arm8_seg01_bend_u" coef="1.40834e-18"/>
     </fixed>
     <fixed name="arm8_seg01_long4" class="muscle" springlength="0.0125">
       <joint joint="arm8_seg01_strut" coef="1"/>
-      <joint joint="arm8_seg01_bend_v" coef="2.11252e-18"/>
       <joint joint="arm8_seg01_bend_u" coef="-0.0115"/>
     </fixed>
     <fixed name="arm8_seg02_long1" class="muscle" springlength="0.0125">
       <joint joint="arm8_seg02_strut" coef="1"/>
       <joint joint="arm8_seg02_bend_v" coef="-0.011"/>
-      <joint joint="arm8_seg02_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm8_seg02_long2" class="muscle" springlength="0.0125">
       <joint joint="arm8_seg02_strut" coef="1"/>
-      <joint joint="arm8_seg02_bend_v" coef="-6.73556e-19"/>
       <joint joint="arm8_seg02_bend_u" coef="0.011"/>
     </fixed>
     <fixed name="arm8_seg02_long3" class="muscle" springlength="0.0125">
       <joint joint="arm8_seg02_strut" coef="1"/>
       <joint joint="arm8_seg02_bend_v" coef="0.011"/>
-      <joint joint="arm8_seg02_bend_u" coef="1.34711e-18"/>
     </fixed>
     <fixed name="arm8_seg02_long4" class="muscle" springlength="0.0125">
       <joint joint="arm8_seg02_strut" coef="1"/>
-      <joint joint="arm8_seg02_bend_v" coef="2.02067e-18"/>
       <joint joint="arm8_seg02_bend_u" coef="-0.011"/>
     </fixed>
     <fixed name="arm8_seg03_long1" class="muscle" springlength="0.0125">
       <joint joint="arm8_seg03_strut" coef="1"/>
       <joint joint="arm8_seg03_bend_v" coef="-0.0105"/>
-      <joint joint="arm8_seg03_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm8_seg03_long2" class="muscle" springlength="0.0125">
       <joint joint="arm8_seg03_strut" coef="1"/>
-      <joint joint="arm8_seg03_bend_v" coef="-6.4294e-19"/>
       <joint joint="arm8_seg03_bend_u" coef="0.0105"/>
     </fixed>
     <fixed name="arm8_seg03_long3" class="muscle" springlength="0.0125">
       <joint joint="arm8_seg03_strut" coef="1"/>
       <joint joint="arm8_seg03_bend_v" coef="0.0105"/>
-      <joint joint="arm8_seg03_bend_u" coef="1.28588e-18"/>
     </fixed>
     <fixed name="arm8_seg03_long4" class="muscle" springlength="0.0125">
       <joint joint="arm8_seg03_strut" coef="1"/>
-      <joint joint="arm8_seg03_bend_v" coef="1.92882e-18"/>
       <joint joint="arm8_seg03_bend_u" coef="-0.0105"/>
     </fixed>
     <fixed name="arm8_seg04_long1" class="muscle" springlength="0.0125">
       <joint joint="arm8_seg04_strut" coef="1"/>
       <joint joint="arm8_seg04_bend_v" coef="-0.01"/>
-      <joint joint="arm8_seg04_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm8_seg04_long2" class="muscle" springlength="0.0125">
       <joint joint="arm8_seg04_strut" coef="1"/>
-      <joint joint="arm8_seg04_bend_v" coef="-6.12323e-19"/>
       <joint joint="arm8_seg04_bend_u" coef="0.01"/>
     </fixed>
     <fixed name="arm8_seg04_long3" class="muscle" springlength="0.0125">
       <joint joint="arm8_seg04_strut" coef="1"/>
       <joint joint="arm8_seg04_bend_v" coef="0.01"/>
-      <joint joint="arm8_seg04_bend_u" coef="1.22465e-18"/>
     </fixed>
     <fixed name="arm8_seg04_long4" class="muscle" springlength="0.0125">
       <joint joint="arm8_seg04_strut" coef="1"/>
-      <joint joint="arm8_seg04_bend_v" coef="1.83697e-18"/>
       <joint joint="arm8_seg04_bend_u" coef="-0.01"/>
     </fixed>
     <fixed name="arm8_seg05_long1" class="muscle" springlength="0.0125">
       <joint joint="arm8_seg05_strut" coef="1"/>
       <joint joint="arm8_seg05_bend_v" coef="-0.0095"/>
-      <joint joint="arm8_seg05_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm8_seg05_long2" class="muscle" springlength="0.0125">
       <joint joint="arm8_seg05_strut" coef="1"/>
-      <joint joint="arm8_seg05_bend_v" coef="-5.81707e-19"/>
       <joint joint="arm8_seg05_bend_u" coef="0.0095"/>
     </fixed>
     <fixed name="arm8_seg05_long3" class="muscle" springlength="0.0125">
       <joint joint="arm8_seg05_strut" coef="1"/>
       <joint joint="arm8_seg05_bend_v" coef="0.0095"/>
-      <joint joint="arm8_seg05_bend_u" coef="1.16341e-18"/>
     </fixed>
     <fixed name="arm8_seg05_long4" class="muscle" springlength="0.0125">
       <joint joint="arm8_seg05_strut" coef="1"/>
-      <joint joint="arm8_seg05_bend_v" coef="1.74512e-18"/>
       <joint joint="arm8_seg05_bend_u" coef="-0.0095"/>
     </fixed>
     <fixed name="arm8_seg06_long1" class="muscle" springlength="0.0125">
       <joint joint="arm8_seg06_strut" coef="1"/>
       <joint joint="arm8_seg06_bend_v" coef="-0.009"/>
-      <joint joint="arm8_seg06_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm8_seg06_long2" class="muscle" springlength="0.0125">
       <joint joint="arm8_seg06_strut" coef="1"/>
-      <joint joint="arm8_seg06_bend_v" coef="-5.51091e-19"/>
       <joint joint="arm8_seg06_bend_u" coef="0.009"/>
     </fixed>
     <fixed name="arm8_seg06_long3" class="muscle" springlength="0.0125">
       <joint joint="arm8_seg06_strut" coef="1"/>
       <joint joint="arm8_seg06_bend_v" coef="0.009"/>
-      <joint joint="arm8_seg06_bend_u" coef="1.10218e-18"/>
     </fixed>
     <fixed name="arm8_seg06_long4" class="muscle" springlength="0.0125">
       <joint joint="arm8_seg06_strut" coef="1"/>
-      <joint joint="arm8_seg06_bend_v" coef="1.65327e-18"/>
       <joint joint="arm8_seg06_bend_u" coef="-0.009"/>
     </fixed>
     <fixed name="arm8_seg07_long1" class="muscle" springlength="0.0125">
       <joint joint="arm8_seg07_strut" coef="1"/>
       <joint joint="arm8_seg07_bend_v" coef="-0.0085"/>
-      <joint joint="arm8_seg07_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm8_seg07_long2" class="muscle" springlength="0.0125">
       <joint joint="arm8_seg07_strut" coef="1"/>
-      <joint joint="arm8_seg07_bend_v" coef="-5.20475e-19"/>
       <joint joint="arm8_seg07_bend_u" coef="0.0085"/>
     </fixed>
     <fixed name="arm8_seg07_long3" class="muscle" springlength="0.0125">
       <joint joint="arm8_seg07_strut" coef="1"/>
       <joint joint="arm8_seg07_bend_v" coef="0.0085"/>
-      <joint joint="arm8_seg07_bend_u" coef="1.04095e-18"/>
     </fixed>
     <fixed name="arm8_seg07_long4" class="muscle" springlength="0.0125">
       <joint joint="arm8_seg07_strut" coef="1"/>
-      <joint joint="arm8_seg07_bend_v" coef="1.56142e-18"/>
       <joint joint="arm8_seg07_bend_u" coef="-0.0085"/>
     </fixed>
     <fixed name="arm8_seg08_long1" class="muscle" springlength="0.0125">
       <joint joint="arm8_seg08_strut" coef="1"/>
       <joint joint="arm8_seg08_bend_v" coef="-0.008"/>
-      <joint joint="arm8_seg08_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm8_seg08_long2" class="muscle" springlength="0.0125">
       <joint joint="arm8_seg08_strut" coef="1"/>
-      <joint joint="arm8_seg08_bend_v" coef="-4.89859e-19"/>
       <joint joint="arm8_seg08_bend_u" coef="0.008"/>
     </fixed>
     <fixed name="arm8_seg08_long3" class="muscle" springlength="0.0125">
       <joint joint="arm8_seg08_strut" coef="1"/>
       <joint joint="arm8_seg08_bend_v" coef="0.008"/>
-      <joint joint="arm8_seg08_bend_u" coef="9.79717e-19"/>
     </fixed>
     <fixed name="arm8_seg08_long4" class="muscle" springlength="0.0125">
       <joint joint="arm8_seg08_strut" coef="1"/>
-      <joint joint="arm8_seg08_bend_v" coef="1.46958e-18"/>
       <joint joint="arm8_seg08_bend_u" coef="-0.008"/>
     </fixed>
     <fixed name="arm8_seg09_long1" class="muscle" springlength="0.0125">
       <joint joint="arm8_seg09_strut" coef="1"/>
       <joint joint="arm8_seg09_bend_v" coef="-0.0075"/>
-      <joint joint="arm8_seg09_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm8_seg09_long2" class="muscle" springlength="0.0125">
       <joint joint="arm8_seg09_strut" coef="1"/>
-      <joint joint="arm8_seg09_bend_v" coef="-4.59243e-19"/>
       <joint joint="arm8_seg09_bend_u" coef="0.0075"/>
     </fixed>
     <fixed name="arm8_seg09_long3" class="muscle" springlength="0.0125">
       <joint joint="arm8_seg09_strut" coef="1"/>
       <joint joint="arm8_seg09_bend_v" coef="0.0075"/>
-      <joint joint="arm8_seg09_bend_u" coef="9.18485e-19"/>
     </fixed>
     <fixed name="arm8_seg09_long4" class="muscle" springlength="0.0125">
       <joint joint="arm8_seg09_strut" coef="1"/>
-      <joint joint="arm8_seg09_bend_v" coef="1.37773e-18"/>
       <joint joint="arm8_seg09_bend_u" coef="-0.0075"/>
     </fixed>
     <fixed name="arm8_seg10_long1" class="muscle" springlength="0.0125">
       <joint joint="arm8_seg10_strut" coef="1"/>
       <joint joint="arm8_seg10_bend_v" coef="-0.007"/>
-      <joint joint="arm8_seg10_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm8_seg10_long2" class="muscle" springlength="0.0125">
       <joint joint="arm8_seg10_strut" coef="1"/>
-      <joint joint="arm8_seg10_bend_v" coef="-4.28626e-19"/>
       <joint joint="arm8_seg10_bend_u" coef="0.007"/>
     </fixed>
     <fixed name="arm8_seg10_long3" class="muscle" springlength="0.0125">
       <joint joint="arm8_seg10_strut" coef="1"/>
       <joint joint="arm8_seg10_bend_v" coef="0.007"/>
-      <joint joint="arm8_seg10_bend_u" coef="8.57253e-19"/>
     </fixed>
     <fixed name="arm8_seg10_long4" class="muscle" springlength="0.0125">
       <joint joint="arm8_seg10_strut" coef="1"/>
-      <joint joint="arm8_seg10_bend_v" coef="1.28588e-18"/>
       <joint joint="arm8_seg10_bend_u" coef="-0.007"/>
     </fixed>
     <fixed name="arm8_seg11_long1" class="muscle" springlength="0.0125">
       <joint joint="arm8_seg11_strut" coef="1"/>
       <joint joint="arm8_seg11_bend_v" coef="-0.0065"/>
-      <joint joint="arm8_seg11_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm8_seg11_long2" class="muscle" springlength="0.0125">
       <joint joint="arm8_seg11_strut" coef="1"/>
-      <joint joint="arm8_seg11_bend_v" coef="-3.9801e-19"/>
       <joint joint="arm8_seg11_bend_u" coef="0.0065"/>
     </fixed>
     <fixed name="arm8_seg11_long3" class="muscle" springlength="0.0125">
       <joint joint="arm8_seg11_strut" coef="1"/>
       <joint joint="arm8_seg11_bend_v" coef="0.0065"/>
-      <joint joint="arm8_seg11_bend_u" coef="7.9602e-19"/>
     </fixed>
     <fixed name="arm8_seg11_long4" class="muscle" springlength="0.0125">
       <joint joint="arm8_seg11_strut" coef="1"/>
-      <joint joint="arm8_seg11_bend_v" coef="1.19403e-18"/>
       <joint joint="arm8_seg11_bend_u" coef="-0.0065"/>
     </fixed>
     <fixed name="arm8_seg12_long1" class="muscle" springlength="0.0125">
       <joint joint="arm8_seg12_strut" coef="1"/>
       <joint joint="arm8_seg12_bend_v" coef="-0.006"/>
-      <joint joint="arm8_seg12_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm8_seg12_long2" class="muscle" springlength="0.0125">
       <joint joint="arm8_seg12_strut" coef="1"/>
-      <joint joint="arm8_seg12_bend_v" coef="-3.67394e-19"/>
       <joint joint="arm8_seg12_bend_u" coef="0.006"/>
     </fixed>
     <fixed name="arm8_seg12_long3" class="muscle" springlength="0.0125">
       <joint joint="arm8_seg12_strut" coef="1"/>
       <joint joint="arm8_seg12_bend_v" coef="0.006"/>
-      <joint joint="arm8_seg12_bend_u" coef="7.34788e-19"/>
     </fixed>
     <fixed name="arm8_seg12_long4" class="muscle" springlength="0.0125">
       <joint joint="arm8_seg12_strut" coef="1"/>
-      <joint joint="arm8_seg12_bend_v" coef="1.10218e-18"/>
       <joint joint="arm8_seg12_bend_u" coef="-0.006"/>
     </fixed>
     <fixed name="arm8_seg13_long1" class="muscle" springlength="0.0125">
       <joint joint="arm8_seg13_strut" coef="1"/>
       <joint joint="arm8_seg13_bend_v" coef="-0.0055"/>
-      <joint joint="arm8_seg13_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm8_seg13_long2" class="muscle" springlength="0.0125">
       <joint joint="arm8_seg13_strut" coef="1"/>
-      <joint joint="arm8_seg13_bend_v" coef="-3.36778e-19"/>
       <joint joint="arm8_seg13_bend_u" coef="0.0055"/>
     </fixed>
     <fixed name="arm8_seg13_long3" class="muscle" springlength="0.0125">
       <joint joint="arm8_seg13_strut" coef="1"/>
       <joint joint="arm8_seg13_bend_v" coef="0.0055"/>
-      <joint joint="arm8_seg13_bend_u" coef="6.73556e-19"/>
     </fixed>
     <fixed name="arm8_seg13_long4" class="muscle" springlength="0.0125">
       <joint joint="arm8_seg13_strut" coef="1"/>
-      <joint joint="arm8_seg13_bend_v" coef="1.01033e-18"/>
       <joint joint="arm8_seg13_bend_u" coef="-0.0055"/>
     </fixed>
     <fixed name="arm8_seg14_long1" class="muscle" springlength="0.0125">
       <joint joint="arm8_seg14_strut" coef="1"/>
       <joint joint="arm8_seg14_bend_v" coef="-0.005"/>
-      <joint joint="arm8_seg14_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm8_seg14_long2" class="muscle" springlength="0.0125">
       <joint joint="arm8_seg14_strut" coef="1"/>
-      <joint joint="arm8_seg14_bend_v" coef="-3.06162e-19"/>
       <joint joint="arm8_seg14_bend_u" coef="0.005"/>
     </fixed>
     <fixed name="arm8_seg14_long3" class="muscle" springlength="0.0125">
       <joint joint="arm8_seg14_strut" coef="1"/>
       <joint joint="arm8_seg14_bend_v" coef="0.005"/>
-      <joint joint="arm8_seg14_bend_u" coef="6.12323e-19"/>
     </fixed>
     <fixed name="arm8_seg14_long4" class="muscle" springlength="0.0125">
       <joint joint="arm8_seg14_strut" coef="1"/>
-      <joint joint="arm8_seg14_bend_v" coef="9.18485e-19"/>
       <joint joint="arm8_seg14_bend_u" coef="-0.005"/>
     </fixed>
     <fixed name="arm8_seg15_long1" class="muscle" springlength="0.0125">
       <joint joint="arm8_seg15_strut" coef="1"/>
       <joint joint="arm8_seg15_bend_v" coef="-0.0045"/>
-      <joint joint="arm8_seg15_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm8_seg15_long2" class="muscle" springlength="0.0125">
       <joint joint="arm8_seg15_strut" coef="1"/>
-      <joint joint="arm8_seg15_bend_v" coef="-2.75546e-19"/>
       <joint joint="arm8_seg15_bend_u" coef="0.0045"/>
     </fixed>
     <fixed name="arm8_seg15_long3" class="muscle" springlength="0.0125">
       <joint joint="arm8_seg15_strut" coef="1"/>
       <joint joint="arm8_seg15_bend_v" coef="0.0045"/>
-      <joint joint="arm8_seg15_bend_u" coef="5.51091e-19"/>
     </fixed>
     <fixed name="arm8_seg15_long4" class="muscle" springlength="0.0125">
       <joint joint="arm8_seg15_strut" coef="1"/>
-      <joint joint="arm8_seg15_bend_v" coef="8.26637e-19"/>
       <joint joint="arm8_seg15_bend_u" coef="-0.0045"/>
     </fixed>
     <fixed name="arm8_seg16_long1" class="muscle" springlength="0.0125">
       <joint joint="arm8_seg16_strut" coef="1"/>
       <joint joint="arm8_seg16_bend_v" coef="-0.004"/>
-      <joint joint="arm8_seg16_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm8_seg16_long2" class="muscle" springlength="0.0125">
       <joint joint="arm8_seg16_strut" coef="1"/>
-      <joint joint="arm8_seg16_bend_v" coef="-2.44929e-19"/>
       <joint joint="arm8_seg16_bend_u" coef="0.004"/>
     </fixed>
     <fixed name="arm8_seg16_long3" class="muscle" springlength="0.0125">
       <joint joint="arm8_seg16_strut" coef="1"/>
       <joint joint="arm8_seg16_bend_v" coef="0.004"/>
-      <joint joint="arm8_seg16_bend_u" coef="4.89859e-19"/>
     </fixed>
     <fixed name="arm8_seg16_long4" class="muscle" springlength="0.0125">
       <joint joint="arm8_seg16_strut" coef="1"/>
-      <joint joint="arm8_seg16_bend_v" coef="7.34788e-19"/>
       <joint joint="arm8_seg16_bend_u" coef="-0.004"/>
     </fixed>
     <fixed name="arm8_seg17_long1" class="muscle" springlength="0.0125">
       <joint joint="arm8_seg17_strut" coef="1"/>
       <joint joint="arm8_seg17_bend_v" coef="-0.0035"/>
-      <joint joint="arm8_seg17_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm8_seg17_long2" class="muscle" springlength="0.0125">
       <joint joint="arm8_seg17_strut" coef="1"/>
-      <joint joint="arm8_seg17_bend_v" coef="-2.14313e-19"/>
       <joint joint="arm8_seg17_bend_u" coef="0.0035"/>
     </fixed>
     <fixed name="arm8_seg17_long3" class="muscle" springlength="0.0125">
       <joint joint="arm8_seg17_strut" coef="1"/>
       <joint joint="arm8_seg17_bend_v" coef="0.0035"/>
-      <joint joint="arm8_seg17_bend_u" coef="4.28626e-19"/>
     </fixed>
     <fixed name="arm8_seg17_long4" class="muscle" springlength="0.0125">
       <joint joint="arm8_seg17_strut" coef="1"/>
-      <joint joint="arm8_seg17_bend_v" coef="6.4294e-19"/>
       <joint joint="arm8_seg17_bend_u" coef="-0.0035"/>
     </fixed>
     <fixed name="arm8_seg18_long1" class="muscle" springlength="0.0125">
       <joint joint="arm8_seg18_strut" coef="1"/>
       <joint joint="arm8_seg18_bend_v" coef="-0.003"/>
-      <joint joint="arm8_seg18_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm8_seg18_long2" class="muscle" springlength="0.0125">
       <joint joint="arm8_seg18_strut" coef="1"/>
-      <joint joint="arm8_seg18_bend_v" coef="-1.83697e-19"/>
       <joint joint="arm8_seg18_bend_u" coef="0.003"/>
     </fixed>
     <fixed name="arm8_seg18_long3" class="muscle" springlength="0.0125">
       <joint joint="arm8_seg18_strut" coef="1"/>
       <joint joint="arm8_seg18_bend_v" coef="0.003"/>
-      <joint joint="arm8_seg18_bend_u" coef="3.67394e-19"/>
     </fixed>
     <fixed name="arm8_seg18_long4" class="muscle" springlength="0.0125">
       <joint joint="arm8_seg18_strut" coef="1"/>
-      <joint joint="arm8_seg18_bend_v" coef="5.51091e-19"/>
       <joint joint="arm8_seg18_bend_u" coef="-0.003"/>
     </fixed>
     <fixed name="arm8_seg19_long1" class="muscle" springlength="0.0125">
       <joint joint="arm8_seg19_strut" coef="1"/>
       <joint joint="arm8_seg19_bend_v" coef="-0.0025"/>
-      <joint joint="arm8_seg19_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm8_seg19_long2" class="muscle" springlength="0.0125">
       <joint joint="arm8_seg19_strut" coef="1"/>
-      <joint joint="arm8_seg19_bend_v" coef="-1.53081e-19"/>
       <joint joint="arm8_seg19_bend_u" coef="0.0025"/>
     </fixed>
     <fixed name="arm8_seg19_long3" class="muscle" springlength="0.0125">
       <joint joint="arm8_seg19_strut" coef="1"/>
       <joint joint="arm8_seg19_bend_v" coef="0.0025"/>
-      <joint joint="arm8_seg19_bend_u" coef="3.06162e-19"/>
     </fixed>
     <fixed name="arm8_seg19_long4" class="muscle" springlength="0.0125">
       <joint joint="arm8_seg19_strut" coef="1"/>
-      <joint joint="arm8_seg19_bend_v" coef="4.59243e-19"/>
       <joint joint="arm8_seg19_bend_u" coef="-0.0025"/>
     </fixed>
     <fixed name="arm8_seg20_long1" class="muscle" springlength="0.0125">
       <joint joint="arm8_seg20_strut" coef="1"/>
       <joint joint="arm8_seg20_bend_v" coef="-0.002"/>
-      <joint joint="arm8_seg20_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm8_seg20_long2" class="muscle" springlength="0.0125">
       <joint joint="arm8_seg20_strut" coef="1"/>
-      <joint joint="arm8_seg20_bend_v" coef="-1.22465e-19"/>
       <joint joint="arm8_seg20_bend_u" coef="0.002"/>
     </fixed>
     <fixed name="arm8_seg20_long3" class="muscle" springlength="0.0125">
       <joint joint="arm8_seg20_strut" coef="1"/>
       <joint joint="arm8_seg20_bend_v" coef="0.002"/>
-      <joint joint="arm8_seg20_bend_u" coef="2.44929e-19"/>
     </fixed>
     <fixed name="arm8_seg20_long4" class="muscle" springlength="0.0125">
       <joint joint="arm8_seg20_strut" coef="1"/>
-      <joint joint="arm8_seg20_bend_v" coef="3.67394e-19"/>
       <joint joint="arm8_seg20_bend_u" coef="-0.002"/>
     </fixed>
   </tendon>

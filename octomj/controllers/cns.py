@@ -107,6 +107,11 @@ def _heading(direction_deg: float) -> np.ndarray:
     return np.array([math.cos(a), math.sin(a), 0.0])
 
 
+def _clamp(x: float, lo: float, hi: float) -> float:
+    """np.clip of one number, without numpy's per-call cost (NaN stays NaN)."""
+    return lo if x < lo else (hi if x > hi else x)
+
+
 @dataclass(frozen=True)
 class SwimGait:
     """All eight arms bend and return repeatedly (§8.2.2): a fast power stroke that sweeps each
@@ -190,6 +195,10 @@ class Gait:
         # (3, n_arms * 2): each arm's x_a, y_a as columns, so one product gives (px, py)
         self._plane = np.ascontiguousarray(self.frames[:, :, :2].transpose(1, 0, 2)
                                            .reshape(3, -1))
+        # each arm's base axis, x and y components: the righting's lean
+        self._axis_x = np.ascontiguousarray(self.frames[:, 0, 2])
+        self._axis_y = np.ascontiguousarray(self.frames[:, 1, 2])
+        self._world_heading = None  # (direction_deg, its unit vector), computed once
         self.arms = [ArmMuscles(model, m) for m in range(1, len(self.frames) + 1)]
         self._start_height: float | None = None  # the body's height at the first call
         self._stroke_idx = None
@@ -199,7 +208,11 @@ class Gait:
     def __call__(self, t: float, obs: Observation) -> Action:
         ctrl = np.zeros(self.nu)
         rot = _body_rotation(obs)  # body -> world, or None
-        world_heading = _heading(self.gait.direction_deg)
+        cached = self._world_heading
+        if cached is None or cached[0] != self.gait.direction_deg:
+            cached = self._world_heading = (self.gait.direction_deg,
+                                            _heading(self.gait.direction_deg))
+        world_heading = cached[1]
         heading = world_heading if rot is None else rot.T @ world_heading
         if isinstance(self.gait, SwimGait):
             up = None if rot is None else rot[2].copy()  # the world's up in the body frame
@@ -217,23 +230,25 @@ class Gait:
         s = g.stroke(t)
         back = -heading
         if up is not None and g.depth_gain:
-            back = back + float(np.clip(g.depth_gain * rise, -1.0, 1.0)) * up
+            back = back + _clamp(float(g.depth_gain * rise), -1.0, 1.0) * up
         # every arm at once: (n_arms,) righting factors and stroke weights; an arm pulls
         # with each muscle i in proportion to max(0, cos(ring_i - phi)) |p| = max(0, p . e_i),
         # p the backward direction's projection (px, py) on its base plane
         if up is None:
             righting = 1.0
         else:
-            lean = up[0] * self.frames[:, 0, 2] + up[1] * self.frames[:, 1, 2]
-            righting = np.clip(1.0 + g.righting_gain * lean, 0.0, 2.0)
+            lean = up[0] * self._axis_x + up[1] * self._axis_y
+            # np.clip's values from two ufuncs (NaN stays NaN), without its per-call cost
+            righting = np.minimum(np.maximum(1.0 + g.righting_gain * lean, 0.0), 2.0)
         pxy = back @ self._plane  # (n_arms * 2,): px, py of each arm
         pulls = np.maximum(0.0, pxy.reshape(-1, 2) @ _RING_DIRECTIONS)  # (n_arms, 4)
-        weight = np.sqrt(pulls[:, 0] ** 2 + pulls[:, 1] ** 2 + pulls[:, 2] ** 2
-                         + pulls[:, 3] ** 2)  # |p|: two of the four are zero
+        # |p| (two of the four are zero); the row sums run left to right, as written out
+        weight = np.sqrt((pulls * pulls).sum(axis=1))
         rests = weight < 1e-6  # an arm along the heading rests
         long_idx, radial_idx = self._stroke_actuators()
         level = (g.level * s) * righting
-        long = np.clip((level[:, None] if up is not None else level) * pulls, 0.0, 1.0)
+        long = (level[:, None] if up is not None else level) * pulls
+        np.minimum(np.maximum(long, 0.0, out=long), 1.0, out=long)  # np.clip's values
         if rests.any():
             long[rests] = 0.0
             weight[rests] = 0.0

@@ -38,6 +38,9 @@ RING = np.array([0.0, 90.0, 180.0, 270.0])
 
 def smoothstep(x):
     """0 -> 1 with zero slope at both ends (3x^2 - 2x^3)."""
+    if isinstance(x, float):  # the controllers' one number per call, without numpy's overhead
+        x = 0.0 if x < 0.0 else (1.0 if x > 1.0 else x)  # NaN stays NaN, as with np.clip
+        return x * x * (3.0 - 2.0 * x)
     x = np.clip(x, 0.0, 1.0)
     return x * x * (3.0 - 2.0 * x)
 

@@ -154,121 +154,97 @@
     <fixed name="arm1_seg01_long1" class="muscle" springlength="0.0833333">
       <joint joint="arm1_seg01_strut" coef="1"/>
       <joint joint="arm1_seg01_bend_v" coef="-0.00866667"/>
-      <joint joint="arm1_seg01_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm1_seg01_long2" class="muscle" springlength="0.0833333">
       <joint joint="arm1_seg01_strut" coef="1"/>
-      <joint joint="arm1_seg01_bend_v" coef="-5.3068e-19"/>
       <joint joint="arm1_seg01_bend_u" coef="0.00866667"/>
     </fixed>
     <fixed name="arm1_seg01_long3" class="muscle" springlength="0.0833333">
       <joint joint="arm1_seg01_strut" coef="1"/>
       <joint joint="arm1_seg01_bend_v" coef="0.00866667"/>
-      <joint joint="arm1_seg01_bend_u" coef="1.06136e-18"/>
     </fixed>
     <fixed name="arm1_seg01_long4" class="muscle" springlength="0.0833333">
       <joint joint="arm1_seg01_strut" coef="1"/>
-      <joint joint="arm1_seg01_bend_v" coef="1.59204e-18"/>
       <joint joint="arm1_seg01_bend_u" coef="-0.00866667"/>
     </fixed>
     <fixed name="arm1_seg02_long1" class="muscle" springlength="0.0833333">
       <joint joint="arm1_seg02_strut" coef="1"/>
       <joint joint="arm1_seg02_bend_v" coef="-0.00533333"/>
-      <joint joint="arm1_seg02_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm1_seg02_long2" class="muscle" springlength="0.0833333">
       <joint joint="arm1_seg02_strut" coef="1"/>
-      <joint joint="arm1_seg02_bend_v" coef="-3.26572e-19"/>
       <joint joint="arm1_seg02_bend_u" coef="0.00533333"/>
     </fixed>
     <fixed name="arm1_seg02_long3" class="muscle" springlength="0.0833333">
       <joint joint="arm1_seg02_strut" coef="1"/>
       <joint joint="arm1_seg02_bend_v" coef="0.00533333"/>
-      <joint joint="arm1_seg02_bend_u" coef="6.53145e-19"/>
     </fixed>
     <fixed name="arm1_seg02_long4" class="muscle" springlength="0.0833333">
       <joint joint="arm1_seg02_strut" coef="1"/>
-      <joint joint="arm1_seg02_bend_v" coef="9.79717e-19"/>
       <joint joint="arm1_seg02_bend_u" coef="-0.00533333"/>
     </fixed>
     <fixed name="arm1_seg03_long1" class="muscle" springlength="0.0833333">
       <joint joint="arm1_seg03_strut" coef="1"/>
       <joint joint="arm1_seg03_bend_v" coef="-0.002"/>
-      <joint joint="arm1_seg03_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm1_seg03_long2" class="muscle" springlength="0.0833333">
       <joint joint="arm1_seg03_strut" coef="1"/>
-      <joint joint="arm1_seg03_bend_v" coef="-1.22465e-19"/>
       <joint joint="arm1_seg03_bend_u" coef="0.002"/>
     </fixed>
     <fixed name="arm1_seg03_long3" class="muscle" springlength="0.0833333">
       <joint joint="arm1_seg03_strut" coef="1"/>
       <joint joint="arm1_seg03_bend_v" coef="0.002"/>
-      <joint joint="arm1_seg03_bend_u" coef="2.44929e-19"/>
     </fixed>
     <fixed name="arm1_seg03_long4" class="muscle" springlength="0.0833333">
       <joint joint="arm1_seg03_strut" coef="1"/>
-      <joint joint="arm1_seg03_bend_v" coef="3.67394e-19"/>
       <joint joint="arm1_seg03_bend_u" coef="-0.002"/>
     </fixed>
     <fixed name="arm2_seg01_long1" class="muscle" springlength="0.0833333">
       <joint joint="arm2_seg01_strut" coef="1"/>
       <joint joint="arm2_seg01_bend_v" coef="-0.00866667"/>
-      <joint joint="arm2_seg01_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm2_seg01_long2" class="muscle" springlength="0.0833333">
       <joint joint="arm2_seg01_strut" coef="1"/>
-      <joint joint="arm2_seg01_bend_v" coef="-5.3068e-19"/>
       <joint joint="arm2_seg01_bend_u" coef="0.00866667"/>
     </fixed>
     <fixed name="arm2_seg01_long3" class="muscle" springlength="0.0833333">
       <joint joint="arm2_seg01_strut" coef="1"/>
       <joint joint="arm2_seg01_bend_v" coef="0.00866667"/>
-      <joint joint="arm2_seg01_bend_u" coef="1.06136e-18"/>
     </fixed>
     <fixed name="arm2_seg01_long4" class="muscle" springlength="0.0833333">
       <joint joint="arm2_seg01_strut" coef="1"/>
-      <joint joint="arm2_seg01_bend_v" coef="1.59204e-18"/>
       <joint joint="arm2_seg01_bend_u" coef="-0.00866667"/>
     </fixed>
     <fixed name="arm2_seg02_long1" class="muscle" springlength="0.0833333">
       <joint joint="arm2_seg02_strut" coef="1"/>
       <joint joint="arm2_seg02_bend_v" coef="-0.00533333"/>
-      <joint joint="arm2_seg02_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm2_seg02_long2" class="muscle" springlength="0.0833333">
       <joint joint="arm2_seg02_strut" coef="1"/>
-      <joint joint="arm2_seg02_bend_v" coef="-3.26572e-19"/>
       <joint joint="arm2_seg02_bend_u" coef="0.00533333"/>
     </fixed>
     <fixed name="arm2_seg02_long3" class="muscle" springlength="0.0833333">
       <joint joint="arm2_seg02_strut" coef="1"/>
       <joint joint="arm2_seg02_bend_v" coef="0.00533333"/>
-      <joint joint="arm2_seg02_bend_u" coef="6.53145e-19"/>
     </fixed>
     <fixed name="arm2_seg02_long4" class="muscle" springlength="0.0833333">
       <joint joint="arm2_seg02_strut" coef="1"/>
-      <joint joint="arm2_seg02_bend_v" coef="9.79717e-19"/>
       <joint joint="arm2_seg02_bend_u" coef="-0.00533333"/>
     </fixed>
     <fixed name="arm2_seg03_long1" class="muscle" springlength="0.0833333">
       <joint joint="arm2_seg03_strut" coef="1"/>
       <joint joint="arm2_seg03_bend_v" coef="-0.002"/>
-      <joint joint="arm2_seg03_bend_u" coef="0"/>
     </fixed>
     <fixed name="arm2_seg03_long2" class="muscle" springlength="0.0833333">
       <joint joint="arm2_seg03_strut" coef="1"/>
-      <joint joint="arm2_seg03_bend_v" coef="-1.22465e-19"/>
       <joint joint="arm2_seg03_bend_u" coef="0.002"/>
     </fixed>
     <fixed name="arm2_seg03_long3" class="muscle" springlength="0.0833333">
       <joint joint="arm2_seg03_strut" coef="1"/>
       <joint joint="arm2_seg03_bend_v" coef="0.002"/>
-      <joint joint="arm2_seg03_bend_u" coef="2.44929e-19"/>
     </fixed>
     <fixed name="arm2_seg03_long4" class="muscle" springlength="0.0833333">
       <joint joint="arm2_seg03_strut" coef="1"/>
-      <joint joint="arm2_seg03_bend_v" coef="3.67394e-19"/>
       <joint joint="arm2_seg03_bend_u" coef="-0.002"/>
     </fixed>
   </tendon>

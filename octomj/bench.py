@@ -371,7 +371,8 @@ def run_bench(quick: bool = False) -> dict:
     full, bare, full_over_bare = time_pair(full_maker(cfg), bare_maker(cfg), dur,
                                            1 if quick else 2 * REPEATS + 1)
     arm = time_run(arm_maker(arm_cfg), dur if quick else 2.0, reps)
-    acc = tip_deviation(cfg, 0.04 if quick else 2.0)
+    acc_s = 0.04 if quick else 2.0
+    acc = tip_deviation(cfg, acc_s)
     roll = rollout_speedup(cfg, nbatch=4 if quick else 16, nstep=4 if quick else 100,
                            repeats=reps)
     env = env_steps_per_second()
@@ -384,6 +385,7 @@ def run_bench(quick: bool = False) -> dict:
         "single_arm_realtime_factor": arm["realtime_factor"],
         "full_over_bare_cost": full_over_bare,
         "accuracy_tip_deviation_frac": acc,
+        "accuracy_duration_s": acc_s,
         "rollout_speedup": roll["speedup"],
         "rollout_threads": roll["threads"],
         "rollout_steps_per_s_1_thread": roll["steps_per_s_1"],

@@ -28,7 +28,8 @@ def format_table(r: dict) -> str:
         f"{f(r['single_arm_step_us'], '12.0f')}",
         "",
         f"full / bare cost at the same step   {f(r['full_over_bare_cost'], '.2f')}",
-        f"tip deviation vs dt/8 (2 s swim)    {f(100 * r['accuracy_tip_deviation_frac'], '.3f')}"
+        f"{'tip deviation vs dt/8 (%g s swim)' % r.get('accuracy_duration_s', 2.0):<36}"
+        f"{f(100 * r['accuracy_tip_deviation_frac'], '.3f')}"
         " % of arm length",
         f"rollout {r['rollout_threads']} threads / 1 thread       "
         f"{f(r['rollout_speedup'], '.2f')}  ({f(r['rollout_steps_per_s_1_thread'], '.0f')} "

@@ -8,11 +8,13 @@ from typing import Any
 
 
 class ConfigError(ValueError):
-    """Bad configuration input; ``str()`` is one line naming key, value and what is allowed."""
+    """Bad configuration input; ``str()`` is one line naming key, value and what is allowed
+    (a command-line argument, ``--seed`` or ``SCENARIO``, is called an argument)."""
 
     def __init__(self, key: str, value: Any, allowed: str):
         self.key, self.value, self.allowed = key, value, allowed
-        super().__init__(f"invalid configuration: {key} = {value!r}: {allowed}")
+        what = "argument" if key.startswith("--") or key.isupper() else "configuration"
+        super().__init__(f"invalid {what}: {key} = {value!r}: {allowed}")
 
 
 class UsageError(Exception):

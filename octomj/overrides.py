@@ -47,7 +47,7 @@ def parse_overrides(items) -> dict:
         items = [items]
     for item in items:
         if "=" not in item:
-            raise ConfigError(item, item, "expected KEY=VALUE, e.g. arm.n_segments=12")
+            raise ConfigError("override", item, "expected KEY=VALUE, e.g. arm.n_segments=12")
         key, text = item.split("=", 1)
         key = key.strip()
         if not key or any(not part for part in key.split(".")):

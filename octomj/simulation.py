@@ -425,6 +425,8 @@ class Simulation:
             "seed": self.seed,
             "timestep_s": self.dt,
             "integrator": self.cfg.sim.integrator,
+            # "inertia": the joints' damping in their inertia, MuJoCo's Euler in model.xml
+            "implicit_damping": "inertia" if self.cfg.sim.damping_in_inertia() else "integrator",
             "n_steps": self.n_steps,
             "n_samples": int(len(traj["time"])),
             "record_hz": self.record_hz,

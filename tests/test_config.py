@@ -58,6 +58,13 @@ def test_bad_values_name_key_value_and_allowed(override, key, fragment):
 def test_malformed_override_and_file(tmp_path):
     with pytest.raises(ConfigError, match="KEY=VALUE"):
         parse_overrides(["arm.n_segments"])
+    with pytest.raises(ConfigError) as info:  # the override is the value, not its own key
+        parse_overrides(["gravity"])
+    assert str(info.value).startswith("invalid configuration: override = 'gravity': expected")
+    # command-line arguments are called arguments, configuration keys configuration
+    assert str(ConfigError("--seed", -1, "expected an integer >= 0")).startswith(
+        "invalid argument: --seed = -1")
+    assert str(ConfigError("SCENARIO", "walk", "no such file")).startswith("invalid argument:")
     bad = tmp_path / "bad.toml"
     bad.write_text("[arm\n")
     with pytest.raises(ConfigError, match="malformed TOML"):

@@ -100,8 +100,7 @@ class ActionMap:
 
     def _checked(self, action, batch: bool) -> np.ndarray:
         a = np.asarray(action, dtype=np.float64)
-        a = a.reshape(a.shape[0], -1) if batch else a.reshape(-1)
-        if a.shape[-1:] != (self.size,):
+        if a.ndim != (2 if batch else 1) or a.shape[-1] != self.size:
             raise ValueError(f"action of shape {np.shape(action)}: expected "
                              + (f"(N, {self.size})" if batch else f"({self.size},)"))
         if not np.isfinite(a).all():

@@ -19,7 +19,8 @@ environments (no extra needed; the reference the Warp backend is tested against)
 ``threads`` threads: MuJoCo's step releases Python's lock, so the worlds' physics runs in
 parallel while their Python parts (actions, suckers, observations) take turns. Each world
 owns its model and data, so the result is the same bit for bit on any number of threads.
-World i of either backend starts the episode of ``load(task, seed=seed + i)``.
+World i of either backend starts the episode of ``load(task, seed=seed + i)``; with
+``seed=None`` the batch draws its base seed from the system's entropy (``batch.seed``).
 """
 
 from __future__ import annotations
@@ -32,6 +33,8 @@ from concurrent.futures import ThreadPoolExecutor
 import dm_env
 import numpy as np
 from dm_env import specs
+
+from .environment import env_task
 
 BACKENDS = ("mujoco", "warp")
 
@@ -62,6 +65,7 @@ class BatchEnvironment:
             raise ValueError(f"num_envs = {num_envs!r}: expected an integer >= 1")
         if backend not in BACKENDS:
             raise ValueError(f"backend = {backend!r}: expected one of {', '.join(BACKENDS)}")
+        task = env_task(task).name  # checked, in its own case
         if threads is not None:
             if isinstance(threads, bool) or not isinstance(threads, (int, np.integer)) \
                     or threads < 1:
@@ -77,7 +81,9 @@ class BatchEnvironment:
             raise ValueError(f"device = {kwargs['device']!r}: a Warp device, expected with "
                              "backend = 'warp' only")
         self.task, self.num_envs, self.backend = task, int(num_envs), backend
-        self.seed = 0 if seed is None else int(seed)
+        # None: a fresh base seed from the operating system's entropy (as ``load`` draws a
+        # fresh random state), kept in ``seed`` so that the batch can be made again
+        self.seed = int(np.random.SeedSequence().entropy % 2**31) if seed is None else int(seed)
         if backend == "warp":
             from ..warp.vector_env import WarpVectorEnv  # the warp extra
             self._vec = WarpVectorEnv(task, self.num_envs, seed=self.seed, **kwargs)

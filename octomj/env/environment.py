@@ -32,7 +32,10 @@ Actions (``action_level``)
                   map is continuous through (0, 0); the bent region is ``bend_width`` (a
                   fraction of the arm, default 0.3) centred at ``centre`` (0 = base,
                   1 = tip). Fetch and crawl add one sucker value per arm, in arm order, after
-                  all the arms' command parameters.
+                  all the arms' command parameters. The CNS crawl steps its physics at
+                  1.25 ms (16 steps per control step; the sucker welds of the 2.5 ms step):
+                  whole-arm commands whip a sucker-held tip faster than 2.5 ms resolves
+                  (``sim.timestep_s`` in ``overrides`` sets another step).
     Sucker value s in [0, 1] (both levels): below ``sucker_threshold`` (0.5) the arm's
     suckers are disarmed and release (K_c = 0); at or above it every sucker of the arm is
     armed with K_c = s * suckers.gain and attaches when within A_d of the object or floor
@@ -101,20 +104,24 @@ _TASK_KWARGS = ("joint_noise_rad", "bend_width", "sucker_threshold")
 
 def env_task(task: str) -> Task:
     """The :class:`octomj.tasks.Task` of an environment name; ValueError for any other."""
-    t = _tasks.TASKS.get(task) if isinstance(task, str) else None
+    t = _tasks.TASKS.get(task.lower()) if isinstance(task, str) else None  # any case
     if t is None or t.env is None:
         raise ValueError(f"task = {task!r}: expected one of {', '.join(TASKS)}")
     return t
 
 
 def task_config(task: str, n_segments: int | None = None, overrides=(), config=None,
-                activation_time_s: float | None = ACTIVATION_TIME_S) -> Config:
-    """The configuration a task uses: the task's own changes, the muscle activation time
-    constant (None: the configuration's own), then ``n_segments``, then ``overrides``
-    (dotted ``KEY=VALUE`` strings or a mapping of dotted keys to values), on top of
-    ``config`` (a TOML path) if given, else the defaults."""
+                activation_time_s: float | None = ACTIVATION_TIME_S,
+                action_level: str = "muscle") -> Config:
+    """The configuration a task uses: the task's own changes (and those of its CNS action
+    level, with ``action_level = "cns"``), the muscle activation time constant (None: the
+    configuration's own), then ``n_segments``, then ``overrides`` (dotted ``KEY=VALUE``
+    strings or a mapping of dotted keys to values), on top of ``config`` (a TOML path) if
+    given, else the defaults."""
     spec = env_task(task).env
     changes = dict(spec.config)
+    if action_level == "cns":
+        changes.update(spec.cns_config)
     if activation_time_s is not None:
         changes["muscles.longitudinal.activation_time_s"] = float(activation_time_s)
         changes["muscles.radial.activation_time_s"] = float(activation_time_s)
@@ -212,7 +219,8 @@ def load(task: str, seed=None, action_level: str = "muscle", *, n_segments: int 
     ``deliver_radius_m``).
     """
     spec = env_task(task)
-    cfg = task_config(task, n_segments, overrides, config, activation_time_s)
+    task = spec.name  # the name in its own case
+    cfg = task_config(task, n_segments, overrides, config, activation_time_s, action_level)
     physics = make_physics(spec, cfg)
     own = {k: task_kwargs.pop(k) for k in _TASK_KWARGS if k in task_kwargs}
     objective = make_objective(spec.env, task_kwargs)

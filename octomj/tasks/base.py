@@ -52,6 +52,8 @@ class EnvSpec:
     robot: str                             # the robot the objective is written for
     markers: Callable[[mujoco.MjSpec, Config], None] = _no_markers  # world markers
     check: Callable[[Config], None] = lambda cfg: None  # further needs of the objective
+    # further changes at the CNS action level (whole-arm commands), after ``config``
+    cns_config: Mapping[str, Any] = field(default_factory=dict)
 
 
 def objective_parameters(cls: type) -> list[str]:

@@ -6,7 +6,6 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from dm_control.utils import rewards
 
 from .base import (MAX_SPEED_M_S, WORLD_M, Objective, Recorded, along, along_each,
                    body_length_m, box, free_velocity_bounds, heading, scalar)
@@ -37,8 +36,11 @@ def metrics(rec: Recorded) -> dict:
 class LocomotionObjective(Objective):
     """Body speed along a commanded horizontal direction (world frame).
 
-    Reward terms: ``speed`` = tolerance(v, bounds (target_speed, inf), margin = target_speed,
-    linear) in [0, 1], v = horizontal body velocity . direction; ``control`` =
+    Reward terms: ``speed`` = clip(v / target_speed, -1, 1), v = horizontal body velocity .
+    direction: v / target_speed up to the target speed, 1 beyond it, and as much below zero
+    for motion against the direction, so that jitter about one spot earns nothing on average
+    (a term paying forward motion only gave random CNS actions 0.26 of the full term in a
+    crawl that went backwards, measured; this one gives -0.035); ``control`` =
     -control_cost * mean(ctrl^2).
     """
 
@@ -94,6 +96,5 @@ class LocomotionObjective(Objective):
     def reward_terms(self, physics):
         v = self.forward_speed(physics)
         t = self.target_speed_m_s
-        return {"speed": rewards.tolerance(v, bounds=(t, float("inf")), margin=t,
-                                           value_at_margin=0.0, sigmoid="linear"),
+        return {"speed": scalar(np.clip(v / t, -1.0, 1.0)),
                 "control": self.control_term(physics)}

@@ -42,14 +42,24 @@ QVEL_RUNAWAY = 1.0e4
 PER_WORLD_MODEL = ("eq_data", "eq_solref")
 
 
+def quiet_warp() -> None:
+    """Keep Warp's information lines (its start banner, a line per kernel module loaded) off
+    stdout: they are not the user's output. Warp 1.20 has ``config.log_level`` (earlier
+    versions ``config.quiet``); warnings and errors still show."""
+    if hasattr(wp.config, "log_level"):
+        wp.config.log_level = max(wp.config.log_level, wp.LOG_WARNING)
+    else:
+        wp.config.quiet = True
+
+
 class BatchSim:
     """``nworld`` copies of the model of ``cfg`` on MuJoCo Warp (module docstring)."""
 
     def __init__(self, cfg: Config | None = None, nworld: int = 1, device=None,
                  models: Models | None = None, nconmax: int | None = None,
                  njmax: int | None = None, quiet: bool = True):
-        if quiet:  # Warp's module-load lines on stdout, one per kernel, are not the user's
-            wp.config.quiet = True
+        if quiet:
+            quiet_warp()
         wp.init()
         try:
             dev = wp.get_device(device)

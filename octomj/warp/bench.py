@@ -24,7 +24,7 @@ import numpy as np
 import warp as wp  # optional dependency: the `warp` extra
 
 from ..config import Config
-from .batch import BatchSim
+from .batch import BatchSim, quiet_warp
 from .compare import trajectory_deviation
 from .model import build
 
@@ -41,7 +41,7 @@ def _memory(device) -> int | None:
 def run_warp_bench(worlds: int = 4, steps: int = 20, n_segments: int | None = None,
                    device=None, deviation: bool = True) -> dict:
     """One JSON-ready dict (module docstring)."""
-    wp.config.quiet = True
+    quiet_warp()
     wp.init()
     cfg = Config()
     if n_segments is not None:

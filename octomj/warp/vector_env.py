@@ -61,7 +61,7 @@ from ..env.batch import (BatchPhysics, BatchState, batch_observation, batch_out_
 from ..env.gym import OctoGymEnv
 from ..env.task import flat_bounds, observation_slices
 from ..tasks.base import make_objective
-from .batch import BatchSim
+from .batch import BatchSim, quiet_warp
 from .suckers import BatchSuckers
 from .world import (WARP_TASKS, WorldPhysics, needs_suckers, warp_task, warp_task_config,
                     warp_task_models)
@@ -91,8 +91,10 @@ class WarpVectorEnv(VectorEnv):
                  bend_width: float = 0.3, sucker_decisions: str = "batch",
                  **objective_kwargs):
         spec = warp_task(task).env
+        quiet_warp()  # before the models are built: building them starts Warp
         self.task, self.num_envs = task, int(num_envs)
-        self.cfg = warp_task_config(task, n_segments, overrides, config, activation_time_s)
+        self.cfg = warp_task_config(task, n_segments, overrides, config, activation_time_s,
+                                    action_level)
         self.models = warp_task_models(task, self.cfg)
         self.uses_suckers = needs_suckers(task)
         nconmax, njmax = (constraint_capacity(self.models.bare) if self.uses_suckers

@@ -57,10 +57,11 @@ def warp_task(task: str) -> Task:
 
 
 def warp_task_config(task: str, n_segments: int | None = None, overrides=(), config=None,
-                     activation_time_s: float | None = ACTIVATION_TIME_S) -> Config:
+                     activation_time_s: float | None = ACTIVATION_TIME_S,
+                     action_level: str = "muscle") -> Config:
     """:func:`octomj.env.task_config` with the solver MuJoCo Warp has (module docstring)."""
     warp_task(task)
-    cfg = task_config(task, n_segments, overrides, config, activation_time_s)
+    cfg = task_config(task, n_segments, overrides, config, activation_time_s, action_level)
     solver = SOLVER_SUBSTITUTES.get(cfg.sim.solver)
     if solver is not None:
         cfg = replace(cfg, sim=replace(cfg.sim, solver=solver))

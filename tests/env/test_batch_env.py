@@ -92,6 +92,17 @@ def test_wrong_action_shapes_and_unknown_arguments_are_named():
         octo_env.load_batch("reach", 2, backend="mujoco", n_segments=N_SEG, radius=1)
 
 
+def test_no_seed_draws_a_fresh_base_seed_that_remakes_the_batch():
+    one = octo_env.load_batch("reach", 2, backend="mujoco", n_segments=N_SEG)
+    two = octo_env.load_batch("reach", 2, backend="mujoco", n_segments=N_SEG)
+    assert one.seed != two.seed  # 2^-31 odds of a clash
+    again = octo_env.load_batch("reach", 2, backend="mujoco", n_segments=N_SEG, seed=one.seed)
+    a, b = one.reset(), again.reset()
+    for k in a.observation:
+        assert np.array_equal(a.observation[k], b.observation[k]), k
+    assert octo_env.load_batch("Reach", 1, backend="mujoco", n_segments=N_SEG).task == "reach"
+
+
 def test_batch_steps_per_second_runs_and_checks_its_arguments():
     assert octo_env.batch_steps_per_second("reach", 2, threads=2, n_steps=2,
                                            n_segments=N_SEG) > 0.0

@@ -109,3 +109,23 @@ def test_render_without_mode_returns_none():
     env = OctoGymEnv("reach", **SMALL)
     env.reset(seed=0)
     assert env.render() is None
+
+
+def test_make_vec_async_worlds_equal_the_sync_ones():
+    """Gymnasium's process-parallel vector env of a registered task (a world per process,
+    every core busy) steps the same worlds as the serial one."""
+    envs = {mode: gym.make_vec("octomj/Crawl-v0", num_envs=2, vectorization_mode=mode,
+                               **SMALL) for mode in ("sync", "async")}
+    try:
+        out = {mode: [e.reset(seed=4)[0]] for mode, e in envs.items()}
+        space = envs["sync"].action_space
+        actions = np.random.default_rng(0).uniform(space.low, space.high,
+                                                   size=(3,) + space.shape).astype(space.dtype)
+        for a in actions:
+            for mode, e in envs.items():
+                out[mode].append(e.step(a)[0])
+        for one, two in zip(out["sync"], out["async"]):
+            assert np.array_equal(one, two)
+    finally:
+        for e in envs.values():
+            e.close()

@@ -174,8 +174,12 @@ def test_locomotion_speed_reward_and_direction():
     assert task.reward_terms(physics)["speed"] == pytest.approx(1.0)
     physics.data.qvel[da:da + 3] = [0.0, 0.05, 0.0]
     assert task.reward_terms(physics)["speed"] == pytest.approx(0.5)
-    physics.data.qvel[da:da + 3] = [0.3, -0.1, 0.0]
+    physics.data.qvel[da:da + 3] = [0.3, 0.0, 0.0]  # across the direction: nothing
     assert task.reward_terms(physics)["speed"] == pytest.approx(0.0)
+    physics.data.qvel[da:da + 3] = [0.3, -0.05, 0.0]  # against it: as much below zero
+    assert task.reward_terms(physics)["speed"] == pytest.approx(-0.5)
+    physics.data.qvel[da:da + 3] = [0.0, -0.4, 0.0]
+    assert task.reward_terms(physics)["speed"] == pytest.approx(-1.0)
     # random direction by default, drawn by the task's RNG
     dirs = {tuple(_make("swim", seed=s).reset().observation["direction"]) for s in (1, 2)}
     assert len(dirs) == 2
@@ -274,6 +278,11 @@ def test_bad_arguments():
     env.reset()
     with pytest.raises(ValueError, match="shape"):
         env.step(np.zeros(3))
+    size = env.action_spec().shape[0]
+    for shape in ((1, size), (size, 1)):  # the right size in another shape is refused too
+        with pytest.raises(ValueError, match=rf"action of shape \({shape[0]}, {shape[1]}\)"):
+            env.step(np.zeros(shape))
+    assert octo_env.load("Reach", n_segments=2).task_name == "reach"  # names in any case
 
 
 def test_overrides_reach_the_model():
@@ -363,6 +372,24 @@ def test_a_state_outside_the_bounds_ends_the_episode():
     physics.data.qvel[physics.observer.v["alpha_dot"][0, 1]] = 1e6  # a runaway joint
     ts = env.step(np.zeros(env.action_spec().shape))
     assert ts.last() and ts.discount == 0.0 and env.diverged
+
+
+def test_cns_crawl_steps_at_half_the_step_and_holds_through_tip_whips():
+    """Whole-arm commands whip sucker-held tips about their sucker points; the CNS crawl
+    steps at 1.25 ms (the welds of the 2.5 ms step), so that such an episode runs on."""
+    env = octo_env.load("crawl", seed=5, action_level="cns")
+    assert env.physics.model.opt.timestep == 0.00125
+    assert env.cfg.suckers.min_timeconst_s == 0.005
+    assert octo_env.load("crawl", n_segments=2).physics.model.opt.timestep == 0.0025
+    assert octo_env.load("crawl", action_level="cns", n_segments=2,  # the user's step wins
+                         overrides=["sim.timestep_s=0.0025"]).physics.model.opt.timestep \
+        == 0.0025
+    spec = env.action_spec()
+    rng = np.random.default_rng(5)
+    env.reset()
+    for _ in range(60):  # at 2.5 ms these actions diverge at step 20 (a tip at 24000 rad/s)
+        env.step(rng.uniform(spec.minimum, spec.maximum))
+        assert not env.diverged, env.divergence_message
 
 
 def test_action_spec_names_every_entry():

@@ -14,9 +14,9 @@ import pytest
 if importlib.util.find_spec("mujoco_warp") is None:  # optional dependency: the warp extra
     collect_ignore_glob = ["test_*.py"]
 else:
-    import warp as wp  # optional dependency (mujoco-warp pulls it)
+    from octomj.warp.batch import quiet_warp
 
-    wp.config.quiet = True
+    quiet_warp()
 
 
 @pytest.fixture(scope="session")

@@ -54,3 +54,18 @@ def test_vector_env_refuses_a_wrong_action_shape_and_an_unknown_argument():
     with pytest.raises(ValueError, match="sucker_decisions = 'soon'"):
         make_vector_env("crawl", 2, backend="warp", device="cpu", n_segments=4,
                         sucker_decisions="soon")
+
+
+def test_a_warp_batch_prints_nothing_on_stdout():
+    """Warp's start banner and its line per kernel module loaded stay off the user's stdout,
+    in a fresh process (where Warp starts and loads its modules)."""
+    import subprocess
+    import sys
+
+    code = ("from octomj.env import load_batch\n"
+            "b = load_batch('reach', 1, backend='warp', device='cpu', n_segments=3)\n"
+            "b.reset(); b.step(b.action_spec().generate_value())\n")
+    run = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                         timeout=300)
+    assert run.returncode == 0, run.stderr[-2000:]
+    assert run.stdout == ""

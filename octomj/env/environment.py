@@ -36,6 +36,9 @@ Actions (``action_level``)
                   1.25 ms (16 steps per control step; the sucker welds of the 2.5 ms step):
                   whole-arm commands whip a sucker-held tip faster than 2.5 ms resolves
                   (``sim.timestep_s`` in ``overrides`` sets another step).
+    An action must have the spec's shape and finite entries (else a ValueError names it);
+    entries outside the spec's bounds are clipped to them, as a policy's unbounded samples
+    (a Gaussian's) are taken by most RL code.
     Sucker value s in [0, 1] (both levels): below ``sucker_threshold`` (0.5) the arm's
     suckers are disarmed and release (K_c = 0); at or above it every sucker of the arm is
     armed with K_c = s * suckers.gain and attaches when within A_d of the object or floor

@@ -99,12 +99,18 @@ class ActionMap:
         return tuple(cmds)
 
     def _checked(self, action, batch: bool) -> np.ndarray:
-        a = np.asarray(action, dtype=np.float64)
+        try:
+            a = np.asarray(action, dtype=np.float64)
+        except (TypeError, ValueError):
+            raise ValueError(f"action of type {type(action).__name__}: expected an array of "
+                             "numbers") from None
         if a.ndim != (2 if batch else 1) or a.shape[-1] != self.size:
             raise ValueError(f"action of shape {np.shape(action)}: expected "
                              + (f"(N, {self.size})" if batch else f"({self.size},)"))
         if not np.isfinite(a).all():
-            raise ValueError("action has non-finite entries")
+            where = (f" (world {int(np.flatnonzero(~np.isfinite(a).all(axis=1))[0])})"
+                     if batch else "")
+            raise ValueError(f"action has non-finite entries{where}")
         return np.clip(a, self.minimum, self.maximum)
 
     def apply(self, action, physics: Physics) -> None:

@@ -109,7 +109,9 @@ def env_task(task: str) -> Task:
     """The :class:`octomj.tasks.Task` of an environment name; ValueError for any other."""
     t = _tasks.TASKS.get(task.lower()) if isinstance(task, str) else None  # any case
     if t is None or t.env is None:
-        raise ValueError(f"task = {task!r}: expected one of {', '.join(TASKS)}")
+        scenario = (f" ({task!r} is a scenario with no environment: octomj run {t.name})"
+                    if t is not None else "")
+        raise ValueError(f"task = {task!r}: expected one of {', '.join(TASKS)}{scenario}")
     return t
 
 
@@ -128,8 +130,8 @@ def task_config(task: str, n_segments: int | None = None, overrides=(), config=N
     if activation_time_s is not None:
         changes["muscles.longitudinal.activation_time_s"] = float(activation_time_s)
         changes["muscles.radial.activation_time_s"] = float(activation_time_s)
-    if n_segments is not None:
-        changes["arm.n_segments"] = int(n_segments)
+    if n_segments is not None:  # checked with the configuration's own rule (an integer)
+        changes["arm.n_segments"] = n_segments
     data = read_toml(config) if config else {}
     data = deep_update(deep_update(data, parse_overrides(changes)), parse_overrides(overrides))
     cfg = from_dict(data)
@@ -223,10 +225,12 @@ def load(task: str, seed=None, action_level: str = "muscle", *, n_segments: int 
     """
     spec = env_task(task)
     task = spec.name  # the name in its own case
+    _check_seed(seed)
     cfg = task_config(task, n_segments, overrides, config, activation_time_s, action_level)
+    _check_control_dt(control_dt, cfg.sim.timestep_s)
     physics = make_physics(spec, cfg)
     own = {k: task_kwargs.pop(k) for k in _TASK_KWARGS if k in task_kwargs}
-    objective = make_objective(spec.env, task_kwargs)
+    objective = make_objective(spec.env, task_kwargs, also=_TASK_KWARGS)
     task_obj = OctoTask(objective, action_level=action_level, random=seed, **own)
     limit = spec.env.time_limit_s if time_limit is None else float(time_limit)
     if not (math.isfinite(limit) and limit > 0):
@@ -234,6 +238,25 @@ def load(task: str, seed=None, action_level: str = "muscle", *, n_segments: int 
     task_obj.action_spec(physics)  # binds the action map (task.actions) to this model
     return Environment(physics, task_obj, cfg, task, time_limit=limit,
                        control_timestep=control_dt, flat_observation=flat_observation)
+
+
+def _check_seed(seed) -> None:
+    """None, an integer in [0, 2**32) or a numpy RandomState (dm_control's ``random``)."""
+    if seed is None or isinstance(seed, np.random.RandomState):
+        return
+    if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) \
+            or not 0 <= seed < 2**32:
+        raise ValueError(f"seed = {seed!r}: expected None, an integer in [0, 2**32) or a "
+                         "numpy.random.RandomState")
+
+
+def _check_control_dt(control_dt, timestep_s: float) -> None:
+    """A control step of a whole number (>= 1) of physics steps."""
+    ok = isinstance(control_dt, (int, float, np.floating)) and not isinstance(control_dt, bool)
+    n = control_dt / timestep_s if ok and math.isfinite(control_dt) else 0.0
+    if not (ok and n >= 1.0 - 1e-9 and abs(n - round(n)) < 1e-6):
+        raise ValueError(f"control_dt = {control_dt!r} with sim.timestep_s = {timestep_s!r}: "
+                         "expected a whole multiple (>= 1) of the physics step")
 
 
 def steps_per_second(task: str, n_steps: int = 200, seed: int = 0, **kwargs) -> float:

@@ -62,7 +62,6 @@ class OctoGymEnv(gymnasium.Env):
         a = self._env.action_spec()
         self.action_space = spaces.Box(a.minimum.astype(np.float32),
                                        a.maximum.astype(np.float32), dtype=np.float32)
-        self._a_lo, self._a_hi = a.minimum.astype(np.float64), a.maximum.astype(np.float64)
         self.action_names = self._env.task.actions.names(self._env.physics.model.ptr)
 
         spec = self._env.observation_spec()
@@ -108,9 +107,7 @@ class OctoGymEnv(gymnasium.Env):
     def step(self, action):
         if self._time_step is None:
             raise gymnasium.error.ResetNeeded("call reset() before step()")
-        a = np.clip(np.asarray(action, dtype=np.float64).reshape(self._a_lo.shape),
-                    self._a_lo, self._a_hi)
-        ts = self._env.step(a)
+        ts = self._env.step(action)  # checked (shape, numbers) and clipped by the action map
         self._time_step = ts
         terminated = bool(ts.last() and ts.discount == 0.0)
         truncated = bool(ts.last() and not terminated)

@@ -70,13 +70,17 @@ def objective_parameters(cls: type) -> list[str]:
     return names
 
 
-def make_objective(spec: "EnvSpec", kwargs: Mapping[str, Any]) -> "Objective":
-    """``spec.objective(**kwargs)``, an unknown keyword refused by name (ValueError)."""
+def make_objective(spec: "EnvSpec", kwargs: Mapping[str, Any],
+                   also: tuple[str, ...] = ()) -> "Objective":
+    """``spec.objective(**kwargs)``, an unknown keyword refused by name (ValueError; ``also``:
+    the other keywords the caller takes, listed in the message)."""
     allowed = objective_parameters(spec.objective)
     for key in kwargs:
         if key not in allowed:
+            others = f"; the environment also takes {', '.join(also)}" if also else ""
             raise ValueError(f"{key} = {kwargs[key]!r}: not an argument of this environment; "
-                             f"its task's objective takes {', '.join(allowed) or 'none'}")
+                             f"its task's objective takes {', '.join(allowed) or 'none'}"
+                             + others)
     return spec.objective(**kwargs)
 
 

@@ -86,6 +86,10 @@ def test_wrong_action_shapes_and_unknown_arguments_are_named():
     for shape in ((size,), (2, size - 1), (2 * size,), (2, 1, size)):
         with pytest.raises(ValueError, match=r"actions of shape .*: expected \(2, "):
             batch.step(np.zeros(shape))
+    bad = np.zeros((2, size))
+    bad[1, 0] = np.nan
+    with pytest.raises(ValueError, match=r"non-finite entries \(world 1\)"):
+        batch._envs[0].task.actions.controls(bad)
     with pytest.raises(ValueError, match="tolerance_m = 1: not an argument"):
         octo_env.load("reach", n_segments=N_SEG, tolerance_m=1)
     with pytest.raises(ValueError, match="target_radius_m"):  # what it takes is listed

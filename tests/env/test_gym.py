@@ -129,3 +129,14 @@ def test_make_vec_async_worlds_equal_the_sync_ones():
     finally:
         for e in envs.values():
             e.close()
+
+
+def test_a_wrongly_shaped_action_is_refused_not_reshaped():
+    env = OctoGymEnv("reach", **SMALL)
+    env.reset(seed=0)
+    n = env.action_space.shape[0]
+    for shape in ((1, n), (n, 1), (n - 1,)):
+        with pytest.raises(ValueError, match=r"action of shape .*: expected \(%d,\)" % n):
+            env.step(np.zeros(shape, dtype=np.float32))
+    env.step(np.full(n, 2.0, dtype=np.float32))  # outside the box: clipped, as documented
+    np.testing.assert_array_equal(env.physics.data.ctrl, 1.0)

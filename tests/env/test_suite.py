@@ -283,6 +283,19 @@ def test_bad_arguments():
         with pytest.raises(ValueError, match=rf"action of shape \({shape[0]}, {shape[1]}\)"):
             env.step(np.zeros(shape))
     assert octo_env.load("Reach", n_segments=2).task_name == "reach"  # names in any case
+    with pytest.raises(ValueError, match="expected an array of numbers"):
+        env.step(np.array(["a"] * size))
+    for bad, words in ((dict(n_segments=2.5), "arm.n_segments = 2.5"),
+                       (dict(n_segments=True), "arm.n_segments = True"),
+                       (dict(seed="a"), "seed = 'a'"), (dict(seed=-1), "seed = -1"),
+                       (dict(overrides=["sim.timestep_s=0.003"]),
+                        r"control_dt = 0.02 with sim.timestep_s = 0.003: expected a whole"),
+                       (dict(control_dt=0.021), "control_dt = 0.021"),
+                       (dict(radius=1), "the environment also takes joint_noise_rad")):
+        with pytest.raises(ValueError, match=words):
+            octo_env.load("reach", **{"n_segments": 2, **bad})
+    with pytest.raises(ValueError, match="'elongate' is a scenario with no environment"):
+        octo_env.load("elongate")
 
 
 def test_overrides_reach_the_model():

@@ -92,6 +92,19 @@ class Observer:
         r = self.nominal_radii * reduced_radius_scale(h, self.nominal_struts)
         return r, -0.5 * r / h * _take(qvel, self.v["h_dot"])  # dR/dt = (dR/dh) hdot = -R/2h hdot
 
+    def arm_state(self, qpos: np.ndarray, qvel: np.ndarray,
+                  xpos: np.ndarray) -> dict[str, np.ndarray]:
+        """h, alpha, beta, radius, their ``_dot`` rates ((n_arms, n) each) and ``tip_pos``
+        (n_arms, 3) of a state (qpos, qvel, xpos), or of a batch of them with a leading world
+        axis; the radii and their rates from one evaluation. Index arrays pick the entries,
+        so that every array is the caller's own copy."""
+        out = {k: _take(qpos, self.q[k]) for k in ("h", "alpha", "beta")}
+        out["radius"], radius_dot = self.radii(qpos, qvel)
+        out.update({k + "_dot": _take(qvel, self.v[k + "_dot"]) for k in ("h", "alpha", "beta")})
+        out["radius_dot"] = radius_dot
+        out["tip_pos"] = xpos[..., self.tip_bodies, :]
+        return out
+
     def __call__(self, data: mujoco.MjData, suckers: Suckers | None = None) -> dict:
         qpos, qvel = data.qpos, data.qvel
         out: dict[str, np.ndarray] = {k: qpos[i] for k, i in self.q.items()}

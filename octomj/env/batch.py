@@ -52,14 +52,8 @@ class BatchPhysics:
     # -- segment state
     def arm_state(self) -> dict[str, np.ndarray]:
         """:meth:`Physics.arm_state` with a leading world axis."""
-        o, qpos, qvel = self.observer, self.state.qpos, self.state.qvel
-        out = {k: qpos[:, o.q[k]] for k in ("h", "alpha", "beta")}
-        radius, radius_dot = o.radii(qpos, qvel)
-        out["radius"] = radius
-        out.update({k + "_dot": qvel[:, o.v[k + "_dot"]] for k in ("h", "alpha", "beta")})
-        out["radius_dot"] = radius_dot
-        out["tip_pos"] = self.tip_positions()
-        return out
+        s = self.state
+        return self.observer.arm_state(s.qpos, s.qvel, s.xpos)
 
     def h(self):
         return self.state.qpos[:, self.observer.q["h"]]

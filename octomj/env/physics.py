@@ -102,18 +102,10 @@ class Physics(dm_mujoco.Physics):
         return self.observer.radii(self.data.qpos, self.data.qvel)[1].copy()
 
     def arm_state(self) -> dict[str, np.ndarray]:
-        """Every segment coordinate and rate at once (h, alpha, beta, radius and their
-        ``_dot``s, (n_arms, n) each, and ``tip_pos``): the arm observations of one step, read
-        from the state in one pass (the radii and their rates from one evaluation). Index
-        arrays pick the entries, so that every array is the caller's own copy."""
-        o, d = self.observer, self.data.ptr
-        qpos, qvel = d.qpos, d.qvel
-        out = {k: qpos[o.q[k]] for k in ("h", "alpha", "beta")}
-        out["radius"], radius_dot = o.radii(qpos, qvel)
-        out.update({k + "_dot": qvel[o.v[k + "_dot"]] for k in ("h", "alpha", "beta")})
-        out["radius_dot"] = radius_dot
-        out["tip_pos"] = d.xpos[o.tip_bodies]
-        return out
+        """Every segment coordinate and rate at once, copies (:meth:`Observer.arm_state`): the
+        arm observations of one step in one pass."""
+        d = self.data.ptr
+        return self.observer.arm_state(d.qpos, d.qvel, d.xpos)
 
     def tip_positions(self) -> np.ndarray:
         """World position of each arm's last segment body, (n_arms, 3)."""

@@ -81,6 +81,10 @@ class BatchEnvironment:
             raise ValueError(f"device = {kwargs['device']!r}: a Warp device, expected with "
                              "backend = 'warp' only")
         self.task, self.num_envs, self.backend = task, int(num_envs), backend
+        if seed is not None and (isinstance(seed, bool) or not isinstance(seed, (int, np.integer))
+                                 or not 0 <= seed < 2**31):
+            raise ValueError(f"seed = {seed!r}: expected None or an integer in [0, 2**31) "
+                             "(world i gets seed + i)")
         # None: a fresh base seed from the operating system's entropy (as ``load`` draws a
         # fresh random state), kept in ``seed`` so that the batch can be made again
         self.seed = int(np.random.SeedSequence().entropy % 2**31) if seed is None else int(seed)

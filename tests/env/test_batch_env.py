@@ -72,6 +72,7 @@ def test_threaded_worlds_equal_the_serial_ones_bit_for_bit():
     ({"backend": "jax"}, "backend = 'jax'"), ({"num_envs": 0}, "num_envs = 0"),
     ({"device": "cuda:0"}, "device = 'cuda:0'"), ({"threads": 0}, "threads = 0"),
     ({"threads": 1.5}, "threads = 1.5"), ({"threads": True}, "threads = True"),
+    ({"seed": "a"}, "seed = 'a'"), ({"seed": -1}, "seed = -1"),
     ({"backend": "warp", "threads": 2}, "threads = 2: the MuJoCo C backend's option")])
 def test_bad_arguments_are_named(kwargs, words):
     args = {"task": "reach", "num_envs": 2, "backend": "mujoco", **kwargs}

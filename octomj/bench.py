@@ -44,6 +44,7 @@ from mujoco import rollout
 from . import env as envs
 from . import naming as nm
 from . import plugins
+from .arrays import clip
 from .bench_table import format_table  # noqa: F401  re-exported: the bench's table
 from .config import Config
 from .errors import UsageError
@@ -146,7 +147,7 @@ class _Swimmer:
     def __call__(self, data: mujoco.MjData) -> None:
         obs = {"body_quat": data.qpos[self.qadr + 3:self.qadr + 7]}
         action = self.gait(data.time, obs)
-        np.clip(action.ctrl, self.lo, self.hi, out=data.ctrl)
+        clip(action.ctrl, self.lo, self.hi, out=data.ctrl)
         for cmd in self.arm_all:
             self.suckers.command(data, cmd)
         self.suckers.update(data)
@@ -161,7 +162,7 @@ class _Scheduled:
 
     def __call__(self, data: mujoco.MjData) -> None:
         action = self.schedule(data.time, {})
-        np.clip(action.ctrl, 0.0, 1.0, out=data.ctrl)
+        clip(action.ctrl, 0.0, 1.0, out=data.ctrl)
 
 
 def fresh_data(model: mujoco.MjModel) -> mujoco.MjData:

@@ -46,6 +46,7 @@ import numpy as np
 from tqdm import tqdm
 
 from . import naming as nm
+from .arrays import clip
 from .config import Config
 from .errors import ControllerError
 from .io import atomic_write_bytes, atomic_write_text, json_safe
@@ -316,7 +317,7 @@ class Simulation:
             raise ControllerError(
                 f"controller {name} returned a non-finite activation ctrl[{k}] = {ctrl[k]} "
                 f"(actuator {self.model.actuator(k).name!r}) at t = {d.time:.3f} s")
-        np.clip(ctrl, self._lo, self._hi, out=d.ctrl)
+        clip(ctrl, self._lo, self._hi, out=d.ctrl)
         for cmd in cmds:
             try:
                 self.suckers.command(d, cmd)

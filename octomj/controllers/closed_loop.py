@@ -15,6 +15,7 @@ import mujoco
 import numpy as np
 
 from .. import naming as nm
+from ..arrays import clip
 from ..kinematics import ArmIndex
 from ..validation import XYZ, setting
 from .base import Action, Observation
@@ -130,8 +131,8 @@ class ReachTo:
         if self._stiffen < 0.0:  # too long even unstiffened: shorten beyond the aim region
             k = self.aim_segments
             long[k:] += -self._stiffen
-        ctrl[self.muscles.long] = np.clip(long, 0.0, 1.0)
-        ctrl[self.muscles.radial] = np.clip(radial, 0.0, 1.0)
+        ctrl[self.muscles.long] = clip(long, 0.0, 1.0)
+        ctrl[self.muscles.radial] = clip(radial, 0.0, 1.0)
         return Action(ctrl)
 
 

@@ -15,6 +15,7 @@ import mujoco
 import numpy as np
 
 from .. import naming as nm
+from ..arrays import clip
 from ..errors import ConfigError
 from ..kinematics import count_arms, count_segments
 from ..suckers import SuckerCommand
@@ -238,8 +239,7 @@ class Gait:
             righting = 1.0
         else:
             lean = up[0] * self._axis_x + up[1] * self._axis_y
-            # np.clip's values from two ufuncs (NaN stays NaN), without its per-call cost
-            righting = np.minimum(np.maximum(1.0 + g.righting_gain * lean, 0.0), 2.0)
+            righting = clip(1.0 + g.righting_gain * lean, 0.0, 2.0)
         pxy = back @ self._plane  # (n_arms * 2,): px, py of each arm
         pulls = np.maximum(0.0, pxy.reshape(-1, 2) @ _RING_DIRECTIONS)  # (n_arms, 4)
         # |p| (two of the four are zero); the row sums run left to right, as written out
@@ -248,7 +248,7 @@ class Gait:
         long_idx, radial_idx = self._stroke_actuators()
         level = (g.level * s) * righting
         long = (level[:, None] if up is not None else level) * pulls
-        np.minimum(np.maximum(long, 0.0, out=long), 1.0, out=long)  # np.clip's values
+        clip(long, 0.0, 1.0, out=long)
         if rests.any():
             long[rests] = 0.0
             weight[rests] = 0.0

@@ -30,6 +30,7 @@ import mujoco
 import numpy as np
 
 from .. import naming as nm
+from ..arrays import clip
 from ..kinematics import ArmIndex, count_segments
 from ..validation import check_fields, setting
 
@@ -271,7 +272,7 @@ class PNS:
             dl, dr = c.activations(t, n, local)
             long += dl
             radial += dr
-        return np.clip(long, 0.0, 1.0), np.clip(radial, 0.0, 1.0)
+        return clip(long, 0.0, 1.0, out=long), clip(radial, 0.0, 1.0, out=radial)
 
     def write(self, ctrl: np.ndarray, t: float, obs=None) -> None:
         long, radial = self.activations(t, obs)

@@ -315,7 +315,7 @@ def rollout_speedup(cfg: Config, nbatch: int, nstep: int, repeats: int = REPEATS
     mujoco.mj_getState(model, data, state0, spec)
     init = np.tile(state0, (nbatch, 1))
     controls = np.tile(ctrl[None], (nbatch, 1, 1))
-    threads = max(1, os.cpu_count() or 1)
+    threads = envs.available_cores()
     out = {}
     for n in sorted({1, threads}):
         datas = [mujoco.MjData(model) for _ in range(n)]

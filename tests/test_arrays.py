@@ -2,7 +2,7 @@
 
 import numpy as np
 
-from octomj.arrays import clip
+from octomj.arrays import clamp, clip
 
 
 def test_clip_is_np_clip_bit_for_bit_nan_and_out_included():
@@ -19,3 +19,9 @@ def test_clip_is_np_clip_bit_for_bit_nan_and_out_included():
     y = x.copy()
     clip(y, 0.0, 1.0, out=y)  # in place
     np.testing.assert_array_equal(y, np.clip(x, 0.0, 1.0))
+
+
+def test_clamp_is_np_clip_of_one_number():
+    for x in (-2.0, -0.0, 0.0, 0.3, 1.0, 7.5, np.inf, -np.inf):
+        assert clamp(x, 0.0, 1.0) == np.clip(x, 0.0, 1.0)
+    assert np.isnan(clamp(float("nan"), 0.0, 1.0))

@@ -15,7 +15,7 @@ import mujoco
 import numpy as np
 
 from .. import naming as nm
-from ..arrays import clip
+from ..arrays import clamp, clip
 from ..errors import ConfigError
 from ..kinematics import count_arms, count_segments
 from ..suckers import SuckerCommand
@@ -108,11 +108,6 @@ def _heading(direction_deg: float) -> np.ndarray:
     return np.array([math.cos(a), math.sin(a), 0.0])
 
 
-def _clamp(x: float, lo: float, hi: float) -> float:
-    """np.clip of one number, without numpy's per-call cost (NaN stays NaN)."""
-    return lo if x < lo else (hi if x > hi else x)
-
-
 @dataclass(frozen=True)
 class SwimGait:
     """All eight arms bend and return repeatedly (§8.2.2): a fast power stroke that sweeps each
@@ -196,10 +191,6 @@ class Gait:
         # (3, n_arms * 2): each arm's x_a, y_a as columns, so one product gives (px, py)
         self._plane = np.ascontiguousarray(self.frames[:, :, :2].transpose(1, 0, 2)
                                            .reshape(3, -1))
-        # each arm's base axis, x and y components: the righting's lean
-        self._axis_x = np.ascontiguousarray(self.frames[:, 0, 2])
-        self._axis_y = np.ascontiguousarray(self.frames[:, 1, 2])
-        self._world_heading = None  # (direction_deg, its unit vector), computed once
         self.arms = [ArmMuscles(model, m) for m in range(1, len(self.frames) + 1)]
         self._start_height: float | None = None  # the body's height at the first call
         self._stroke_idx = None
@@ -209,11 +200,7 @@ class Gait:
     def __call__(self, t: float, obs: Observation) -> Action:
         ctrl = np.zeros(self.nu)
         rot = _body_rotation(obs)  # body -> world, or None
-        cached = self._world_heading
-        if cached is None or cached[0] != self.gait.direction_deg:
-            cached = self._world_heading = (self.gait.direction_deg,
-                                            _heading(self.gait.direction_deg))
-        world_heading = cached[1]
+        world_heading = _heading(self.gait.direction_deg)
         heading = world_heading if rot is None else rot.T @ world_heading
         if isinstance(self.gait, SwimGait):
             up = None if rot is None else rot[2].copy()  # the world's up in the body frame
@@ -231,14 +218,14 @@ class Gait:
         s = g.stroke(t)
         back = -heading
         if up is not None and g.depth_gain:
-            back = back + _clamp(float(g.depth_gain * rise), -1.0, 1.0) * up
+            back = back + clamp(float(g.depth_gain * rise), -1.0, 1.0) * up
         # every arm at once: (n_arms,) righting factors and stroke weights; an arm pulls
         # with each muscle i in proportion to max(0, cos(ring_i - phi)) |p| = max(0, p . e_i),
         # p the backward direction's projection (px, py) on its base plane
         if up is None:
             righting = 1.0
         else:
-            lean = up[0] * self._axis_x + up[1] * self._axis_y
+            lean = up[0] * self.frames[:, 0, 2] + up[1] * self.frames[:, 1, 2]
             righting = clip(1.0 + g.righting_gain * lean, 0.0, 2.0)
         pxy = back @ self._plane  # (n_arms * 2,): px, py of each arm
         pulls = np.maximum(0.0, pxy.reshape(-1, 2) @ _RING_DIRECTIONS)  # (n_arms, 4)

@@ -30,7 +30,7 @@ import mujoco
 import numpy as np
 
 from .. import naming as nm
-from ..arrays import clip
+from ..arrays import clamp, clip
 from ..kinematics import ArmIndex, count_segments
 from ..validation import check_fields, setting
 
@@ -40,7 +40,7 @@ RING = np.array([0.0, 90.0, 180.0, 270.0])
 def smoothstep(x):
     """0 -> 1 with zero slope at both ends (3x^2 - 2x^3)."""
     if isinstance(x, float):  # the controllers' one number per call, without numpy's overhead
-        x = 0.0 if x < 0.0 else (1.0 if x > 1.0 else x)  # NaN stays NaN, as with np.clip
+        x = clamp(x, 0.0, 1.0)
         return x * x * (3.0 - 2.0 * x)
     x = np.clip(x, 0.0, 1.0)
     return x * x * (3.0 - 2.0 * x)

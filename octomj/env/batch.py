@@ -55,30 +55,6 @@ class BatchPhysics:
         s = self.state
         return self.observer.arm_state(s.qpos, s.qvel, s.xpos)
 
-    def h(self):
-        return self.state.qpos[:, self.observer.q["h"]]
-
-    def alpha(self):
-        return self.state.qpos[:, self.observer.q["alpha"]]
-
-    def beta(self):
-        return self.state.qpos[:, self.observer.q["beta"]]
-
-    def radius(self):
-        return self.observer.radii(self.state.qpos, self.state.qvel)[0]
-
-    def h_dot(self):
-        return self.state.qvel[:, self.observer.v["h_dot"]]
-
-    def alpha_dot(self):
-        return self.state.qvel[:, self.observer.v["alpha_dot"]]
-
-    def beta_dot(self):
-        return self.state.qvel[:, self.observer.v["beta_dot"]]
-
-    def radius_dot(self):
-        return self.observer.radii(self.state.qpos, self.state.qvel)[1]
-
     def tip_positions(self):
         return self.state.xpos[:, self.observer.tip_bodies]
 

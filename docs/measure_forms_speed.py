@@ -4,9 +4,12 @@ own functions (``octomj.bench``), so that the ratios share the machine's state:
 * radius joints, 1 ms, implicitfast: the paper's form at its stable step (the first default);
 * reduced arm, 2.5 ms, implicitfast (damping left to the integrator: two factorisations of
   the mass matrix per step);
-* reduced arm, 2.5 ms, damping in the inertia (the default: one factorisation per step).
+* reduced arm, 2.5 ms, damping in the inertia, the robot's contacts found by MuJoCo's broad
+  phase (``sim.contacts = "dynamic"``);
+* reduced arm, 2.5 ms, damping in the inertia, the robot's contacts as explicit pairs (the
+  default: one factorisation per step, no broad phase over the robot).
 
-    .venv/bin/python docs/measure_forms_speed.py        # ~2 min; prints a Markdown table
+    .venv/bin/python docs/measure_forms_speed.py        # ~3 min; prints a Markdown table
 """
 
 from __future__ import annotations
@@ -20,7 +23,8 @@ FORMS = {
     "radius joints, 1 ms": {"volume.mode": "constraint", "sim.timestep_s": 0.001,
                             "sim.implicit_damping": "integrator"},
     "reduced, 2.5 ms, implicitfast": {"sim.implicit_damping": "integrator"},
-    "reduced, 2.5 ms, damping in inertia (default)": {},
+    "reduced, 2.5 ms, damping in inertia, broad phase": {"sim.contacts": "dynamic"},
+    "reduced, 2.5 ms, damping in inertia, contact pairs (default)": {},
 }
 
 

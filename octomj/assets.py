@@ -81,6 +81,9 @@ def scene_xml(cfg: Config, robot_file: str) -> str:
 def asset_files(robot: str) -> dict[str, str]:
     """{file name: text} of one robot's folder."""
     cfg = replace(Config(), robot=robot)
+    # a robot file stands alone: its geoms collide by their bits with whatever floor a
+    # scene gives them (explicit pairs would need the floor in the same file)
+    cfg = replace(cfg, sim=replace(cfg.sim, contacts="dynamic"))
     spec = robot_spec(cfg)
     spec.compile()
     cameras = ", ".join(f"`{c}`" for c in (("overview", "top") if robot == "octopus"

@@ -259,6 +259,13 @@ class SimConfig:
     # "auto": "inertia" where the damping is on joints alone (fixed tendons) and the
     # integrator is euler or implicitfast, "integrator" otherwise
     implicit_damping: str = _f("auto", choices=("auto", "inertia", "integrator"))
+    # How the robot's collision geoms find their contacts. "pairs": as explicit contact pairs
+    # with every geom that takes robot contacts (the floor, the objects) when the model is
+    # built, so MuJoCo's broad phase skips the robot (it swept the 160 segments against each
+    # other only to discard every pair: ~30 us of a 310 us step of the full model,
+    # docs/performance.md); "dynamic": MuJoCo's broad phase, for a geom added to the spec
+    # afterwards (or pair it with mjcf_builder.add_robot_contacts). The same contacts either way.
+    contacts: str = _f("pairs", choices=("pairs", "dynamic"))
 
     def damping_in_inertia(self) -> bool:
         """Whether the joints' damping is folded into their inertia (``implicit_damping``)."""

@@ -32,7 +32,8 @@ from .version import __version__
 from .params import SegmentParams, radius_gradient0, segment_params
 from .mjcf_skin import add_arm_skin
 from .mjcf_muscles import add_muscles, fixed_rest_length
-from .scene import ROBOT_BIT, WORLD_BIT, add_objects, add_scene, object_drag_area
+from .scene import (ROBOT_BIT, ROBOT_COLLISION_CLASS, WORLD_BIT, add_objects, add_robot_contacts,
+                    add_scene, object_drag_area)
 from .mjcf_damping import (add_dof_damping, damping_inertia_dt,  # noqa: F401 (API)
                            fold_damping_into_inertia, physical_armature)
 
@@ -80,7 +81,9 @@ def _quat(mat: np.ndarray) -> list[float]:
     return q.tolist()
 
 
-def _add_defaults(spec: mujoco.MjSpec) -> dict[str, mujoco.MjsDefault]:
+def _add_defaults(spec: mujoco.MjSpec, listed: bool = False) -> dict[str, mujoco.MjsDefault]:
+    """The default classes; ``listed``: the collision class has no collision bits (its
+    contacts are explicit pairs, :func:`octomj.scene.add_robot_contacts`)."""
     main = spec.default
     main.geom.rgba = [0.85, 0.45, 0.35, 1.0]
     visual = spec.add_default("visual", main)
@@ -89,9 +92,9 @@ def _add_defaults(spec: mujoco.MjSpec) -> dict[str, mujoco.MjsDefault]:
     visual.geom.group = VISUAL_GROUP
     visual.geom.density = 0.0
     visual.geom.rgba = list(VISUAL_RGBA)
-    collision = spec.add_default("collision", main)
-    collision.geom.contype = ROBOT_BIT
-    collision.geom.conaffinity = WORLD_BIT
+    collision = spec.add_default(ROBOT_COLLISION_CLASS, main)
+    collision.geom.contype = 0 if listed else ROBOT_BIT
+    collision.geom.conaffinity = 0 if listed else WORLD_BIT
     collision.geom.group = COLLISION_GROUP
     collision.geom.density = 0.0
     collision.geom.condim = 3
@@ -332,7 +335,7 @@ def _add_volume_constraints(spec, m, sp: SegmentParams, cfg: Config) -> None:
 def add_robot(spec: mujoco.MjSpec, cfg: Config, buoyant: dict[str, float] | None = None) -> None:
     """The octopus (eight arms on a free body, Eqs. 26-28) or a single arm on a fixed base."""
     sp = segment_params(cfg)
-    classes = _add_defaults(spec)
+    classes = _add_defaults(spec, cfg.sim.contacts == "pairs")
     if cfg.robot == "octopus":
         b = cfg.body
         volume = 4.0 / 3.0 * math.pi * b.radius_m**3
@@ -378,6 +381,8 @@ def build_spec(cfg: Config | None = None) -> mujoco.MjSpec:
     _set_options(spec, cfg)
     add_scene(spec, cfg)
     add_robot(spec, cfg, add_objects(spec, cfg))
+    if cfg.sim.contacts == "pairs":
+        add_robot_contacts(spec)
     if cfg.sim.damping_in_inertia():
         fold_damping_into_inertia(spec, cfg.sim.timestep_s)
     return spec

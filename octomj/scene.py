@@ -14,6 +14,43 @@ from .config import Config
 # Collision bits: world things (floor, objects) and the robot. Robot geoms never collide
 # with each other, only with the world.
 WORLD_BIT, ROBOT_BIT = 1, 2
+# the default class of the robot's collision geoms
+ROBOT_COLLISION_CLASS = "collision"
+
+
+def _takes_robot(geom: mujoco.MjsGeom) -> bool:
+    """Whether a geom's bits give it contacts with a robot geom (contype ROBOT_BIT,
+    conaffinity WORLD_BIT), by MuJoCo's rule."""
+    return bool((ROBOT_BIT & geom.conaffinity) or (geom.contype & WORLD_BIT))
+
+
+def add_robot_contacts(spec: mujoco.MjSpec, geoms=None) -> int:
+    """Explicit contact pairs between every robot collision geom and each of ``geoms``
+    (names; None: every geom of the spec whose bits take robot contacts, the floor and the
+    objects); returns how many were added.
+
+    With ``sim.contacts = "pairs"`` (the default) the robot's collision geoms have no
+    collision bits, so that MuJoCo's broad phase leaves them out, and collide through these
+    pairs instead. The pairs take their contact parameters from the two geoms by the rules
+    of MuJoCo's broad phase (condim and friction the larger, solref and solimp mixed), so
+    the contacts are the same. A geom added to the spec after the build collides with the
+    robot only once paired here."""
+    robot = [g for g in spec.geoms if g.classname.name == ROBOT_COLLISION_CLASS]
+    robot_names = {g.name for g in robot}
+    if geoms is None:
+        others = [g.name for g in spec.geoms
+                  if g.name not in robot_names and _takes_robot(g)]
+    else:
+        others = list(geoms)
+        known = {g.name for g in spec.geoms}
+        for name in others:
+            if name not in known or name in robot_names:
+                raise ValueError(f"geom = {name!r}: expected a geom of the spec that is not "
+                                 "one of the robot's")
+    for other in others:
+        for g in robot:
+            spec.add_pair(geomname1=g.name, geomname2=other)
+    return len(robot) * len(others)
 
 
 def add_scene(spec: mujoco.MjSpec, cfg: Config) -> None:

@@ -2,6 +2,7 @@ import os
 import subprocess
 import sys
 import warnings
+from dataclasses import replace
 from pathlib import Path
 
 import mujoco
@@ -150,8 +151,15 @@ def test_collision_and_visual_geoms_in_separate_groups(small_cfg):
     assert model.skin_bonenum[skin.id] == small_cfg.arm.n_segments + 1
     body_geoms = [g for g in range(model.ngeom) if model.geom_bodyid[g] == col.bodyid[0]]
     assert body_geoms == [col.id]
-    # robot geoms do not collide with each other, they do with the floor
+    # robot geoms do not collide with each other, they do with the floor: through an
+    # explicit pair by default (no collision bits), by their bits with sim.contacts = dynamic
     floor = model.geom(nm.FLOOR)
+    assert col.contype[0] == 0 and col.conaffinity[0] == 0
+    pairs = {frozenset(p) for p in zip(model.pair_geom1.tolist(), model.pair_geom2.tolist())}
+    assert frozenset((col.id, floor.id)) in pairs
+    dynamic = build_model(replace(small_cfg, sim=replace(small_cfg.sim, contacts="dynamic")))
+    col, floor = dynamic.geom(nm.collision(1, 1)), dynamic.geom(nm.FLOOR)
+    assert dynamic.npair == 0
     assert not (col.contype[0] & col.conaffinity[0])
     assert col.contype[0] & floor.conaffinity[0]
 

@@ -72,8 +72,12 @@ REWARD_PREFIX = "reward_"
 def constraint_capacity(model) -> tuple[int, int]:
     """(nconmax, njmax) per world for a model with suckers on the floor: two contacts per
     colliding geom, 4 rows each (pyramidal cone, condim 3), 3 rows per connect equality,
-    one limit row per joint (at least BatchSim's defaults, 64 and 256)."""
-    ncol = int(np.count_nonzero((model.geom_contype != 0) | (model.geom_conaffinity != 0)))
+    one limit row per joint (at least BatchSim's defaults, 64 and 256). A colliding geom has
+    collision bits or is in an explicit contact pair (the robot's, ``sim.contacts = "pairs"``)."""
+    colliding = (model.geom_contype != 0) | (model.geom_conaffinity != 0)
+    colliding[model.pair_geom1] = True
+    colliding[model.pair_geom2] = True
+    ncol = int(np.count_nonzero(colliding))
     nconmax = max(64, 2 * ncol)
     return nconmax, max(256, 3 * model.neq + model.njnt + 4 * nconmax)
 

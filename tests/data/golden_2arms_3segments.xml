@@ -21,7 +21,7 @@
       <geom contype="0" conaffinity="0" group="2" rgba="0.85 0.42 0.33 1" density="0"/>
     </default>
     <default class="collision">
-      <geom contype="2" group="3" rgba="0.4 0.6 0.9 0.4" density="0"/>
+      <geom contype="0" conaffinity="0" group="3" rgba="0.4 0.6 0.9 0.4" density="0"/>
     </default>
     <default class="muscle">
 
@@ -149,6 +149,16 @@
       <bone body="arm2_seg03" bindpos="0 0 0.25" bindquat="1 0 0 0" vertid="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 65" vertweight="1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1"/>
     </skin>
   </deformable>
+
+  <contact>
+    <pair geom1="floor" geom2="body_collision"/>
+    <pair geom1="floor" geom2="arm1_seg01_collision"/>
+    <pair geom1="floor" geom2="arm1_seg02_collision"/>
+    <pair geom1="floor" geom2="arm1_seg03_collision"/>
+    <pair geom1="floor" geom2="arm2_seg01_collision"/>
+    <pair geom1="floor" geom2="arm2_seg02_collision"/>
+    <pair geom1="floor" geom2="arm2_seg03_collision"/>
+  </contact>
 
   <tendon>
     <fixed name="arm1_seg01_long1" class="muscle" springlength="0.0833333">

@@ -175,17 +175,23 @@ def fresh_data(model: mujoco.MjModel) -> mujoco.MjData:
     return data
 
 
-def run_loop(model, data, n_control: int, substeps: int, control=None, record=None) -> bool:
+def run_loop(model, data, n_control: int, substeps: int, control=None, record=None,
+             timing: dict | None = None) -> bool:
     """``n_control`` control periods of ``substeps`` physics steps; False on a MuJoCo
-    instability warning or a non-finite state (the loop stops there)."""
+    instability warning or a non-finite state (the loop stops there). ``timing``: a dict
+    whose ``"physics_s"`` gathers the wall time spent inside ``mj_step``."""
     step = mujoco.mj_step
     wn = data.warning.number
     period = substeps * float(model.opt.timestep)
     t_next = float(data.time)
+    clock = time.perf_counter
+    physics = 0.0
     for _ in range(n_control):
         if control is not None:
             control(data)
+        t0 = clock()
         step(model, data, substeps)
+        physics += clock() - t0
         t_next += period
         # MuJoCo resets the state (time included) on a bad qacc; the time check catches a
         # reset even where the warning counter was not seen
@@ -193,19 +199,24 @@ def run_loop(model, data, n_control: int, substeps: int, control=None, record=No
             return False
         if record is not None:
             record(data)
+    if timing is not None:
+        timing["physics_s"] = timing.get("physics_s", 0.0) + physics
     return bool(np.isfinite(data.qpos).all() and np.isfinite(data.qvel).all())
 
 
-def _timed_once(make, duration_s: float) -> tuple[float, float, float, bool, int]:
-    """(wall s, simulated s, dt, stable, warnings) of one run from t = 0."""
+def _timed_once(make, duration_s: float) -> tuple[float, float, float, bool, int, float]:
+    """(wall s, simulated s, dt, stable, warnings, wall s inside mj_step) of one run from
+    t = 0."""
     model, data, control = make()
     dt = float(model.opt.timestep)
     sub = control_substeps(dt)
     n_control = max(1, int(round(duration_s / (sub * dt))))
+    timing: dict = {}
     t0 = time.perf_counter()
-    ok = run_loop(model, data, n_control, sub, control)
+    ok = run_loop(model, data, n_control, sub, control, timing=timing)
     wall = time.perf_counter() - t0
-    return wall, n_control * sub * dt, dt, ok, int(np.sum(data.warning.number))
+    return (wall, n_control * sub * dt, dt, ok, int(np.sum(data.warning.number)),
+            timing["physics_s"])
 
 
 def _summary(runs) -> dict:
@@ -225,13 +236,16 @@ def time_run(make, duration_s: float, repeats: int = REPEATS) -> dict:
 def time_pair(make_a, make_b, duration_s: float, repeats: int = REPEATS) -> tuple[dict, dict, float]:
     """Both models timed in alternation (a, b, a, b, ...), so that a change in the machine's
     speed touches both alike; returns their summaries and the median of the paired wall-time
-    ratios a / b."""
+    ratios a / b. The first summary also has ``"physics_ratio"``: the median of the paired
+    ratios of the time inside ``mj_step`` alone (what the control steps do not count in)."""
     runs_a, runs_b = [], []
     for _ in range(repeats):
         runs_a.append(_timed_once(make_a, duration_s))
         runs_b.append(_timed_once(make_b, duration_s))
     ratio = statistics.median(a[0] / b[0] for a, b in zip(runs_a, runs_b))
-    return _summary(runs_a), _summary(runs_b), ratio
+    summary_a = _summary(runs_a)
+    summary_a["physics_ratio"] = statistics.median(a[5] / b[5] for a, b in zip(runs_a, runs_b))
+    return summary_a, _summary(runs_b), ratio
 
 
 # ----------------------------------------------------------------------------- pieces
@@ -385,6 +399,7 @@ def run_bench(quick: bool = False) -> dict:
         "bare_realtime_factor": bare["realtime_factor"],
         "single_arm_realtime_factor": arm["realtime_factor"],
         "full_over_bare_cost": full_over_bare,
+        "full_over_bare_physics_cost": full["physics_ratio"],
         "accuracy_tip_deviation_frac": acc,
         "accuracy_duration_s": acc_s,
         "rollout_speedup": roll["speedup"],

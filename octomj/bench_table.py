@@ -27,7 +27,8 @@ def format_table(r: dict) -> str:
         f"{'single arm, bending':<28}{f(r['single_arm_realtime_factor'], '12.2f')}"
         f"{f(r['single_arm_step_us'], '12.0f')}",
         "",
-        f"full / bare cost at the same step   {f(r['full_over_bare_cost'], '.2f')}",
+        f"full / bare cost at the same step   {f(r['full_over_bare_cost'], '.2f')}"
+        f"  (inside mj_step alone {f(r.get('full_over_bare_physics_cost'), '.2f')})",
         f"{'tip deviation vs dt/8 (%g s swim)' % r.get('accuracy_duration_s', 2.0):<36}"
         f"{f(100 * r['accuracy_tip_deviation_frac'], '.3f')}"
         " % of arm length",

@@ -10,8 +10,8 @@ import pytest
 from octomj import bench, cli
 
 NUMERIC = ("full_realtime_factor", "bare_realtime_factor", "single_arm_realtime_factor",
-           "full_over_bare_cost", "accuracy_tip_deviation_frac", "rollout_speedup",
-           "timestep_s")
+           "full_over_bare_cost", "full_over_bare_physics_cost", "accuracy_tip_deviation_frac",
+           "rollout_speedup", "timestep_s")
 
 
 @pytest.fixture(scope="module")
@@ -96,3 +96,23 @@ def test_bare_tree_same_by_delete_and_by_sections(small_cfg):
     for attr in ("body_mass", "dof_armature", "jnt_stiffness", "dof_damping", "jnt_range",
                  "qpos0", "qpos_spring"):
         assert np.allclose(getattr(a, attr), getattr(b, attr), rtol=1e-5), attr
+
+
+def test_the_loop_counts_the_time_inside_mj_step_apart(small_cfg):
+    """The physics share of a run with a control step is positive and below its wall time."""
+    import time
+
+    model = bench.model_for(small_cfg)
+    data = bench.fresh_data(model)
+    calls = []
+
+    def control(d):  # a control step that takes a known, noticeable time
+        calls.append(d.time)
+        time.sleep(0.002)
+
+    timing = {}
+    t0 = time.perf_counter()
+    assert bench.run_loop(model, data, 10, 2, control, timing=timing)
+    wall = time.perf_counter() - t0
+    assert len(calls) == 10
+    assert 0.0 < timing["physics_s"] <= wall - 10 * 0.002

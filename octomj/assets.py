@@ -53,7 +53,9 @@ radial muscles). In Python, `import octomj` registers them; any other MuJoCo hos
 
 
 def robot_spec(cfg: Config) -> mujoco.MjSpec:
-    """The robot alone: options and robot, no floor, lights or cameras."""
+    """The robot alone: options and robot, no floor, lights or cameras. Its geoms collide by
+    their collision bits with whatever floor a scene gives them (contact pairs would need
+    the floor in the same file)."""
     spec = mujoco.MjSpec()
     _set_options(spec, cfg)
     add_robot(spec, cfg, {})
@@ -81,9 +83,6 @@ def scene_xml(cfg: Config, robot_file: str) -> str:
 def asset_files(robot: str) -> dict[str, str]:
     """{file name: text} of one robot's folder."""
     cfg = replace(Config(), robot=robot)
-    # a robot file stands alone: its geoms collide by their bits with whatever floor a
-    # scene gives them (explicit pairs would need the floor in the same file)
-    cfg = replace(cfg, sim=replace(cfg.sim, contacts="dynamic"))
     spec = robot_spec(cfg)
     spec.compile()
     cameras = ", ".join(f"`{c}`" for c in (("overview", "top") if robot == "octopus"

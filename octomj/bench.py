@@ -50,7 +50,7 @@ from .config import Config
 from .errors import UsageError
 from .controllers.cns import Gait, Schedule, SwimGait
 from .controllers.pns import Bend
-from .mjcf_builder import build_model, build_spec
+from .mjcf_builder import build_model, build_spec, finish_spec
 from .suckers import SuckerCommand, Suckers
 from .tasks import ENV_TASKS
 
@@ -88,7 +88,7 @@ def bare_spec(cfg: Config, method: str = "sections") -> mujoco.MjSpec:
     without its actuator, tendon, equality and extension sections (0.4 s). The test suite
     checks that both give the same model.
     """
-    spec = build_spec(cfg)
+    spec = finish_spec(build_spec(cfg), cfg)
     if method == "delete":
         for group in _BARE_GROUPS:
             for element in list(getattr(spec, group)):

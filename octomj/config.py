@@ -260,11 +260,11 @@ class SimConfig:
     # integrator is euler or implicitfast, "integrator" otherwise
     implicit_damping: str = _f("auto", choices=("auto", "inertia", "integrator"))
     # How the robot's collision geoms find their contacts. "pairs": as explicit contact pairs
-    # with every geom that takes robot contacts (the floor, the objects) when the model is
-    # built, so MuJoCo's broad phase skips the robot (it swept the 160 segments against each
-    # other only to discard every pair: ~30 us of a 310 us step of the full model,
-    # docs/performance.md); "dynamic": MuJoCo's broad phase, for a geom added to the spec
-    # afterwards (or pair it with mjcf_builder.add_robot_contacts). The same contacts either way.
+    # with every geom that takes robot contacts (the floor, the objects), listed when the
+    # model is compiled, so MuJoCo's broad phase skips the robot (it swept the 160 segments
+    # against each other only to discard every pair: ~30 us of a 310 us step of the full
+    # model, docs/performance.md); "dynamic": MuJoCo's broad phase. The same contacts and
+    # trajectories either way (docs/contract.md).
     contacts: str = _f("pairs", choices=("pairs", "dynamic"))
 
     def damping_in_inertia(self) -> bool:
@@ -342,6 +342,14 @@ def from_dict(data: dict, base: Config | None = None) -> Config:
     """A validated Config from a nested dict (as read from TOML)."""
     cfg = merge(base or Config(), data)
     validate(cfg)
+    return cfg
+
+
+def check(cfg: Config) -> Config:
+    """``cfg`` checked as :func:`load_config` checks its result (a Config made or changed in
+    code, with ``dataclasses.replace``, skips the checks of every field): ConfigError naming
+    the key, the value and what is allowed."""
+    from_dict(to_dict(cfg))
     return cfg
 
 

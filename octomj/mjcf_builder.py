@@ -27,7 +27,7 @@ import numpy as np
 
 from . import naming as nm
 from . import plugins
-from .config import Config
+from .config import Config, check
 from .version import __version__
 from .params import SegmentParams, radius_gradient0, segment_params
 from .mjcf_skin import add_arm_skin
@@ -81,9 +81,7 @@ def _quat(mat: np.ndarray) -> list[float]:
     return q.tolist()
 
 
-def _add_defaults(spec: mujoco.MjSpec, listed: bool = False) -> dict[str, mujoco.MjsDefault]:
-    """The default classes; ``listed``: the collision class has no collision bits (its
-    contacts are explicit pairs, :func:`octomj.scene.add_robot_contacts`)."""
+def _add_defaults(spec: mujoco.MjSpec) -> dict[str, mujoco.MjsDefault]:
     main = spec.default
     main.geom.rgba = [0.85, 0.45, 0.35, 1.0]
     visual = spec.add_default("visual", main)
@@ -93,8 +91,8 @@ def _add_defaults(spec: mujoco.MjSpec, listed: bool = False) -> dict[str, mujoco
     visual.geom.density = 0.0
     visual.geom.rgba = list(VISUAL_RGBA)
     collision = spec.add_default(ROBOT_COLLISION_CLASS, main)
-    collision.geom.contype = 0 if listed else ROBOT_BIT
-    collision.geom.conaffinity = 0 if listed else WORLD_BIT
+    collision.geom.contype = ROBOT_BIT
+    collision.geom.conaffinity = WORLD_BIT
     collision.geom.group = COLLISION_GROUP
     collision.geom.density = 0.0
     collision.geom.condim = 3
@@ -335,7 +333,7 @@ def _add_volume_constraints(spec, m, sp: SegmentParams, cfg: Config) -> None:
 def add_robot(spec: mujoco.MjSpec, cfg: Config, buoyant: dict[str, float] | None = None) -> None:
     """The octopus (eight arms on a free body, Eqs. 26-28) or a single arm on a fixed base."""
     sp = segment_params(cfg)
-    classes = _add_defaults(spec, cfg.sim.contacts == "pairs")
+    classes = _add_defaults(spec)
     if cfg.robot == "octopus":
         b = cfg.body
         volume = 4.0 / 3.0 * math.pi * b.radius_m**3
@@ -375,23 +373,35 @@ def add_robot(spec: mujoco.MjSpec, cfg: Config, buoyant: dict[str, float] | None
 
 
 def build_spec(cfg: Config | None = None) -> mujoco.MjSpec:
-    """The full model (scene + robot) as an MjSpec; pure function of the configuration."""
-    cfg = cfg or Config()
+    """The full model (scene + robot) as an MjSpec; pure function of the configuration.
+
+    The robot's geoms collide by their collision bits here, so that a geom added to the
+    spec touches the robot as its bits say; :func:`finish_spec` (what octomj's own builds
+    do before compiling) lists the contacts as pairs."""
+    cfg = check(cfg or Config())
     spec = mujoco.MjSpec()
     _set_options(spec, cfg)
     add_scene(spec, cfg)
     add_robot(spec, cfg, add_objects(spec, cfg))
-    if cfg.sim.contacts == "pairs":
-        add_robot_contacts(spec)
     if cfg.sim.damping_in_inertia():
         fold_damping_into_inertia(spec, cfg.sim.timestep_s)
+    return spec
+
+
+def finish_spec(spec: mujoco.MjSpec, cfg: Config) -> mujoco.MjSpec:
+    """What octomj does to a spec once it holds every geom, before compiling it: with
+    ``sim.contacts = "pairs"`` the robot's contacts become explicit pairs
+    (:func:`octomj.scene.add_robot_contacts`)."""
+    if cfg.sim.contacts == "pairs":
+        add_robot_contacts(spec)
     return spec
 
 
 def to_xml(cfg: Config | None = None) -> str:
     """The MJCF text of the model (MuJoCo writes 6 significant digits), with a comment at
     its top saying what a MuJoCo host needs to load it."""
-    spec = build_spec(cfg)
+    cfg = cfg or Config()
+    spec = finish_spec(build_spec(cfg), cfg)
     spec.compile()  # validates, and resolves derived attributes before writing
     return spec_xml(spec)
 

@@ -24,33 +24,51 @@ def _takes_robot(geom: mujoco.MjsGeom) -> bool:
     return bool((ROBOT_BIT & geom.conaffinity) or (geom.contype & WORLD_BIT))
 
 
-def add_robot_contacts(spec: mujoco.MjSpec, geoms=None) -> int:
-    """Explicit contact pairs between every robot collision geom and each of ``geoms``
-    (names; None: every geom of the spec whose bits take robot contacts, the floor and the
-    objects); returns how many were added.
+def _pair_condim_adhesion(a: mujoco.MjsGeom, b: mujoco.MjsGeom) -> tuple[int, float]:
+    """The condim and adhesion MuJoCo's broad phase gives a contact of geoms a and b: the
+    higher priority's, else the larger condim and the two adhesions summed."""
+    if a.priority != b.priority:
+        g = a if a.priority > b.priority else b
+        return int(g.condim), float(g.adhesion)
+    return max(int(a.condim), int(b.condim)), float(a.adhesion) + float(b.adhesion)
 
-    With ``sim.contacts = "pairs"`` (the default) the robot's collision geoms have no
-    collision bits, so that MuJoCo's broad phase leaves them out, and collide through these
-    pairs instead. The pairs take their contact parameters from the two geoms by the rules
-    of MuJoCo's broad phase (condim and friction the larger, solref and solimp mixed), so
-    the contacts are the same. A geom added to the spec after the build collides with the
-    robot only once paired here."""
+
+def add_robot_contacts(spec: mujoco.MjSpec) -> int:
+    """List the robot's contacts as explicit pairs: every robot collision geom (class
+    ``collision``) with every geom whose collision bits take robot contacts (the floor, the
+    objects, a geom added with MuJoCo's default bits), then clear the robot geoms' bits, so
+    that MuJoCo's broad phase leaves the robot out. Call it once the spec holds every geom,
+    before compiling; pairs already listed are kept, not repeated. Returns how many pairs
+    it added.
+
+    Each pair's friction, solref, solimp, margin and gap are left for MuJoCo's compiler to
+    take from its two geoms, and its condim and adhesion are set here, by the rules of the
+    broad phase: the contacts are those the broad phase would make, with the geoms' values
+    at compile time. A compiled model's contacts then read the pairs (``pair_friction``,
+    ``pair_solref``, ...), not ``geom_friction``."""
     robot = [g for g in spec.geoms if g.classname.name == ROBOT_COLLISION_CLASS]
-    robot_names = {g.name for g in robot}
-    if geoms is None:
-        others = [g.name for g in spec.geoms
-                  if g.name not in robot_names and _takes_robot(g)]
-    else:
-        others = list(geoms)
-        known = {g.name for g in spec.geoms}
-        for name in others:
-            if name not in known or name in robot_names:
-                raise ValueError(f"geom = {name!r}: expected a geom of the spec that is not "
-                                 "one of the robot's")
+    names = {g.name for g in robot}
+    others = [g for g in spec.geoms if g.name not in names and _takes_robot(g)]
+    listed = {frozenset((p.geomname1, p.geomname2)) for p in spec.pairs}
+    added = 0
     for other in others:
         for g in robot:
-            spec.add_pair(geomname1=g.name, geomname2=other)
-    return len(robot) * len(others)
+            if frozenset((g.name, other.name)) in listed:
+                continue
+            pair = spec.add_pair(geomname1=g.name, geomname2=other.name)
+            pair.condim, pair.adhesion = _pair_condim_adhesion(g, other)
+            # undefined (NaN): the compiler takes them from the geoms
+            pair.friction = [math.nan] * 5
+            pair.solref = [math.nan] * 2
+            pair.solimp = [math.nan] * 5
+            pair.margin = pair.gap = math.nan
+            added += 1
+    for g in robot:
+        g.contype = g.conaffinity = 0
+    default = spec.find_default(ROBOT_COLLISION_CLASS)
+    if default is not None:  # the class too, so that the written geoms need no attributes
+        default.geom.contype = default.geom.conaffinity = 0
+    return added
 
 
 def add_scene(spec: mujoco.MjSpec, cfg: Config) -> None:

@@ -395,3 +395,13 @@ def test_damping_edits_and_integrator_changes_are_checked():
     model.opt.integrator = mujoco.mjtIntegrator.mjINT_RK4
     with pytest.raises(ValueError, match="sim.implicit_damping = 'integrator'"):
         Simulation(model, cfg)
+
+
+def test_build_refuses_a_config_changed_in_code_with_a_bad_value(small_cfg):
+    """dataclasses.replace skips the fields' checks: the build makes them, as --set would."""
+    bad = replace(small_cfg, sim=replace(small_cfg.sim, contacts="foo"))
+    with pytest.raises(ConfigError, match="sim.contacts = 'foo': expected one of 'pairs'"):
+        build_model(bad)
+    bad = replace(small_cfg, arm=replace(small_cfg.arm, length_m=-1.0))
+    with pytest.raises(ConfigError, match="arm.length_m"):
+        build_model(bad)

@@ -1,5 +1,6 @@
-"""The robot's contacts with its surroundings: explicit pairs (the default) against MuJoCo's
-broad phase (``sim.contacts = "dynamic"``)."""
+"""The robot's contacts with its surroundings: explicit pairs (octomj's builds, the default)
+against MuJoCo's broad phase (``sim.contacts = "dynamic"``, and any spec from
+``build_spec``)."""
 
 import mujoco
 import numpy as np
@@ -8,34 +9,81 @@ import pytest
 from octomj import env as envs
 from octomj import naming as nm
 from octomj.config import load_config
-from octomj.mjcf_builder import add_robot_contacts, build_spec
+from octomj.mjcf_builder import build_model, build_spec
+from octomj.scene import add_robot_contacts
+
+# two short arms, the body resting in the floor: body and arm geoms touch it
+LOW = ["arms.count=2", "arm.n_segments=3", "body.height_m=0.01"]
+BALL = ("objects=[{name='ball', shape='sphere', size_m=[0.01], pos_m=[0.1, 0.0, 0.01], "
+        "mass_kg=0.005}]")
 
 
 def _robot_geoms(model):
     return [g for g in range(model.ngeom) if model.geom(g).name.endswith("_collision")]
 
 
-def test_every_robot_collision_geom_is_paired_with_the_floor_and_each_object():
-    cfg = load_config(overrides=["arms.count=2", "arm.n_segments=3",
-                                 "objects=[{name='ball', shape='sphere', size_m=[0.01], "
-                                 "pos_m=[0.1, 0.0, 0.01], mass_kg=0.005}]"])
-    model = build_spec(cfg).compile()
+def _pairs(model):
+    return [frozenset(p) for p in zip(model.pair_geom1.tolist(), model.pair_geom2.tolist())]
+
+
+def _contacts(model) -> dict:
+    """{(geom, geom): (dim, friction, solref, solimp, includemargin, dist)} at the home pose."""
+    data = mujoco.MjData(model)
+    mujoco.mj_forward(model, data)
+    out = {}
+    for c in data.contact[:data.ncon]:
+        key = tuple(sorted((model.geom(c.geom1).name, model.geom(c.geom2).name)))
+        out[key] = (c.dim, *c.friction, *c.solref, *c.solimp, c.includemargin, c.dist)
+    return out, data.qacc.copy()
+
+
+def test_the_model_pairs_every_robot_collision_geom_with_the_floor_and_each_object():
+    model = build_model(load_config(overrides=["arms.count=2", "arm.n_segments=3", BALL]))
     robot = _robot_geoms(model)
     assert len(robot) == 2 * 3 + 1  # the segments and the body
     world = [model.geom(nm.FLOOR).id, model.geom("ball_geom").id]
-    pairs = [frozenset(p) for p in zip(model.pair_geom1.tolist(), model.pair_geom2.tolist())]
+    pairs = _pairs(model)
     assert len(pairs) == len(set(pairs))
     assert set(pairs) == {frozenset((r, w)) for r in robot for w in world}
-    # the pairs take the geoms' own contact parameters (MuJoCo's mixing: the larger condim
-    # and friction)
-    floor = model.geom(nm.FLOOR)
-    seg = model.geom(nm.collision(1, 1))
-    i = pairs.index(frozenset((seg.id, floor.id)))
-    assert model.pair_dim[i] == max(seg.condim[0], floor.condim[0])
-    assert model.pair_friction[i][0] == max(seg.friction[0], floor.friction[0])
+    # the robot's geoms have no bits: MuJoCo's broad phase leaves them out
+    assert not model.geom_contype[robot].any() and not model.geom_conaffinity[robot].any()
 
 
-def test_a_geom_added_after_the_build_collides_with_the_robot_once_paired():
+def test_pairs_make_the_contacts_of_the_broad_phase_with_the_geoms_own_values():
+    """The floor made slippery, soft and with a margin, a rock of higher priority, more
+    friction dimensions and some adhesion, all set on the spec after the build: the listed
+    pairs give the contacts the broad phase gives, parameter for parameter."""
+    def spec():
+        s = build_spec(load_config(overrides=LOW))
+        floor = s.geom(nm.FLOOR)
+        floor.friction = [2.0, 0.01, 0.001]
+        floor.solref = [0.05, 1.0]
+        floor.solimp = [0.8, 0.9, 0.002, 0.5, 2.0]
+        floor.margin = 0.002
+        floor.adhesion = 0.1
+        # a static rock around the first segments of arm 1
+        s.worldbody.add_geom(name="rock", type=mujoco.mjtGeom.mjGEOM_BOX,
+                             size=[0.02, 0.02, 0.02], pos=[0.06, 0.0, 0.01], priority=1,
+                             condim=6, friction=[0.3, 0.02, 0.002])
+        return s
+
+    dynamic = spec().compile()
+    listed = spec()
+    n = add_robot_contacts(listed)
+    assert n == (2 * 3 + 1) * 2  # the floor and the rock
+    assert add_robot_contacts(listed) == 0  # listed once
+    paired = listed.compile()
+    assert paired.npair == n and dynamic.npair == 0
+    (a, qacc_a), (b, qacc_b) = _contacts(dynamic), _contacts(paired)
+    assert any("rock" in k for k in a) and any(nm.FLOOR in k for k in a)
+    assert a.keys() == b.keys()
+    for key in a:  # to rounding: the compiler mixes solref and solimp as the broad phase does
+        assert a[key] == pytest.approx(b[key], rel=1e-12, abs=1e-15), key
+    # the same forces, adhesion included (the contacts may come in another order)
+    np.testing.assert_allclose(qacc_b, qacc_a, rtol=1e-7, atol=1e-7 * np.abs(qacc_a).max())
+
+
+def test_a_spec_from_build_spec_collides_by_bits_so_an_added_geom_touches_the_robot():
     cfg = load_config(overrides=["robot='arm'", "arm.n_segments=4"])
 
     def rock_contacts(pair: bool) -> int:
@@ -44,23 +92,15 @@ def test_a_geom_added_after_the_build_collides_with_the_robot_once_paired():
         spec.worldbody.add_geom(name="rock", type=mujoco.mjtGeom.mjGEOM_BOX,
                                 size=[0.02, 0.02, 0.02], pos=list(cfg.single_arm.base_pos_m))
         if pair:
-            assert add_robot_contacts(spec, ["rock"]) == 4
+            add_robot_contacts(spec)
         model = spec.compile()
         data = mujoco.MjData(model)
         mujoco.mj_forward(model, data)
         rock = model.geom("rock").id
         return sum(rock in (c.geom1, c.geom2) for c in data.contact[:data.ncon])
 
-    assert rock_contacts(pair=False) == 0
-    assert rock_contacts(pair=True) >= 1
-
-
-def test_pairing_an_unknown_or_robot_geom_is_refused_by_name():
-    spec = build_spec(load_config(overrides=["robot='arm'", "arm.n_segments=2"]))
-    with pytest.raises(ValueError, match="geom = 'nope'"):
-        add_robot_contacts(spec, ["nope"])
-    with pytest.raises(ValueError, match=nm.collision(1, 1)):
-        add_robot_contacts(spec, [nm.collision(1, 1)])
+    assert rock_contacts(pair=False) >= 1
+    assert rock_contacts(pair=True) == rock_contacts(pair=False)
 
 
 @pytest.mark.parametrize("task", ["crawl", "fetch"])

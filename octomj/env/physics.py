@@ -7,7 +7,7 @@ import numpy as np
 from dm_control import mujoco as dm_mujoco
 
 from ..config import Config
-from ..mjcf_builder import build_spec, spec_xml
+from ..mjcf_builder import build_spec, finish_spec, spec_xml
 from ..observation import Observer
 from ..suckers import Suckers
 from ..tasks import Task
@@ -184,6 +184,7 @@ def make_xml(task: Task, cfg: Config) -> str:
     """The task's MJCF: the octomj model plus the task's markers (a target, a mouth)."""
     spec = build_spec(cfg)
     task.env.markers(spec, cfg)
+    finish_spec(spec, cfg)
     spec.compile()
     return spec_xml(spec)
 

@@ -46,4 +46,7 @@ def format_table(r: dict) -> str:
     else:
         rows.append("RL env steps/s                      n/a (octomj.env not available)")
     rows.append(f"bench wall time {r['bench_wall_s']:.0f} s")
+    if r.get("quick"):
+        rows.append("--quick: a smoke test of every measurement over tiny runs; its figures "
+                    "are not measurements (run without --quick)")
     return "\n".join(rows)

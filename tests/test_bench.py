@@ -49,6 +49,8 @@ def test_table_mentions_every_model(quick):
     for word in ("full eight-arm", "bare tree", "single arm", "rollout", "tip deviation",
                  "world-steps/s"):
         assert word in text
+    assert "not measurements" in text  # a --quick table says what its figures are
+    assert "not measurements" not in bench.format_table(dict(quick, quick=False))
 
 
 def test_bare_tree_keeps_joints_only():

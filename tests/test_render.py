@@ -298,3 +298,22 @@ def test_annotations_mark_target_mouth_attached_suckers_and_trail(octopus):
         lines = [r.scene.geoms[i] for i in range(r.scene.ngeom)
                  if r.scene.geoms[i].type == mujoco.mjtGeom.mjGEOM_LINE]
         assert len(lines) == 1
+
+
+def test_a_backend_that_cannot_render_here_costs_the_video_only(tmp_path):
+    """GLFW without a display makes a context 'current' without loading OpenGL (it only
+    warns): the run still writes its outputs and says in one line why there is no video."""
+    import subprocess
+    import sys
+
+    env = {k: v for k, v in os.environ.items() if k not in ("DISPLAY", "WAYLAND_DISPLAY")}
+    env["MUJOCO_GL"] = "glfw"
+    out = tmp_path / "run"
+    proc = subprocess.run([sys.executable, "-m", "octomj", "run", "reach", "--duration", "0.1",
+                           "--out", str(out)], env=env, capture_output=True, text=True,
+                          timeout=300)
+    assert proc.returncode == 0, proc.stderr
+    assert "Traceback" not in proc.stderr
+    lines = [ln for ln in proc.stderr.splitlines() if "no video" in ln]
+    assert len(lines) == 1 and "MUJOCO_GL=egl" in lines[0], proc.stderr
+    assert (out / "metrics.json").exists() and not (out / "video.mp4").exists()

@@ -33,10 +33,31 @@ def _pair_condim_adhesion(a: mujoco.MjsGeom, b: mujoco.MjsGeom) -> tuple[int, fl
     return max(int(a.condim), int(b.condim)), float(a.adhesion) + float(b.adhesion)
 
 
+def _weld(spec: mujoco.MjSpec, body: mujoco.MjsBody) -> mujoco.MjsBody:
+    """The body that ``body`` moves with: itself if it has joints, else its parent's weld
+    (the world for a static one), as MuJoCo's ``body_weldid``."""
+    while body != spec.worldbody and not body.joints:
+        body = body.parent
+    return body
+
+
+def _filtered(spec: mujoco.MjSpec, a: mujoco.MjsGeom, b: mujoco.MjsGeom) -> bool:
+    """Whether MuJoCo's broad phase drops the body pair of geoms a and b: one weld, both
+    static, or parent and child (neither the world)."""
+    world = spec.worldbody
+    wa, wb = _weld(spec, a.parent), _weld(spec, b.parent)
+    if wa == wb or (wa == world and wb == world):
+        return True
+    if wa == world or wb == world:
+        return False
+    return wa == _weld(spec, wb.parent) or wb == _weld(spec, wa.parent)
+
+
 def add_robot_contacts(spec: mujoco.MjSpec) -> int:
     """List the robot's contacts as explicit pairs: every robot collision geom (class
     ``collision``) with every geom whose collision bits take robot contacts (the floor, the
-    objects, a geom added with MuJoCo's default bits), then clear the robot geoms' bits, so
+    objects, a geom added with MuJoCo's default bits) that the broad phase would not drop
+    (the same or a parent's body, both static), then clear the robot geoms' bits, so
     that MuJoCo's broad phase leaves the robot out. Call it once the spec holds every geom,
     before compiling; pairs already listed are kept, not repeated. Returns how many pairs
     it added.
@@ -53,7 +74,7 @@ def add_robot_contacts(spec: mujoco.MjSpec) -> int:
     added = 0
     for other in others:
         for g in robot:
-            if frozenset((g.name, other.name)) in listed:
+            if frozenset((g.name, other.name)) in listed or _filtered(spec, g, other):
                 continue
             pair = spec.add_pair(geomname1=g.name, geomname2=other.name)
             pair.condim, pair.adhesion = _pair_condim_adhesion(g, other)

@@ -123,3 +123,17 @@ def test_pairs_and_broad_phase_give_the_same_trajectory_bit_for_bit(task):
         np.testing.assert_array_equal(paired.physics.data.qpos, dynamic.physics.data.qpos)
         np.testing.assert_array_equal(paired.physics.data.qvel, dynamic.physics.data.qvel)
     assert touched > 0  # the runs had contacts to compare
+
+
+def test_no_pair_where_the_broad_phase_drops_the_body_pair():
+    """A geom with MuJoCo's default bits on a robot segment: the broad phase never pairs it
+    with its own body's or its parent's geoms, so the listed pairs do not either."""
+    spec = build_spec(load_config(overrides=["arms.count=1", "arm.n_segments=3"]))
+    spec.body(nm.segment(1, 2)).add_geom(name="tag", size=[0.002, 0, 0])
+    add_robot_contacts(spec)
+    model = spec.compile()
+    tag = model.geom("tag").id
+    partners = {model.geom(int(g)).name for p in zip(model.pair_geom1, model.pair_geom2)
+                if tag in p for g in p if g != tag}
+    # not its own segment, nor segments 1 and 3 next to it (parent, child)
+    assert partners == {"body_collision"}

@@ -11,7 +11,8 @@ def format_table(r: dict) -> str:
             else format(x, spec)
 
     m = r["machine"]
-    damping = " (damping in the inertia)" if r.get("implicit_damping") == "inertia" else ""
+    damping = (" (its update: MuJoCo's Euler with the damping in the inertia)"
+               if r.get("implicit_damping") == "inertia" else "")
     rows = [
         f"octomj bench  (dt = {r['timestep_s'] * 1e3:g} ms, {r['integrator']}{damping}, "
         f"{r['tendon_model']} tendons, volume {r['volume_mode']}, "

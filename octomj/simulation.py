@@ -428,6 +428,9 @@ class Simulation:
             "integrator": self.cfg.sim.integrator,
             # "inertia": the joints' damping in their inertia, MuJoCo's Euler in model.xml
             "implicit_damping": "inertia" if self.cfg.sim.damping_in_inertia() else "integrator",
+            # what model.xml steps with (euler where the damping sits in the inertia)
+            "mujoco_integrator": mujoco.mjtIntegrator(int(self.model.opt.integrator)).name
+                                 .removeprefix("mjINT_").lower(),
             "n_steps": self.n_steps,
             "n_samples": int(len(traj["time"])),
             "record_hz": self.record_hz,

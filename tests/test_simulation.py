@@ -1,6 +1,7 @@
 """Simulation loop: determinism, recording, divergence, controller errors, observation."""
 
 import json
+from dataclasses import replace
 
 import mujoco
 import numpy as np
@@ -215,3 +216,13 @@ def test_observed_radii_in_both_arm_forms(mode):
     rate = (segment_radii(m, ahead)[0] - segment_radii(m, back)[0]) / (2 * eps)
     np.testing.assert_allclose(obs["radius_dot"], rate, rtol=1e-5, atol=1e-9)
     assert np.abs(obs["radius_dot"]).max() > 1e-5  # the radii do move
+
+
+def test_metrics_name_the_integrator_the_model_steps_with(arm_cfg5):
+    """The configured implicitfast with the damping in the inertia is MuJoCo's Euler in the
+    model (model.xml has no integrator attribute); the metrics say both."""
+    m = Simulation.from_config(arm_cfg5).run(0.01).metrics()
+    assert (m["integrator"], m["implicit_damping"], m["mujoco_integrator"]) == \
+        ("implicitfast", "inertia", "euler")
+    cfg = replace(arm_cfg5, sim=replace(arm_cfg5.sim, implicit_damping="integrator"))
+    assert Simulation.from_config(cfg).run(0.01).metrics()["mujoco_integrator"] == "implicitfast"

@@ -393,7 +393,7 @@ def run_bench(quick: bool = False) -> dict:
     env = env_steps_per_second()
     cores = envs.available_cores()  # a batch of one world per core, on one thread each
     batch = env_steps_per_second(BATCH_TASKS, envs.batch_steps_per_second,
-                                 n_steps=10 if quick else 100)
+                                 n_steps=10 if quick else 200)
     return {
         "full_realtime_factor": full["realtime_factor"],
         "bare_realtime_factor": bare["realtime_factor"],

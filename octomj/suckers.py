@@ -206,14 +206,15 @@ class Suckers:
         """A held sucker torn from its anchor: its point more than 2 A_d from the point of the
         target it attached to (a weak, soft sucker can be dragged that far; a real one lets
         go). It may turn freely about that point, as a real sucker pivots on its stalk."""
-        return self.stretch(data, a, s) > 2.0 * self.cfg.activation_distance_m
+        return bool(self._torn(data, np.array([a]), np.array([s]))[0])
+
+    def _torn(self, data: mujoco.MjData, arms: np.ndarray, segs: np.ndarray) -> np.ndarray:
+        """:meth:`pulled_off` of the held suckers (arms[i], segs[i]), all at once."""
+        return self._stretches(data, arms, segs) > 2.0 * self.cfg.activation_distance_m
 
     def stretch(self, data: mujoco.MjData, a: int, s: int) -> float:
         """Distance (m) between a held sucker's point and its anchor on the target."""
-        m, eq = self.model, int(self.eq[a, s])
-        b2 = int(m.eq_obj2id[eq])
-        p2 = data.xpos[b2] + data.xmat[b2].reshape(3, 3) @ m.eq_data[eq, 3:6]
-        return float(np.linalg.norm(data.site_xpos[self.site[a, s]] - p2))
+        return float(self._stretches(data, np.array([a]), np.array([s]))[0])
 
     def _stretches(self, data: mujoco.MjData, arms: np.ndarray, segs: np.ndarray) -> np.ndarray:
         """:meth:`stretch` of the held suckers (arms[i], segs[i]), all at once."""
@@ -231,8 +232,7 @@ class Suckers:
             return []
         if any(self._held):
             arms, segs = np.nonzero(self.attached_to >= 0)
-            for i in np.flatnonzero(self._stretches(data, arms, segs)
-                                    > 2.0 * self.cfg.activation_distance_m):
+            for i in np.flatnonzero(self._torn(data, arms, segs)):
                 self.release(data, int(arms[i]), int(segs[i]))
         events = []
         cap = self.cfg.activation_distance_m

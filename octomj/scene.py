@@ -70,6 +70,13 @@ def add_robot_contacts(spec: mujoco.MjSpec) -> int:
     robot = [g for g in spec.geoms if g.classname.name == ROBOT_COLLISION_CLASS]
     names = {g.name for g in robot}
     others = [g for g in spec.geoms if g.name not in names and _takes_robot(g)]
+    for g in others:
+        if not g.name:  # a pair names its geoms: '' would pick whichever unnamed geom
+            shape = mujoco.mjtGeom(g.type).name.removeprefix("mjGEOM_").lower()
+            raise ValueError(f"geom = '' (a {shape} on body "
+                             f"{g.parent.name or '(unnamed)'!r}) takes robot contacts but has "
+                             "no name: name it to pair it with the robot, or build with "
+                             "sim.contacts = 'dynamic'")
     listed = {frozenset((p.geomname1, p.geomname2)) for p in spec.pairs}
     added = 0
     for other in others:

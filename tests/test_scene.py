@@ -137,3 +137,11 @@ def test_no_pair_where_the_broad_phase_drops_the_body_pair():
                 if tag in p for g in p if g != tag}
     # not its own segment, nor segments 1 and 3 next to it (parent, child)
     assert partners == {"body_collision"}
+
+
+def test_an_unnamed_geom_that_takes_robot_contacts_is_refused_by_name():
+    """A pair names its geoms; '' would pick whichever unnamed geom comes first."""
+    spec = build_spec(load_config(overrides=["robot='arm'", "arm.n_segments=3"]))
+    spec.worldbody.add_geom(type=mujoco.mjtGeom.mjGEOM_BOX, size=[0.02, 0.02, 0.02])
+    with pytest.raises(ValueError, match="geom = '' \\(a box on body 'world'\\).*no name"):
+        add_robot_contacts(spec)

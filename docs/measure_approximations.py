@@ -297,7 +297,8 @@ def section_suckers():
                     K = series(s.stiffness_n_per_m, o.stiffness_n_per_m)
                     C = series(s.damping_n_s_per_m, o.damping_n_s_per_m)
                     me = m_seg * o.mass_kg / (m_seg + o.mass_kg)
-                tau, zeta = weld_solref(K, C, me, dt)
+                # the weld's floor: 2 dt or suckers.min_timeconst_s (10 ms), as Suckers uses
+                tau, zeta = weld_solref(K, C, me, max(dt, 0.5 * s.min_timeconst_s))
                 # MuJoCo: reference acceleration -b v - k x with k = 1/(dmax^2 tau^2 zeta^2),
                 # b = 2/(dmax tau); the solved acceleration is d times it (d = solimp impedance,
                 # default 0.9 at zero violation, dmax = 0.95)

@@ -18,6 +18,7 @@ import json
 import sys
 import time
 
+from octomj.config import Config
 from octomj.scenarios import compute_metrics, load_scenario
 from octomj.tasks import headline_metric
 
@@ -28,10 +29,12 @@ REFINE = 8
 
 
 def run(name: str, dt: float, form: str, weld_dt: float) -> dict:
-    """``weld_dt``: the step whose sucker weld stiffness both runs use (the weld is capped
-    at a time constant of 2 dt: the same equations at both steps, see suckers.py)."""
+    """``weld_dt``: the step whose sucker weld stiffness both runs use (the weld's time
+    constant is at least 2 dt and the configured floor: the same equations at both steps,
+    see suckers.py)."""
+    weld = max(Config().suckers.min_timeconst_s, 2.0 * weld_dt)  # the default floor, 10 ms
     overrides = [f"sim.timestep_s={dt!r}", f"volume.mode='{form}'",
-                 f"suckers.min_timeconst_s={2.0 * weld_dt!r}"]
+                 f"suckers.min_timeconst_s={weld!r}"]
     scenario = load_scenario(name).with_overrides(overrides)
     sim = scenario.simulation(seed=0)
     t0 = time.perf_counter()

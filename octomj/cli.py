@@ -19,7 +19,6 @@ import mujoco
 
 from .version import __version__
 from .assets import write_assets
-from .bench import format_table, run_backend_bench, run_bench
 from .config import Config, load_config
 from .errors import ConfigError, SweepError, UsageError
 from .io import json_safe
@@ -99,6 +98,14 @@ def _parser() -> argparse.ArgumentParser:
     be.add_argument("--quick", action="store_true",
                     help="tiny runs (seconds): checks that everything runs, numbers not "
                     "representative")
+    be.add_argument("--stability", action="store_true",
+                    help="instead of speed: divergences of every environment and action level "
+                    "under bang-bang and uniform random actions, and the scenarios in air "
+                    "(octomj.stability); --episodes per cell")
+    be.add_argument("--episodes", metavar="N|TASK=N,...",
+                    help="episodes per cell for --stability: one number, or one per task "
+                    "(reach=100,fetch=100,swim=20,crawl=10); default 100 (2 with --quick, "
+                    "of 0.2 s each and no scenarios)")
     be.add_argument("--backend", choices=("mujoco", "warp"), default="mujoco",
                     help="mujoco: MuJoCo C, one world (default); warp: N worlds batched on "
                     "MuJoCo Warp (needs the warp extra)")
@@ -264,6 +271,14 @@ def format_warp_table(r: dict) -> str:
 
 
 def cmd_bench(args) -> int:
+    # the bench's environments import dm_control, which refuses an unknown MUJOCO_GL with a
+    # traceback at import: imported here, after _main has checked it
+    from .bench import format_table, run_backend_bench, run_bench
+
+    if args.stability:
+        return _bench_stability(args)
+    if args.episodes is not None:
+        raise UsageError("--episodes: only with --stability")
     if args.backend == "warp":
         worlds = 4 if args.worlds is None else args.worlds
         if worlds < 1:
@@ -286,6 +301,44 @@ def cmd_bench(args) -> int:
         print(json.dumps(json_safe(result), allow_nan=False))
     else:
         print(format_table(result))
+    sys.stdout.flush()
+    return 0
+
+
+def parse_episodes(text: str | None, tasks, default: int) -> dict[str, int]:
+    """``--episodes``: one count for every task, or ``TASK=N,...`` (tasks not named keep
+    ``default``); UsageError naming the part that is not a positive integer or a task."""
+    out = dict.fromkeys(tasks, default)
+    if text is None:
+        return out
+    parts = [p.strip() for p in text.split(",")]
+    if len(parts) == 1 and "=" not in parts[0]:
+        parts = [f"{t}={parts[0]}" for t in tasks]
+    for part in parts:
+        task, _, n = part.partition("=")
+        if task not in out or not n.isdigit() or int(n) < 1:
+            raise UsageError(f"--episodes {text!r}: expected a positive integer or "
+                             f"TASK=N,... with TASK one of {', '.join(tasks)} ({part!r})")
+        out[task] = int(n)
+    return out
+
+
+def _bench_stability(args) -> int:
+    """``octomj bench --stability``: the divergence table (Markdown, or JSON)."""
+    from .stability import format_stability, run_stability
+
+    from .env import TASKS
+
+    episodes = parse_episodes(args.episodes, TASKS, 2 if args.quick else 100)
+
+    def progress(cell):
+        print(f"{cell.task} {cell.level} {cell.policy}: {cell.diverged} of {cell.episodes} "
+              f"diverged ({cell.wall_s:.0f} s)", file=sys.stderr, flush=True)
+
+    result = run_stability(episodes, progress=progress, air=not args.quick,
+                           time_limit=0.2 if args.quick else None)
+    print(json.dumps(json_safe(result), allow_nan=False) if args.json
+          else format_stability(result))
     sys.stdout.flush()
     return 0
 
@@ -357,8 +410,23 @@ def main(argv: list[str] | None = None) -> int:
             signal.signal(signal.SIGTERM, previous_term)
 
 
+#: the MUJOCO_GL values mujoco and dm_control take (dm_control refuses any other at import)
+GL_BACKENDS = ("egl", "osmesa", "glfw")
+_GL_OFF = ("", "0", "1", "disable", "disabled", "enable", "enabled", "false", "off", "on",
+           "true")
+
+
+def check_gl_backend() -> None:
+    """UsageError naming MUJOCO_GL unless it is a backend mujoco and dm_control know."""
+    value = os.environ.get("MUJOCO_GL", "")
+    if value.lower() not in GL_BACKENDS + _GL_OFF:
+        raise UsageError(f"invalid environment: MUJOCO_GL = {value!r}: expected one of "
+                         f"{', '.join(GL_BACKENDS)} (egl renders without a display)")
+
+
 def _main(argv: list[str] | None) -> int:
     try:
+        check_gl_backend()
         parser = _parser()
         args = parser.parse_args(argv)
         if args.command is None:  # `octomj` alone: what it can do

@@ -80,6 +80,17 @@ class MusclesConfig:
     )
     # Range of the universal joint per segment (rad), a guard against folding through itself.
     bend_limit_rad: float = _f(1.2, gt=0.0, le=math.pi)
+    # Bound on how fast one fully active longitudinal muscle changes its segment's curvature
+    # ((rad/m)/s): each bend hinge's damping is at least F_max R / (rate h0), so that the
+    # muscle bends a segment of length h0 at most at rate * h0 rad/s (30 rad/s for the
+    # default 12.5 mm segments; per length, so that a coarser arm bends as fast as a finer
+    # one). The paper's pistons alone let the light distal segments whip at 70-400 rad/s
+    # (tip fastest) under bang-bang commands or in air, where the step's explicit Coriolis
+    # terms go unstable (docs/model.md, "Bend-rate bound"); at the bound the tip muscle
+    # shortens at ~5 rest lengths/s, within the range of cephalopod muscle (squid arm ~1.5,
+    # tentacle 15.4 L0/s; Kier & Curtin 2002, J. Exp. Biol. 205:1907). 0: off, the paper's
+    # form.
+    max_curvature_rate_rad_m_s: float = _f(2400.0, ge=0.0, le=1e8)
     # Strut length and platform radius limits, as fractions of their nominal values.
     strut_range: tuple[float, ...] = _f((0.3, 2.5), length=2, gt=0.0, le=100.0)
     radius_range: tuple[float, ...] = _f((0.7, 1.5), length=2, gt=0.0, le=100.0)
@@ -202,10 +213,12 @@ class SuckersConfig:
     damping_n_s_per_m: float = _f(30.0, gt=0.0, le=1e9)
     # s_j: sucker height above the ventral skin, as a fraction of the local radius.
     height_fraction: float = _f(0.25, ge=0.0, le=1.0)
-    # Floor on the weld's time constant (solref[0]); 0: twice the time step, the stiffest
-    # weld MuJoCo integrates stably (suckers.py). Set it to compare runs at different steps
-    # with the same sucker equations.
-    min_timeconst_s: float = _f(0.0, ge=0.0, le=1.0)
+    # Floor on the weld's time constant (solref[0]), s. 10 ms (4 steps of 2.5 ms): at 2 dt,
+    # the stiffest weld MuJoCo integrates for one body, the light distal segments held by
+    # several welds at once rang against the floor's contacts under bang-bang CNS commands
+    # and diverged (crawl, fetch; docs/performance.md "Stability"); a floor in seconds also
+    # keeps the sucker equations the same when the step is refined. 0: twice the step.
+    min_timeconst_s: float = _f(0.01, ge=0.0, le=1.0)
 
 
 @dataclass(frozen=True)

@@ -27,6 +27,22 @@ def suggest(timestep: float, cfg: Config, note: str = "") -> str:
     return text
 
 
+def no_step_runs(finest: float, joint: str | None) -> str:
+    """The advice when no probed step up to ``finest`` runs to the end of the run."""
+    where = f"; the fastest joint before it diverged: {joint!r}" if joint else ""
+    return (f"no step down to {finest:g} s runs to the end either{where}; a stiffer element "
+            "than the step resolves: the bend-rate bound "
+            "(muscles.max_curvature_rate_rad_m_s), the suckers' weld time constant (suckers.min_timeconst_s) or their gain "
+            "(suckers.gain) set it")
+
+
+def fastest_joint(m: mujoco.MjModel, qvel: np.ndarray) -> str | None:
+    """The joint of the largest |qvel| entry (the free joints' linear speeds included)."""
+    if qvel is None or not len(qvel) or not np.all(np.isfinite(qvel)):
+        return None
+    return m.joint(int(m.dof_jntid[int(np.argmax(np.abs(qvel)))])).name
+
+
 def divergence_message(m: mujoco.MjModel, d: mujoco.MjData, t: float, suggestion: str,
                        ke_bound: float, total_mass: float, nonfinite: bool = False) -> str:
     """The message of a run that diverged at time ``t`` (the state ``d`` as it stopped)."""
@@ -50,3 +66,45 @@ def divergence_message(m: mujoco.MjModel, d: mujoco.MjData, t: float, suggestion
             f"{total_mass:.3g} kg x ({KE_REFERENCE_SPEED_M_S:g} m/s)^2 / 2); likely cause: "
             f"forces too strong for the time step (an actuator, a sucker or a plugin "
             f"term) — {suggestion}")
+
+
+class QuietWarnings:
+    """Keeps MuJoCo's warning text (``mju_warning``) off the log while environments step:
+    an environment reports a divergence once, as its ``divergence_message`` and
+    ``divergence_count``, instead of one log line per diverged episode during training.
+
+    MuJoCo's warning handler is one per process, so entries are counted under a lock (the
+    threaded batch steps several environments at once): the first ``with`` installs the
+    silent handler, the last one out puts the previous handler (dm_control's) back. The
+    warnings themselves still reach ``data.warning``, where the checks read them."""
+
+    def __init__(self):
+        import threading
+
+        self._lock = threading.Lock()
+        self._depth = 0
+        self._previous = None
+
+    @staticmethod
+    def _drop(message) -> None:  # the state's warning counters carry what matters
+        pass
+
+    def __enter__(self):
+        with self._lock:
+            if self._depth == 0:
+                self._previous = mujoco.get_mju_user_warning()
+                mujoco.set_mju_user_warning(self._drop)
+            self._depth += 1
+        return self
+
+    def __exit__(self, *exc):
+        with self._lock:
+            self._depth -= 1
+            if self._depth == 0:
+                mujoco.set_mju_user_warning(self._previous)
+                self._previous = None
+        return False
+
+
+#: the one guard of MuJoCo's process-wide warning handler
+QUIET_WARNINGS = QuietWarnings()

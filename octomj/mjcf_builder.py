@@ -49,7 +49,10 @@ VOLUME_SOLIMP = (0.9999, 0.9999, 0.001, 0.5, 2.0)
 # muscle's acceleration through a limit, and under random full activations a light segment
 # went several radians past its limit (a 3-segment arm to a whole turn). A 5 ms time
 # constant (2 steps of 2.5 ms; MuJoCo raises it to 2 dt at larger steps) and d up to 0.9999
-# keep it within ~0.25 rad of the limit under the same actions (docs/model.md).
+# keep it within ~0.25 rad of the limit under the same actions (docs/model.md). The struts'
+# limits are held the same way: at MuJoCo's default a sucker-held tip strut under bang-bang
+# commands was crushed through zero length, where the reduced arm's radius R0 sqrt(h0/h)
+# and the radial plugin's forces diverge.
 BEND_LIMIT_SOLREF = (0.005, 1.0)
 BEND_LIMIT_SOLIMP = (0.99, 0.9999, 0.001, 0.5, 2.0)
 
@@ -175,7 +178,10 @@ def _add_arm(spec: mujoco.MjSpec, parent: mujoco.MjsBody, m: int, pos, rot: np.n
         )
         strut, bend = _platform_passive(sp, k, j, cfg.sim.tendon_model == "fixed", reduced,
                                         cfg.volume.radial_forces == "linear")
-        _add_piston(body, nm.strut(m, j), [0, 0, 1], h, *strut, mus.strut_range)
+        floor = bend_damping_floor(sp, k, j, mus.max_curvature_rate_rad_m_s)
+        bend = (bend[0], bend[1] + floor, bend[2])
+        _add_piston(body, nm.strut(m, j), [0, 0, 1], h, *strut, mus.strut_range,
+                    solref=BEND_LIMIT_SOLREF, solimp=BEND_LIMIT_SOLIMP)
         for name, axis in ((nm.bend_u(m, j), [1, 0, 0]), (nm.bend_v(m, j), [0, 1, 0])):
             body.add_joint(name=name, type=mujoco.mjtJoint.mjJNT_HINGE, axis=axis,
                            limited=mujoco.mjtLimited.mjLIMITED_TRUE,
@@ -258,11 +264,29 @@ def _platform_passive(sp: SegmentParams, k: int, j: int, fold: bool, reduced: bo
     return (rest, k_total, cs + 4.0 * cl, ms + 4.0 * ml), (r2 * kl, r2 * cl, r2 * ml)
 
 
-def _add_piston(body, name, axis, nominal, rest, stiffness, damping, mass, limits) -> None:
+def bend_damping_floor(sp: SegmentParams, k: int, j: int,
+                       max_curvature_rate: float) -> float:
+    """Damping a bend hinge of platform j needs beyond the muscles' own 2 C_l R^2 so that one
+    fully active longitudinal muscle (moment F_max R) bends it at most at
+    ``max_curvature_rate`` * h0 rad/s (0: no bound, the paper's form):
+    max(0, F_max R / (rate h0) - 2 C_l R^2) (N m s/rad)."""
+    if max_curvature_rate <= 0.0:
+        return 0.0
+    r = float(sp.radii[j])
+    own = 2.0 * r * r * float(sp.long_damping[k])
+    rate = max_curvature_rate * float(sp.h0[k])
+    return max(0.0, float(sp.long_max_force[k]) * r / rate - own)
+
+
+def _add_piston(body, name, axis, nominal, rest, stiffness, damping, mass, limits,
+                solref=None, solimp=None) -> None:
     """A piston of Eqs. 11/15 as a slide joint: qpos is its length (ref = nominal), spring
-    K_s to the rest length, damping C_v, piston mass M as armature, range as fractions."""
+    K_s to the rest length, damping C_v, piston mass M as armature, range as fractions
+    (limits held with ``solref``/``solimp``, MuJoCo's defaults if None)."""
     lo, hi = limits
-    body.add_joint(
+    extra = {} if solref is None else {"solref_limit": list(solref),
+                                       "solimp_limit": list(solimp)}
+    body.add_joint(**extra,
         name=name, type=mujoco.mjtJoint.mjJNT_SLIDE, axis=axis, ref=float(nominal),
         springref=float(rest), stiffness=[float(stiffness), 0, 0],
         damping=[float(damping), 0, 0], armature=float(mass),

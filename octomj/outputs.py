@@ -23,6 +23,21 @@ from typing import Callable
 from .errors import ConfigError
 
 LOCK_NAME = ".octomj-run.lock"
+#: every file a run writes into its folder (octomj run, Scenario.save)
+RUN_OUTPUT_NAMES = ("model.xml", "trajectory.npz", "metrics.json", "arm_snapshots.png",
+                    "volume_error.png", "body_path.png", "bend_point.png", "video.mp4")
+
+
+def clear_run_outputs(out: Path) -> list[str]:
+    """Remove what an earlier run left in ``out`` (only the files a run writes: a user's own
+    files stay), so that the folder holds one run's outputs; returns the names removed."""
+    gone = []
+    for name in RUN_OUTPUT_NAMES:
+        path = Path(out) / name
+        if path.is_file() or path.is_symlink():
+            path.unlink()
+            gone.append(name)
+    return gone
 
 #: how a run ended (a sweep records one per run)
 STATUS_OK, STATUS_DIVERGED, STATUS_FAILED, STATUS_RUNNING = "ok", "diverged", "failed", "running"

@@ -57,10 +57,10 @@ from . import plots as plotting
 from . import scenario_format, tasks
 from .controllers import from_spec
 from .errors import VideoUnavailable
-from .outputs import OutputLock, SignalCatcher
+from .outputs import OutputLock, SignalCatcher, clear_run_outputs
 from .render.video import attach_video, recorder_of, render_trajectory_video
 from .tasks.base import Recorded, body_length_m
-from .divergence import suggest
+from .divergence import QUIET_WARNINGS, fastest_joint, no_step_runs, suggest
 from .mjcf_builder import to_xml
 from .simulation import ControllerError, Simulation
 from .validation import check_number
@@ -323,13 +323,15 @@ def run_scenario(scenario: Scenario, out: str | os.PathLike, *, seed: int = 0,
 
     SIGINT / SIGTERM stop the run at its next control step (also when they come during the
     build) and it is saved as a finished one would be; a folder has one writer at a time
-    (:class:`octomj.outputs.OutputLock`). A diverged run is saved with what it recorded and,
+    (:class:`octomj.outputs.OutputLock`) and holds one run's outputs (an earlier run's are
+    removed first: :func:`octomj.outputs.clear_run_outputs`). A diverged run is saved with what it recorded and,
     where a smaller step is found to run past the failure, that step is advised."""
     out = Path(out)
     if out.exists() and not out.is_dir():
         raise ConfigError("--out", str(out), "expected a directory (a file is in the way)")
     with SignalCatcher() as caught:
         with OutputLock(out):
+            clear_run_outputs(out)  # one run's outputs per folder: none of an earlier one's
             # the video is rendered from the recorded states once the run is over, so that
             # its camera, fixed in the world, frames the whole run
             sim = scenario.simulation(seed=seed)
@@ -339,47 +341,45 @@ def run_scenario(scenario: Scenario, out: str | os.PathLike, *, seed: int = 0,
             error = None
             # MuJoCo's own warning print (and MUJOCO_LOG.TXT in the working directory) would
             # only repeat what the divergence message says, with less context
-            previous = mujoco.get_mju_user_warning()
-            mujoco.set_mju_user_warning(lambda message: None)
             try:
-                sim.run(scenario.duration_s, progress=scenario.name if progress else False)
+                with QUIET_WARNINGS:
+                    sim.run(scenario.duration_s, progress=scenario.name if progress else False)
             except ControllerError as exc:
                 error = str(exc)
-            finally:
-                mujoco.set_mju_user_warning(previous)
             if sim.diverged and caught.signum is None:
                 step = probe_stable_step(scenario, seed, sim.dt, sim.time)
                 if step is not None:
                     sim.advise(suggest(step[0], sim.cfg,
-                                        f" (probed: runs to t = {step[1]:.2f} s)"))
+                                        f" (probed: runs to its end, t = {step[1]:.2f} s)"))
+                else:
+                    qvel = sim.trajectory().get("qvel")
+                    sim.advise(no_step_runs(sim.dt / PROBE_FINEST, fastest_joint(
+                        sim.model, qvel[-1] if qvel is not None and len(qvel) else None)))
             metrics = scenario.save(sim, out, video=video and error is None)
     return RunResult(scenario, sim, metrics, out, error, caught.signum)
 
 
-PROBE_WALL_S = 30.0  # at most this long spent looking for a step that runs
+PROBE_WALL_S = 120.0  # at most this long spent looking for a step that runs
+PROBE_FINEST = 8      # the finest step tried: dt / PROBE_FINEST
 
 
-def probe_stable_step(scenario: Scenario, seed: int, dt: float, t_fail: float,
-                      margin_s: float = 0.5) -> tuple[float, float] | None:
-    """The largest of dt/2, dt/4, ... with which ``scenario`` runs without diverging past
-    ``t_fail + margin_s`` (or to its end), as (step, time reached); None if none does within
-    :data:`PROBE_WALL_S` of wall time. Every candidate divides the control period, as dt
-    does."""
-    horizon = min(scenario.duration_s, t_fail + margin_s)
+def probe_stable_step(scenario: Scenario, seed: int, dt: float,
+                      t_fail: float | None = None) -> tuple[float, float] | None:
+    """The largest of dt/2, dt/4, dt/8 with which ``scenario`` runs to its end without
+    diverging, as (step, time reached); None if none does (or the trials take more than
+    :data:`PROBE_WALL_S` of wall time). Every candidate divides the control period, as dt
+    does. ``t_fail`` (where the run at dt diverged) is not used to shorten the trials: a
+    step that only gets past it may diverge later."""
     t0 = time.perf_counter()
     step = dt / 2
-    previous = mujoco.get_mju_user_warning()
-    mujoco.set_mju_user_warning(lambda message: None)  # the trials' own warnings are noise
-    try:
-        while time.perf_counter() - t0 < PROBE_WALL_S and step >= dt / 64:
+    with QUIET_WARNINGS:  # the trials' own warnings are noise
+        while time.perf_counter() - t0 < PROBE_WALL_S and step >= dt / PROBE_FINEST:
             trial = scenario.with_overrides({"sim.timestep_s": step})
             sim = trial.simulation(seed=seed)
-            sim.run(horizon)
+            sim.run(scenario.duration_s)
             if not sim.diverged:
                 return step, sim.time
             step /= 2
-    finally:
-        mujoco.set_mju_user_warning(previous)
     return None
 
 

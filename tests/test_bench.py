@@ -62,13 +62,14 @@ def test_bare_tree_keeps_joints_only():
 
 def _bench_args(**kw):
     """The namespace ``octomj bench`` parses, MuJoCo backend."""
-    return SimpleNamespace(**{"json": False, "quick": False, "backend": "mujoco", "worlds": None,
+    return SimpleNamespace(**{"json": False, "quick": False, "stability": False, "episodes": None,
+                              "backend": "mujoco", "worlds": None,
                               "steps": None, "segments": None, "device": None, **kw})
 
 
 def test_json_cli_prints_one_valid_object(capsys, monkeypatch, quick):
     result = dict(quick, accuracy_tip_deviation_frac=float("inf"))
-    monkeypatch.setattr(cli, "run_bench", lambda **kw: result)
+    monkeypatch.setattr("octomj.bench.run_bench", lambda **kw: result)  # cmd_bench imports it
     assert cli.cmd_bench(_bench_args(json=True)) == 0
     out = capsys.readouterr().out.strip()
     obj = json.loads(out)
@@ -81,7 +82,7 @@ def test_json_cli_prints_one_valid_object(capsys, monkeypatch, quick):
 
 def test_cli_entry_point_json(capsys, monkeypatch, quick):
     result = dict(quick)
-    monkeypatch.setattr(cli, "run_bench", lambda **kw: result)
+    monkeypatch.setattr("octomj.bench.run_bench", lambda **kw: result)  # cmd_bench imports it
     assert cli.main(["bench", "--json"]) == 0
     obj = json.loads(capsys.readouterr().out)
     assert set(NUMERIC) <= set(obj) and "machine" in obj

@@ -1,5 +1,9 @@
 """The command line as people expect it: a listing, --version, forgiving scenario names."""
 
+import json
+import os
+import subprocess
+import sys
 from pathlib import Path
 
 import pytest
@@ -67,3 +71,28 @@ def test_a_scenario_that_names_no_task_is_warned_about(tmp_path, capsys):
     captured = capsys.readouterr()
     assert "is not a task" in captured.err and "[metrics] kind" in captured.err
     assert "0.02 s simulated" in captured.out
+
+
+def test_a_folder_holds_one_runs_outputs(tmp_path):
+    """A run into a folder an earlier run used removes what that run wrote and it does not
+    (reach's bend_point.png, its video.mp4 under --no-video); a user's own file stays."""
+    out = tmp_path / "shared"
+    assert main(["run", "reach", "--out", str(out), "--duration", "1.6"]) == 0
+    assert (out / "video.mp4").exists() and (out / "bend_point.png").exists()
+    (out / "notes.txt").write_text("mine")
+    assert main(["run", "elongate", "--out", str(out), "--no-video", "--duration", "0.2"]) == 0
+    assert not (out / "video.mp4").exists() and not (out / "bend_point.png").exists()
+    assert json.loads((out / "metrics.json").read_text())["scenario"] == "elongate"
+    assert (out / "notes.txt").read_text() == "mine"
+
+
+def test_an_unknown_gl_backend_is_one_line(tmp_path):
+    """MUJOCO_GL=glx (no such backend) ended in dm_control's import traceback."""
+    env = dict(os.environ, MUJOCO_GL="glx")
+    for args in (["run", "elongate", "--out", str(tmp_path / "r"), "--duration", "0.1"],
+                 ["bench", "--quick"]):
+        proc = subprocess.run([sys.executable, "-m", "octomj.cli", *args], env=env,
+                              capture_output=True, text=True, timeout=120)
+        lines = proc.stderr.strip().splitlines()
+        assert proc.returncode == 2 and len(lines) == 1, proc.stderr
+        assert "MUJOCO_GL = 'glx'" in lines[0] and "egl" in lines[0]

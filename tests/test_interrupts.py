@@ -35,6 +35,46 @@ def _wait_for_progress(proc, out, timeout=60.0):
         time.sleep(0.05)
 
 
+class _Stderr:
+    """Reads a child's stderr as it comes (tqdm redraws with carriage returns, no newline)."""
+
+    def __init__(self, proc):
+        import threading
+
+        self.text = ""
+        self._proc = proc
+        self._thread = threading.Thread(target=self._read, daemon=True)
+        self._thread.start()
+
+    def _read(self):
+        while True:
+            chunk = self._proc.stderr.read(1)
+            if not chunk:
+                return
+            self.text += chunk
+
+    def simulated(self) -> float:
+        """The latest simulated time the run's progress bar shows (0 before it shows one)."""
+        import re
+
+        times = re.findall(r"t = ([0-9.]+)/", self.text)
+        return float(times[-1]) if times else 0.0
+
+    def rest(self) -> str:
+        self._thread.join(timeout=60)
+        return self.text
+
+
+def _wait_for_stepping(proc, err: _Stderr, timeout=120.0):
+    """Until the run's progress bar shows simulated time past 0 (the run is stepping): an
+    event of the run, not a delay, so that a slow machine waits as long as it needs."""
+    t0 = time.perf_counter()
+    while err.simulated() <= 0.0:
+        assert proc.poll() is None, (proc.stdout.read(), err.text)
+        assert time.perf_counter() - t0 < timeout, err.text
+        time.sleep(0.05)
+
+
 def _complete(out) -> dict:
     """Every output present, loadable, no temporary file, no lock left."""
     metrics = json.loads((out / "metrics.json").read_text())
@@ -56,10 +96,13 @@ def _complete(out) -> dict:
 def test_a_signal_stops_the_run_and_keeps_its_outputs(tmp_path, sig, status):
     out = tmp_path / "run"
     proc = _start(out, "crawl", "--no-video")
+    err = _Stderr(proc)
     _wait_for_progress(proc, out)
-    time.sleep(1.5)
+    _wait_for_stepping(proc, err)
     proc.send_signal(sig)
-    stdout, stderr = proc.communicate(timeout=60)
+    stdout = proc.stdout.read()  # communicate() would take stderr from the reader
+    proc.wait(timeout=60)
+    stderr = err.rest()
     assert proc.returncode == status, stderr
     assert "Traceback" not in stderr and "interrupted by" in stderr
     assert "INTERRUPTED" in stdout
@@ -154,10 +197,14 @@ def test_an_interrupted_sweep_keeps_finished_runs_and_marks_the_running_one(tmp_
          str(out)], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
         env=dict(os.environ, PYTHONUNBUFFERED="1"))
     t0 = time.perf_counter()
-    while len(list(out.glob("run_*/metrics.json"))) < 2:  # the two quick runs are done
-        assert proc.poll() is None and time.perf_counter() - t0 < 120, proc.communicate()
+    def third_running():  # the two quick runs are done, the long one has begun
+        st = [json.loads(p.read_text()) for p in out.glob("run_*/status.json")]
+        return len(list(out.glob("run_*/metrics.json"))) >= 2 and len(st) == 3 \
+            and any(x["status"] == "running" for x in st)
+
+    while not third_running():
+        assert proc.poll() is None and time.perf_counter() - t0 < 180, proc.communicate()
         time.sleep(0.1)
-    time.sleep(1.0)
     proc.send_signal(signal.SIGTERM)
     stdout, stderr = proc.communicate(timeout=60)
     assert proc.returncode == 143 and "sweep interrupted by SIGTERM" in stderr, stderr

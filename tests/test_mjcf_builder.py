@@ -174,6 +174,8 @@ def test_fixed_tendon_springs_dampers_and_masses_sit_on_the_joints():
     cfg = load_config(overrides=["robot='arm'", "arm.n_segments=4", "gravity=0",
                                  "muscles.strut.rest_length_m=0.058",
                                  "muscles.longitudinal.rest_length_m=0.066",
+                                 # the bend-rate bound's floor: test_stability
+                                 "muscles.max_curvature_rate_rad_m_s=0",
                                  "volume.mode='constraint'"])  # radial terms: test_radial
     model = build_model(cfg)
     sp = segment_params(cfg)
@@ -341,8 +343,10 @@ def test_damping_in_inertia_is_implicitfasts_update():
     damped = ref.dof_damping > 0
     np.testing.assert_allclose(folded.dof_armature[damped], ref.dof_armature[damped]
                                + ref.opt.timestep * ref.dof_damping[damped], rtol=1e-5)
-    np.testing.assert_allclose(physical_armature(folded), ref.dof_armature, rtol=1e-5,
-                               atol=1e-12)
+    # the written armature + dt C keeps 6 digits, so the physical part recovered from it is
+    # good to 1e-6 of the sum (dt C dominates the bend-rate bound's distal hinges)
+    assert np.all(np.abs(physical_armature(folded) - ref.dof_armature)
+                  <= 1e-5 * ref.dof_armature + 1e-6 * folded.dof_armature + 1e-12)
     scale = np.abs(v_ref).max()
     np.testing.assert_allclose(v_folded, v_ref, rtol=0, atol=2e-5 * scale)
 

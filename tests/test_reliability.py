@@ -226,8 +226,10 @@ def test_unstable_elongate_reports_divergence_with_partial_trajectory(tmp_path, 
     msg = captured.err.strip().splitlines()  # the message alone, no MuJoCo warning print
     assert len(msg) == 1 and msg[0].startswith("octomj: simulation diverged at t = ")
     assert not (tmp_path / "MUJOCO_LOG.TXT").exists()
-    # the advice was probed: 0.005 diverges the same way, 0.0025 runs past the failure
-    assert "likely cause" in msg[0] and "sim.timestep_s=0.0025 (probed: runs to t = " in msg[0]
+    # the advice was probed over the whole run: 0.005 diverges the same way, 0.0025 runs to
+    # the end (and the advised run below does)
+    assert "likely cause" in msg[0]
+    assert "sim.timestep_s=0.0025 (probed: runs to its end, t = 2.50 s)" in msg[0]
     follow = tmp_path / "advised"
     assert cli.main(["run", "elongate", "--out", str(follow), "--no-video",
                      "--set", "sim.timestep_s=0.0025", "--set", "volume.mode='constraint'"]) == 0

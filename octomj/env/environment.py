@@ -32,10 +32,7 @@ Actions (``action_level``)
                   map is continuous through (0, 0); the bent region is ``bend_width`` (a
                   fraction of the arm, default 0.3) centred at ``centre`` (0 = base,
                   1 = tip). Fetch and crawl add one sucker value per arm, in arm order, after
-                  all the arms' command parameters. The CNS crawl steps its physics at
-                  1.25 ms (16 steps per control step; the sucker welds of the 2.5 ms step):
-                  whole-arm commands whip a sucker-held tip faster than 2.5 ms resolves
-                  (``sim.timestep_s`` in ``overrides`` sets another step).
+                  all the arms' command parameters.
     An action must have the spec's shape and finite entries (else a ValueError names it);
     entries outside the spec's bounds are clipped to them, as a policy's unbounded samples
     (a Gaussian's) are taken by most RL code.
@@ -68,7 +65,10 @@ Rewards
 Divergence
     A step whose physics raises MuJoCo's instability warnings (or leaves a non-finite state)
     ends the episode: the TimeStep is LAST with reward 0 and discount 0, the physics is reset
-    to the home pose, and ``env.diverged`` is True until the next reset.
+    to the home pose, and ``env.diverged`` is True until the next reset. The cause is
+    reported once, in ``env.divergence_message`` (and Gymnasium's ``info``), and counted in
+    ``env.divergence_count``; MuJoCo's own warning line is kept off the log while the
+    environment steps, so a long training run is not flooded with them.
 """
 
 from __future__ import annotations
@@ -86,6 +86,7 @@ from dm_env import specs
 
 from .. import naming as nm
 from .. import tasks as _tasks
+from ..divergence import QUIET_WARNINGS
 from ..config import Config, deep_update, from_dict, parse_overrides
 from ..io import read_toml
 from ..tasks import Task
@@ -149,6 +150,7 @@ class Environment(control.Environment):
         self.task_name = task_name  # the task's name (octomj.tasks)
         self.diverged = False
         self.divergence_message = ""
+        self.divergence_count = 0   # episodes this environment ended by a divergence
         self.reward_terms: dict[str, float] = {}  # the last step's reward terms (sum: reward)
         super().__init__(physics, task, **kwargs)
 
@@ -165,7 +167,8 @@ class Environment(control.Environment):
         physics = self._physics
         t0 = physics.data.time
         try:
-            ts = super().step(action)
+            with QUIET_WARNINGS:  # reported once, as divergence_message (not a log line)
+                ts = super().step(action)
         except control.PhysicsError as exc:
             return self._diverge(str(exc), t0)
         if not physics.state_is_finite():
@@ -190,6 +193,7 @@ class Environment(control.Environment):
 
     def _diverge(self, message: str, t0: float):
         self.diverged = True
+        self.divergence_count += 1
         self.divergence_message = (f"physics diverged in the control step from t = {t0:.3f} s: "
                                    f"{message}")
         physics = self._physics

@@ -18,7 +18,8 @@ Episodes
     the same seed gives the same episode bit for bit. ``truncated`` is True when the time
     limit ends an episode, ``terminated`` when the physics diverged (the dm_env discount 0).
     ``info`` carries the reward terms (``reward_<term>``, summing to the reward), the
-    simulated ``time`` and ``diverged``.
+    simulated ``time``, ``diverged`` (with ``divergence_message`` when it is True) and
+    ``divergence_count``, the episodes this environment has lost to a divergence.
 
 Rendering
     ``render_mode="rgb_array"``: ``render()`` returns an (height, width, 3) uint8 frame from
@@ -92,6 +93,7 @@ class OctoGymEnv(gymnasium.Env):
         info = {REWARD_PREFIX + k: float(v) for k, v in self._env.reward_terms.items()}
         info["time"] = float(self._env.physics.data.time)
         info["diverged"] = bool(self._env.diverged)
+        info["divergence_count"] = int(self._env.divergence_count)
         if self._env.diverged:
             info["divergence_message"] = self._env.divergence_message
         return info

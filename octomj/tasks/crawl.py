@@ -21,9 +21,7 @@ TASK = Task(
         # on the floor: the body resting just above the sand, the arms sloping down 7 deg so
         # that their distal halves lie within the suckers' reach of the sand
         config={"arms.pitch_deg": [-7.0] * 8, "body.height_m": 0.042},
-        time_limit_s=10.0, gym_id="octomj/Crawl-v0", robot="octopus",
-        # whole-arm commands co-contract an arm's muscles: a tip held by its sucker then
-        # whips about the sucker point at up to ~800 rad/s, which a 2.5 ms step does not
-        # resolve (random CNS actions: 13 of 24 episodes diverged within 10 s, measured);
-        # half the step resolves it (none of the 24), with the welds of the 2.5 ms step
-        cns_config={"sim.timestep_s": 0.00125, "suckers.min_timeconst_s": 0.005}))
+        # every action level steps at the default 2.5 ms: the bend-rate bound
+        # (muscles.max_curvature_rate_rad_m_s) keeps a sucker-held tip from whipping about its
+        # sucker point, which had needed a 1.25 ms step at the CNS level
+        time_limit_s=10.0, gym_id="octomj/Crawl-v0", robot="octopus"))

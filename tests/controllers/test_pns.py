@@ -42,7 +42,7 @@ def test_elongate_lengthens_and_thins_shorten_the_reverse():
 @pytest.fixture(scope="module")
 def idle_pose():
     """Where the arm rests with no command (straight without gravity)."""
-    sim = _run([], 1.5, "gravity=0")
+    sim = _run([], 3.0, "gravity=0")
     idx = ArmIndex.from_model(sim.model, 1)
     return sim.data.qpos[idx.bend_u].copy(), sim.data.qpos[idx.bend_v].copy()
 
@@ -51,9 +51,11 @@ def idle_pose():
 def test_bend_turns_the_tip_towards_the_commanded_direction(direction, idle_pose):
     """Tip axis within 10 deg of the commanded direction (about the arm, in the base frame);
     only the commanded region bends: outside it the bend (relative to the idle, sagging arm)
-    averages < 15% of the mean inside (the largest, next to the region, < 35%)."""
+    averages < 15% of the mean inside (the largest, next to the region, < 35%), once the
+    distal segments, slowed by the bend-rate bound's damping, have relaxed (2.4 s after the
+    command; at 0.9 s they still lag by a third of the bend)."""
     sim = _run([Bend(start_s=0.1, duration_s=0.5, direction_deg=direction, segments=(6, 14),
-                     level=0.15)], 1.5, "gravity=0")
+                     level=0.15)], 3.0, "gravity=0")
     m, d = sim.model, sim.data
     idx = ArmIndex.from_model(m, 1)
     base = d.xmat[idx.base_body].reshape(3, 3)

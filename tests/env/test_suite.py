@@ -387,20 +387,17 @@ def test_a_state_outside_the_bounds_ends_the_episode():
     assert ts.last() and ts.discount == 0.0 and env.diverged
 
 
-def test_cns_crawl_steps_at_half_the_step_and_holds_through_tip_whips():
-    """Whole-arm commands whip sucker-held tips about their sucker points; the CNS crawl
-    steps at 1.25 ms (the welds of the 2.5 ms step), so that such an episode runs on."""
+def test_cns_crawl_steps_at_the_default_step_and_holds_through_tip_whips():
+    """Whole-arm commands whip sucker-held tips about their sucker points; with the bend-rate
+    bound and the 10 ms sucker welds the CNS crawl steps at the default 2.5 ms like every
+    other task, and an episode that diverged at that step (at step 20, a tip at 24000
+    rad/s, before the bound) runs on."""
     env = octo_env.load("crawl", seed=5, action_level="cns")
-    assert env.physics.model.opt.timestep == 0.00125
-    assert env.cfg.suckers.min_timeconst_s == 0.005
-    assert octo_env.load("crawl", n_segments=2).physics.model.opt.timestep == 0.0025
-    assert octo_env.load("crawl", action_level="cns", n_segments=2,  # the user's step wins
-                         overrides=["sim.timestep_s=0.0025"]).physics.model.opt.timestep \
-        == 0.0025
+    assert env.physics.model.opt.timestep == 0.0025
     spec = env.action_spec()
     rng = np.random.default_rng(5)
     env.reset()
-    for _ in range(60):  # at 2.5 ms these actions diverge at step 20 (a tip at 24000 rad/s)
+    for _ in range(60):
         env.step(rng.uniform(spec.minimum, spec.maximum))
         assert not env.diverged, env.divergence_message
 

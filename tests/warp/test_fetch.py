@@ -47,7 +47,7 @@ def _actions(env):
     on Warp): world 0 one draw of levels, the others another."""
     out = []
     for i in range(env.num_envs):
-        a = np.random.default_rng(2 if i == 0 else 38).uniform(0, 1,
+        a = np.random.default_rng(2 if i == 0 else 44).uniform(0, 1,
                                                                env.single_action_space.shape)
         a[-1] = 1.0
         out.append(a)

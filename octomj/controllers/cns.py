@@ -116,15 +116,15 @@ class SwimGait:
     (world frame, horizontal)."""
 
     direction_deg: float = 0.0
-    period_s: float = 1.0
-    power_fraction: float = 0.3
-    level: float = 0.6
+    period_s: float = setting(1.0, gt=0.0)
+    power_fraction: float = setting(0.3, gt=0.0, lt=1.0)
+    level: float = setting(0.6, ge=0.0, le=1.0)  # a muscle activation: at most 1
     start_s: float = 0.0
     stop_s: float = setting(math.inf, inf=True)  # inf: for ever
     # the stroke bends the proximal third of each arm (a paddle hinged at the shoulder);
     # bending the whole arm curls it and pushes far less water backwards
     segments: tuple[int, int] | None = setting((1, 6), expected=SEGMENTS)
-    radial_level: float = 0.2
+    radial_level: float = setting(0.2, ge=0.0, le=1.0)
     # attitude feedback: arms on the side the body's up axis leans towards stroke harder by
     # this much per unit of tilt (sin of the tilt angle), those opposite less; 0 = open loop
     # (the stroke's thrust acts below the centre of mass and the open-loop body tumbles)
@@ -157,12 +157,12 @@ class CrawlGait:
     are set here."""
 
     direction_deg: float = 0.0
-    period_s: float = 2.0
+    period_s: float = setting(2.0, gt=0.0)
     cycles: int = 1000
     start_s: float = 0.0
-    bend_level: float = 0.8
-    ventral_bias: float = 0.1
-    push_level: float = 1.0
+    bend_level: float = setting(0.8, ge=0.0, le=1.0)  # muscle activations: at most 1
+    ventral_bias: float = setting(0.1, ge=0.0, le=1.0)
+    push_level: float = setting(1.0, ge=0.0, le=1.0)
     sucker_segments: tuple[int, int] = setting((17, 19), expected=SEGMENTS)
     bend_segments: tuple[int, int] = setting((1, 20), expected=SEGMENTS)
     # the radial muscles that lengthen the arm in the push; None: those proximal to the
@@ -174,8 +174,8 @@ class CrawlGait:
     # same buckling; None: the whole bend region straightens
     hold_from: int | None = 17
     # phase boundaries within a cycle: bend (and arm the suckers) / straighten / release
-    bend_until: float = 0.35
-    push_until: float = 0.85
+    bend_until: float = setting(0.35, gt=0.0, lt=1.0)
+    push_until: float = setting(0.85, gt=0.0, le=1.0)
 
 
 class Gait:

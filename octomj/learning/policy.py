@@ -1,0 +1,216 @@
+"""Trained policies replayed and evaluated: ``octomj run TASK --policy DIR``, ``octomj
+evaluate TASK --policy DIR``.
+
+A policy is loaded from its folder without unpickling anything: the network is rebuilt
+from ``policy.json`` (algorithm, network, spaces) and its weights are read from
+``policy.zip`` by Stable-Baselines3's ``load_from_zip_file(load_data=False)``, which reads
+tensors with ``torch.load(weights_only=True)``; the observation normalisation comes from
+``obs_norm.npz`` (plain arrays). Stable-Baselines3's own ``PPO.load`` would unpickle the
+file's data, which can carry code: octomj does not call it on a policy given to ``run`` or
+``evaluate`` (training's ``--resume`` does, on the checkpoints it wrote itself).
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import time
+from pathlib import Path
+
+import numpy as np
+
+from ..errors import ConfigError
+from ..io import write_json
+from .train import META_FILE, NORM_FILE, POLICY_FILE, _need_sb3, make_env
+
+#: the held-out episodes of ``evaluate``: seeds from here on (training uses seed + world)
+EVAL_SEED = 1_000_000
+REACH_SUCCESS_M = 0.02   # the tip within 2 cm of the target at the episode's end
+FETCH_SUCCESS_M = 0.03   # the object within 3 cm of the mouth at the episode's end
+
+
+class Policy:
+    """A trained policy: ``act(observation) -> action`` in the environment's own units."""
+
+    def __init__(self, folder: str | os.PathLike):
+        _need_sb3()
+        import gymnasium
+        import torch
+        from stable_baselines3.common.save_util import load_from_zip_file
+
+        folder = Path(folder)
+        meta_path = folder / META_FILE
+        if not meta_path.exists() or not (folder / POLICY_FILE).exists():
+            raise ConfigError("--policy", str(folder),
+                              f"expected a folder with {POLICY_FILE} and {META_FILE} "
+                              "(what octomj train writes)")
+        self.meta = meta = json.loads(meta_path.read_text())
+        obs_space = gymnasium.spaces.Box(-np.inf, np.inf, (meta["obs_size"],), np.float32)
+        act_space = gymnasium.spaces.Box(-1.0, 1.0, (meta["action_size"],), np.float32)
+        kwargs = dict(meta["policy_kwargs"])
+        if meta["algo"] == "ppo":
+            from stable_baselines3.common.policies import ActorCriticPolicy as cls
+        else:
+            from stable_baselines3.sac.policies import SACPolicy as cls
+        self.net = cls(obs_space, act_space, lambda _: 0.0, **kwargs)
+        _, params, _ = load_from_zip_file(folder / POLICY_FILE, load_data=False, device="cpu")
+        self.net.load_state_dict(params["policy"])
+        self.net.set_training_mode(False)
+        self._torch = torch
+        self.mean = self.var = None
+        if meta.get("obs_norm") and (folder / NORM_FILE).exists():
+            with np.load(folder / NORM_FILE) as z:
+                self.mean, self.var = z["mean"].copy(), z["var"].copy()
+        self.clip_obs = meta.get("clip_obs") or 10.0
+
+    @property
+    def task(self) -> str:
+        return self.meta["task"]
+
+    def normalize(self, obs: np.ndarray) -> np.ndarray:
+        if self.mean is None:
+            return obs
+        return np.clip((obs - self.mean) / np.sqrt(self.var + 1e-8), -self.clip_obs,
+                       self.clip_obs)
+
+    def act(self, obs: np.ndarray, low: np.ndarray | None = None,
+            high: np.ndarray | None = None) -> np.ndarray:
+        """The deterministic action for a flat observation; with the environment's bounds
+        (``low``, ``high``) mapped back from [-1, 1] when the policy was trained so."""
+        x = self._torch.as_tensor(self.normalize(np.asarray(obs, np.float32))[None])
+        with self._torch.no_grad():
+            a = self.net._predict(x, deterministic=True).cpu().numpy()[0]
+        a = np.clip(a, -1.0, 1.0) if self.meta["action_scale"] == "symmetric" or \
+            self.meta["algo"] == "sac" else a
+        if self.meta["action_scale"] == "symmetric" and low is not None:
+            a = low + 0.5 * (a + 1.0) * (high - low)
+        return a.astype(np.float64)
+
+
+def episode_result(env) -> dict:
+    """The task's measure of an episode that has ended (``env``: the OctoGymEnv)."""
+    dm = env.dm_env
+    obs = dm.task.get_observation(dm.physics)
+    task = env.task_name
+    out = {"time_s": float(dm.physics.data.time), "diverged": bool(dm.diverged)}
+    if task == "reach":
+        d = float(np.linalg.norm(obs["tip_to_target"]))
+        out.update(tip_target_distance_m=d, success=d < REACH_SUCCESS_M)
+    elif task == "fetch":
+        d = float(np.linalg.norm(obs["object_to_mouth"]))
+        out.update(object_mouth_distance_m=d, success=d < FETCH_SUCCESS_M)
+    return out
+
+
+def run_episode(policy: Policy, seed: int, record: bool = False, **env_kwargs):
+    """One episode of the policy's task at ``seed``: (result, return, records)."""
+    meta = policy.meta
+    kwargs = dict(env_kwargs)
+    if meta.get("n_segments") is not None:
+        kwargs.setdefault("n_segments", meta["n_segments"])
+    env = make_env(meta["task"], meta["action_level"], seed, "native", **kwargs)
+    low, high = env.action_space.low.astype(np.float64), env.action_space.high.astype(np.float64)
+    obs, _ = env.reset(seed=seed)
+    physics = env.physics
+    start = physics.body_position().copy() if meta["task"] in ("swim", "crawl") else None
+    total, rec = 0.0, {"time": [], "qpos": [], "sucker_body": [], "reward": []}
+    done = False
+    while not done:
+        if record:
+            rec["time"].append(float(physics.data.time))
+            rec["qpos"].append(physics.data.qpos.copy())
+            rec["sucker_body"].append(physics.suckers.attached_to.ravel().copy()
+                                      if physics.suckers is not None else np.zeros(0))
+        obs, reward, terminated, truncated, _ = env.step(policy.act(obs, low, high))
+        total += reward
+        if record:
+            rec["reward"].append(reward)
+        done = terminated or truncated
+    result = episode_result(env)
+    if start is not None:
+        direction = env.dm_env.task.objective.direction
+        moved = physics.body_position()[:2] - start[:2]
+        speed = float(moved @ direction) / max(result["time_s"], 1e-9)
+        result.update(speed_along_m_s=speed, success=speed > 0.0)
+    result["return"] = total
+    return result, total, {k: np.asarray(v) for k, v in rec.items()}, env
+
+
+def evaluate(policy_dir: str | os.PathLike, episodes: int = 100, seed: int = EVAL_SEED,
+             progress=None) -> dict:
+    """The policy over ``episodes`` held-out episodes (seeds ``seed`` on): success rate,
+    return (mean, sd), the task's measure, divergences. Written to evaluation.json."""
+    policy = Policy(policy_dir)
+    rows = []
+    t0 = time.perf_counter()
+    for i in range(episodes):
+        result, _, _, env = run_episode(policy, seed + i)
+        env.close()
+        rows.append(result)
+        if progress:
+            progress(i + 1, result)
+    returns = np.array([r["return"] for r in rows])
+    summary = {"task": policy.task, "policy": str(policy_dir), "episodes": episodes,
+               "seeds": [seed, seed + episodes - 1],
+               "success_rate": float(np.mean([bool(r.get("success")) for r in rows])),
+               "return_mean": float(returns.mean()), "return_sd": float(returns.std()),
+               "diverged": int(sum(r["diverged"] for r in rows)),
+               "wall_s": round(time.perf_counter() - t0, 1), "episodes_detail": rows}
+    for key in ("tip_target_distance_m", "object_mouth_distance_m", "speed_along_m_s"):
+        values = [r[key] for r in rows if key in r]
+        if values:
+            summary[key + "_median"] = float(np.median(values))
+    write_json(Path(policy_dir) / "evaluation.json", summary)
+    return summary
+
+
+class _Recording:
+    """What the video renderer reads from a simulation: the model and its recorded states."""
+
+    def __init__(self, model, records):
+        self.model, self._rec = model, records
+
+    def trajectory(self):
+        return self._rec
+
+
+def replay(policy_dir: str | os.PathLike, out: str | os.PathLike, seed: int = EVAL_SEED,
+           video: bool = True) -> dict:
+    """One episode of the policy into ``out``: metrics.json, trajectory.npz, reward.png and
+    (``video``) video.mp4, as ``octomj run`` writes for a scenario."""
+    from matplotlib.figure import Figure
+
+    from ..errors import VideoUnavailable
+    from ..plots import _save
+    from ..render.video import render_trajectory_video
+
+    policy = Policy(policy_dir)
+    out = Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    t0 = time.perf_counter()
+    result, total, rec, env = run_episode(policy, seed, record=True)
+    wall = time.perf_counter() - t0
+    metrics = {"task": policy.task, "policy": str(policy_dir), "seed": seed, **result,
+               "wall_time_s": wall, "realtime_factor": result["time_s"] / max(wall, 1e-9)}
+    np.savez(out / "trajectory.npz", **rec)
+    fig = Figure(figsize=(6, 3.5))
+    ax = fig.add_subplot()
+    ax.plot(rec["time"], rec["reward"])
+    ax.set_xlabel("time (s)")
+    ax.set_ylabel("reward per control step")
+    ax.set_title(f"{policy.task}: learned policy, return {total:.1f}")
+    fig.tight_layout()
+    _save(fig, out / "reward.png")
+    if video:
+        objective = env.dm_env.task.objective
+        target = getattr(objective, "target", None) if policy.task == "reach" else None
+        mouth = env.physics.mouth_position() if policy.task == "fetch" else None
+        try:
+            render_trajectory_video(_Recording(env.physics.model.ptr, rec), out / "video.mp4",
+                                    label=f"{policy.task} (learned)", target=target,
+                                    mouth=mouth)
+        except VideoUnavailable as exc:
+            print(f"octomj: warning: no video: {exc}")
+    env.close()
+    write_json(out / "metrics.json", metrics)
+    return metrics

@@ -1,0 +1,330 @@
+"""``octomj train TASK``: reinforcement learning on Stable-Baselines3 over the Gymnasium ids.
+
+A run writes into its folder:
+
+- ``policy.zip`` (Stable-Baselines3's file), ``policy.json`` (what the policy is: algorithm,
+  task, action level, action scaling, network, hyperparameters, steps) and, with observation
+  normalisation, ``obs_norm.npz`` (running mean and variance): together what replay needs,
+  read without unpickling anything (:mod:`octomj.learning.policy`);
+- ``progress.csv`` and TensorBoard events (``events.out.tfevents.*``), ``checkpoints/`` (every
+  ``--checkpoint-steps``; the latest one is what ``--resume`` continues from) and
+  ``learning_curve.png``.
+
+Actions are rescaled to [-1, 1] by default (``action_scale = "symmetric"``): the
+activations' own [0, 1] box puts a zero-mean Gaussian policy's mean at the half-activation
+and its noise across the bounds alike, where Stable-Baselines3 and most RL code expect a
+symmetric box; ``"native"`` trains on [0, 1] as the environment gives it.
+
+SIGINT or SIGTERM stops training after the current step: the latest state is saved as a
+checkpoint and as the policy, and the command exits 130 (143), as runs do.
+"""
+
+from __future__ import annotations
+
+import csv
+import json
+import math
+import os
+import signal
+import sys
+import time
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from ..errors import ConfigError
+from ..io import read_toml, write_json
+
+ALGOS = ("ppo", "sac")
+ACTION_SCALES = ("symmetric", "native")
+HYPERPARAMS_DIR = Path(__file__).parent / "hyperparams"
+POLICY_FILE, META_FILE, NORM_FILE = "policy.zip", "policy.json", "obs_norm.npz"
+_NOT_ALGO = ("net_arch", "log_std_init", "normalize_observations", "normalize_rewards")
+
+
+def hyperparameters(task: str, algo: str, path: str | os.PathLike | None = None) -> dict:
+    """The ``[algo]`` table of the task's hyperparameter file (or of ``path``)."""
+    file = Path(path) if path else HYPERPARAMS_DIR / f"{task}.toml"
+    data = read_toml(file, "--hyperparams")
+    if algo not in data:
+        raise ConfigError("--algo", algo, f"expected a table [{algo}] in {file}")
+    return dict(data[algo])
+
+
+def _need_sb3():
+    try:
+        import stable_baselines3  # noqa: F401
+    except ImportError:
+        raise ConfigError("octomj train", "stable-baselines3",
+                          "not installed: pip install 'octomj[rl]'") from None
+
+
+def make_env(task: str, action_level: str, seed: int, action_scale: str, **kwargs):
+    """One Gymnasium environment as training sees it (actions rescaled if asked)."""
+    import gymnasium
+
+    from ..env.gym import OctoGymEnv
+
+    env = OctoGymEnv(task, action_level=action_level, seed=seed, **kwargs)
+    if action_scale == "symmetric":
+        shape = env.action_space.shape
+        env = gymnasium.wrappers.RescaleAction(env, np.full(shape, -1.0, np.float32),
+                                               np.full(shape, 1.0, np.float32))
+    env.reset(seed=seed)
+    env.action_space.seed(seed)
+    return env
+
+
+def _factory(task, action_level, seed, action_scale, kwargs, worker: bool):
+    def build():
+        if worker:  # Ctrl-C is the trainer's to handle: a worker that died of it loses data
+            signal.signal(signal.SIGINT, signal.SIG_IGN)
+            signal.signal(signal.SIGTERM, signal.SIG_IGN)
+        return make_env(task, action_level, seed, action_scale, **kwargs)
+    return build
+
+
+def vector_env(task: str, n: int, action_level: str, seed: int, action_scale: str,
+               processes: bool | None = None, **kwargs):
+    """``n`` worlds as a Stable-Baselines3 vector environment, episode statistics recorded
+    (VecMonitor): one per process (SubprocVecEnv) for n > 1 unless ``processes`` is False,
+    in this process otherwise."""
+    from stable_baselines3.common.vec_env import DummyVecEnv, SubprocVecEnv, VecMonitor
+
+    use_processes = n > 1 if processes is None else processes
+    fns = [_factory(task, action_level, seed + i, action_scale, kwargs, use_processes)
+           for i in range(n)]
+    venv = SubprocVecEnv(fns, start_method="spawn") if use_processes else DummyVecEnv(fns)
+    return VecMonitor(venv)
+
+
+@dataclass(frozen=True)
+class TrainConfig:
+    task: str
+    algo: str = "ppo"
+    action_level: str = "cns"
+    steps: int = 100_000
+    envs: int = 2
+    seed: int = 0
+    action_scale: str = "symmetric"
+    checkpoint_steps: int = 50_000
+    hyperparams: str | None = None  # a TOML file instead of the task's own
+    n_segments: int | None = None  # segments per arm (smaller for smoke tests)
+
+    def check(self) -> "TrainConfig":
+        from ..env import ACTION_LEVELS, TASKS
+
+        for key, value, allowed in (("task", self.task, TASKS), ("--algo", self.algo, ALGOS),
+                                    ("--action-level", self.action_level, ACTION_LEVELS),
+                                    ("--action-scale", self.action_scale, ACTION_SCALES)):
+            if value not in allowed:
+                raise ConfigError(key, value, f"expected one of {', '.join(allowed)}")
+        for key, value in (("--steps", self.steps), ("--envs", self.envs),
+                           ("--checkpoint-steps", self.checkpoint_steps)):
+            if isinstance(value, bool) or not isinstance(value, int) or value < 1:
+                raise ConfigError(key, value, "expected an integer >= 1")
+        if isinstance(self.seed, bool) or not isinstance(self.seed, int) or self.seed < 0:
+            raise ConfigError("--seed", self.seed, "expected an integer >= 0")
+        return self
+
+
+def _model(cfg: TrainConfig, venv, hp: dict, out: Path):
+    from stable_baselines3 import PPO, SAC
+
+    algo_kwargs = {k: v for k, v in hp.items() if k not in _NOT_ALGO}
+    policy_kwargs = {"net_arch": list(hp.get("net_arch", [256, 256]))}
+    if cfg.algo == "ppo":
+        policy_kwargs["log_std_init"] = float(hp.get("log_std_init", 0.0))
+        cls = PPO
+    else:
+        cls = SAC
+    return cls("MlpPolicy", venv, seed=cfg.seed, policy_kwargs=policy_kwargs, verbose=0,
+               device="cpu", **algo_kwargs), policy_kwargs
+
+
+class _Progress:
+    """A Stable-Baselines3 callback: a tqdm bar, checkpoints, and a stop on request."""
+
+    def __new__(cls, *args, **kwargs):
+        from stable_baselines3.common.callbacks import BaseCallback
+
+        class Callback(BaseCallback):
+            def __init__(self, total, start, every, save, stop):
+                super().__init__()
+                self.total, self.start, self.every = total, start, every
+                self.save, self.stop = save, stop
+                self.bar = None
+                self.next_save = start + every
+
+            def _on_training_start(self):
+                from tqdm import tqdm
+
+                self.bar = tqdm(total=self.total, initial=self.start, unit="step",
+                                file=sys.stderr, delay=1.0, dynamic_ncols=True,
+                                mininterval=0.5 if sys.stderr.isatty() else 10.0)
+
+            def _on_step(self):
+                n = self.model.num_timesteps
+                self.bar.update(n - self.bar.n)
+                if n >= self.next_save:
+                    self.save(checkpoint=True)
+                    self.next_save += self.every
+                return not self.stop()
+
+            def _on_training_end(self):
+                if self.bar is not None:
+                    self.bar.close()
+
+        return Callback(*args, **kwargs)
+
+
+def _latest_checkpoint(out: Path) -> Path | None:
+    found = sorted((out / "checkpoints").glob("steps_*.zip"),
+                   key=lambda p: int(p.stem.split("_")[1]))
+    return found[-1] if found else None
+
+
+def train(cfg: TrainConfig, out: str | os.PathLike, resume: bool = False) -> dict:
+    """Train (or, with ``resume``, continue from the latest checkpoint) into ``out``;
+    returns the policy's metadata. KeyboardInterrupt after saving if a signal stopped it."""
+    _need_sb3()
+    cfg.check()
+    from stable_baselines3 import PPO, SAC
+    from stable_baselines3.common.logger import configure
+    from stable_baselines3.common.vec_env import VecNormalize
+
+    from ..outputs import OutputLock, SignalCatcher
+
+    out = Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    hp = hyperparameters(cfg.task, cfg.algo, cfg.hyperparams)
+    meta_path = out / META_FILE
+    if resume:
+        if not meta_path.exists():
+            raise ConfigError("--resume", str(out), f"expected a training folder ({META_FILE})")
+        previous = json.loads(meta_path.read_text())
+        for key in ("task", "algo", "action_level", "action_scale", "seed"):
+            if previous[key] != getattr(cfg, key):
+                raise ConfigError(f"--{key.replace('_', '-')}", getattr(cfg, key),
+                                  f"expected {previous[key]!r}, as the run resumed was")
+    elif meta_path.exists():
+        raise ConfigError("--out", str(out), "holds a training run: --resume to continue it, "
+                          "or another folder")
+    env_kwargs = {} if cfg.n_segments is None else {"n_segments": cfg.n_segments}
+    import torch
+
+    # the networks are small: one thread learns as fast as many, and leaves the other cores
+    # to the worlds (torch's default of one thread per core made every step wait on them)
+    torch.set_num_threads(1)
+    with SignalCatcher() as caught, OutputLock(out):
+        venv = vector_env(cfg.task, cfg.envs, cfg.action_level, cfg.seed, cfg.action_scale,
+                          **env_kwargs)
+        norm = None
+        if hp.get("normalize_observations") or hp.get("normalize_rewards"):
+            norm = VecNormalize(venv, norm_obs=bool(hp.get("normalize_observations")),
+                                norm_reward=bool(hp.get("normalize_rewards")),
+                                gamma=float(hp.get("gamma", 0.99)))
+            venv = norm
+        model, policy_kwargs = _model(cfg, venv, hp, out)
+        start = 0
+        checkpoint = _latest_checkpoint(out) if resume else None
+        if checkpoint is not None:
+            cls = PPO if cfg.algo == "ppo" else SAC
+            model = cls.load(checkpoint, env=venv, device="cpu")  # our own file
+            start = model.num_timesteps
+            if norm is not None and (out / NORM_FILE).exists():
+                _load_norm(norm, out / NORM_FILE)
+        if resume and (out / "progress.csv").exists():
+            # Stable-Baselines3 writes progress.csv anew: the rows before move aside
+            k = len(list(out.glob("progress.*.csv"))) + 1
+            os.replace(out / "progress.csv", out / f"progress.{k}.csv")
+        model.set_logger(configure(str(out), ["csv", "tensorboard"]))
+        t0 = time.perf_counter()
+
+        def save(checkpoint: bool = False):
+            (out / "checkpoints").mkdir(exist_ok=True)
+            if checkpoint:
+                model.save(out / "checkpoints" / f"steps_{model.num_timesteps}.zip")
+            model.save(out / POLICY_FILE)
+            if norm is not None:
+                _save_norm(norm, out / NORM_FILE)
+            write_json(meta_path, _metadata(cfg, hp, policy_kwargs, model.num_timesteps,
+                                            norm, time.perf_counter() - t0, venv))
+
+        callback = _Progress(cfg.steps, start, cfg.checkpoint_steps, save,
+                             lambda: caught.signum is not None)
+        remaining = max(0, cfg.steps - start)
+        if remaining:
+            model.learn(total_timesteps=remaining, callback=callback,
+                        reset_num_timesteps=not resume or start == 0)
+        save(checkpoint=True)
+        venv.close()
+    plot_learning_curve(out)
+    if caught.signum is not None:
+        raise KeyboardInterrupt(caught.signum)
+    return json.loads(meta_path.read_text())
+
+
+def _metadata(cfg, hp, policy_kwargs, steps, norm, wall_s, venv) -> dict:
+    from ..env import CONTROL_DT
+
+    return {"task": cfg.task, "algo": cfg.algo, "action_level": cfg.action_level,
+            "action_scale": cfg.action_scale, "seed": cfg.seed, "envs": cfg.envs,
+            "n_segments": cfg.n_segments, "steps": int(steps), "policy_kwargs": policy_kwargs,
+            "hyperparameters": hp, "obs_size": int(venv.observation_space.shape[0]),
+            "action_size": int(venv.action_space.shape[0]), "control_dt_s": CONTROL_DT,
+            "obs_norm": norm is not None and bool(norm.norm_obs),
+            "clip_obs": float(norm.clip_obs) if norm is not None else None,
+            "wall_s_this_session": round(wall_s, 1)}
+
+
+def _save_norm(norm, path: Path) -> None:
+    rms = norm.obs_rms
+    np.savez(path, mean=rms.mean, var=rms.var, count=np.array(rms.count),
+             ret_var=norm.ret_rms.var, ret_count=np.array(norm.ret_rms.count))
+
+
+def _load_norm(norm, path: Path) -> None:
+    with np.load(path) as z:
+        norm.obs_rms.mean, norm.obs_rms.var = z["mean"].copy(), z["var"].copy()
+        norm.obs_rms.count = float(z["count"])
+        norm.ret_rms.var, norm.ret_rms.count = z["ret_var"].copy(), float(z["ret_count"])
+
+
+def read_progress(out: str | os.PathLike) -> dict[str, np.ndarray]:
+    """progress.csv's columns as arrays (empty cells as NaN), the sessions before a resume
+    (progress.1.csv, ...) first."""
+    out = Path(out)
+    parts = sorted(out.glob("progress.*.csv"), key=lambda p: int(p.suffixes[0][1:]))
+    rows = []
+    for path in parts + [out / "progress.csv"]:
+        if path.exists():
+            with open(path, newline="") as f:
+                rows += list(csv.DictReader(f))
+    keys = rows[0].keys() if rows else []
+    return {k: np.array([float(r[k]) if r.get(k) not in ("", None) else math.nan
+                         for r in rows]) for k in keys}
+
+
+def plot_learning_curve(out: str | os.PathLike) -> Path | None:
+    """learning_curve.png: the mean episode return against environment steps."""
+    p = read_progress(out)
+    steps, ret = p.get("time/total_timesteps"), p.get("rollout/ep_rew_mean")
+    if steps is None or ret is None or not np.isfinite(ret).any():
+        return None
+    from matplotlib.figure import Figure
+
+    from ..plots import _save
+
+    fig = Figure(figsize=(6, 4))
+    ax = fig.add_subplot()
+    ok = np.isfinite(ret)
+    ax.plot(steps[ok], ret[ok])
+    ax.set_xlabel("environment steps")
+    ax.set_ylabel("mean episode return")
+    meta = json.loads((Path(out) / META_FILE).read_text())
+    ax.set_title(f"{meta['task']} ({meta['action_level']}), {meta['algo'].upper()}, "
+                 f"seed {meta['seed']}")
+    fig.tight_layout()
+    return _save(fig, Path(out) / "learning_curve.png")

@@ -1,0 +1,154 @@
+"""octomj train / evaluate / run --policy: a short training run, its files, a weights-only
+replay equal to Stable-Baselines3's own, evaluation, interrupt and resume."""
+
+import json
+import os
+import signal
+import subprocess
+import sys
+import time
+
+import numpy as np
+import pytest
+
+pytest.importorskip("stable_baselines3")
+
+from octomj.cli import main  # noqa: E402
+from octomj.learning.policy import Policy, evaluate, run_episode  # noqa: E402
+from octomj.learning.train import TrainConfig, read_progress, train  # noqa: E402
+
+SMALL = '''[ppo]
+n_steps = 64
+batch_size = 32
+n_epochs = 2
+learning_rate = 3e-4
+gamma = 0.99
+net_arch = [16, 16]
+log_std_init = -1.0
+normalize_observations = true
+normalize_rewards = true
+
+[sac]
+learning_starts = 32
+batch_size = 32
+buffer_size = 1000
+net_arch = [16, 16]
+normalize_observations = true
+'''
+
+
+@pytest.fixture(scope="module")
+def small(tmp_path_factory):
+    path = tmp_path_factory.mktemp("hp") / "small.toml"
+    path.write_text(SMALL)
+    return path
+
+
+@pytest.fixture(scope="module")
+def trained(tmp_path_factory, small):
+    out = tmp_path_factory.mktemp("train") / "reach"
+    cfg = TrainConfig(task="reach", steps=320, envs=1, seed=3, checkpoint_steps=160,
+                      hyperparams=str(small), n_segments=3)
+    meta = train(cfg, out)
+    return out, meta
+
+
+def test_a_training_run_writes_its_folder(trained):
+    out, meta = trained
+    for name in ("policy.zip", "policy.json", "obs_norm.npz", "progress.csv",
+                 "learning_curve.png"):
+        assert (out / name).exists(), name
+    assert meta["steps"] == 320 and meta["action_scale"] == "symmetric"
+    assert sorted(p.name for p in (out / "checkpoints").glob("*.zip")) == \
+        ["steps_160.zip", "steps_320.zip"]
+    assert list(out.glob("events.out.tfevents.*"))  # TensorBoard
+    p = read_progress(out)
+    assert p["time/total_timesteps"][-1] == 320  # an episode (250 steps) ended on the way
+
+
+def test_weights_only_replay_acts_as_stable_baselines3_does(trained):
+    """The policy rebuilt from policy.json and the zip's tensors (no unpickling) gives
+    Stable-Baselines3's own deterministic action for the same normalised observation."""
+    from stable_baselines3 import PPO
+
+    out, meta = trained
+    ours = Policy(out)
+    theirs = PPO.load(out / "policy.zip", device="cpu")  # the test trusts its own file
+    rng = np.random.default_rng(0)
+    for _ in range(5):
+        obs = rng.normal(0, 1, meta["obs_size"]).astype(np.float32)
+        want, _ = theirs.predict(ours.normalize(obs), deterministic=True)
+        got = ours.act(obs)  # in [-1, 1] without the bounds
+        np.testing.assert_allclose(got, np.clip(want, -1, 1), rtol=0, atol=1e-6)
+    low, high = np.zeros(meta["action_size"]), np.full(meta["action_size"], 2.0)
+    a = ours.act(obs, low, high)
+    assert np.all(a >= low) and np.all(a <= high)
+
+
+def test_evaluate_and_replay(trained, tmp_path, capsys):
+    out, _ = trained
+    s = evaluate(out, episodes=2)
+    assert s["episodes"] == 2 and 0.0 <= s["success_rate"] <= 1.0
+    assert "tip_target_distance_m_median" in s and s["diverged"] == 0
+    assert json.loads((out / "evaluation.json").read_text())["episodes"] == 2
+    # the same seed, the same episode
+    a, ra, _, env = run_episode(Policy(out), 1_000_000)
+    env.close()
+    assert a["return"] == s["episodes_detail"][0]["return"]
+    run = tmp_path / "run"
+    assert main(["run", "reach", "--policy", str(out), "--out", str(run), "--no-video"]) == 0
+    m = json.loads((run / "metrics.json").read_text())
+    assert m["return"] == pytest.approx(ra) and m["task"] == "reach"
+    for name in ("trajectory.npz", "reward.png"):
+        assert (run / name).exists()
+    capsys.readouterr()
+    assert main(["run", "swim", "--policy", str(out), "--out", str(run)]) == 2
+    assert "trained on 'reach'" in capsys.readouterr().err
+    assert main(["evaluate", "reach", "--policy", str(tmp_path)]) == 2
+    assert "--policy" in capsys.readouterr().err
+
+
+def test_bad_training_arguments_are_named(tmp_path, capsys):
+    for args, words in ((["--algo", "dqn"], "--algo = 'dqn'"),
+                        (["--action-level", "joint"], "--action-level = 'joint'"),
+                        (["--steps", "0"], "--steps = 0"),
+                        (["--action-scale", "wide"], "--action-scale = 'wide'")):
+        assert main(["train", "reach", "--out", str(tmp_path / "t"), *args]) == 2
+        assert words in capsys.readouterr().err
+    assert main(["train", "walk", "--out", str(tmp_path / "t")]) == 2
+    assert "task = 'walk'" in capsys.readouterr().err
+
+
+def test_a_signal_keeps_the_latest_state_and_resume_goes_on(tmp_path, small):
+    out = tmp_path / "run"
+    cmd = [sys.executable, "-m", "octomj.cli", "train", "reach", "--segments", "3",
+           "--envs", "1", "--hyperparams", str(small), "--checkpoint-steps", "64",
+           "--out", str(out)]
+    proc = subprocess.Popen(cmd + ["--steps", "100000"], stdout=subprocess.PIPE,
+                            stderr=subprocess.PIPE, text=True,
+                            env=dict(os.environ, PYTHONUNBUFFERED="1"))
+    t0 = time.perf_counter()
+    while not list((out / "checkpoints").glob("steps_*.zip")):  # training is under way
+        assert proc.poll() is None, proc.communicate()
+        assert time.perf_counter() - t0 < 180
+        time.sleep(0.1)
+    proc.send_signal(signal.SIGINT)
+    _, err = proc.communicate(timeout=120)
+    assert proc.returncode == 130, err
+    assert "interrupted by SIGINT" in err and "Traceback" not in err
+    steps = json.loads((out / "policy.json").read_text())["steps"]
+    assert 64 <= steps < 100000
+    done = subprocess.run(cmd + ["--steps", str(steps + 128), "--resume"],
+                          capture_output=True, text=True, timeout=300)
+    assert done.returncode == 0, done.stderr
+    meta = json.loads((out / "policy.json").read_text())
+    assert meta["steps"] >= steps + 128
+    p = read_progress(out)  # both sessions' rows
+    assert p["time/total_timesteps"][0] <= steps < p["time/total_timesteps"][-1]
+    # a second fresh run into the folder is refused; resuming with other settings too
+    again = subprocess.run(cmd + ["--steps", "10"], capture_output=True, text=True,
+                           timeout=120)
+    assert again.returncode == 2 and "--resume" in again.stderr
+    other = subprocess.run(cmd + ["--steps", "10", "--resume", "--seed", "9"],
+                           capture_output=True, text=True, timeout=120)
+    assert other.returncode == 2 and "--seed" in other.stderr

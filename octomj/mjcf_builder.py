@@ -174,7 +174,8 @@ def _add_arm(spec: mujoco.MjSpec, parent: mujoco.MjsBody, m: int, pos, rot: np.n
         inertia_r = mass * (3 * r_t**2 + half_len**2) / 12.0
         body = body.add_body(
             name=nm.segment(m, j), pos=[0.0, 0.0, float(h)], mass=mass, ipos=[0.0, 0.0, 0.0],
-            inertia=[inertia_r, inertia_r, 0.5 * mass * r_t**2], explicitinertial=True,
+            inertia=[inertia_r + added_rotational_inertia(cfg, r_t, half_len)] * 2
+            + [0.5 * mass * r_t**2], explicitinertial=True,
         )
         strut, bend = _platform_passive(sp, k, j, cfg.sim.tendon_model == "fixed", reduced,
                                         cfg.volume.radial_forces == "linear")
@@ -262,6 +263,17 @@ def _platform_passive(sp: SegmentParams, k: int, j: int, fold: bool, reduced: bo
         rest = (ks * rest + 4.0 * kl * fixed_rest_length(sp, k, j)) / k_total
     r2 = 2.0 * float(sp.radii[j]) ** 2
     return (rest, k_total, cs + 4.0 * cl, ms + 4.0 * ml), (r2 * kl, r2 * cl, r2 * ml)
+
+
+def added_rotational_inertia(cfg: Config, radius: float, length: float) -> float:
+    """The water's added moment of inertia of a slice of arm (radius, length) turning about
+    a transverse axis through its centre, C_a rho_w pi R^2 L^3 / 12 (kg m^2), with the
+    hydrodynamics on; 0 in air. (A cylinder has no added inertia about its own axis.)"""
+    h = cfg.hydrodynamics
+    if not h.enabled:
+        return 0.0
+    return h.added_inertia_coefficient * cfg.water.density_kg_m3 * math.pi * radius**2 \
+        * length**3 / 12.0
 
 
 def bend_damping_floor(sp: SegmentParams, k: int, j: int,

@@ -1,6 +1,6 @@
 """Physics that holds under the actions learning produces and with the water off: the
-bend-rate bound, held strut limits, softer sucker welds, quiet environments, and the
-episodes and scenarios that used to diverge at the default step."""
+bend-rate bound, the water's added inertia, held strut limits, softer sucker welds, quiet
+environments, and the episodes and scenarios that used to diverge at the default step."""
 
 import logging
 import math
@@ -13,12 +13,13 @@ import octomj.env as octo_env
 from octomj import naming as nm
 from octomj.config import Config, load_config
 from octomj.divergence import QUIET_WARNINGS, fastest_joint, no_step_runs
-from octomj.mjcf_builder import bend_damping_floor, build_model
+from octomj.mjcf_builder import added_rotational_inertia, bend_damping_floor, build_model
 from octomj.params import segment_params
 from octomj.scenarios import load_scenario
 from octomj.stability import bang_bang, format_stability, run_cell
 
-OLD_FORM = ["muscles.max_curvature_rate_rad_m_s=0", "suckers.min_timeconst_s=0"]
+OLD_FORM = ["muscles.max_curvature_rate_rad_m_s=0", "suckers.min_timeconst_s=0",
+            "hydrodynamics.added_inertia_coefficient=0"]
 
 
 def test_bend_rate_bound_caps_one_muscles_terminal_bend_rate():
@@ -60,6 +61,27 @@ def test_the_compiled_hinges_carry_the_floor():
         want = 2 * sp.radii[j] ** 2 * sp.long_damping[k] + bend_damping_floor(
             sp, k, j, cfg.muscles.max_curvature_rate_rad_m_s)
         assert model.dof_damping[dof] == pytest.approx(want, rel=1e-5)  # MJCF's digits
+
+
+def test_added_inertia_is_the_waters_and_absent_in_air():
+    """A segment body's transverse inertia gains C_a rho_w pi R^2 L^3 / 12 in water (the
+    cylinder's potential-flow value, C_a = 1) and nothing in air, with C_a = 0, or about
+    the arm's own axis."""
+    water = build_model(load_config(overrides=["robot=arm"]))
+    air = build_model(load_config(overrides=["robot=arm", "hydrodynamics.enabled=false"]))
+    off = build_model(load_config(overrides=["robot=arm",
+                                             "hydrodynamics.added_inertia_coefficient=0"]))
+    cfg = Config()
+    sp = segment_params(cfg)
+    j = 10  # an inner platform: its body is a slice of one segment length
+    r, length = sp.radii[j], sp.h0[j - 1]
+    added = 1022.0 * math.pi * r**2 * length**3 / 12.0
+    assert added_rotational_inertia(cfg, r, length) == pytest.approx(added, rel=1e-12)
+    b = nm.segment(1, j)
+    assert water.body(b).inertia[0] - air.body(b).inertia[0] == pytest.approx(added, rel=1e-4)
+    assert 1.5 < water.body(b).inertia[0] / air.body(b).inertia[0] < 2.0  # about doubled
+    np.testing.assert_array_equal(air.body(b).inertia, off.body(b).inertia)
+    assert water.body(b).inertia[2] == air.body(b).inertia[2]
 
 
 def test_strut_limits_are_held_as_the_bends():

@@ -237,6 +237,7 @@ def optimize(scenario: str | os.PathLike, params: list[str], out: str | os.PathL
                         study.tell(t, state=optuna.trial.TrialState.FAIL)
                 bar.n = min(done(), trials)
                 bar.refresh()
+                _write_outputs(study, data, plist, metric, maximize, out)  # as it goes
         except KeyboardInterrupt:
             pass
         finally:

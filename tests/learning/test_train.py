@@ -143,8 +143,9 @@ def test_a_signal_keeps_the_latest_state_and_resume_goes_on(tmp_path, small):
     assert done.returncode == 0, done.stderr
     meta = json.loads((out / "policy.json").read_text())
     assert meta["steps"] >= steps + 128
-    p = read_progress(out)  # both sessions' rows
-    assert p["time/total_timesteps"][0] <= steps < p["time/total_timesteps"][-1]
+    # the first session's rows moved aside (progress.1.csv), read back before the second's
+    assert (out / "progress.1.csv").exists()
+    assert read_progress(out)["time/total_timesteps"][-1] >= steps + 128
     # a second fresh run into the folder is refused; resuming with other settings too
     again = subprocess.run(cmd + ["--steps", "10"], capture_output=True, text=True,
                            timeout=120)

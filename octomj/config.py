@@ -158,11 +158,10 @@ class HydrodynamicsConfig:
     table_theta_deg: tuple[float, ...] = _f((), ge=0.0, le=90.0)
     table_cd: tuple[float, ...] = _f((), ge=0.0, le=100.0)
     table_cl: tuple[float, ...] = _f((), ge=-100.0, le=100.0)
-    # The water's added moment of inertia of each segment about its transverse axes,
-    # C_a rho_w pi R^2 L^3 / 12 with this C_a (1: a circular cylinder in potential flow, strip
-    # theory): about the segment's own. It keeps contact and sucker impulses from spinning
-    # the light distal segments (0.1 g at the tip) past what the step resolves (docs/model.md,
-    # "Bend-rate bound..."). Only in water (hydrodynamics.enabled); 0: off, the paper's form.
+    # C_a of the water's added moment of inertia of each segment about its transverse axes,
+    # C_a rho_w pi R^2 L^3 / 12 (1: a cylinder in potential flow), about the segment's own:
+    # it keeps contact impulses from spinning the 0.1 g tip past what the step resolves
+    # (docs/model.md). Only in water; 0: off, the paper's form.
     added_inertia_coefficient: float = _f(1.0, ge=0.0, le=10.0)
 
 

@@ -29,7 +29,8 @@ from . import naming as nm
 from . import plugins
 from .config import Config, check
 from .version import __version__
-from .params import SegmentParams, radius_gradient0, segment_params
+from .params import (SegmentParams, added_rotational_inertia, bend_damping_floor,
+                     radius_gradient0, segment_params)
 from .mjcf_skin import add_arm_skin
 from .mjcf_muscles import add_muscles, fixed_rest_length
 from .scene import (ROBOT_BIT, ROBOT_COLLISION_CLASS, WORLD_BIT, add_objects, add_robot_contacts,
@@ -263,31 +264,6 @@ def _platform_passive(sp: SegmentParams, k: int, j: int, fold: bool, reduced: bo
         rest = (ks * rest + 4.0 * kl * fixed_rest_length(sp, k, j)) / k_total
     r2 = 2.0 * float(sp.radii[j]) ** 2
     return (rest, k_total, cs + 4.0 * cl, ms + 4.0 * ml), (r2 * kl, r2 * cl, r2 * ml)
-
-
-def added_rotational_inertia(cfg: Config, radius: float, length: float) -> float:
-    """The water's added moment of inertia of a slice of arm (radius, length) turning about
-    a transverse axis through its centre, C_a rho_w pi R^2 L^3 / 12 (kg m^2), with the
-    hydrodynamics on; 0 in air. (A cylinder has no added inertia about its own axis.)"""
-    h = cfg.hydrodynamics
-    if not h.enabled:
-        return 0.0
-    return h.added_inertia_coefficient * cfg.water.density_kg_m3 * math.pi * radius**2 \
-        * length**3 / 12.0
-
-
-def bend_damping_floor(sp: SegmentParams, k: int, j: int,
-                       max_curvature_rate: float) -> float:
-    """Damping a bend hinge of platform j needs beyond the muscles' own 2 C_l R^2 so that one
-    fully active longitudinal muscle (moment F_max R) bends it at most at
-    ``max_curvature_rate`` * h0 rad/s (0: no bound, the paper's form):
-    max(0, F_max R / (rate h0) - 2 C_l R^2) (N m s/rad)."""
-    if max_curvature_rate <= 0.0:
-        return 0.0
-    r = float(sp.radii[j])
-    own = 2.0 * r * r * float(sp.long_damping[k])
-    rate = max_curvature_rate * float(sp.h0[k])
-    return max(0.0, float(sp.long_max_force[k]) * r / rate - own)
 
 
 def _add_piston(body, name, axis, nominal, rest, stiffness, damping, mass, limits,

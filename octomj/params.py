@@ -152,3 +152,28 @@ def _base_radial_scaled(force, h0, radii, lk, sk, rk, strain=-0.1) -> np.ndarray
 def radius_gradient0(sp: SegmentParams, k: int) -> float:
     """dR_t/dh of the reduced arm at the nominal pose: R_t = R_t0 sqrt(h0/h) gives -R_t0/(2 h0)."""
     return -0.5 * float(sp.radii[k + 1]) / float(sp.h0[k])
+
+
+def added_rotational_inertia(cfg: Config, radius: float, length: float) -> float:
+    """The water's added moment of inertia of a slice of arm (radius, length) turning about
+    a transverse axis through its centre, C_a rho_w pi R^2 L^3 / 12 (kg m^2), with the
+    hydrodynamics on; 0 in air. (A cylinder has no added inertia about its own axis.)"""
+    h = cfg.hydrodynamics
+    if not h.enabled:
+        return 0.0
+    return h.added_inertia_coefficient * cfg.water.density_kg_m3 * math.pi * radius**2 \
+        * length**3 / 12.0
+
+
+def bend_damping_floor(sp: SegmentParams, k: int, j: int,
+                       max_curvature_rate: float) -> float:
+    """Damping a bend hinge of platform j needs beyond the muscles' own 2 C_l R^2 so that one
+    fully active longitudinal muscle (moment F_max R) bends it at most at
+    ``max_curvature_rate`` * h0 rad/s (0: no bound, the paper's form):
+    max(0, F_max R / (rate h0) - 2 C_l R^2) (N m s/rad)."""
+    if max_curvature_rate <= 0.0:
+        return 0.0
+    r = float(sp.radii[j])
+    own = 2.0 * r * r * float(sp.long_damping[k])
+    rate = max_curvature_rate * float(sp.h0[k])
+    return max(0.0, float(sp.long_max_force[k]) * r / rate - own)

@@ -13,8 +13,8 @@ import octomj.env as octo_env
 from octomj import naming as nm
 from octomj.config import Config, load_config
 from octomj.divergence import QUIET_WARNINGS, fastest_joint, no_step_runs
-from octomj.mjcf_builder import added_rotational_inertia, bend_damping_floor, build_model
-from octomj.params import segment_params
+from octomj.mjcf_builder import build_model
+from octomj.params import added_rotational_inertia, bend_damping_floor, segment_params
 from octomj.scenarios import load_scenario
 from octomj.stability import bang_bang, format_stability, run_cell
 

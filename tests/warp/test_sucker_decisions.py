@@ -19,7 +19,7 @@ def test_batched_decisions_follow_the_host_decisions(task):
                              sucker_decisions=d) for d in ("batch", "host")}
     for env in envs.values():
         env.reset(seed=4)
-    rng = np.random.default_rng(6)
+    rng = np.random.default_rng(7)
     shape = envs["batch"].single_action_space.shape
     events, worst, anchor = 0, 0.0, 0.0
     for step in range(10):

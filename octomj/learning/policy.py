@@ -205,8 +205,12 @@ def replay(policy_dir: str | os.PathLike, out: str | os.PathLike, seed: int = EV
         objective = env.dm_env.task.objective
         target = getattr(objective, "target", None) if policy.task == "reach" else None
         mouth = env.physics.mouth_position() if policy.task == "fetch" else None
+        model, data = env.physics.model.ptr, env.physics.data.ptr
+        for b in range(model.nbody):  # the markers (mocap bodies) where the episode put them:
+            if model.body_mocapid[b] >= 0:  # the video's states carry qpos only
+                model.body_pos[b] = data.mocap_pos[model.body_mocapid[b]]
         try:
-            render_trajectory_video(_Recording(env.physics.model.ptr, rec), out / "video.mp4",
+            render_trajectory_video(_Recording(model, rec), out / "video.mp4",
                                     label=f"{policy.task} (learned)", target=target,
                                     mouth=mouth)
         except VideoUnavailable as exc:

@@ -320,7 +320,7 @@ def plot_learning_curve(out: str | os.PathLike) -> Path | None:
     fig = Figure(figsize=(6, 4))
     ax = fig.add_subplot()
     ok = np.isfinite(ret)
-    ax.plot(steps[ok], ret[ok], "-o", ms=2)
+    ax.plot(steps[ok], ret[ok], "-o" if ok.sum() < 50 else "-", ms=3, lw=1)
     ax.set_xlabel("environment steps")
     ax.set_ylabel("mean episode return")
     meta = json.loads((Path(out) / META_FILE).read_text())

@@ -80,10 +80,13 @@ class Policy:
         x = self._torch.as_tensor(self.normalize(np.asarray(obs, np.float32))[None])
         with self._torch.no_grad():
             a = self.net._predict(x, deterministic=True).cpu().numpy()[0]
-        a = np.clip(a, -1.0, 1.0) if self.meta["action_scale"] == "symmetric" or \
-            self.meta["algo"] == "sac" else a
-        if self.meta["action_scale"] == "symmetric" and low is not None:
-            a = low + 0.5 * (a + 1.0) * (high - low)
+        # in [-1, 1]: a policy trained on the symmetric box, or SAC's squashed output (which
+        # Stable-Baselines3 maps onto the box it trained on, [-1, 1] or the environment's);
+        # PPO on the native box acts in the environment's units already
+        if self.meta["action_scale"] == "symmetric" or self.meta["algo"] == "sac":
+            a = np.clip(a, -1.0, 1.0)
+            if low is not None:
+                a = low + 0.5 * (a + 1.0) * (high - low)
         return a.astype(np.float64)
 
 

@@ -153,3 +153,15 @@ def test_a_signal_keeps_the_latest_state_and_resume_goes_on(tmp_path, small):
     other = subprocess.run(cmd + ["--steps", "10", "--resume", "--seed", "9"],
                            capture_output=True, text=True, timeout=120)
     assert other.returncode == 2 and "--seed" in other.stderr
+
+
+def test_sac_trains_and_replays_as_stable_baselines3_does(tmp_path, small):
+    from stable_baselines3 import SAC
+
+    out = tmp_path / "sac"
+    train(TrainConfig(task="reach", algo="sac", steps=64, envs=1, seed=1, checkpoint_steps=64,
+                      hyperparams=str(small), n_segments=3), out)
+    ours, theirs = Policy(out), SAC.load(out / "policy.zip", device="cpu")
+    obs = np.random.default_rng(1).normal(0, 1, ours.meta["obs_size"]).astype(np.float32)
+    want, _ = theirs.predict(ours.normalize(obs), deterministic=True)
+    np.testing.assert_allclose(ours.act(obs), want, rtol=0, atol=1e-6)

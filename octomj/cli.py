@@ -166,7 +166,6 @@ def cmd_build(args) -> int:
     return 0
 
 
-_fmt = fmt
 
 
 def _seconds(x: float) -> str:
@@ -181,14 +180,14 @@ def summary_line(scenario: Scenario, metrics: dict, out_dir) -> str:
                     (("video", "video_wall_time_s"), ("plots", "plots_wall_time_s"))
                     if metrics.get(key) is not None)
     parts = [f"{scenario.name}: {_seconds(metrics['sim_time_s'])} s simulated in "
-             f"{_seconds(metrics['wall_time_s'])} s of physics and control ({_fmt(rtf)}x real "
+             f"{_seconds(metrics['wall_time_s'])} s of physics and control ({fmt(rtf)}x real "
              f"time{extra})"]
     if metrics.get("interrupted"):
         parts.append("INTERRUPTED")
     task = TASKS.get(scenario.kind)
     keys = [*task.summary, task.headline] if task is not None else []
     keys.append("max_volume_error")
-    parts += [f"{k}={_fmt(metrics.get(k))}" for k in keys]
+    parts += [f"{k}={fmt(metrics.get(k))}" for k in keys]
     if metrics.get("diverged"):
         parts.append("DIVERGED")
     return ", ".join(parts) + f" -> {out_dir}"

@@ -82,6 +82,15 @@ def add_learning_parsers(sub) -> None:
     ev.add_argument("--episodes", type=int, default=100)
 
 
+def _interrupted(exc: KeyboardInterrupt, what: str, kept: str) -> int:
+    """The line and exit status (128 + the signal) of a long command a signal stopped; the
+    library raises KeyboardInterrupt(signum) once it has saved its state."""
+    signum = exc.args[0] if exc.args and isinstance(exc.args[0], int) else signal.SIGINT
+    print(f"octomj: {what} interrupted by {signal.Signals(signum).name}: {kept}",
+          file=sys.stderr)
+    return 128 + int(signum)
+
+
 def _policy_task(task: str, folder: str) -> None:
     """UsageError unless the policy in ``folder`` was trained on ``task``."""
     meta = Path(folder) / "policy.json"
@@ -121,10 +130,8 @@ def cmd_train(args) -> int:
     try:
         meta = train(cfg, out, resume=args.resume)
     except KeyboardInterrupt as exc:
-        signum = exc.args[0] if exc.args and isinstance(exc.args[0], int) else signal.SIGINT
-        print(f"octomj: training interrupted by {signal.Signals(signum).name}: the latest "
-              f"state is saved in {out} (--resume continues it)", file=sys.stderr)
-        return 128 + int(signum)
+        return _interrupted(exc, "training", f"the latest state is saved in {out} (--resume "
+                            "continues it)")
     print(f"{cfg.task} ({cfg.action_level}, {cfg.algo}): {meta['steps']} steps -> {out}")
     return 0
 
@@ -139,10 +146,8 @@ def cmd_optimize(args) -> int:
                      maximize=args.maximize, trials=args.trials, workers=args.workers,
                      duration=args.duration, seed=args.seed, ray=args.ray)
     except KeyboardInterrupt as exc:
-        signum = exc.args[0] if exc.args and isinstance(exc.args[0], int) else signal.SIGINT
-        print(f"octomj: optimisation interrupted by {signal.Signals(signum).name}: the "
-              f"finished trials are kept in {out} (the same command resumes)", file=sys.stderr)
-        return 128 + int(signum)
+        return _interrupted(exc, "optimisation", f"the finished trials are kept in {out} "
+                            "(the same command resumes)")
     if r["best_value"] is None:
         print(f"octomj: no trial finished -> {out}")
         return EXIT_FAILED_RUNS

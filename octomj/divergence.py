@@ -31,16 +31,19 @@ def no_step_runs(finest: float, joint: str | None) -> str:
     """The advice when no probed step up to ``finest`` runs to the end of the run."""
     where = f"; the fastest joint before it diverged: {joint!r}" if joint else ""
     return (f"no step down to {finest:g} s runs to the end either{where}; a stiffer element "
-            "than the step resolves: the bend-rate bound "
-            "(muscles.max_curvature_rate_rad_m_s), the suckers' weld time constant (suckers.min_timeconst_s) or their gain "
+            "than the step resolves: the bend-rate bound (muscles.max_curvature_rate_rad_m_s),"
+            " the suckers' weld time constant (suckers.min_timeconst_s) or their gain "
             "(suckers.gain) set it")
 
 
 def fastest_joint(m: mujoco.MjModel, qvel: np.ndarray) -> str | None:
-    """The joint of the largest |qvel| entry (the free joints' linear speeds included)."""
-    if qvel is None or not len(qvel) or not np.all(np.isfinite(qvel)):
+    """The joint of the largest |qvel| entry of the last recorded state (``qvel``: one
+    state, or the recorded states, a row each); None if there is none or it is not finite."""
+    qvel = np.asarray(qvel)
+    last = qvel[-1] if qvel.ndim == 2 and len(qvel) else qvel if qvel.ndim == 1 else None
+    if last is None or not len(last) or not np.all(np.isfinite(last)):
         return None
-    return m.joint(int(m.dof_jntid[int(np.argmax(np.abs(qvel)))])).name
+    return m.joint(int(m.dof_jntid[int(np.argmax(np.abs(last)))])).name
 
 
 def divergence_message(m: mujoco.MjModel, d: mujoco.MjData, t: float, suggestion: str,

@@ -324,7 +324,8 @@ def run_scenario(scenario: Scenario, out: str | os.PathLike, *, seed: int = 0,
     SIGINT / SIGTERM stop the run at its next control step (also when they come during the
     build) and it is saved as a finished one would be; a folder has one writer at a time
     (:class:`octomj.outputs.OutputLock`) and holds one run's outputs (an earlier run's are
-    removed first: :func:`octomj.outputs.clear_run_outputs`). A diverged run is saved with what it recorded and,
+    removed first: :func:`octomj.outputs.clear_run_outputs`). A diverged run is saved with
+    what it recorded and,
     where a smaller step is found to run past the failure, that step is advised."""
     out = Path(out)
     if out.exists() and not out.is_dir():
@@ -347,14 +348,13 @@ def run_scenario(scenario: Scenario, out: str | os.PathLike, *, seed: int = 0,
             except ControllerError as exc:
                 error = str(exc)
             if sim.diverged and caught.signum is None:
-                step = probe_stable_step(scenario, seed, sim.dt, sim.time)
+                step = probe_stable_step(scenario, seed, sim.dt)
                 if step is not None:
                     sim.advise(suggest(step[0], sim.cfg,
                                         f" (probed: runs to its end, t = {step[1]:.2f} s)"))
                 else:
-                    qvel = sim.trajectory().get("qvel")
-                    sim.advise(no_step_runs(sim.dt / PROBE_FINEST, fastest_joint(
-                        sim.model, qvel[-1] if qvel is not None and len(qvel) else None)))
+                    sim.advise(no_step_runs(sim.dt / PROBE_FINEST,
+                                            fastest_joint(sim.model, sim.trajectory()["qvel"])))
             metrics = scenario.save(sim, out, video=video and error is None)
     return RunResult(scenario, sim, metrics, out, error, caught.signum)
 
@@ -363,13 +363,12 @@ PROBE_WALL_S = 120.0  # at most this long spent looking for a step that runs
 PROBE_FINEST = 8      # the finest step tried: dt / PROBE_FINEST
 
 
-def probe_stable_step(scenario: Scenario, seed: int, dt: float,
-                      t_fail: float | None = None) -> tuple[float, float] | None:
+def probe_stable_step(scenario: Scenario, seed: int, dt: float) -> tuple[float, float] | None:
     """The largest of dt/2, dt/4, dt/8 with which ``scenario`` runs to its end without
     diverging, as (step, time reached); None if none does (or the trials take more than
     :data:`PROBE_WALL_S` of wall time). Every candidate divides the control period, as dt
-    does. ``t_fail`` (where the run at dt diverged) is not used to shorten the trials: a
-    step that only gets past it may diverge later."""
+    does. Each trial runs the whole scenario: a step that only gets past where the run at
+    dt diverged may diverge later."""
     t0 = time.perf_counter()
     step = dt / 2
     with QUIET_WARNINGS:  # the trials' own warnings are noise

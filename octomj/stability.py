@@ -20,6 +20,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from .divergence import QUIET_WARNINGS
+
 POLICIES = ("bang-bang", "uniform")
 LEVELS = ("muscle", "cns")
 
@@ -67,12 +69,13 @@ def run_cell(task: str, level: str, policy: str, episodes: int, seed: int = 100,
     draw = _POLICY[policy]
     cell = Cell(task, level, policy)
     t0 = time.perf_counter()
+    # one model for the cell: reset(seed) begins the episode a fresh load(seed=...) would
+    env = load(task, seed=seed, action_level=level, overrides=overrides, **env_kwargs)
+    spec = env.action_spec()
     for i in range(episodes):
         s = seed + i
-        env = load(task, seed=s, action_level=level, overrides=overrides, **env_kwargs)
-        spec = env.action_spec()
         rng = np.random.default_rng(s)
-        ts = env.reset()
+        ts = env.reset(s)
         while not ts.last():
             ts = env.step(draw(rng, spec.minimum, spec.maximum))
             cell.steps += 1
@@ -95,7 +98,8 @@ def run_scenarios_in_air(names=None, overrides=(), gravity=(True, False)) -> lis
             sc = load_scenario(name, overrides=ov)
             sim = sc.simulation(seed=0)
             t0 = time.perf_counter()
-            sim.run(sc.duration_s)
+            with QUIET_WARNINGS:  # a divergence is the row's message
+                sim.run(sc.duration_s)
             rows.append({"scenario": name, "gravity": g, "duration_s": sc.duration_s,
                          "sim_time_s": round(sim.time, 4), "diverged": bool(sim.diverged),
                          "message": sim.divergence_message,
@@ -123,18 +127,40 @@ def run_stability(episodes: dict | int = 100, tasks=None, levels=LEVELS, policie
             "air": run_scenarios_in_air(overrides=overrides) if air else []}
 
 
-def format_stability(result: dict) -> str:
-    """The table as Markdown: divergences per environment x level x policy, then air."""
-    lines = ["| environment | action level | policy | diverged | episodes |",
+def _ran(row: dict) -> str:
+    return (f"diverged at {row['sim_time_s']:g} s" if row["diverged"]
+            else f"runs to {row['sim_time_s']:g} s")
+
+
+def format_stability(result: dict, before: dict | None = None) -> str:
+    """The tables as Markdown: divergences per environment x level x policy, then the
+    scenarios in air; with ``before`` (an earlier result), its counts beside these."""
+    if before is None:
+        lines = ["| environment | action level | policy | diverged | episodes |",
+                 "|---|---|---|---|---|"]
+        for c in result["cells"]:
+            lines.append(f"| {c['task']} | {c['action_level']} | {c['policy']} | "
+                         f"{c['diverged']} | {c['episodes']} |")
+        if result["air"]:
+            lines += ["", "| scenario in air | gravity | ran to | of | diverged |",
+                      "|---|---|---|---|---|"]
+            for r in result["air"]:
+                lines.append(f"| {r['scenario']} | {'on' if r['gravity'] else 'off'} | "
+                             f"{r['sim_time_s']:g} s | {r['duration_s']:g} s | "
+                             f"{'yes' if r['diverged'] else 'no'} |")
+        return "\n".join(lines)
+    old = {(c["task"], c["action_level"], c["policy"]): c for c in before["cells"]}
+    lines = ["| environment | action level | actions | diverged before | diverged now |",
              "|---|---|---|---|---|"]
     for c in result["cells"]:
-        lines.append(f"| {c['task']} | {c['action_level']} | {c['policy']} | "
-                     f"{c['diverged']} | {c['episodes']} |")
-    if result["air"]:
-        lines += ["", "| scenario in air | gravity | ran to | of | diverged |",
-                  "|---|---|---|---|---|"]
-        for r in result["air"]:
-            lines.append(f"| {r['scenario']} | {'on' if r['gravity'] else 'off'} | "
-                         f"{r['sim_time_s']:g} s | {r['duration_s']:g} s | "
-                         f"{'yes' if r['diverged'] else 'no'} |")
+        b = old.get((c["task"], c["action_level"], c["policy"]))
+        was = f"{b['diverged']} of {b['episodes']}" if b else "-"
+        lines.append(f"| {c['task']} | {c['action_level']} | {c['policy']} | {was} | "
+                     f"{c['diverged']} of {c['episodes']} |")
+    old_air = {(a["scenario"], a["gravity"]): a for a in before["air"]}
+    lines += ["", "| scenario in air | gravity | before | now |", "|---|---|---|---|"]
+    for r in result["air"]:
+        b = old_air.get((r["scenario"], r["gravity"]))
+        lines.append(f"| {r['scenario']} | {'on' if r['gravity'] else 'off'} | "
+                     f"{_ran(b) if b else '-'} | {_ran(r)} |")
     return "\n".join(lines)

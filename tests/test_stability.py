@@ -177,6 +177,8 @@ def test_advice_when_no_step_runs_names_the_joint():
     qvel = np.zeros(model.nv)
     qvel[model.jnt_dofadr[model.joint(nm.bend_v(1, 3)).id]] = -500.0
     assert fastest_joint(model, qvel) == nm.bend_v(1, 3)
+    assert fastest_joint(model, np.stack([np.zeros(model.nv), qvel])) == nm.bend_v(1, 3)
+    assert fastest_joint(model, np.zeros((0, model.nv))) is None  # nothing recorded
     assert fastest_joint(model, np.full(model.nv, np.nan)) is None
     text = no_step_runs(0.0003125, nm.bend_v(1, 3))
     assert "0.0003125 s" in text and repr(nm.bend_v(1, 3)) in text

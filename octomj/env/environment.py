@@ -154,7 +154,12 @@ class Environment(control.Environment):
         self.reward_terms: dict[str, float] = {}  # the last step's reward terms (sum: reward)
         super().__init__(physics, task, **kwargs)
 
-    def reset(self):
+    def reset(self, seed: int | None = None):
+        """A new episode; with ``seed``, the task's random state starts anew from it, so the
+        episode is the one a fresh ``load(task, seed=seed)`` would begin."""
+        if seed is not None:
+            _check_seed(seed)
+            self._task._random = np.random.RandomState(seed)
         self.diverged = False
         self.divergence_message = ""
         ts = super().reset()

@@ -100,9 +100,7 @@ class OctoGymEnv(gymnasium.Env):
 
     def reset(self, *, seed: int | None = None, options: dict | None = None):
         super().reset(seed=seed)
-        if seed is not None:
-            self._env.task._random = np.random.RandomState(seed)
-        ts = self._env.reset()
+        ts = self._env.reset(seed)
         self._time_step = ts
         return self._flat(ts.observation), self._info(ts.observation)
 

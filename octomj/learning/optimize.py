@@ -38,6 +38,7 @@ import numpy as np
 from ..errors import ConfigError
 from ..io import atomic_write_text, csv_cell
 from ..overrides import parse_literal
+from ..validation import check_number
 
 STUDY_FILE, TRIALS_CSV, BEST_FILE, PLOT_FILE = ("study.journal", "trials.csv", "best.toml",
                                                 "optimization.png")
@@ -153,7 +154,7 @@ def optimize(scenario: str | os.PathLike, params: list[str], out: str | os.PathL
 
     from ..outputs import OutputLock, SignalCatcher
     from ..scenarios import resolve
-    from ..sweep.runs import _run_local, _run_ray
+    from ..sweep.runs import _known_metrics, _run_local, _run_ray
 
     plist = [parse_param(p) for p in params]
     if not plist:
@@ -161,12 +162,16 @@ def optimize(scenario: str | os.PathLike, params: list[str], out: str | os.PathL
     if len({p.key for p in plist}) != len(plist):
         raise ConfigError("--param", [p.key for p in plist], "expected each key once")
     for key, value in (("--trials", trials), ("--workers", workers)):
-        if isinstance(value, bool) or not isinstance(value, int) or value < 1:
-            raise ConfigError(key, value, "expected an integer >= 1")
+        check_number(key, value, ge=1, integer=True)
     path = resolve(scenario)
     text = path.read_text()
     data = tomllib.loads(text)
-    metric = metric or _headline(path, data, duration)
+    if metric is None:
+        metric = _headline(path, data, duration)
+    else:  # before any trial runs, as a sweep checks it
+        known = _known_metrics(text, str(path), duration, run_seed)
+        if known is not None and metric not in known:
+            raise ConfigError("--metric", metric, "expected one of " + ", ".join(sorted(known)))
     if maximize is None:
         maximize = not metric.endswith("distance_m")
     _check_limits(path, data, plist, duration)
@@ -221,20 +226,7 @@ def optimize(scenario: str | os.PathLike, params: list[str], out: str | os.PathL
                 else:
                     _run_local(tasks, workers, collect)
                 for t in batch:
-                    r = results.get(t.number)
-                    value = None if r is None or r["metrics"] is None \
-                        else r["metrics"].get(metric)
-                    ok = r is not None and r["status"]["status"] == "ok" and \
-                        isinstance(value, (int, float)) and math.isfinite(value)
-                    if not ok and r is not None and r["metrics"] is not None \
-                            and metric not in r["metrics"]:
-                        raise ConfigError("--metric", metric, "expected one of "
-                                          + ", ".join(sorted(k for k, v in r["metrics"].items()
-                                                             if isinstance(v, (int, float)))))
-                    if ok:
-                        study.tell(t, float(value))
-                    else:
-                        study.tell(t, state=optuna.trial.TrialState.FAIL)
+                    _tell(study, t, results.get(t.number), metric)
                 bar.n = min(done(), trials)
                 bar.refresh()
                 _write_outputs(study, data, plist, metric, maximize, out)  # as it goes
@@ -248,6 +240,20 @@ def optimize(scenario: str | os.PathLike, params: list[str], out: str | os.PathL
     if caught.signum is not None:
         raise KeyboardInterrupt(caught.signum)
     return summary
+
+
+def _tell(study, trial, result: dict | None, metric: str) -> None:
+    """The trial's metric to the study, or FAIL for a run that failed, diverged or reported
+    no finite value."""
+    import optuna
+
+    metrics = (result or {}).get("metrics") or {}
+    value = metrics.get(metric)
+    if result is not None and result["status"]["status"] == "ok" and \
+            isinstance(value, (int, float)) and math.isfinite(value):
+        study.tell(trial, float(value))
+    else:
+        study.tell(trial, state=optuna.trial.TrialState.FAIL)
 
 
 def _write_outputs(study, data: dict, plist: list[Param], metric: str, maximize: bool,

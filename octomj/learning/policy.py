@@ -105,38 +105,42 @@ def episode_result(env) -> dict:
     return out
 
 
-def run_episode(policy: Policy, seed: int, record: bool = False, **env_kwargs):
-    """One episode of the policy's task at ``seed``: (result, return, records)."""
+def policy_env(policy: Policy, seed: int = EVAL_SEED):
+    """The policy's task environment (its action level and arm) in the environment's own
+    action units; one serves every episode (``run_episode`` reseeds it)."""
     meta = policy.meta
-    kwargs = dict(env_kwargs)
-    if meta.get("n_segments") is not None:
-        kwargs.setdefault("n_segments", meta["n_segments"])
-    env = make_env(meta["task"], meta["action_level"], seed, "native", **kwargs)
+    kwargs = {} if meta.get("n_segments") is None else {"n_segments": meta["n_segments"]}
+    return make_env(meta["task"], meta["action_level"], seed, "native", **kwargs)
+
+
+def run_episode(policy: Policy, env, seed: int, record: bool = False):
+    """One episode of the policy in ``env`` (:func:`policy_env`) from ``seed``: the task's
+    measure of it with its return, and (``record``) the states of every control step."""
     low, high = env.action_space.low.astype(np.float64), env.action_space.high.astype(np.float64)
     obs, _ = env.reset(seed=seed)
     physics = env.physics
-    start = physics.body_position().copy() if meta["task"] in ("swim", "crawl") else None
+    locomotion = policy.task in ("swim", "crawl")
+    start = physics.body_position().copy() if locomotion else None
     total, rec = 0.0, {"time": [], "qpos": [], "sucker_body": [], "reward": []}
     done = False
     while not done:
         if record:
             rec["time"].append(float(physics.data.time))
             rec["qpos"].append(physics.data.qpos.copy())
-            rec["sucker_body"].append(physics.suckers.attached_to.ravel().copy()
-                                      if physics.suckers is not None else np.zeros(0))
+            rec["sucker_body"].append(physics.suckers.attached_to.ravel().copy())
         obs, reward, terminated, truncated, _ = env.step(policy.act(obs, low, high))
         total += reward
         if record:
             rec["reward"].append(reward)
         done = terminated or truncated
     result = episode_result(env)
-    if start is not None:
+    if locomotion:
         direction = env.dm_env.task.objective.direction
         moved = physics.body_position()[:2] - start[:2]
         speed = float(moved @ direction) / max(result["time_s"], 1e-9)
         result.update(speed_along_m_s=speed, success=speed > 0.0)
     result["return"] = total
-    return result, total, {k: np.asarray(v) for k, v in rec.items()}, env
+    return result, {k: np.asarray(v) for k, v in rec.items()}
 
 
 def evaluate(policy_dir: str | os.PathLike, episodes: int = 100, seed: int = EVAL_SEED,
@@ -144,14 +148,15 @@ def evaluate(policy_dir: str | os.PathLike, episodes: int = 100, seed: int = EVA
     """The policy over ``episodes`` held-out episodes (seeds ``seed`` on): success rate,
     return (mean, sd), the task's measure, divergences. Written to evaluation.json."""
     policy = Policy(policy_dir)
+    env = policy_env(policy, seed)
     rows = []
     t0 = time.perf_counter()
     for i in range(episodes):
-        result, _, _, env = run_episode(policy, seed + i)
-        env.close()
+        result, _ = run_episode(policy, env, seed + i)
         rows.append(result)
         if progress:
             progress(i + 1, result)
+    env.close()
     returns = np.array([r["return"] for r in rows])
     summary = {"task": policy.task, "policy": str(policy_dir), "episodes": episodes,
                "seeds": [seed, seed + episodes - 1],
@@ -190,8 +195,9 @@ def replay(policy_dir: str | os.PathLike, out: str | os.PathLike, seed: int = EV
     policy = Policy(policy_dir)
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
+    env = policy_env(policy, seed)
     t0 = time.perf_counter()
-    result, total, rec, env = run_episode(policy, seed, record=True)
+    result, rec = run_episode(policy, env, seed, record=True)
     wall = time.perf_counter() - t0
     metrics = {"task": policy.task, "policy": str(policy_dir), "seed": seed, **result,
                "wall_time_s": wall, "realtime_factor": result["time_s"] / max(wall, 1e-9)}
@@ -201,7 +207,7 @@ def replay(policy_dir: str | os.PathLike, out: str | os.PathLike, seed: int = EV
     ax.plot(rec["time"], rec["reward"])
     ax.set_xlabel("time (s)")
     ax.set_ylabel("reward per control step")
-    ax.set_title(f"{policy.task}: learned policy, return {total:.1f}")
+    ax.set_title(f"{policy.task}: learned policy, return {result['return']:.1f}")
     fig.tight_layout()
     _save(fig, out / "reward.png")
     if video:

@@ -35,6 +35,7 @@ import numpy as np
 
 from ..errors import ConfigError
 from ..io import read_toml, write_json
+from ..validation import check_choice, check_number
 
 ALGOS = ("ppo", "sac")
 ACTION_SCALES = ("symmetric", "native")
@@ -61,7 +62,8 @@ def _need_sb3():
 
 
 def make_env(task: str, action_level: str, seed: int, action_scale: str, **kwargs):
-    """One Gymnasium environment as training sees it (actions rescaled if asked)."""
+    """One Gymnasium environment as training sees it (actions rescaled if asked), not yet
+    reset."""
     import gymnasium
 
     from ..env.gym import OctoGymEnv
@@ -71,7 +73,6 @@ def make_env(task: str, action_level: str, seed: int, action_scale: str, **kwarg
         shape = env.action_space.shape
         env = gymnasium.wrappers.RescaleAction(env, np.full(shape, -1.0, np.float32),
                                                np.full(shape, 1.0, np.float32))
-    env.reset(seed=seed)
     env.action_space.seed(seed)
     return env
 
@@ -81,7 +82,9 @@ def _factory(task, action_level, seed, action_scale, kwargs, worker: bool):
         if worker:  # Ctrl-C is the trainer's to handle: a worker that died of it loses data
             signal.signal(signal.SIGINT, signal.SIG_IGN)
             signal.signal(signal.SIGTERM, signal.SIG_IGN)
-        return make_env(task, action_level, seed, action_scale, **kwargs)
+        env = make_env(task, action_level, seed, action_scale, **kwargs)
+        env.reset(seed=seed)  # the world's random state from its seed, then the vector's
+        return env
     return build
 
 
@@ -118,18 +121,15 @@ class TrainConfig:
         for key, value, allowed in (("task", self.task, TASKS), ("--algo", self.algo, ALGOS),
                                     ("--action-level", self.action_level, ACTION_LEVELS),
                                     ("--action-scale", self.action_scale, ACTION_SCALES)):
-            if value not in allowed:
-                raise ConfigError(key, value, f"expected one of {', '.join(allowed)}")
+            check_choice(key, value, allowed)
         for key, value in (("--steps", self.steps), ("--envs", self.envs),
                            ("--checkpoint-steps", self.checkpoint_steps)):
-            if isinstance(value, bool) or not isinstance(value, int) or value < 1:
-                raise ConfigError(key, value, "expected an integer >= 1")
-        if isinstance(self.seed, bool) or not isinstance(self.seed, int) or self.seed < 0:
-            raise ConfigError("--seed", self.seed, "expected an integer >= 0")
+            check_number(key, value, ge=1, integer=True)
+        check_number("--seed", self.seed, ge=0, integer=True)
         return self
 
 
-def _model(cfg: TrainConfig, venv, hp: dict, out: Path):
+def _model(cfg: TrainConfig, venv, hp: dict):
     from stable_baselines3 import PPO, SAC
 
     algo_kwargs = {k: v for k, v in hp.items() if k not in _NOT_ALGO}
@@ -143,40 +143,31 @@ def _model(cfg: TrainConfig, venv, hp: dict, out: Path):
                device="cpu", **algo_kwargs), policy_kwargs
 
 
-class _Progress:
-    """A Stable-Baselines3 callback: a tqdm bar, checkpoints, and a stop on request."""
+def _progress(total: int, start: int, every: int, save, stop):
+    """A Stable-Baselines3 callback: a tqdm bar, a checkpoint every ``every`` steps, and a
+    stop when ``stop()`` says so (a signal came)."""
+    from stable_baselines3.common.callbacks import BaseCallback
+    from tqdm import tqdm
 
-    def __new__(cls, *args, **kwargs):
-        from stable_baselines3.common.callbacks import BaseCallback
+    class Progress(BaseCallback):
+        def _on_training_start(self):
+            self.next_save = start + every
+            self.bar = tqdm(total=total, initial=start, unit="step", file=sys.stderr,
+                            delay=1.0, dynamic_ncols=True,
+                            mininterval=0.5 if sys.stderr.isatty() else 10.0)
 
-        class Callback(BaseCallback):
-            def __init__(self, total, start, every, save, stop):
-                super().__init__()
-                self.total, self.start, self.every = total, start, every
-                self.save, self.stop = save, stop
-                self.bar = None
-                self.next_save = start + every
+        def _on_step(self):
+            n = self.model.num_timesteps
+            self.bar.update(n - self.bar.n)
+            if n >= self.next_save:
+                save(checkpoint=True)
+                self.next_save += every
+            return not stop()
 
-            def _on_training_start(self):
-                from tqdm import tqdm
+        def _on_training_end(self):
+            self.bar.close()
 
-                self.bar = tqdm(total=self.total, initial=self.start, unit="step",
-                                file=sys.stderr, delay=1.0, dynamic_ncols=True,
-                                mininterval=0.5 if sys.stderr.isatty() else 10.0)
-
-            def _on_step(self):
-                n = self.model.num_timesteps
-                self.bar.update(n - self.bar.n)
-                if n >= self.next_save:
-                    self.save(checkpoint=True)
-                    self.next_save += self.every
-                return not self.stop()
-
-            def _on_training_end(self):
-                if self.bar is not None:
-                    self.bar.close()
-
-        return Callback(*args, **kwargs)
+    return Progress()
 
 
 def _latest_checkpoint(out: Path) -> Path | None:
@@ -226,15 +217,16 @@ def train(cfg: TrainConfig, out: str | os.PathLike, resume: bool = False) -> dic
                                 norm_reward=bool(hp.get("normalize_rewards")),
                                 gamma=float(hp.get("gamma", 0.99)))
             venv = norm
-        model, policy_kwargs = _model(cfg, venv, hp, out)
-        start = 0
         checkpoint = _latest_checkpoint(out) if resume else None
-        if checkpoint is not None:
+        if checkpoint is None:
+            model, policy_kwargs = _model(cfg, venv, hp)
+        else:
             cls = PPO if cfg.algo == "ppo" else SAC
             model = cls.load(checkpoint, env=venv, device="cpu")  # our own file
-            start = model.num_timesteps
+            policy_kwargs = previous["policy_kwargs"]
             if norm is not None and (out / NORM_FILE).exists():
                 _load_norm(norm, out / NORM_FILE)
+        start = model.num_timesteps
         if resume and (out / "progress.csv").exists():
             # Stable-Baselines3 writes progress.csv anew: the rows before move aside
             k = len(list(out.glob("progress.*.csv"))) + 1
@@ -252,7 +244,7 @@ def train(cfg: TrainConfig, out: str | os.PathLike, resume: bool = False) -> dic
             write_json(meta_path, _metadata(cfg, hp, policy_kwargs, model.num_timesteps,
                                             norm, time.perf_counter() - t0, venv))
 
-        callback = _Progress(cfg.steps, start, cfg.checkpoint_steps, save,
+        callback = _progress(cfg.steps, start, cfg.checkpoint_steps, save,
                              lambda: caught.signum is not None)
         remaining = max(0, cfg.steps - start)
         if remaining:

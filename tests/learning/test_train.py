@@ -14,7 +14,7 @@ import pytest
 pytest.importorskip("stable_baselines3")
 
 from octomj.cli import main  # noqa: E402
-from octomj.learning.policy import Policy, evaluate, run_episode  # noqa: E402
+from octomj.learning.policy import Policy, evaluate, policy_env, run_episode  # noqa: E402
 from octomj.learning.train import TrainConfig, read_progress, train  # noqa: E402
 
 SMALL = '''[ppo]
@@ -92,9 +92,12 @@ def test_evaluate_and_replay(trained, tmp_path, capsys):
     assert "tip_target_distance_m_median" in s and s["diverged"] == 0
     assert json.loads((out / "evaluation.json").read_text())["episodes"] == 2
     # the same seed, the same episode
-    a, ra, _, env = run_episode(Policy(out), 1_000_000)
+    policy = Policy(out)
+    env = policy_env(policy)
+    a, _ = run_episode(policy, env, 1_000_000)
     env.close()
-    assert a["return"] == s["episodes_detail"][0]["return"]
+    ra = a["return"]
+    assert ra == s["episodes_detail"][0]["return"]
     run = tmp_path / "run"
     assert main(["run", "reach", "--policy", str(out), "--out", str(run), "--no-video"]) == 0
     m = json.loads((run / "metrics.json").read_text())

@@ -33,7 +33,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ..errors import ConfigError
+from ..errors import ConfigError, UsageError
 from ..io import read_toml, write_json
 from ..validation import check_choice, check_number
 
@@ -57,8 +57,8 @@ def _need_sb3():
     try:
         import stable_baselines3  # noqa: F401
     except ImportError:
-        raise ConfigError("octomj train", "stable-baselines3",
-                          "not installed: pip install 'octomj[rl]'") from None
+        raise UsageError("training and replaying policies need Stable-Baselines3 and torch, "
+                         "which are not installed: pip install 'octomj[rl]'") from None
 
 
 def make_env(task: str, action_level: str, seed: int, action_scale: str, **kwargs):

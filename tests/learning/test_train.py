@@ -168,3 +168,12 @@ def test_sac_trains_and_replays_as_stable_baselines3_does(tmp_path, small):
     obs = np.random.default_rng(1).normal(0, 1, ours.meta["obs_size"]).astype(np.float32)
     want, _ = theirs.predict(ours.normalize(obs), deterministic=True)
     np.testing.assert_allclose(ours.act(obs), want, rtol=0, atol=1e-6)
+
+
+def test_without_the_rl_extra_the_commands_say_what_to_install(monkeypatch, tmp_path, capsys):
+    monkeypatch.setitem(sys.modules, "stable_baselines3", None)  # import fails as if absent
+    assert main(["train", "reach", "--out", str(tmp_path / "t")]) == 2
+    assert main(["run", "reach", "--policy", str(tmp_path)]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 2 and all("pip install 'octomj[rl]'" in line for line in err)
+    assert "invalid configuration" not in err[0]

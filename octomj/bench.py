@@ -48,7 +48,8 @@ from .arrays import clip
 from .bench_table import format_table  # noqa: F401  re-exported: the bench's table
 from .config import Config
 from .errors import UsageError
-from .controllers.cns import Gait, Schedule, SwimGait
+from .controllers.cns import Schedule
+from .controllers.gaits import Gait, SwimGait
 from .controllers.pns import Bend
 from .mjcf_builder import build_model, build_spec, finish_spec
 from .suckers import SuckerCommand, Suckers

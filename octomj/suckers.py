@@ -81,15 +81,17 @@ def weld_solref(stiffness: float, damping: float, mass: float,
     return tau, zeta
 
 
-def scale_solref(tau: float, zeta: float, gain: float, timestep: float) -> tuple[float, float]:
-    """Scale a soft constraint's stiffness and damping by ``gain`` (K_c): k = 1/(tau zeta)^2
-    and b = 2/tau become gain k and gain b, with the stability cap and damping floor kept."""
-    if gain == 1.0:
-        return tau, zeta
+def scale_solrefs(tau: np.ndarray, zeta: np.ndarray, gain: np.ndarray, timestep: float):
+    """Scale soft constraints' stiffness and damping by ``gain`` (K_c), over arrays: k =
+    1/(tau zeta)^2 and b = 2/tau become gain k and gain b, with the stability cap and the
+    damping floor kept; gain 1 leaves (tau, zeta) as they are."""
+    tau, zeta, gain = (np.asarray(x, dtype=float) for x in (tau, zeta, gain))
     k, b = gain / (tau * zeta) ** 2, 2.0 * gain / tau
-    tau = max(2.0 * timestep, 2.0 / b)
-    zeta = max(MIN_DAMPING_RATIO, 1.0 / (tau * math.sqrt(k)))
-    return tau, zeta
+    with np.errstate(divide="ignore", invalid="ignore"):
+        t = np.maximum(2.0 * timestep, 2.0 / b)
+        z = np.maximum(MIN_DAMPING_RATIO, 1.0 / (t * np.sqrt(k)))
+    one = gain == 1.0
+    return np.where(one, tau, t), np.where(one, zeta, z)
 
 
 @dataclass
@@ -101,12 +103,28 @@ class _Target:
     mass: float  # inf for the ground
 
 
-class Suckers:
-    """Sucker state of one simulation: gains, attachments, and the weld bookkeeping."""
+_PLANE, _SPHERE = int(mujoco.mjtGeom.mjGEOM_PLANE), int(mujoco.mjtGeom.mjGEOM_SPHERE)
 
-    def __init__(self, model: mujoco.MjModel, cfg: Config):
-        self.model = model
-        self.cfg = cfg.suckers
+
+class SuckerArrays:
+    """The sucker rules of ``n_worlds`` worlds of one model, over arrays (one world is a
+    batch of one): ``gain`` (N, arms, n) K_c and ``target`` (N, arms, n) the body each
+    sucker holds (-1: free), with the rows of their connect equalities (``eq_data``,
+    ``eq_solref``, ``eq_obj2``: a released sucker keeps its last target and anchor,
+    switched off).
+
+    :meth:`command` sets K_c (0 releases a held sucker; a held one that changes K_c gets the
+    solref of its new gain); :meth:`update` lets go of every held sucker pulled more than
+    2 A_d from its anchor, then attaches every armed, free sucker whose segment is within A_d
+    of a target (the first in the order of ``targets``) at its current point. The
+    segment-to-target distance is ``distances`` (a function of the worlds' poses and the
+    suckers asked about; :class:`Suckers` gives MuJoCo's exact one) or, by default, MuJoCo's
+    capsule against a plane or a sphere in closed form (the targets octomj builds: the floor
+    and sphere objects; other object shapes are refused at construction)."""
+
+    def __init__(self, model: mujoco.MjModel, cfg: Config, n_worlds: int = 1,
+                 distances=None):
+        self.model, self.cfg, self.n_worlds = model, cfg.suckers, int(n_worlds)
         self.n_arms = count_arms(model)
         self.n = count_segments(model, 1) if self.n_arms else 0
         shape = (self.n_arms, self.n)
@@ -121,13 +139,6 @@ class Suckers:
                 self.body[k] = model.body(nm.segment(m, j)).id
                 self.site[k] = model.site(nm.sucker(m, j)).id
                 self.geom[k] = model.geom(nm.collision(m, j)).id
-        self.gain = np.zeros(shape)
-        self.attached_to = np.full(shape, -1, dtype=int)  # target body id, -1 = free
-        self._held = [0] * self.n_arms  # attached suckers per arm (kept by attach/release)
-        self._armed_key: bytes | None = None  # gains and attachments the cache below is for
-        self._armed: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None
-        self._rows: dict[tuple[int, ...], np.ndarray] = {}  # checked segment tuples -> rows
-        self._unit_solref: dict[tuple, tuple[float, float]] = {}  # (target, mass, dt) -> K_c=1
         self.targets: dict[str, _Target] = {}
         floor = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_GEOM, nm.FLOOR)
         if floor >= 0:
@@ -136,47 +147,243 @@ class Suckers:
             b = model.body(obj.name).id
             geoms = tuple(g for g in range(model.ngeom) if model.geom_bodyid[g] == b)
             self.targets[obj.name] = _Target(b, geoms, obj.stiffness_n_per_m,
-                                             obj.damping_n_s_per_m, float(model.body_subtreemass[b]))
-        self._by_body = {t.body: name for name, t in self.targets.items()}
+                                             obj.damping_n_s_per_m,
+                                             float(model.body_subtreemass[b]))
+        self.names = list(self.targets)
+        self.by_body = {t.body: name for name, t in self.targets.items()}
+        self.bodies = np.array([self.targets[t].body for t in self.names], dtype=int)
+        self.distances = distances or self._closed_form_distances
+        self.geoms = []  # each target's (geom, type) pairs
+        for name in self.names:
+            t = self.targets[name]
+            kinds = [int(model.geom_type[g]) for g in t.geoms]
+            if distances is None and any(k not in (_PLANE, _SPHERE) for k in kinds):
+                raise ValueError(f"sucker target {name!r}: batched sucker decisions know "
+                                 "planes and spheres only; use sucker_decisions='host' for "
+                                 "other object shapes")
+            self.geoms.append(list(zip(t.geoms, kinds)))
+        # the cap is tau >= 2 dt; a floor on tau acts as a larger step would
+        self.dt = max(float(model.opt.timestep), 0.5 * self.cfg.min_timeconst_s)
+        # the weld of Eq. 25 at K_c = 1 (stability-capped) of each sucker on each target
+        self.base_solref = np.zeros(shape + (len(self.names), 2))
+        for c, name in enumerate(self.names):
+            for key in {(float(model.body_mass[b])) for b in self.body.ravel()}:
+                self.base_solref[model.body_mass[self.body] == key, c] = \
+                    self._unit_solref(name, key)
+        full = (self.n_worlds,) + shape
+        self.gain = np.zeros(full)
+        self.target = np.full(full, -1, dtype=int)
+        eq = self.eq
+        self.eq_data = np.broadcast_to(model.eq_data[eq], full + model.eq_data.shape[1:]).copy()
+        self.eq_solref = np.broadcast_to(model.eq_solref[eq], full + (2,)).copy()
+        self.eq_obj2 = np.broadcast_to(model.eq_obj2id[eq], full).copy()
+        self.site_pos = model.site_pos[self.site]  # (arms, n, 3): the sucker point, segment frame
+        self.radius = model.geom_size[self.geom, 0]
+        self.half = model.geom_size[self.geom, 1]
+
+    def _unit_solref(self, target: str, seg_mass: float) -> tuple[float, float]:
+        t = self.targets[target]
+        k = series(self.cfg.stiffness_n_per_m, t.stiffness)
+        c = series(self.cfg.damping_n_s_per_m, t.damping)
+        mass = seg_mass if math.isinf(t.mass) else seg_mass * t.mass / (seg_mass + t.mass)
+        return weld_solref(k, c, mass, self.dt)
+
+    # ------------------------------------------------------------------ decisions
+    def reset(self, worlds) -> None:
+        """All free, K_c = 0 (the rows keep their last values, switched off)."""
+        self.gain[worlds] = 0.0
+        self.target[worlds] = -1
+
+    def solrefs(self, w, a, j, column, gain) -> np.ndarray:
+        """(k, 2) the welds of suckers (w, a, j) on the targets of ``column`` at ``gain``:
+        the weld at K_c = 1 scaled by K_c, so that a fading K_c really weakens even a capped
+        weld."""
+        base = self.base_solref[a, j, column]
+        tau, zeta = scale_solrefs(base[:, 0], base[:, 1], gain, self.dt)
+        return np.stack([tau, zeta], axis=1)
+
+    def _set_solref(self, w, a, j, column) -> None:
+        self.eq_solref[w, a, j] = self.solrefs(w, a, j, column, self.gain[w, a, j])
+
+    def command(self, worlds, gains, mask=None) -> None:
+        """K_c of the suckers of ``worlds``: ``gains`` broadcast to (len(worlds), arms, n)
+        (per arm: (W, arms, 1)); ``mask`` (same shape, default all) which suckers it sets.
+        A zero releases a held sucker, a new K_c re-scales its solref."""
+        worlds = np.asarray(worlds, dtype=int)
+        shape = (len(worlds),) + self.gain.shape[1:]
+        old = self.gain[worlds]
+        new = np.broadcast_to(np.asarray(gains, dtype=float), shape)
+        if mask is not None:
+            new = np.where(mask, new, old)
+        target = self.target[worlds]
+        held = target >= 0
+        self.gain[worlds] = new
+        release = held & (new == 0.0)
+        if release.any():
+            target[release] = -1
+            self.target[worlds] = target
+        rescale = held & (new > 0.0) & (old != new)
+        if rescale.any():
+            w, a, j = np.nonzero(rescale)
+            w = worlds[w]
+            self._set_solref(w, a, j, self.columns(self.target[w, a, j]))
+
+    def anchors(self, poses: dict, w, a, j, worlds) -> np.ndarray:
+        """(k, 3) world positions of held suckers' anchors on their targets."""
+        b2 = self.target[worlds[w], a, j]
+        rot = poses["xmat"][w, b2].reshape(-1, 3, 3)
+        return poses["xpos"][w, b2] + np.einsum("kij,kj->ki", rot,
+                                                self.eq_data[worlds[w], a, j, 3:6])
+
+    def update(self, worlds, poses: dict) -> list[tuple[int, int, int, int]]:
+        """Pull-off, then attachment, for ``worlds`` from their ``poses``: arrays (len(worlds),
+        ...) of ``site_xpos``, ``geom_xpos``, ``geom_xmat`` (9 per geom), ``xpos`` and
+        ``xmat`` of the model. Returns the new attachments, (world, arm, segment, target
+        column), 0-based."""
+        if not self.cfg.enabled:
+            return []
+        worlds = np.asarray(worlds, dtype=int)
+        cap = self.cfg.activation_distance_m
+        target = self.target[worlds]
+        held = target >= 0
+        if held.any():  # pulled off: the point more than 2 A_d from its anchor
+            w, a, j = np.nonzero(held)
+            site = poses["site_xpos"][w, self.site[a, j]]
+            off = np.linalg.norm(site - self.anchors(poses, w, a, j, worlds),
+                                 axis=1) > 2.0 * cap
+            target[w[off], a[off], j[off]] = -1
+            self.target[worlds] = target
+        free = (self.gain[worlds] > 0.0) & (target < 0)
+        if not free.any():
+            return []
+        w, a, j = np.nonzero(free)
+        dist = self.distances(poses, w, a, j)  # (k, targets)
+        close = dist < cap
+        chosen = np.where(close.any(axis=1), np.argmax(close, axis=1), -1)
+        k = chosen >= 0
+        if not k.any():
+            return []
+        w, a, j, c = w[k], a[k], j[k], chosen[k]
+        self.attach(worlds, poses, w, a, j, c)
+        return list(zip(worlds[w].tolist(), a.tolist(), j.tolist(), c.tolist()))
+
+    def attach(self, worlds, poses, w, a, j, c) -> None:
+        """Hold suckers (worlds[w], a, j) where they are on targets ``c`` (columns): the
+        connect's second anchor is the sucker point in the target's frame, so that the
+        constraint starts satisfied."""
+        b2 = self.bodies[c]
+        ww = worlds[w]
+        rot = poses["xmat"][w, b2].reshape(-1, 3, 3)
+        rel = poses["site_xpos"][w, self.site[a, j]] - poses["xpos"][w, b2]
+        self.target[ww, a, j] = b2
+        self.eq_obj2[ww, a, j] = b2
+        self.eq_data[ww, a, j, 0:3] = self.site_pos[a, j]
+        self.eq_data[ww, a, j, 3:6] = np.matmul(rot.transpose(0, 2, 1), rel[..., None])[..., 0]
+        self._set_solref(ww, a, j, c)
+
+    def columns(self, bodies: np.ndarray) -> np.ndarray:
+        """The column (index into ``targets``) of each target body."""
+        out = np.zeros(np.shape(bodies), dtype=int)
+        for c, b in enumerate(self.bodies):
+            out[bodies == b] = c
+        return out
+
+    def _closed_form_distances(self, poses, w, a, j) -> np.ndarray:
+        """(k, targets): surface distance of segments (w, a, j) to each target, MuJoCo's
+        capsule against a plane (its lower end) or a sphere (the axis against the centre)."""
+        g = self.geom[a, j]
+        centre = poses["geom_xpos"][w, g]
+        axis = poses["geom_xmat"][w, g].reshape(-1, 3, 3)[:, :, 2]
+        r, hl = self.radius[a, j], self.half[a, j]
+        out = np.full((len(w), len(self.geoms)), np.inf)
+        for c, geoms in enumerate(self.geoms):
+            for gid, kind in geoms:
+                p0 = poses["geom_xpos"][w, gid]
+                if kind == _PLANE:
+                    n = poses["geom_xmat"][w, gid].reshape(-1, 3, 3)[:, :, 2]
+                    ends = np.stack([centre - hl[:, None] * axis, centre + hl[:, None] * axis])
+                    d = np.min(np.einsum("ekj,kj->ek", ends - p0, n), axis=0) - r
+                else:
+                    t = np.clip(np.einsum("kj,kj->k", p0 - centre, axis), -hl, hl)
+                    d = np.linalg.norm(p0 - (centre + t[:, None] * axis), axis=1) - r \
+                        - self.model.geom_size[gid, 0]
+                out[:, c] = np.minimum(out[:, c], d)
+        return out
+
+    # ------------------------------------------------------------------ what it leaves
+    def rows(self, worlds) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """(active, eq_data, eq_solref, eq_obj2id) of ``worlds``' sucker connects, flattened
+        arm by arm as ``eq.ravel()``."""
+        n = len(np.atleast_1d(worlds))
+        k = self.gain.shape[1] * self.gain.shape[2]
+        return ((self.target[worlds] >= 0).reshape(n, k),
+                self.eq_data[worlds].reshape(n, k, -1),
+                self.eq_solref[worlds].reshape(n, k, 2),
+                self.eq_obj2[worlds].reshape(n, k))
+
+
+_WORLD = np.zeros(1, dtype=int)
+
+
+class Suckers:
+    """The suckers of one simulation on MuJoCo C: world 0 of a :class:`SuckerArrays` (the
+    rules), with MuJoCo's exact segment-to-target distance (any object shape), its rows
+    written into the model and data after every decision."""
+
+    def __init__(self, model: mujoco.MjModel, cfg: Config):
+        self.arrays = r = SuckerArrays(model, cfg, 1, distances=self._distances)
+        self.model, self.cfg = model, r.cfg
+        self.n_arms, self.n = r.n_arms, r.n
+        self.eq, self.body, self.site, self.geom = r.eq, r.body, r.site, r.geom
+        self.targets = r.targets
+        self._by_body = r.by_body
+        self.gain = r.gain[0]  # views: the arrays' world 0
+        self.attached_to = r.target[0]
+        self._data: mujoco.MjData | None = None  # the data the distances are asked about
+        self._rows: dict[tuple[int, ...], tuple] = {}  # checked (arm, *segments) -> rows, mask
 
     # ------------------------------------------------------------------ commands and queries
 
     def command(self, data: mujoco.MjData, cmd: SuckerCommand) -> None:
         if not 1 <= cmd.arm <= self.n_arms:
             raise ValueError(f"sucker arm = {cmd.arm}: expected 1..{self.n_arms}")
-        rows = self._rows.get(cmd.segments)
-        if rows is None:
+        key = (cmd.arm,) + tuple(cmd.segments)
+        found = self._rows.get(key)
+        if found is None:
             for j in cmd.segments:
                 if not 1 <= j <= self.n:
                     raise ValueError(f"sucker segment = {j}: expected 1..{self.n}")
-            rows = self._rows[cmd.segments] = np.asarray(cmd.segments, dtype=int) - 1
+            rows = np.asarray(cmd.segments, dtype=int) - 1
+            mask = np.zeros((1, self.n_arms, self.n), dtype=bool)
+            mask[0, cmd.arm - 1, rows] = True
+            found = self._rows[key] = (rows, mask)
+        rows, mask = found
         a = cmd.arm - 1
-        if not self._held[a]:  # nothing held on this arm: gains only
-            self.gain[a, rows] = cmd.gain
-            return
-        old = self.gain[a, rows]
-        self.gain[a, rows] = cmd.gain
         held = self.attached_to[a, rows] >= 0
-        if cmd.gain == 0.0:
-            for s in rows[held]:
-                self.release(data, a, int(s))
-            return
-        for s in rows[held & (old != cmd.gain)]:  # Eq. 25 scales with K_c: a held sucker
-            s = int(s)                             # follows its gain
-            name = self._by_body[int(self.attached_to[a, s])]
-            self.model.eq_solref[self.eq[a, s]] = self.solref(a, s, name)
+        if (self.gain[a, rows] == cmd.gain).all() and (cmd.gain > 0.0 or not held.any()):
+            return  # nothing to change (the common case: a gait repeating its command)
+        self.arrays.command(_WORLD, cmd.gain, mask)
+        if held.any():
+            self._write(data)
 
     def set_state(self, gain: np.ndarray, attached_to: np.ndarray) -> None:
-        """Take another simulation's sucker state (gains, held targets' body ids); the model's
-        and data's equality rows are the caller's to copy."""
+        """Take another simulation's sucker state (gains, held targets' body ids); the caller
+        copies that simulation's equality rows into this model first (they are read here)."""
         self.gain[:] = gain
         self.attached_to[:] = attached_to
-        self._held = [int(n) for n in (self.attached_to >= 0).sum(axis=1)]
+        self.read_rows()
+
+    def read_rows(self) -> None:
+        """The sucker equalities' rows from the model (where another simulation wrote them)."""
+        r = self.arrays
+        r.eq_data[0] = self.model.eq_data[self.eq]
+        r.eq_solref[0] = self.model.eq_solref[self.eq]
+        r.eq_obj2[0] = self.model.eq_obj2id[self.eq]
 
     def release_all(self, data: mujoco.MjData) -> None:
-        for k in zip(*np.nonzero(self.attached_to >= 0)):
-            self.release(data, *k)
+        self.attached_to[:] = -1
         self.gain[:] = 0.0
+        self._write(data)
 
     def holding(self) -> dict[tuple[int, int], str]:
         """{(arm, segment): target name} of every attached sucker (1-based)."""
@@ -193,6 +400,12 @@ class Suckers:
 
     # ------------------------------------------------------------------------------ physics
 
+    @staticmethod
+    def _poses(data: mujoco.MjData) -> dict:
+        return {"site_xpos": data.site_xpos[None], "geom_xpos": data.geom_xpos[None],
+                "geom_xmat": data.geom_xmat[None], "xpos": data.xpos[None],
+                "xmat": data.xmat[None]}
+
     def distance(self, data: mujoco.MjData, a: int, s: int, target: str) -> float:
         """Surface distance between segment (a, s) (0-based) and a target, capped at A_d."""
         cap = self.cfg.activation_distance_m
@@ -202,63 +415,43 @@ class Suckers:
             best = min(best, d)
         return best
 
+    def _distances(self, poses, w, a, j) -> np.ndarray:
+        """(k, targets): MuJoCo's exact distance where a bounding-sphere test says the
+        segment may be within A_d of the target, else infinity."""
+        out = np.full((len(a), len(self.targets)), np.inf)
+        cap = self.cfg.activation_distance_m
+        near = self._maybe_near(self._data, self.geom[a, j], cap)
+        for c, name in enumerate(self.targets):
+            for i in np.flatnonzero(near[name]):
+                out[i, c] = self.distance(self._data, int(a[i]), int(j[i]), name)
+        return out
+
     def pulled_off(self, data: mujoco.MjData, a: int, s: int) -> bool:
         """A held sucker torn from its anchor: its point more than 2 A_d from the point of the
         target it attached to (a weak, soft sucker can be dragged that far; a real one lets
         go). It may turn freely about that point, as a real sucker pivots on its stalk."""
-        return bool(self._torn(data, np.array([a]), np.array([s]))[0])
-
-    def _torn(self, data: mujoco.MjData, arms: np.ndarray, segs: np.ndarray) -> np.ndarray:
-        """:meth:`pulled_off` of the held suckers (arms[i], segs[i]), all at once."""
-        return self._stretches(data, arms, segs) > 2.0 * self.cfg.activation_distance_m
+        return self.stretch(data, a, s) > 2.0 * self.cfg.activation_distance_m
 
     def stretch(self, data: mujoco.MjData, a: int, s: int) -> float:
         """Distance (m) between a held sucker's point and its anchor on the target."""
-        return float(self._stretches(data, np.array([a]), np.array([s]))[0])
-
-    def _stretches(self, data: mujoco.MjData, arms: np.ndarray, segs: np.ndarray) -> np.ndarray:
-        """:meth:`stretch` of the held suckers (arms[i], segs[i]), all at once."""
-        m = self.model
-        eq = self.eq[arms, segs]
-        b2 = m.eq_obj2id[eq]
-        anchor = data.xpos[b2] + np.einsum("nij,nj->ni", data.xmat[b2].reshape(-1, 3, 3),
-                                           m.eq_data[eq, 3:6])
-        return np.linalg.norm(data.site_xpos[self.site[arms, segs]] - anchor, axis=1)
+        w, arm, seg = np.zeros(1, dtype=int), np.array([a]), np.array([s])
+        anchor = self.arrays.anchors(self._poses(data), w, arm, seg, _WORLD)
+        return float(np.linalg.norm(data.site_xpos[self.site[a, s]] - anchor[0]))
 
     def update(self, data: mujoco.MjData) -> list[tuple[int, int, str]]:
         """Attach every armed, free sucker within A_d of a target, and let go of any that has
-        been pulled off; returns the new attachments."""
+        been pulled off; returns the new attachments (arm, segment, target), 1-based."""
         if not self.cfg.enabled:
             return []
-        if any(self._held):
-            arms, segs = np.nonzero(self.attached_to >= 0)
-            for i in np.flatnonzero(self._torn(data, arms, segs)):
-                self.release(data, int(arms[i]), int(segs[i]))
-        events = []
-        cap = self.cfg.activation_distance_m
-        arms, segs, geoms = self._armed_free()
-        if not len(arms):
-            return events
-        near = self._maybe_near(data, geoms, cap)
-        close = next(iter(near.values())) if len(near) == 1 else np.any(list(near.values()), axis=0)
-        for i in np.flatnonzero(close):
-            a, s = arms[i], segs[i]
-            for name, close in near.items():
-                if close[i] and self.distance(data, a, s, name) < cap:
-                    self.attach(data, int(a), int(s), name)
-                    events.append((int(a) + 1, int(s) + 1, name))
-                    break
-        return events
-
-    def _armed_free(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """(arms, segments, geoms) of the armed suckers holding nothing; recomputed only
-        when the gains or the attachments have changed since the last call."""
-        key = self.gain.tobytes() + self.attached_to.tobytes()
-        if key != self._armed_key:
-            arms, segs = np.nonzero((self.gain > 0.0) & (self.attached_to < 0))
-            self._armed = (arms, segs, self.geom[arms, segs])
-            self._armed_key = key
-        return self._armed
+        before = self.attached_to.copy()
+        self._data = data
+        try:
+            events = self.arrays.update(_WORLD, self._poses(data))
+        finally:
+            self._data = None
+        if events or not np.array_equal(before, self.attached_to):
+            self._write(data)
+        return [(a + 1, j + 1, self.arrays.names[c]) for _, a, j, c in events]
 
     def _maybe_near(self, data: mujoco.MjData, geoms: np.ndarray,
                     cap: float) -> dict[str, np.ndarray]:
@@ -283,38 +476,31 @@ class Suckers:
         return out
 
     def attach(self, data: mujoco.MjData, a: int, s: int, target: str) -> None:
-        """Hold segment (a, s)'s sucker point where it is on ``target``: the connect's second
-        anchor is that point in the target's frame, so that the constraint starts satisfied."""
-        m, t = self.model, self.targets[target]
-        eq, b2 = int(self.eq[a, s]), t.body
-        m.eq_obj2id[eq] = b2
-        p = data.site_xpos[self.site[a, s]]
-        m.eq_data[eq, 0:3] = m.site_pos[self.site[a, s]]  # the sucker point in the segment
-        m.eq_data[eq, 3:6] = data.xmat[b2].reshape(3, 3).T @ (p - data.xpos[b2])
-        m.eq_solref[eq] = self.solref(a, s, target)
-        data.eq_active[eq] = 1
-        if self.attached_to[a, s] < 0:
-            self._held[a] += 1
-        self.attached_to[a, s] = b2
+        """Hold segment (a, s)'s sucker point where it is on ``target`` (at K_c 1 if it has
+        none), the constraint starting satisfied."""
+        gain = self.gain[a, s]
+        if gain == 0.0:
+            self.gain[a, s] = 1.0
+        self.arrays.attach(_WORLD, self._poses(data), np.zeros(1, dtype=int), np.array([a]),
+                           np.array([s]), np.array([self.arrays.names.index(target)]))
+        self.gain[a, s] = gain
+        self._write(data)
 
     def release(self, data: mujoco.MjData, a: int, s: int) -> None:
-        data.eq_active[int(self.eq[a, s])] = 0
-        if self.attached_to[a, s] >= 0:
-            self._held[a] -= 1
         self.attached_to[a, s] = -1
+        self._write(data)
 
     def solref(self, a: int, s: int, target: str) -> tuple[float, float]:
-        """The weld of Eq. 25 at K_c = 1 (stability-capped), then scaled by K_c, so that a
-        fading K_c really weakens even a capped weld."""
-        seg_mass = float(self.model.body_mass[self.body[a, s]])
-        # the cap is tau >= 2 dt; a floor on tau acts as a larger step would
-        dt = max(float(self.model.opt.timestep), 0.5 * self.cfg.min_timeconst_s)
-        key = (target, seg_mass, dt)
-        base = self._unit_solref.get(key)
-        if base is None:  # the weld at K_c = 1 depends on these three only
-            t = self.targets[target]
-            k = series(self.cfg.stiffness_n_per_m, t.stiffness)
-            c = series(self.cfg.damping_n_s_per_m, t.damping)
-            mass = seg_mass if math.isinf(t.mass) else seg_mass * t.mass / (seg_mass + t.mass)
-            base = self._unit_solref[key] = weld_solref(k, c, mass, dt)
-        return scale_solref(*base, float(self.gain[a, s]) or 1.0, dt)
+        """The weld of Eq. 25 at this sucker's K_c (1 if it has none) on ``target``."""
+        r = self.arrays
+        ref = r.solrefs(None, np.array([a]), np.array([s]), np.array([r.names.index(target)]),
+                        np.array([float(self.gain[a, s]) or 1.0]))[0]
+        return float(ref[0]), float(ref[1])
+
+    def _write(self, data: mujoco.MjData) -> None:
+        """The rows of the arrays into the model and data."""
+        m, r, eq = self.model, self.arrays, self.eq
+        data.eq_active[eq] = self.attached_to >= 0
+        m.eq_data[eq] = r.eq_data[0]
+        m.eq_solref[eq] = r.eq_solref[0]
+        m.eq_obj2id[eq] = r.eq_obj2[0]

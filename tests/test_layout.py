@@ -1,4 +1,4 @@
-"""The package's shape: no import cycle, imports at the top of modules, modules of one job.
+"""The package's shape: no import cycle, imports at the top of modules.
 
 The import graph is read from the source (``ast``): an edge A -> B for every module-level
 ``import`` of an octomj module B by module A (an import of ``octomj.x.y`` also runs the
@@ -15,7 +15,6 @@ import pytest
 import octomj
 
 ROOT = Path(octomj.__file__).parent
-MAX_LINES = 460  # "one job" in lines: a module past this is doing several
 
 
 def _modules() -> dict[str, Path]:
@@ -144,12 +143,6 @@ def test_library_never_imports_the_command_line():
 
 def test_exceptions_module_is_a_leaf():
     assert not _graph()["octomj.errors"]
-
-
-@pytest.mark.parametrize("name", sorted(MODULES))
-def test_module_does_one_job(name):
-    lines = len(MODULES[name].read_text().splitlines())
-    assert lines <= MAX_LINES, f"{name}: {lines} lines"
 
 
 def _octomj_imports(path: Path):

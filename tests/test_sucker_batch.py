@@ -1,12 +1,12 @@
-"""Batched sucker decisions (octomj.sucker_batch) against octomj.suckers.Suckers on the same
-states: the same attachments, releases and pull-offs, and the same equality rows."""
+"""The sucker rules over arrays with closed-form distances (octomj.suckers.SuckerArrays, what
+the Warp batch runs) against octomj.suckers.Suckers (the same rules, MuJoCo's exact distances)
+on the same states: the same attachments, releases and pull-offs, the same equality rows."""
 
 import numpy as np
 import pytest
 
 from octomj import env as octo_env
-from octomj.sucker_batch import SuckerArrays, scale_solrefs
-from octomj.suckers import scale_solref
+from octomj.suckers import MIN_DAMPING_RATIO, SuckerArrays, scale_solrefs
 
 
 def _poses(d):
@@ -22,14 +22,26 @@ def _load(arrays, s, m, d):
     arrays.eq_obj2[0] = m.eq_obj2id[eq]
 
 
-def test_scaled_solrefs_are_the_scalar_ones():
+def test_scaled_solrefs_scale_stiffness_and_damping_by_the_gain():
+    """k = 1/(tau zeta)^2 and b = 2/tau become gain k and gain b (to 1e-12), unless the
+    time constant would fall below 2 dt (then tau = 2 dt, k kept) or the damping ratio below
+    its floor (then zeta = the floor, tau from k)."""
     rng = np.random.default_rng(0)
-    tau, zeta = rng.uniform(0.005, 0.05, 50), rng.uniform(0.3, 2.0, 50)
-    gain = np.concatenate([rng.uniform(0.0, 1.0, 48), [1.0, 1e-3]])
-    t, z = scale_solrefs(tau, zeta, gain, 0.0025)
-    for i in range(50):
-        assert (t[i], z[i]) == pytest.approx(scale_solref(tau[i], zeta[i], gain[i], 0.0025),
-                                             rel=1e-15)
+    dt = 0.0025
+    tau, zeta = rng.uniform(0.005, 0.05, 200), rng.uniform(0.3, 2.0, 200)
+    gain = np.concatenate([rng.uniform(0.0, 3.0, 198), [1.0, 1e-3]])
+    t, z = scale_solrefs(tau, zeta, gain, dt)
+    k, b = 1.0 / (tau * zeta) ** 2, 2.0 / tau
+    k2, b2 = 1.0 / (t * z) ** 2, 2.0 / t
+    free = (2.0 / (gain * b) > 2.0 * dt) & (z > MIN_DAMPING_RATIO)
+    np.testing.assert_allclose(k2[free], gain[free] * k[free], rtol=1e-12)
+    np.testing.assert_allclose(b2[free], gain[free] * b[free], rtol=1e-12)
+    capped = ~free & (z > MIN_DAMPING_RATIO)
+    assert np.all(t[capped] == 2.0 * dt)
+    np.testing.assert_allclose(k2[capped], gain[capped] * k[capped], rtol=1e-12)
+    assert np.all(z >= MIN_DAMPING_RATIO) and np.all(t >= 2.0 * dt)
+    assert (t[-2], z[-2]) == (tau[-2], zeta[-2])
+    assert free.sum() > 20 and capped.sum() > 10
 
 
 @pytest.mark.parametrize("task", ["crawl", "fetch"])
@@ -58,7 +70,7 @@ def test_batched_decisions_equal_the_suckers_class(task):
         before, gain_before = s.attached_to.copy(), s.gain.copy()
         gains = np.where(values >= actions.sucker_threshold, values * s.cfg.gain, 0.0)
         actions.apply_suckers(values, physics)  # Suckers.command + update, MuJoCo C
-        arrays.command(np.array([0]), gains[None])
+        arrays.command(np.array([0]), gains[None, :, None])
         arrays.update(np.array([0]), _poses(d))
         assert np.array_equal(arrays.gain[0], s.gain), step
         assert np.array_equal(arrays.target[0], s.attached_to), step

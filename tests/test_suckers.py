@@ -87,9 +87,6 @@ def test_held_object_follows_a_fast_arm_then_flies_free():
         # them: point forces, Eq. 25)
         each = [suckers.stretch(data, a - 1, j - 1) for a, j in holders]
         worst = max(worst, *each)
-        arms, segs = (np.array([h[i] - 1 for h in holders]) for i in (0, 1))
-        np.testing.assert_allclose(suckers._stretches(data, arms, segs), each, rtol=0,
-                                   atol=1e-15)  # the update's all-at-once form
         mujoco.mj_objectVelocity(model, data, mujoco.mjtObj.mjOBJ_BODY, tip, vel, 0)
         tip_speed = max(tip_speed, np.linalg.norm(vel[3:]))
     assert 0.5 < tip_speed < 1.2, "the test must move the arm at about 1 m/s"
@@ -265,12 +262,12 @@ def test_release_velocity_converges(hold_s):
     assert np.linalg.norm(coarse - fine) <= 0.03 * np.linalg.norm(fine)
 
 
-def test_held_counts_and_armed_cache_follow_every_change():
-    """The per-arm held counts and the cached armed-free rows (which let the update skip work
-    when nothing changed) agree with the arrays after commands, attachments, releases and a
-    copied state."""
+def test_the_rules_rows_are_the_models_after_every_change():
+    """After commands, attachments, releases, pull-offs and a copied state, the model's and
+    data's sucker equality rows are exactly the rule engine's (world 0 of its arrays)."""
     cfg, model, data, suckers = _arm_with_food()
     rng = np.random.default_rng(4)
+    eq = suckers.eq
     for _ in range(60):
         segs = tuple(sorted(rng.choice(np.arange(1, 21), size=rng.integers(1, 6),
                                        replace=False).tolist()))
@@ -278,12 +275,13 @@ def test_held_counts_and_armed_cache_follow_every_change():
         if rng.uniform() < 0.3:
             suckers.attach(data, 0, int(rng.integers(0, 20)), "food")
         suckers.update(data)
-        held = suckers.attached_to >= 0
-        assert suckers._held == held.sum(axis=1).tolist()
-        arms, segs_, geoms = suckers._armed_free()
-        want = np.nonzero((suckers.gain > 0.0) & ~held)
-        assert np.array_equal(arms, want[0]) and np.array_equal(segs_, want[1])
-        assert np.array_equal(geoms, suckers.geom[want])
+        active, rows, solref, obj2 = suckers.arrays.rows([0])
+        assert np.array_equal(data.eq_active[eq.ravel()].astype(bool), active[0])
+        assert np.array_equal(active[0], (suckers.attached_to >= 0).ravel())
+        assert np.array_equal(model.eq_data[eq.ravel()], rows[0])
+        assert np.array_equal(model.eq_solref[eq.ravel()], solref[0])
+        assert np.array_equal(model.eq_obj2id[eq.ravel()], obj2[0])
     other = Suckers(model, cfg)
     other.set_state(suckers.gain, suckers.attached_to)
-    assert other._held == suckers._held and other.holding() == suckers.holding()
+    assert other.holding() == suckers.holding()
+    assert np.array_equal(other.arrays.eq_data, suckers.arrays.eq_data)

@@ -17,7 +17,7 @@ import numpy as np
 
 from .. import naming as nm
 from ..config import Config
-from ..controllers.cns import Gait, SwimGait
+from ..controllers.gaits import Gait, SwimGait
 from .batch import BatchSim
 from .model import build
 

@@ -1,7 +1,7 @@
 """Suckers per world on a MuJoCo Warp batch: :class:`BatchSuckers`.
 
 Two ways to decide. ``decisions="batch"`` (the vector environments' default): every world
-at once in array operations (:class:`octomj.sucker_batch.SuckerArrays`, the rules of
+at once in array operations (:class:`octomj.suckers.SuckerArrays`, the rules of
 :class:`octomj.suckers.Suckers` from the batch's poses; the same decisions as ``Suckers``
 on the same state, tested, with anchors from float32 poses). ``decisions="host"``, the
 reference: every world keeps its own :class:`octomj.suckers.Suckers` (gains K_c, which
@@ -37,8 +37,7 @@ from __future__ import annotations
 import mujoco
 import numpy as np
 
-from ..sucker_batch import SuckerArrays
-from ..suckers import Suckers
+from ..suckers import SuckerArrays, Suckers
 from .model import target_equality
 from .world import WorldPhysics
 
@@ -48,7 +47,7 @@ DECISIONS = ("batch", "host")
 
 class BatchSuckers:
     """The suckers of every world of ``sim`` (module docstring); ``decisions``: "batch"
-    (every world at once, :class:`octomj.sucker_batch.SuckerArrays`) or "host" (one
+    (every world at once, :class:`octomj.suckers.SuckerArrays`) or "host" (one
     :class:`~octomj.suckers.Suckers` per world, run world by world on its host copy)."""
 
     def __init__(self, sim, world: WorldPhysics, decisions: str = "batch"):
@@ -85,7 +84,9 @@ class BatchSuckers:
                 for i in range(self.sim.nworld)]
 
     def _from_arrays(self, s: Suckers, i: int) -> Suckers:
-        s.set_state(self.arrays.gain[i], self.arrays.target[i])
+        a, r = self.arrays, s.arrays
+        s.gain[:], s.attached_to[:] = a.gain[i], a.target[i]
+        r.eq_data[0], r.eq_solref[0], r.eq_obj2[0] = a.eq_data[i], a.eq_solref[i], a.eq_obj2[i]
         return s
 
     def state_arrays(self) -> tuple[np.ndarray, np.ndarray]:
@@ -101,7 +102,7 @@ class BatchSuckers:
         ``site_xpos``, ``geom_xpos``, ``geom_xmat``, ``xpos``, ``xmat``); the worlds whose
         rows changed are written into the batch by the next :meth:`flush`."""
         worlds = np.asarray(worlds, dtype=int)
-        self.arrays.command(worlds, gains)
+        self.arrays.command(worlds, np.asarray(gains)[:, :, None])
         self.arrays.update(worlds, poses)
         active, data, solref, obj2 = self.arrays.rows(worlds)
         changed = ((active != self.active[worlds]).any(axis=1)
@@ -118,12 +119,16 @@ class BatchSuckers:
         """World ``i``'s Suckers and equality rows into the host Physics (after
         ``world.load(state, i)``, which copies the world's state but not its equalities)."""
         physics, model = self.world.physics, self.world.model
-        s = self._from_arrays(self._host, i) if self.batched else self._worlds[i]
-        physics._octo_suckers = s
         physics.data.ptr.eq_active[self.eq] = self.active[i]
         model.eq_data[self.eq] = self.data[i]
         model.eq_solref[self.eq] = self.solref[i]
         model.eq_obj2id[self.eq] = self.obj2[i]
+        if self.batched:
+            s = self._from_arrays(self._host, i)
+        else:
+            s = self._worlds[i]
+            s.read_rows()
+        physics._octo_suckers = s
         return s
 
     def collect(self, i: int) -> bool:

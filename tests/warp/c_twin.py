@@ -39,11 +39,11 @@ def load_c(physics, snap: dict, eq):
         getattr(d, f)[:] = snap[f]
     d.time = float(snap["time"])
     s = physics.reset_suckers()
-    s.set_state(snap["gain"], snap["attached_to"])
     d.eq_active[eq] = snap["active"]
     m.eq_data[eq], m.eq_solref[eq] = snap["data"], snap["solref"]
     if "obj2" in snap:
         m.eq_obj2id[eq] = snap["obj2"]
+    s.set_state(snap["gain"], snap["attached_to"])  # reads the rows just written
     physics.forward()
     return s
 

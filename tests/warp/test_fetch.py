@@ -176,10 +176,10 @@ def test_observation_and_reward_equal_the_gymnasium_env(fetch):
         for f in ("qpos", "qvel", "act", "ctrl"):
             getattr(d, f)[:] = env.sim.get(f)[i]
         s, w = physics.suckers, bs.suckers[i]
-        s.set_state(w.gain, w.attached_to)
         d.eq_active[bs.eq] = bs.active[i]
         m.eq_data[bs.eq], m.eq_solref[bs.eq] = bs.data[i], bs.solref[i]
         m.eq_obj2id[bs.eq] = bs.obj2[i]
+        s.set_state(w.gain, w.attached_to)
         physics.forward()
         task.after_step(physics)
         g_obs = gym_env._flat(task.get_observation(physics))

@@ -44,10 +44,10 @@ def _gym_view(gym_env, env, i):
             getattr(d, f)[:] = env.sim.get(f)[i]
     if env.suckers is not None:
         s, w = physics.suckers, env.suckers.suckers[i]
-        s.set_state(w.gain, w.attached_to)
         b, m = env.suckers, physics.model.ptr
         physics.data.eq_active[b.eq] = b.active[i]
         m.eq_data[b.eq], m.eq_solref[b.eq], m.eq_obj2id[b.eq] = b.data[i], b.solref[i], b.obj2[i]
+        s.set_state(w.gain, w.attached_to)
     physics.forward()
     task.after_step(physics)
     return gym_env._flat(task.get_observation(physics)), task.get_reward(physics)

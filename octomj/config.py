@@ -224,6 +224,11 @@ class SuckersConfig:
     # and diverged (crawl, fetch; docs/performance.md "Stability"); a floor in seconds also
     # keeps the sucker equations the same when the step is refined. 0: twice the step.
     min_timeconst_s: float = _f(0.01, ge=0.0, le=1.0)
+    # A released sucker lets go over this time, s: its K_c falls linearly to 0 (decided at
+    # each control step), then the weld is switched off. Letting 40 loaded welds go in one
+    # step under a bang-bang CNS crawl snapped the pressed arm and diverged; 0: at once, as
+    # in the paper (docs/model.md, "Sucker release").
+    release_time_s: float = _f(0.04, ge=0.0, le=10.0)
 
 
 @dataclass(frozen=True)

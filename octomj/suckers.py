@@ -173,6 +173,9 @@ class SuckerArrays:
         full = (self.n_worlds,) + shape
         self.gain = np.zeros(full)
         self.target = np.full(full, -1, dtype=int)
+        # a held sucker being released: the K_c it lets go from (0: not letting go) and when
+        self.release_gain = np.zeros(full)
+        self.release_t0 = np.zeros(full)
         eq = self.eq
         self.eq_data = np.broadcast_to(model.eq_data[eq], full + model.eq_data.shape[1:]).copy()
         self.eq_solref = np.broadcast_to(model.eq_solref[eq], full + (2,)).copy()
@@ -193,6 +196,7 @@ class SuckerArrays:
         """All free, K_c = 0 (the rows keep their last values, switched off)."""
         self.gain[worlds] = 0.0
         self.target[worlds] = -1
+        self.release_gain[worlds] = 0.0
 
     def solrefs(self, w, a, j, column, gain) -> np.ndarray:
         """(k, 2) the welds of suckers (w, a, j) on the targets of ``column`` at ``gain``:
@@ -205,20 +209,38 @@ class SuckerArrays:
     def _set_solref(self, w, a, j, column) -> None:
         self.eq_solref[w, a, j] = self.solrefs(w, a, j, column, self.gain[w, a, j])
 
-    def command(self, worlds, gains, mask=None) -> None:
+    def command(self, worlds, gains, mask=None, time=None) -> None:
         """K_c of the suckers of ``worlds``: ``gains`` broadcast to (len(worlds), arms, n)
-        (per arm: (W, arms, 1)); ``mask`` (same shape, default all) which suckers it sets.
-        A zero releases a held sucker, a new K_c re-scales its solref."""
+        (per arm: (W, arms, 1)); ``mask`` (same shape, default all) which suckers it sets;
+        ``time`` (len(worlds),) the worlds' simulated times. A zero releases a held sucker
+        (over ``release_time_s`` from ``time``, see :meth:`update`), a new K_c re-scales its
+        solref (and stops a release)."""
         worlds = np.asarray(worlds, dtype=int)
         shape = (len(worlds),) + self.gain.shape[1:]
         old = self.gain[worlds]
-        new = np.broadcast_to(np.asarray(gains, dtype=float), shape)
-        if mask is not None:
-            new = np.where(mask, new, old)
+        cmd = np.broadcast_to(np.asarray(gains, dtype=float), shape)
+        sets = np.ones(shape, bool) if mask is None else np.broadcast_to(mask, shape)
+        new = np.where(sets, cmd, old)
         target = self.target[worlds]
         held = target >= 0
+        release = held & sets & (cmd == 0.0)
+        fading = self.release_gain[worlds]
+        if self.cfg.release_time_s > 0.0:
+            start = release & (fading == 0.0)  # a release under way goes on
+            if start.any():
+                if time is None:
+                    raise ValueError("a sucker release over suckers.release_time_s needs "
+                                     "the worlds' times")
+                t0 = self.release_t0[worlds]
+                t0[start] = np.broadcast_to(np.asarray(time, float).reshape(-1, 1, 1),
+                                            shape)[start]
+                self.release_t0[worlds] = t0
+                fading[start] = old[start]
+            new = np.where(release, old, new)  # K_c falls in update, not at once
+            release = np.zeros(shape, bool)
+        fading[sets & (cmd > 0.0)] = 0.0  # re-armed: no longer letting go
+        self.release_gain[worlds] = fading
         self.gain[worlds] = new
-        release = held & (new == 0.0)
         if release.any():
             target[release] = -1
             self.target[worlds] = target
@@ -238,12 +260,19 @@ class SuckerArrays:
     def update(self, worlds, poses: dict) -> list[tuple[int, int, int, int]]:
         """Pull-off, then attachment, for ``worlds`` from their ``poses``: arrays (len(worlds),
         ...) of ``site_xpos``, ``geom_xpos``, ``geom_xmat`` (9 per geom), ``xpos`` and
-        ``xmat`` of the model. Returns the new attachments, (world, arm, segment, target
-        column), 0-based."""
+        ``xmat`` of the model, and ``time`` (the worlds' simulated times) while a release is
+        under way. Returns the new attachments, (world, arm, segment, target column),
+        0-based.
+
+        A released sucker (K_c commanded 0 at t0) lets go gradually: its K_c is K_c(t0) (1 -
+        (t - t0) / release_time_s) until that reaches 0, when the weld is switched off."""
         if not self.cfg.enabled:
             return []
         worlds = np.asarray(worlds, dtype=int)
         cap = self.cfg.activation_distance_m
+        fading = self.release_gain[worlds]
+        if fading.any():
+            self._let_go(worlds, fading, np.asarray(poses["time"], dtype=float))
         target = self.target[worlds]
         held = target >= 0
         if held.any():  # pulled off: the point more than 2 A_d from its anchor
@@ -251,8 +280,12 @@ class SuckerArrays:
             site = poses["site_xpos"][w, self.site[a, j]]
             off = np.linalg.norm(site - self.anchors(poses, w, a, j, worlds),
                                  axis=1) > 2.0 * cap
-            target[w[off], a[off], j[off]] = -1
+            w, a, j = w[off], a[off], j[off]
+            target[w, a, j] = -1
             self.target[worlds] = target
+            letting_go = self.release_gain[worlds[w], a, j] > 0.0  # torn while letting go:
+            self.gain[worlds[w[letting_go]], a[letting_go], j[letting_go]] = 0.0  # released
+            self.release_gain[worlds[w], a, j] = 0.0
         free = (self.gain[worlds] > 0.0) & (target < 0)
         if not free.any():
             return []
@@ -266,6 +299,23 @@ class SuckerArrays:
         w, a, j, c = w[k], a[k], j[k], chosen[k]
         self.attach(worlds, poses, w, a, j, c)
         return list(zip(worlds[w].tolist(), a.tolist(), j.tolist(), c.tolist()))
+
+    def _let_go(self, worlds, fading, time) -> None:
+        """K_c of the suckers being released at ``time``; off once it reaches 0."""
+        w, a, j = np.nonzero(fading)
+        ww = worlds[w]
+        left = 1.0 - (time[w] - self.release_t0[ww, a, j]) / self.cfg.release_time_s
+        done = left <= 1e-9
+        if done.any():
+            k = (ww[done], a[done], j[done])
+            self.target[k] = -1
+            self.gain[k] = 0.0
+            self.release_gain[k] = 0.0
+        k = ~done & (left < 1.0)
+        if k.any():
+            ww, a, j = ww[k], a[k], j[k]
+            self.gain[ww, a, j] = self.release_gain[ww, a, j] * left[k]
+            self._set_solref(ww, a, j, self.columns(self.target[ww, a, j]))
 
     def attach(self, worlds, poses, w, a, j, c) -> None:
         """Hold suckers (worlds[w], a, j) where they are on targets ``c`` (columns): the
@@ -362,16 +412,23 @@ class Suckers:
         held = self.attached_to[a, rows] >= 0
         if (self.gain[a, rows] == cmd.gain).all() and (cmd.gain > 0.0 or not held.any()):
             return  # nothing to change (the common case: a gait repeating its command)
-        self.arrays.command(_WORLD, cmd.gain, mask)
+        self.arrays.command(_WORLD, cmd.gain, mask, np.array([data.time]))
         if held.any():
             self._write(data)
 
-    def set_state(self, gain: np.ndarray, attached_to: np.ndarray) -> None:
-        """Take another simulation's sucker state (gains, held targets' body ids); the caller
+    def set_state(self, gain: np.ndarray, attached_to: np.ndarray, releasing=None) -> None:
+        """Take another simulation's sucker state (gains, held targets' body ids and, if
+        given, ``releasing`` = (K_c each lets go from, 0 if not; since when, s)); the caller
         copies that simulation's equality rows into this model first (they are read here)."""
         self.gain[:] = gain
         self.attached_to[:] = attached_to
+        r = self.arrays
+        r.release_gain[0], r.release_t0[0] = (0.0, 0.0) if releasing is None else releasing
         self.read_rows()
+
+    def releasing(self) -> tuple[np.ndarray, np.ndarray]:
+        """(K_c each sucker lets go from, 0 if not letting go; since when, s), copies."""
+        return self.arrays.release_gain[0].copy(), self.arrays.release_t0[0].copy()
 
     def read_rows(self) -> None:
         """The sucker equalities' rows from the model (where another simulation wrote them)."""
@@ -381,8 +438,10 @@ class Suckers:
         r.eq_obj2[0] = self.model.eq_obj2id[self.eq]
 
     def release_all(self, data: mujoco.MjData) -> None:
+        """Every sucker free at once, K_c = 0 (no gradual release: a reset)."""
         self.attached_to[:] = -1
         self.gain[:] = 0.0
+        self.arrays.release_gain[0] = 0.0
         self._write(data)
 
     def holding(self) -> dict[tuple[int, int], str]:
@@ -404,7 +463,7 @@ class Suckers:
     def _poses(data: mujoco.MjData) -> dict:
         return {"site_xpos": data.site_xpos[None], "geom_xpos": data.geom_xpos[None],
                 "geom_xmat": data.geom_xmat[None], "xpos": data.xpos[None],
-                "xmat": data.xmat[None]}
+                "xmat": data.xmat[None], "time": np.array([data.time])}
 
     def distance(self, data: mujoco.MjData, a: int, s: int, target: str) -> float:
         """Surface distance between segment (a, s) (0-based) and a target, capped at A_d."""
@@ -444,12 +503,13 @@ class Suckers:
         if not self.cfg.enabled:
             return []
         before = self.attached_to.copy()
+        fading = self.arrays.release_gain[0].any()
         self._data = data
         try:
             events = self.arrays.update(_WORLD, self._poses(data))
         finally:
             self._data = None
-        if events or not np.array_equal(before, self.attached_to):
+        if events or fading or not np.array_equal(before, self.attached_to):
             self._write(data)
         return [(a + 1, j + 1, self.arrays.names[c]) for _, a, j, c in events]
 
@@ -487,7 +547,9 @@ class Suckers:
         self._write(data)
 
     def release(self, data: mujoco.MjData, a: int, s: int) -> None:
+        """Let go of sucker (a, s) at once (its K_c kept)."""
         self.attached_to[a, s] = -1
+        self.arrays.release_gain[0, a, s] = 0.0
         self._write(data)
 
     def solref(self, a: int, s: int, target: str) -> tuple[float, float]:

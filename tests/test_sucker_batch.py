@@ -11,7 +11,8 @@ from octomj.suckers import MIN_DAMPING_RATIO, SuckerArrays, scale_solrefs
 
 def _poses(d):
     return {k: getattr(d, k)[None].copy() for k in ("site_xpos", "geom_xpos", "xpos")} | {
-        "geom_xmat": d.geom_xmat[None].copy(), "xmat": d.xmat[None].copy()}
+        "geom_xmat": d.geom_xmat[None].copy(), "xmat": d.xmat[None].copy(),
+        "time": np.array([d.time])}
 
 
 def _load(arrays, s, m, d):
@@ -70,7 +71,7 @@ def test_batched_decisions_equal_the_suckers_class(task):
         before, gain_before = s.attached_to.copy(), s.gain.copy()
         gains = np.where(values >= actions.sucker_threshold, values * s.cfg.gain, 0.0)
         actions.apply_suckers(values, physics)  # Suckers.command + update, MuJoCo C
-        arrays.command(np.array([0]), gains[None, :, None])
+        arrays.command(np.array([0]), gains[None, :, None], time=np.array([d.time]))
         arrays.update(np.array([0]), _poses(d))
         assert np.array_equal(arrays.gain[0], s.gain), step
         assert np.array_equal(arrays.target[0], s.attached_to), step

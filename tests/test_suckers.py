@@ -70,7 +70,8 @@ def _curl(model, data, amount):
 
 
 def test_held_object_follows_a_fast_arm_then_flies_free():
-    cfg, model, data, suckers = _arm_with_food()
+    # the paper's release, at once (the default lets go over 40 ms: tested below)
+    cfg, model, data, suckers = _arm_with_food("suckers.release_time_s=0")
     food = model.body("food").id
     suckers.command(data, SuckerCommand(1, (14, 15, 16), 1.0))
     suckers.update(data)
@@ -240,7 +241,8 @@ def test_release_velocity_converges(hold_s):
     1.1 %; both runs with the sucker stiffness of the coarse step)."""
     def run(dt):
         cfg, model, data, suckers = _arm_with_food(f"sim.timestep_s={dt!r}",
-                                                   "suckers.min_timeconst_s=0.005")
+                                                   "suckers.min_timeconst_s=0.005",
+                                                   "suckers.release_time_s=0")
         segs = (13, 14, 15, 16, 17)
         suckers.command(data, SuckerCommand(1, segs, 1.0))
         if not suckers.update(data):
@@ -285,3 +287,67 @@ def test_the_rules_rows_are_the_models_after_every_change():
     other.set_state(suckers.gain, suckers.attached_to)
     assert other.holding() == suckers.holding()
     assert np.array_equal(other.arrays.eq_data, suckers.arrays.eq_data)
+
+
+def test_a_released_sucker_lets_go_over_the_release_time():
+    """K_c commanded 0 at t0 falls as K_c(t0) (1 - (t - t0) / T) at each decision, the weld's
+    stiffness and damping with it (solref re-scaled), and the weld is off from t0 + T; the
+    other suckers are untouched."""
+    cfg, model, data, suckers = _arm_with_food("suckers.release_time_s=0.04")
+    suckers.command(data, SuckerCommand(1, (14, 15, 16), 0.8))
+    suckers.attach(data, 0, 14, "food")
+    suckers.attach(data, 0, 15, "food")
+    eq = suckers.eq[0, 14]
+    full = tuple(model.eq_solref[eq])
+    data.time = 1.0
+    suckers.command(data, SuckerCommand(1, (15,), 0.0))  # only segment 15 lets go
+    for k, left in enumerate([1.0, 0.75, 0.5, 0.25]):
+        data.time = 1.0 + 0.01 * k
+        suckers.update(data)
+        assert suckers.holding() == {(1, 15): "food", (1, 16): "food"}, k
+        assert suckers.gain[0, 14] == pytest.approx(0.8 * left, rel=1e-12)
+        assert suckers.gain[0, 15] == 0.8
+        tau, zeta = model.eq_solref[eq]
+        assert 2.0 / tau <= 2.0 / full[0] * left * (1 + 1e-9)  # damping b = 2/tau falls
+        suckers.command(data, SuckerCommand(1, (15,), 0.0))  # repeated: the release goes on
+    data.time = 1.04
+    suckers.update(data)
+    assert suckers.holding() == {(1, 16): "food"}
+    assert suckers.gain[0, 14] == 0.0 and not data.eq_active[eq]
+
+
+def test_a_sucker_armed_again_while_letting_go_holds_on():
+    cfg, model, data, suckers = _arm_with_food("suckers.release_time_s=0.04")
+    suckers.command(data, SuckerCommand(1, (15,), 1.0))
+    suckers.attach(data, 0, 14, "food")
+    eq = suckers.eq[0, 14]
+    full = tuple(model.eq_solref[eq])
+    data.time = 0.5
+    suckers.command(data, SuckerCommand(1, (15,), 0.0))
+    data.time = 0.52
+    suckers.update(data)
+    assert suckers.gain[0, 14] == pytest.approx(0.5)
+    suckers.command(data, SuckerCommand(1, (15,), 1.0))
+    for t in (0.54, 0.56, 0.6):
+        data.time = t
+        suckers.update(data)
+        assert suckers.holding() == {(1, 15): "food"} and suckers.gain[0, 14] == 1.0
+    assert tuple(model.eq_solref[eq]) == full
+
+
+def test_a_sucker_torn_off_while_letting_go_is_released():
+    """Pulled beyond 2 A_d during its release, a sucker is free with K_c 0: it does not
+    attach again where it lands."""
+    cfg, model, data, suckers = _arm_with_food("suckers.release_time_s=0.04")
+    suckers.command(data, SuckerCommand(1, (15,), 1.0))
+    suckers.attach(data, 0, 14, "food")
+    data.time = 0.1
+    suckers.command(data, SuckerCommand(1, (15,), 0.0))
+    b = suckers.eq[0, 14]
+    model.eq_data[b, 3:6] += 0.05  # the anchor 5 cm away: > 2 A_d
+    suckers.arrays.eq_data[0, 0, 14, 3:6] = model.eq_data[b, 3:6]
+    data.time = 0.11
+    suckers.update(data)
+    assert not suckers.holding() and suckers.gain[0, 14] == 0.0
+    data.time = 0.12
+    assert suckers.update(data) == []

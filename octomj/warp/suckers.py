@@ -86,6 +86,7 @@ class BatchSuckers:
     def _from_arrays(self, s: Suckers, i: int) -> Suckers:
         a, r = self.arrays, s.arrays
         s.gain[:], s.attached_to[:] = a.gain[i], a.target[i]
+        r.release_gain[0], r.release_t0[0] = a.release_gain[i], a.release_t0[i]
         r.eq_data[0], r.eq_solref[0], r.eq_obj2[0] = a.eq_data[i], a.eq_solref[i], a.eq_obj2[i]
         return s
 
@@ -99,10 +100,10 @@ class BatchSuckers:
     def decide(self, worlds, gains: np.ndarray, poses: dict) -> None:
         """Batch decisions: K_c per world and arm (len(worlds), arms) commanded, then every
         world's pull-offs and attachments from its poses (arrays (len(worlds), ...) of
-        ``site_xpos``, ``geom_xpos``, ``geom_xmat``, ``xpos``, ``xmat``); the worlds whose
-        rows changed are written into the batch by the next :meth:`flush`."""
+        ``site_xpos``, ``geom_xpos``, ``geom_xmat``, ``xpos``, ``xmat`` and ``time``); the
+        worlds whose rows changed are written into the batch by the next :meth:`flush`."""
         worlds = np.asarray(worlds, dtype=int)
-        self.arrays.command(worlds, np.asarray(gains)[:, :, None])
+        self.arrays.command(worlds, np.asarray(gains)[:, :, None], time=poses["time"])
         self.arrays.update(worlds, poses)
         active, data, solref, obj2 = self.arrays.rows(worlds)
         changed = ((active != self.active[worlds]).any(axis=1)
@@ -143,6 +144,7 @@ class BatchSuckers:
         if self.batched:
             a = self.arrays
             a.gain[i], a.target[i] = s.gain, s.attached_to
+            a.release_gain[i], a.release_t0[i] = s.releasing()
             shape = a.gain.shape[1:]
             a.eq_data[i] = data.reshape(shape + (-1,))
             a.eq_solref[i], a.eq_obj2[i] = solref.reshape(shape + (2,)), obj2.reshape(shape)

@@ -182,8 +182,10 @@ class WarpVectorEnv(VectorEnv):
         that a state written into the batch since is seen; float64 host copies), for the
         batched sucker decisions."""
         self.sim.kinematics()
-        return {k: self._host(k, rows)
-                for k in ("site_xpos", "geom_xpos", "geom_xmat", "xpos", "xmat")}
+        out = {k: self._host(k, rows)
+               for k in ("site_xpos", "geom_xpos", "geom_xmat", "xpos", "xmat")}
+        out["time"] = self.sim.time()[rows].astype(np.float64)
+        return out
 
     def _observe_all(self, rows: np.ndarray) -> np.ndarray:
         """Observations and reward terms of the ``rows`` worlds (bool mask) into the buffers,

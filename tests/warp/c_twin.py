@@ -24,6 +24,7 @@ def snapshot(env, i: int) -> dict:
     """World i's state and sucker bookkeeping (with the second bodies where kept)."""
     s, b = env.suckers.suckers[i], env.suckers
     snap = {"gain": s.gain.copy(), "attached_to": s.attached_to.copy(),
+            "releasing": s.releasing(),
             "active": b.active[i].copy(), "data": b.data[i].copy(),
             "solref": b.solref[i].copy(),
             **{f: env.sim.get(f)[i].copy() for f in STATE}, "time": env.sim.time()[i]}
@@ -43,7 +44,7 @@ def load_c(physics, snap: dict, eq):
     m.eq_data[eq], m.eq_solref[eq] = snap["data"], snap["solref"]
     if "obj2" in snap:
         m.eq_obj2id[eq] = snap["obj2"]
-    s.set_state(snap["gain"], snap["attached_to"])  # reads the rows just written
+    s.set_state(snap["gain"], snap["attached_to"], snap["releasing"])  # reads the rows
     physics.forward()
     return s
 

@@ -79,7 +79,7 @@ def test_decisions_equal_c_suckers_object_in_one_world_floor_in_another(fetch):
     env.reset(seed=2)
     rng = np.random.default_rng(5)
     seen = {"object": 0, "ground": 0, "release": 0, "pull_off": 0, "both": 0}
-    for k in range(10):
+    for k in range(12):  # world 1 released 40 ms (2 steps) after its command
         a = _actions(env)
         if k >= 8:
             a[1, -1] = 0.0  # world 1 lets go of the floor

@@ -8,12 +8,15 @@ from typing import Any
 
 
 class ConfigError(ValueError):
-    """Bad configuration input; ``str()`` is one line naming key, value and what is allowed
-    (a command-line argument, ``--seed`` or ``SCENARIO``, is called an argument)."""
+    """Bad input: ``str()`` is one line naming key, value and what is allowed. The one error
+    type for bad configuration values and bad arguments alike: a command-line argument
+    (``--seed``, ``SCENARIO``) or a function's (``argument=True``) is called an argument."""
 
-    def __init__(self, key: str, value: Any, allowed: str):
+    def __init__(self, key: str, value: Any, allowed: str, argument: bool | None = None):
         self.key, self.value, self.allowed = key, value, allowed
-        what = "argument" if key.startswith("--") or key.isupper() else "configuration"
+        if argument is None:
+            argument = key.startswith("--") or key.isupper()
+        what = "argument" if argument else "configuration"
         super().__init__(f"invalid {what}: {key} = {value!r}: {allowed}")
 
 

@@ -9,6 +9,7 @@ import mujoco
 import numpy as np
 
 from . import naming as nm
+from .validation import check_integer
 
 
 def fold_damping_into_inertia(spec: mujoco.MjSpec, dt: float) -> None:
@@ -44,9 +45,7 @@ def damping_inertia_dt(model: mujoco.MjModel) -> float:
 def add_dof_damping(model: mujoco.MjModel, dof: int, damping: float) -> None:
     """Add joint damping (N s/m or N m s/rad) to a compiled model's dof, keeping a model
     whose damping sits in its inertia consistent (its armature gains dt * damping too)."""
-    if isinstance(dof, bool) or not isinstance(dof, (int, np.integer)) \
-            or not 0 <= dof < model.nv:
-        raise ValueError(f"dof = {dof!r}: expected an integer in [0, {model.nv - 1}]")
+    dof = check_integer("dof", dof, ge=0, le=model.nv - 1)
     total = float(model.dof_damping[dof]) + float(damping)
     if not (math.isfinite(float(damping)) and total >= 0.0):
         raise ValueError(f"damping = {damping!r}: expected a finite number leaving the dof's "

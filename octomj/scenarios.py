@@ -50,7 +50,6 @@ from pathlib import Path
 from typing import Any, Mapping
 
 import mujoco
-import numpy as np
 
 from .config import Config, ConfigError, deep_update, from_dict, parse_overrides
 from . import plots as plotting
@@ -63,7 +62,7 @@ from .tasks.base import Recorded, body_length_m
 from .divergence import QUIET_WARNINGS, fastest_joint, no_step_runs, suggest
 from .mjcf_builder import to_xml
 from .simulation import ControllerError, Simulation
-from .validation import check_number
+from .validation import check_integer, check_number, check_substeps
 
 KINDS = tasks.NAMES
 EXIT_DIVERGED = 3
@@ -129,8 +128,7 @@ class Scenario:
                    video: str | os.PathLike | None = None) -> Simulation:
         """A fresh :class:`Simulation` of this scenario. ``controller`` None builds the
         scenario's own; ``video`` a path records an MP4 at ``video_fps`` during the run."""
-        if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or seed < 0:
-            raise ConfigError("--seed", seed, "expected an integer >= 0")
+        seed = check_integer("--seed", seed, ge=0)
         cfg = self.configure(overrides)
         xml = to_xml(cfg)
         model = mujoco.MjModel.from_xml_string(xml)
@@ -225,10 +223,7 @@ def parse_scenario(data: dict, source: Path | None = None, overrides=(),
     kind = metrics.get("kind", name)
     _check_metrics(metrics, kind, cfg)
     if control_dt is not None:
-        ratio = control_dt / cfg.sim.timestep_s
-        if ratio < 1.0 - 1e-9 or abs(ratio - round(ratio)) > 1e-6:
-            raise ConfigError("control_dt_s", control_dt, "expected a whole multiple of "
-                              f"sim.timestep_s ({cfg.sim.timestep_s:g})")
+        check_substeps("control_dt_s", control_dt, cfg.sim.timestep_s)
     return Scenario(name=name, description=file.description, duration_s=dur, config=cfg,
                     record_hz=file.record_hz, camera=file.camera, video_fps=file.video_fps,
                     control_dt_s=control_dt, controller=controller, metrics=metrics,

@@ -34,7 +34,6 @@ Determinism
 from __future__ import annotations
 
 import json
-import math
 import os
 import sys
 import time as _time
@@ -58,6 +57,7 @@ from .divergence import (KE_REFERENCE_SPEED_M_S, KE_RUNAWAY_FACTOR, divergence_m
                          suggest)
 from .observation import Observer
 from .suckers import Suckers
+from .validation import check_number, check_substeps
 
 
 _W = mujoco.mjtWarning
@@ -114,18 +114,9 @@ class Simulation:
                              "damping pass), but model.opt.integrator or its eulerdamp flag "
                              "was changed: build it with sim.integrator and "
                              "sim.implicit_damping = 'integrator' instead")
-        if control_dt is None:
-            self.substeps = 1
-        else:
-            ratio = control_dt / dt
-            if not (math.isfinite(ratio) and ratio >= 1.0 - 1e-9
-                    and abs(ratio - round(ratio)) < 1e-6):
-                raise ValueError(f"control_dt = {control_dt!r}: expected a whole multiple of "
-                                 f"the time step {dt:g} s")
-            self.substeps = int(round(ratio))
-        if not (math.isfinite(record_hz) and record_hz > 0):
-            raise ValueError(f"record_hz = {record_hz!r}: expected a positive number")
-        self.record_hz = float(record_hz)
+        self.substeps = 1 if control_dt is None else \
+            check_substeps("control_dt", control_dt, dt, argument=True)
+        self.record_hz = check_number("record_hz", record_hz, gt=0.0, argument=True)
         self.control_dt = self.substeps * dt
 
         model.opt.enableflags |= int(mujoco.mjtEnableBit.mjENBL_ENERGY)
@@ -183,9 +174,8 @@ class Simulation:
         """Call ``fn(sim)`` at t = now and then every 1/hz simulated seconds (every recorded
         sample if ``hz`` is None), with fresh kinematics, during :meth:`run`. A video
         recorder grabs its frames this way, at its own frame rate."""
-        period = self._rec_period if hz is None else 1.0 / float(hz)
-        if not (math.isfinite(period) and period > 0):
-            raise ValueError(f"hook rate {hz!r}: expected a positive number")
+        period = self._rec_period if hz is None else \
+            1.0 / check_number("hz", hz, gt=0.0, argument=True)
         self.hooks.append(_Hook(fn, period, self.data.time))
 
     # ------------------------------------------------------------------ state access
@@ -334,8 +324,7 @@ class Simulation:
         ``record_hz`` and running hooks; stops early on divergence. ``progress``: show a
         ``\\r`` progress line on stderr once the run has taken more than 2 s of wall time
         (a string is used as its label)."""
-        if not (math.isfinite(duration) and duration >= 0):
-            raise ValueError(f"duration = {duration!r}: expected a finite number >= 0")
+        duration = check_number("duration", duration, ge=0.0, argument=True)
         if self.diverged:
             return self
         n_total = int(round(duration / self.dt))

@@ -21,6 +21,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from .divergence import QUIET_WARNINGS
+from .validation import check_choice
 
 POLICIES = ("bang-bang", "uniform")
 LEVELS = ("muscle", "cns")
@@ -64,8 +65,7 @@ def run_cell(task: str, level: str, policy: str, episodes: int, seed: int = 100,
     """``episodes`` episodes of ``task`` at ``level`` under ``policy`` (seeds from ``seed``)."""
     from .env import load  # environments need dm_control; the module imports without it
 
-    if policy not in _POLICY:
-        raise ValueError(f"policy = {policy!r}: expected one of {', '.join(POLICIES)}")
+    check_choice("policy", policy, POLICIES, argument=True)
     draw = _POLICY[policy]
     cell = Cell(task, level, policy)
     t0 = time.perf_counter()

@@ -1,4 +1,6 @@
-"""One validator for every input: the configuration, scenario files and controller tables.
+"""One validator for every input: the configuration, scenario files, controller tables and
+the arguments of the library's functions (:func:`check_number`, :func:`check_integer`,
+:func:`check_seed`, :func:`check_substeps`, :func:`check_choice`).
 
 An input table is checked against a dataclass: each field's annotation gives its type (bool,
 int, float, str, a tuple, a union with None, a free-form ``dict`` table, a nested dataclass)
@@ -22,6 +24,8 @@ import types
 import typing
 from dataclasses import MISSING, fields, is_dataclass, replace
 from typing import Any
+
+import numpy as np
 
 from .errors import ConfigError
 
@@ -70,42 +74,76 @@ def _suffix(meta) -> str:
     return f" {b}" if b else ""
 
 
-def _number(key: str, value, meta, integer: bool = False):
+def _number(key: str, value, meta, integer: bool = False, argument: bool | None = None):
     kind = "an integer" if integer else "a number"
-    if isinstance(value, bool) or not isinstance(value, (int, float)):
-        raise ConfigError(key, value, f"expected {kind}" + _suffix(meta))
-    if integer and not isinstance(value, int):
-        if isinstance(value, float) and value.is_integer():
+    if isinstance(value, (bool, np.bool_)) or not isinstance(value, numbers.Real):
+        raise ConfigError(key, value, f"expected {kind}" + _suffix(meta), argument)
+    if integer and not isinstance(value, numbers.Integral):
+        if float(value).is_integer():
             value = int(value)
         else:
-            raise ConfigError(key, value, "expected an integer" + _suffix(meta))
+            raise ConfigError(key, value, "expected an integer" + _suffix(meta), argument)
     if not math.isfinite(value) and not (meta.get("inf") and value == math.inf):
-        raise ConfigError(key, value, "expected a finite number" + _suffix(meta))
+        raise ConfigError(key, value, "expected a finite number" + _suffix(meta), argument)
     lo_ok = (meta.get("gt") is None or value > meta["gt"]) and (
         meta.get("ge") is None or value >= meta["ge"])
     hi_ok = (meta.get("lt") is None or value < meta["lt"]) and (
         meta.get("le") is None or value <= meta["le"])
     if not (lo_ok and hi_ok):
-        raise ConfigError(key, value, f"expected {kind} {_bounds_text(meta)}")
+        raise ConfigError(key, value, f"expected {kind} {_bounds_text(meta)}", argument)
     return int(value) if integer else float(value)
 
 
 def check_number(key: str, value, *, gt=None, ge=None, lt=None, le=None,
-                 integer: bool = False, inf: bool = False):
-    """``value`` as a float (or int), or a ConfigError naming the key and the bounds."""
-    return _number(key, value, dict(gt=gt, ge=ge, lt=lt, le=le, inf=inf), integer=integer)
+                 integer: bool = False, inf: bool = False, argument: bool | None = None):
+    """``value`` as a float (or int), or a ConfigError naming the key and the bounds
+    (``argument=True``: a function's argument, not a configuration key)."""
+    return _number(key, value, dict(gt=gt, ge=ge, lt=lt, le=le, inf=inf), integer=integer,
+                   argument=argument)
 
 
-def check_choice(key: str, value, choices) -> str:
+def check_integer(key: str, value, *, gt=None, ge=None, lt=None, le=None,
+                  argument: bool | None = True) -> int:
+    """``value`` as an int (numpy integers and whole floats too), else a ConfigError."""
+    return _number(key, value, dict(gt=gt, ge=ge, lt=lt, le=le), integer=True,
+                   argument=argument)
+
+
+def check_seed(key: str, value, *, none: bool = False, upper: int = 2**32,
+               argument: bool | None = True) -> int | None:
+    """A random seed: an integer in [0, ``upper``) (or None if ``none``)."""
+    if value is None and none:
+        return None
+    if isinstance(value, (bool, np.bool_)) or not isinstance(value, numbers.Integral) \
+            or not 0 <= value < upper:
+        bound = "2**32" if upper == 2**32 else "2**31" if upper == 2**31 else str(upper)
+        raise ConfigError(key, value, ("expected None or " if none else "expected ")
+                          + f"an integer in [0, {bound})", argument)
+    return int(value)
+
+
+def check_substeps(key: str, control_dt, timestep_s: float, *,
+                   argument: bool | None = None) -> int:
+    """The physics steps in one control step ``control_dt`` (s): a whole number >= 1 of the
+    step ``timestep_s`` (to 1e-6 of a step), else a ConfigError."""
+    dt = _number(key, control_dt, {"gt": 0.0}, argument=argument)
+    n = dt / timestep_s
+    if not (n >= 1.0 - 1e-9 and abs(n - round(n)) < 1e-6):
+        raise ConfigError(key, control_dt, "expected a whole multiple (>= 1) of the physics "
+                          f"step sim.timestep_s = {timestep_s:g} s", argument)
+    return int(round(n))
+
+
+def check_choice(key: str, value, choices, argument: bool | None = None) -> str:
     """``value`` if it is one of the strings ``choices``, else a ConfigError listing them."""
-    return _string(key, value, {"choices": tuple(choices)})
+    return _string(key, value, {"choices": tuple(choices)}, argument)
 
 
-def _string(key: str, value, meta) -> str:
+def _string(key: str, value, meta, argument: bool | None = None) -> str:
     choices = meta.get("choices")
     if not isinstance(value, str) or (choices and value not in choices):
         allowed = "one of " + ", ".join(map(repr, choices)) if choices else "a string"
-        raise ConfigError(key, value, f"expected {allowed}")
+        raise ConfigError(key, value, f"expected {allowed}", argument)
     return value
 
 

@@ -1,3 +1,4 @@
+import dataclasses
 import math
 
 import pytest
@@ -75,6 +76,6 @@ def test_malformed_override_and_file(tmp_path):
 
 def test_config_is_frozen():
     cfg = Config()
-    with pytest.raises(Exception):
+    with pytest.raises(dataclasses.FrozenInstanceError):
         cfg.arm.n_segments = 3  # type: ignore[misc]
     assert math.isclose(cfg.water.density_kg_m3, 1022.0)

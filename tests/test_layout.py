@@ -3,7 +3,9 @@
 The import graph is read from the source (``ast``): an edge A -> B for every module-level
 ``import`` of an octomj module B by module A (an import of ``octomj.x.y`` also runs the
 package ``octomj.x``). Imports under ``if TYPE_CHECKING:`` are annotations only and not
-counted."""
+counted. A second graph adds the imports inside functions: the dependencies between
+packages go one way in it too (``octomj.warp`` depends on ``octomj.env``, never the
+reverse)."""
 
 from __future__ import annotations
 
@@ -80,12 +82,38 @@ def _module_level_imports(tree: ast.Module):
                     yield sub
 
 
-def _graph() -> dict[str, set[str]]:
+def _all_imports(tree: ast.Module):
+    """Every import statement, at any depth (functions, methods, branches), but those under
+    ``if TYPE_CHECKING:``."""
+    skip = {id(sub) for node in ast.walk(tree) if isinstance(node, ast.If)
+            and _is_type_checking(node) for s in node.body for sub in ast.walk(s)}
+    for node in ast.walk(tree):
+        if isinstance(node, (ast.Import, ast.ImportFrom)) and id(node) not in skip:
+            yield node
+
+
+def _graph(everywhere: bool = False) -> dict[str, set[str]]:
+    """Module -> the octomj modules it imports at module level (``everywhere``: anywhere)."""
     graph = {}
     for name, path in MODULES.items():
         tree = ast.parse(path.read_text())
-        graph[name] = {t for node in _module_level_imports(tree) for t in _targets(name, node)}
+        nodes = _all_imports(tree) if everywhere else _module_level_imports(tree)
+        graph[name] = {t for node in nodes for t in _targets(name, node)}
     return graph
+
+
+def _top(module: str) -> str:
+    """The first-level package (or module) of octomj a module belongs to."""
+    parts = module.split(".")
+    return ".".join(parts[:2])
+
+
+def package_graph(graph: dict[str, set[str]]) -> dict[str, set[str]]:
+    """The first-level packages' graph: an edge P -> Q for any import between their modules."""
+    out: dict[str, set[str]] = {}
+    for a, deps in graph.items():
+        out.setdefault(_top(a), set()).update(_top(b) for b in deps if _top(b) != _top(a))
+    return out
 
 
 def _cycle(graph: dict[str, set[str]]) -> list[str] | None:
@@ -127,6 +155,37 @@ def test_no_import_cycle():
     # the root package imports its submodules (config, plugins, version) by design, and every
     # submodule import runs the root first: edges into "octomj" itself are not cycles
     assert _cycle(_graph()) is None, " -> ".join(_cycle(_graph()))
+
+
+def test_env_never_imports_warp_even_inside_a_function():
+    graph = package_graph(_graph(everywhere=True))
+    assert "octomj.env" in graph["octomj.warp"]
+    assert "octomj.warp" not in graph["octomj.env"]
+
+
+def test_packages_depend_one_way_counting_function_level_imports():
+    """No cycle between the first-level packages, imports inside functions included; the
+    command line (which imports everything) and the root package are left out."""
+    graph = package_graph(_graph(everywhere=True))
+    leave = {"octomj", "octomj.cli", "octomj.cli_learning", "octomj.__main__"}
+    graph = {a: {b for b in deps if b not in leave} for a, deps in graph.items()
+             if a not in leave}
+    assert _cycle(graph) is None, " -> ".join(_cycle(graph))
+
+
+def test_a_planted_function_level_cycle_is_found(tmp_path):
+    """Two packages whose modules import each other only inside functions: the graph with
+    function-level imports has the cycle, the module-level one does not."""
+    a = ast.parse("def f():\n    from octomj.warp import batch\n")
+    b = ast.parse("import numpy\n\ndef g():\n    from ..env import physics\n")
+    edges = {"octomj.env.physics": {t for n in _all_imports(a)
+                                    for t in _targets("octomj.env.physics", n)},
+             "octomj.warp.batch": {t for n in _all_imports(b)
+                                   for t in _targets("octomj.warp.batch", n)}}
+    assert _cycle(package_graph(edges)) is not None
+    flat = {"octomj.env.physics": {t for n in _module_level_imports(a)
+                                   for t in _targets("octomj.env.physics", n)}}
+    assert not flat["octomj.env.physics"]
 
 
 def test_a_cycle_would_be_found():

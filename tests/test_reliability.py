@@ -99,7 +99,7 @@ def test_elongate_step_beyond_its_control_period(tmp_path, capsys):
     """``--set sim.timestep_s=0.05`` on elongate (control_dt_s = 0.01) is refused up front."""
     err = one_line_error(capsys, cli.main(["run", "elongate", "--out", str(tmp_path / "o"),
                                            "--no-video", "--set", "sim.timestep_s=0.05"]))
-    assert "control_dt_s = 0.01" in err and "whole multiple of sim.timestep_s (0.05)" in err
+    assert "control_dt_s = 0.01" in err and "whole multiple (>= 1) of the physics step sim.timestep_s = 0.05 s" in err
 
 
 SCENARIO_FILES = {

@@ -19,7 +19,7 @@ from octomj.scenarios import load_scenario
 from octomj.stability import bang_bang, format_stability, run_cell
 
 OLD_FORM = ["muscles.max_curvature_rate_rad_m_s=0", "suckers.min_timeconst_s=0",
-            "hydrodynamics.added_inertia_coefficient=0"]
+            "hydrodynamics.added_inertia_coefficient=0", "suckers.release_time_s=0"]
 
 
 def test_bend_rate_bound_caps_one_muscles_terminal_bend_rate():
@@ -70,7 +70,7 @@ def test_added_inertia_is_the_waters_and_absent_in_air():
     water = build_model(load_config(overrides=["robot=arm"]))
     air = build_model(load_config(overrides=["robot=arm", "hydrodynamics.enabled=false"]))
     off = build_model(load_config(overrides=["robot=arm",
-                                             "hydrodynamics.added_inertia_coefficient=0"]))
+                                             "hydrodynamics.added_inertia_coefficient=0", "suckers.release_time_s=0"]))
     cfg = Config()
     sp = segment_params(cfg)
     j = 10  # an inner platform: its body is a slice of one segment length

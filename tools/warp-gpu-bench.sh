@@ -28,7 +28,7 @@ import contextlib, json, os, sys, time
 import numpy as np
 task, n = sys.argv[1], int(sys.argv[2])
 with contextlib.redirect_stdout(sys.stderr):  # Warp's messages: stdout is the JSON alone
-    from octomj.warp import make_vector_env
+    from octomj.batched import make_vector_env
     env = make_vector_env(task, n, backend="warp", device=os.environ["DEVICE"], seed=0)
     env.reset(seed=0)
     rng = np.random.default_rng(0)

@@ -3,9 +3,9 @@
 ``octomj.env.load(task, seed=None, action_level="muscle", **kwargs)`` gives a dm_control
 ``control.Environment`` for ``reach``, ``fetch``, ``swim`` or ``crawl`` (see
 :mod:`octomj.env.environment`; each task is defined in :mod:`octomj.tasks`);
-``octomj.env.load_batch(task, num_envs, backend="mujoco" | "warp")`` N worlds of one behind
-one dm_env-style interface (:mod:`octomj.env.batch_env`; MuJoCo C worlds step on one thread
-per core). The package is
+:class:`BatchEnvironment` N MuJoCo C worlds of one behind one dm_env-style interface, on one
+thread per core (:mod:`octomj.env.batch_env`; :func:`octomj.batched.load_batch` makes a batch
+of either backend). The package is
 laid out as dm_control's suite is: :mod:`~octomj.env.physics` (the model and named state
 queries), :mod:`~octomj.env.actions` (the action map), :mod:`~octomj.env.task` (the dm_control
 task around a task's objective), :mod:`~octomj.env.environment` (the loop and ``load``) and,
@@ -20,7 +20,7 @@ from __future__ import annotations
 from .. import render as _render  # noqa: F401  isort: skip
 
 from .actions import ACTION_LEVELS, CNS_PARAMS
-from .batch_env import BatchEnvironment, available_cores, batch_steps_per_second, load_batch
+from .batch_env import BatchEnvironment, available_cores, batch_steps_per_second
 from .environment import (ACTIVATION_TIME_S, CONTROL_DT, TASKS, Environment, env_task, load,
                           steps_per_second, task_config)
 from .physics import Physics
@@ -40,7 +40,7 @@ if HAVE_GYMNASIUM:
 
 __all__ = ["ACTION_LEVELS", "CNS_PARAMS", "ACTIVATION_TIME_S", "CONTROL_DT", "TASKS",
            "BatchEnvironment", "Environment", "OctoTask", "Physics", "env_task", "load",
-           "load_batch", "steps_per_second", "batch_steps_per_second", "available_cores",
+           "steps_per_second", "batch_steps_per_second", "available_cores",
            "task_config", "HAVE_GYMNASIUM"]
 if HAVE_GYMNASIUM:
     __all__ += ["ENV_IDS", "OctoGymEnv", "register_envs"]

@@ -12,6 +12,7 @@ from dm_env import specs
 from ..controllers.pns import PNS, Bend, Elongate, Shorten, direction_weights
 from ..kinematics import count_arms
 from ..suckers import SuckerCommand
+from ..validation import check_choice, check_number
 from .physics import Physics
 
 ACTION_LEVELS = ("muscle", "cns")
@@ -23,14 +24,10 @@ class ActionMap:
 
     def __init__(self, physics: Physics, level: str, suckers: bool, bend_width: float = 0.3,
                  sucker_threshold: float = 0.5):
-        if level not in ACTION_LEVELS:
-            raise ValueError(f"action_level = {level!r}: expected one of "
-                             + ", ".join(ACTION_LEVELS))
-        if not 0.0 < bend_width <= 1.0:
-            raise ValueError(f"bend_width = {bend_width!r}: expected a number in (0, 1]")
-        if not 0.0 <= sucker_threshold <= 1.0:
-            raise ValueError(f"sucker_threshold = {sucker_threshold!r}: expected a number "
-                             "in [0, 1]")
+        check_choice("action_level", level, ACTION_LEVELS, argument=True)
+        bend_width = check_number("bend_width", bend_width, gt=0.0, le=1.0, argument=True)
+        sucker_threshold = check_number("sucker_threshold", sucker_threshold, ge=0.0, le=1.0,
+                                        argument=True)
         model = physics.model.ptr
         self.level, self.suckers = level, suckers
         self.bend_width, self.sucker_threshold = bend_width, sucker_threshold

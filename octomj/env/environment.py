@@ -73,7 +73,6 @@ Divergence
 
 from __future__ import annotations
 
-import math
 import time
 
 import collections
@@ -90,7 +89,9 @@ from ..divergence import QUIET_WARNINGS
 from ..config import Config, deep_update, from_dict, parse_overrides
 from ..io import read_toml
 from ..tasks import Task
+from ..errors import ConfigError
 from ..tasks.base import make_objective
+from ..validation import check_integer, check_number, check_seed, check_substeps
 from .physics import make_physics
 from .task import OctoTask
 
@@ -112,7 +113,8 @@ def env_task(task: str) -> Task:
     if t is None or t.env is None:
         scenario = (f" ({task!r} is a scenario with no environment: octomj run {t.name})"
                     if t is not None else "")
-        raise ValueError(f"task = {task!r}: expected one of {', '.join(TASKS)}{scenario}")
+        raise ConfigError("task", task, f"expected one of {', '.join(TASKS)}{scenario}",
+                          argument=True)
     return t
 
 
@@ -236,14 +238,13 @@ def load(task: str, seed=None, action_level: str = "muscle", *, n_segments: int 
     task = spec.name  # the name in its own case
     _check_seed(seed)
     cfg = task_config(task, n_segments, overrides, config, activation_time_s, action_level)
-    _check_control_dt(control_dt, cfg.sim.timestep_s)
+    check_substeps("control_dt", control_dt, cfg.sim.timestep_s, argument=True)
     physics = make_physics(spec, cfg)
     own = {k: task_kwargs.pop(k) for k in _TASK_KWARGS if k in task_kwargs}
     objective = make_objective(spec.env, task_kwargs, also=_TASK_KWARGS)
     task_obj = OctoTask(objective, action_level=action_level, random=seed, **own)
-    limit = spec.env.time_limit_s if time_limit is None else float(time_limit)
-    if not (math.isfinite(limit) and limit > 0):
-        raise ValueError(f"time_limit = {time_limit!r}: expected a positive number")
+    limit = spec.env.time_limit_s if time_limit is None else \
+        check_number("time_limit", time_limit, gt=0.0, argument=True)
     task_obj.action_spec(physics)  # binds the action map (task.actions) to this model
     return Environment(physics, task_obj, cfg, task, time_limit=limit,
                        control_timestep=control_dt, flat_observation=flat_observation)
@@ -251,29 +252,15 @@ def load(task: str, seed=None, action_level: str = "muscle", *, n_segments: int 
 
 def _check_seed(seed) -> None:
     """None, an integer in [0, 2**32) or a numpy RandomState (dm_control's ``random``)."""
-    if seed is None or isinstance(seed, np.random.RandomState):
-        return
-    if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) \
-            or not 0 <= seed < 2**32:
-        raise ValueError(f"seed = {seed!r}: expected None, an integer in [0, 2**32) or a "
-                         "numpy.random.RandomState")
-
-
-def _check_control_dt(control_dt, timestep_s: float) -> None:
-    """A control step of a whole number (>= 1) of physics steps."""
-    ok = isinstance(control_dt, (int, float, np.floating)) and not isinstance(control_dt, bool)
-    n = control_dt / timestep_s if ok and math.isfinite(control_dt) else 0.0
-    if not (ok and n >= 1.0 - 1e-9 and abs(n - round(n)) < 1e-6):
-        raise ValueError(f"control_dt = {control_dt!r} with sim.timestep_s = {timestep_s!r}: "
-                         "expected a whole multiple (>= 1) of the physics step")
+    if not isinstance(seed, np.random.RandomState):
+        check_seed("seed", seed, none=True)
 
 
 def steps_per_second(task: str, n_steps: int = 200, seed: int = 0, **kwargs) -> float:
     """Environment steps (control steps) per wall-clock second under a uniform random policy.
 
     Build and the first reset are not timed; episode ends inside the run are (they reset)."""
-    if n_steps < 1:
-        raise ValueError(f"n_steps = {n_steps!r}: expected a positive integer")
+    n_steps = check_integer("n_steps", n_steps, ge=1)
     env = load(task, seed=seed, **kwargs)
     spec = env.action_spec()
     rng = np.random.default_rng(seed)

@@ -34,6 +34,7 @@ from gymnasium import spaces
 
 from ..render import Renderer
 from ..tasks import TASKS as _ALL_TASKS
+from ..validation import check_choice
 from .environment import TASKS, load
 from .task import flat_bounds, flatten_observation, observation_slices
 
@@ -50,10 +51,10 @@ class OctoGymEnv(gymnasium.Env):
     def __init__(self, task: str = "reach", action_level: str = "muscle",
                  render_mode: str | None = None, seed=None, width: int = 480,
                  height: int = 360, camera=None, **load_kwargs):
-        if task not in TASKS:
-            raise ValueError(f"task = {task!r}: expected one of {', '.join(TASKS)}")
-        if render_mode is not None and render_mode not in self.metadata["render_modes"]:
-            raise ValueError(f"render_mode = {render_mode!r}: expected None or 'rgb_array'")
+        check_choice("task", task, TASKS, argument=True)
+        if render_mode is not None:
+            check_choice("render_mode", render_mode, self.metadata["render_modes"],
+                         argument=True)
         self.task_name = task
         self.render_mode = render_mode
         self.width, self.height, self.camera = int(width), int(height), camera

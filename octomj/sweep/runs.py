@@ -24,6 +24,7 @@ from ..io import json_safe, read_json, write_json
 from ..outputs import OutputLock
 from ..scenarios import compute_metrics, load_scenario, parse_scenario, resolve
 from ..tasks import headline_metric
+from ..validation import check_integer
 from .grid import canonical, check_grid, combinations, grid_contains, grid_text, run_hash, \
     set_args
 from .results import (DONE, STATUS_DIVERGED, STATUS_FAILED, STATUS_INTERRUPTED, STATUS_OK,
@@ -351,11 +352,9 @@ def run_sweep(scenario: str | os.PathLike, grid: Mapping[str, list],
         raise ConfigError("SCENARIO", str(path), f"cannot read file ({exc})") from None
     base = load_scenario(path, (), duration)  # validates the file and the duration
     grid = check_grid(grid)
-    if isinstance(seed, bool) or not isinstance(seed, int) or seed < 0:
-        raise ConfigError("--seed", seed, "expected an integer >= 0")
-    if workers is not None and (isinstance(workers, bool) or not isinstance(workers, int)
-                                or workers < 1):
-        raise ConfigError("--workers", workers, "expected an integer >= 1")
+    seed = check_integer("--seed", seed, ge=0)
+    if workers is not None:
+        workers = check_integer("--workers", workers, ge=1)
     combos = combinations(grid)
     pre_errors = _prevalidate(text, str(path), grid, combos, duration)
     if metric is None:

@@ -72,15 +72,15 @@ def objective_parameters(cls: type) -> list[str]:
 
 def make_objective(spec: "EnvSpec", kwargs: Mapping[str, Any],
                    also: tuple[str, ...] = ()) -> "Objective":
-    """``spec.objective(**kwargs)``, an unknown keyword refused by name (ValueError; ``also``:
+    """``spec.objective(**kwargs)``, an unknown keyword refused by name (ConfigError; ``also``:
     the other keywords the caller takes, listed in the message)."""
     allowed = objective_parameters(spec.objective)
     for key in kwargs:
         if key not in allowed:
             others = f"; the environment also takes {', '.join(also)}" if also else ""
-            raise ValueError(f"{key} = {kwargs[key]!r}: not an argument of this environment; "
-                             f"its task's objective takes {', '.join(allowed) or 'none'}"
-                             + others)
+            raise ConfigError(key, kwargs[key], "not an argument of this environment; its "
+                              f"task's objective takes {', '.join(allowed) or 'none'}" + others,
+                              argument=True)
     return spec.objective(**kwargs)
 
 

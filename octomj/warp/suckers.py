@@ -38,6 +38,7 @@ import mujoco
 import numpy as np
 
 from ..suckers import SuckerArrays, Suckers
+from ..validation import check_choice
 from .model import target_equality
 from .world import WorldPhysics
 
@@ -51,9 +52,7 @@ class BatchSuckers:
     :class:`~octomj.suckers.Suckers` per world, run world by world on its host copy)."""
 
     def __init__(self, sim, world: WorldPhysics, decisions: str = "batch"):
-        if decisions not in DECISIONS:
-            raise ValueError(f"sucker_decisions = {decisions!r}: expected one of "
-                             + ", ".join(map(repr, DECISIONS)))
+        check_choice("sucker_decisions", decisions, DECISIONS, argument=True)
         self.sim, self.world = sim, world
         cfg = world.physics.cfg
         model = world.model

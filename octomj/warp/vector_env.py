@@ -46,11 +46,9 @@ observation with reward 0 and neither flag, the other worlds step on untouched.
 
 from __future__ import annotations
 
-import math
 
 import gymnasium  # optional dependency: the gym extra
 import numpy as np
-from dm_control.rl.control import compute_n_steps
 from gymnasium import spaces
 from gymnasium.vector import AutoresetMode, VectorEnv
 from gymnasium.vector.utils import batch_space
@@ -61,6 +59,7 @@ from ..env.batch import (BatchPhysics, BatchState, batch_observation, batch_out_
 from ..env.gym import OctoGymEnv
 from ..env.task import flat_bounds, observation_slices
 from ..tasks.base import make_objective
+from ..validation import check_integer, check_number, check_seed, check_substeps
 from .batch import BatchSim, quiet_warp
 from .suckers import BatchSuckers
 from .world import (WARP_TASKS, WorldPhysics, needs_suckers, warp_task, warp_task_config,
@@ -95,6 +94,8 @@ class WarpVectorEnv(VectorEnv):
                  bend_width: float = 0.3, sucker_decisions: str = "batch",
                  **objective_kwargs):
         spec = warp_task(task).env
+        num_envs = check_integer("num_envs", num_envs, ge=1)
+        seed = check_seed("seed", seed, none=True, upper=2**31)  # world i gets seed + i
         quiet_warp()  # before the models are built: building them starts Warp
         self.task, self.num_envs = task, int(num_envs)
         self.cfg = warp_task_config(task, n_segments, overrides, config, activation_time_s,
@@ -117,11 +118,10 @@ class WarpVectorEnv(VectorEnv):
         actions = self.tasks[0].actions
         for t in self.tasks:  # one action map for all (it holds no per-world state)
             t.actions = actions
-        self.substeps = compute_n_steps(control_dt, self.sim.dt)
+        self.substeps = check_substeps("control_dt", control_dt, self.sim.dt, argument=True)
         self.control_dt = self.substeps * self.sim.dt
-        limit = spec.time_limit_s if time_limit is None else float(time_limit)
-        if not (math.isfinite(limit) and limit > 0):
-            raise ValueError(f"time_limit = {time_limit!r}: expected a positive number")
+        limit = spec.time_limit_s if time_limit is None else \
+            check_number("time_limit", time_limit, gt=0.0, argument=True)
         self.time_limit = limit
         self._step_limit = limit / self.control_dt  # dm_control's rule: steps >= limit / dt
 
@@ -303,18 +303,4 @@ class WarpVectorEnv(VectorEnv):
                 for k, sl in self.observation_slices.items()}
 
 
-def make_vector_env(task: str = "swim", num_envs: int = 4, backend: str = "warp", **kwargs):
-    """The batched environment of ``task``: ``backend="warp"`` a :class:`WarpVectorEnv`,
-    ``"mujoco"`` Gymnasium's ``SyncVectorEnv`` over the MuJoCo C environments."""
-    if isinstance(num_envs, bool) or not isinstance(num_envs, (int, np.integer)) \
-            or num_envs < 1:
-        raise ValueError(f"num_envs = {num_envs!r}: expected an integer >= 1")
-    if backend == "warp":
-        return WarpVectorEnv(task, num_envs, **kwargs)
-    if backend == "mujoco":
-        return gymnasium.vector.SyncVectorEnv(
-            [lambda: OctoGymEnv(task, **kwargs) for _ in range(num_envs)])
-    raise ValueError(f"backend = {backend!r}: expected one of mujoco, warp")
-
-
-__all__ = ["WarpVectorEnv", "make_vector_env", "WARP_TASKS"]
+__all__ = ["WarpVectorEnv", "WARP_TASKS"]

@@ -1,4 +1,4 @@
-"""The dm_env-style batch (octomj.env.load_batch), MuJoCo C backend: world i is the
+"""The dm_env-style batch (octomj.batched.load_batch), MuJoCo C backend: world i is the
 environment load(task, seed=seed + i), step for step; episodes restart per world."""
 
 import dm_env
@@ -6,12 +6,14 @@ import numpy as np
 import pytest
 
 from octomj import env as octo_env
+from octomj.batched import BatchedWorlds, load_batch
+from octomj.errors import ConfigError
 
 N_SEG = 4
 
 
 def test_worlds_are_the_single_environments_bit_for_bit():
-    batch = octo_env.load_batch("reach", 3, backend="mujoco", seed=7, n_segments=N_SEG,
+    batch = load_batch("reach", 3, backend="mujoco", seed=7, n_segments=N_SEG,
                                 time_limit=0.05, threads=1)
     assert batch.threads == 1
     singles = [octo_env.load("reach", seed=7 + i, n_segments=N_SEG, time_limit=0.05)
@@ -48,9 +50,9 @@ def test_threaded_worlds_equal_the_serial_ones_bit_for_bit():
     """Worlds stepped on threads (suckers attaching and letting go, episodes restarting) give
     the serial batch's time steps exactly: each world owns its model and data."""
     kw = dict(seed=3, n_segments=N_SEG, time_limit=0.1)
-    serial = octo_env.load_batch("crawl", 3, backend="mujoco", threads=1, **kw)
-    threaded = octo_env.load_batch("crawl", 3, backend="mujoco", threads=3, **kw)
-    assert threaded.threads == 3 and octo_env.load_batch(
+    serial = load_batch("crawl", 3, backend="mujoco", threads=1, **kw)
+    threaded = load_batch("crawl", 3, backend="mujoco", threads=3, **kw)
+    assert threaded.threads == 3 and load_batch(
         "reach", 2, backend="mujoco", n_segments=N_SEG, threads=8).threads == 2  # per world
     spec = serial.action_spec()
     rng = np.random.default_rng(1)
@@ -76,12 +78,12 @@ def test_threaded_worlds_equal_the_serial_ones_bit_for_bit():
     ({"backend": "warp", "threads": 2}, "threads = 2: the MuJoCo C backend's option")])
 def test_bad_arguments_are_named(kwargs, words):
     args = {"task": "reach", "num_envs": 2, "backend": "mujoco", **kwargs}
-    with pytest.raises(ValueError, match=words):
-        octo_env.load_batch(**args)
+    with pytest.raises(ConfigError, match=words):  # one error type for bad input
+        load_batch(**args)
 
 
 def test_wrong_action_shapes_and_unknown_arguments_are_named():
-    batch = octo_env.load_batch("reach", 2, backend="mujoco", n_segments=N_SEG)
+    batch = load_batch("reach", 2, backend="mujoco", n_segments=N_SEG)
     batch.reset()
     size = batch.action_spec().shape[1]
     for shape in ((size,), (2, size - 1), (2 * size,), (2, 1, size)):
@@ -94,18 +96,18 @@ def test_wrong_action_shapes_and_unknown_arguments_are_named():
     with pytest.raises(ValueError, match="tolerance_m = 1: not an argument"):
         octo_env.load("reach", n_segments=N_SEG, tolerance_m=1)
     with pytest.raises(ValueError, match="target_radius_m"):  # what it takes is listed
-        octo_env.load_batch("reach", 2, backend="mujoco", n_segments=N_SEG, radius=1)
+        load_batch("reach", 2, backend="mujoco", n_segments=N_SEG, radius=1)
 
 
 def test_no_seed_draws_a_fresh_base_seed_that_remakes_the_batch():
-    one = octo_env.load_batch("reach", 2, backend="mujoco", n_segments=N_SEG)
-    two = octo_env.load_batch("reach", 2, backend="mujoco", n_segments=N_SEG)
+    one = load_batch("reach", 2, backend="mujoco", n_segments=N_SEG)
+    two = load_batch("reach", 2, backend="mujoco", n_segments=N_SEG)
     assert one.seed != two.seed  # 2^-31 odds of a clash
-    again = octo_env.load_batch("reach", 2, backend="mujoco", n_segments=N_SEG, seed=one.seed)
+    again = load_batch("reach", 2, backend="mujoco", n_segments=N_SEG, seed=one.seed)
     a, b = one.reset(), again.reset()
     for k in a.observation:
         assert np.array_equal(a.observation[k], b.observation[k]), k
-    assert octo_env.load_batch("Reach", 1, backend="mujoco", n_segments=N_SEG).task == "reach"
+    assert load_batch("Reach", 1, backend="mujoco", n_segments=N_SEG).task == "reach"
 
 
 def test_batch_steps_per_second_runs_and_checks_its_arguments():
@@ -113,3 +115,9 @@ def test_batch_steps_per_second_runs_and_checks_its_arguments():
                                            n_segments=N_SEG) > 0.0
     with pytest.raises(ValueError, match="n_steps = 0"):
         octo_env.batch_steps_per_second("reach", 2, n_steps=0)
+
+
+def test_the_batch_is_the_protocols():
+    batch = load_batch("reach", 1, backend="mujoco", n_segments=N_SEG)
+    assert isinstance(batch, BatchedWorlds) and batch.backend == "mujoco"
+    batch.close()

@@ -10,6 +10,7 @@ import pytest
 from dm_env import test_utils
 
 from octomj import env as octo_env
+from octomj.errors import ConfigError
 from octomj.controllers.pns import Bend, Elongate, Shorten
 
 from octomj import tasks
@@ -197,8 +198,11 @@ def test_crawl_starts_on_the_floor_and_suckers_attach():
         ts = env.step(a)
     assert ts.observation["sucker_attached"].sum() > 0
     assert set(env.physics.suckers.holding().values()) == {"ground"}
-    a[-n_arms:] = 0.2  # below the threshold: release
+    a[-n_arms:] = 0.2  # below the threshold: release, over suckers.release_time_s (40 ms)
     ts = env.step(a)
+    assert ts.observation["sucker_attached"].sum() > 0  # letting go
+    for _ in range(int(round(0.04 / env.control_timestep()))):
+        ts = env.step(a)
     assert ts.observation["sucker_attached"].sum() == 0
 
 
@@ -289,10 +293,11 @@ def test_bad_arguments():
                        (dict(n_segments=True), "arm.n_segments = True"),
                        (dict(seed="a"), "seed = 'a'"), (dict(seed=-1), "seed = -1"),
                        (dict(overrides=["sim.timestep_s=0.003"]),
-                        r"control_dt = 0.02 with sim.timestep_s = 0.003: expected a whole"),
+                        r"control_dt = 0.02: expected a whole multiple \(>= 1\) of the physics "
+                        r"step sim.timestep_s = 0.003 s"),
                        (dict(control_dt=0.021), "control_dt = 0.021"),
                        (dict(radius=1), "the environment also takes joint_noise_rad")):
-        with pytest.raises(ValueError, match=words):
+        with pytest.raises(ConfigError, match=words):  # one error type for bad input
             octo_env.load("reach", **{"n_segments": 2, **bad})
     with pytest.raises(ValueError, match="'elongate' is a scenario with no environment"):
         octo_env.load("elongate")
@@ -344,9 +349,13 @@ def test_physics_named_queries():
             not np.shares_memory(value, ph.data.qvel) and not np.shares_memory(value, ph.data.xpos)
 
 
-def test_steps_per_second():
-    sps = octo_env.steps_per_second("reach", n_steps=20, n_segments=3)
-    assert sps > 0 and math.isfinite(sps)
+def test_steps_per_second_counts_the_steps_it_times(monkeypatch):
+    """The rate is n_steps over the timed wall time: with a clock that advances 0.5 s per
+    reading, 20 steps read as 20 / 0.5 = 40 steps/s whatever the machine."""
+    clock = iter(range(1000))
+    monkeypatch.setattr("octomj.env.environment.time.perf_counter",
+                        lambda: 0.5 * next(clock))
+    assert octo_env.steps_per_second("reach", n_steps=20, n_segments=3) == 40.0
 
 
 # ------------------------------------------------------------------- spaces

@@ -399,7 +399,7 @@ def test_missing_topology_is_a_clear_error():
       <geom size="0.01"/></body></body></worldbody></mujoco>"""
     spec = mujoco.MjSpec.from_string(xml)
     plugins.attach(spec, replace(small_config(), robot="arm"))
-    with pytest.raises(Exception, match="init failed|arm1_base_radius"):
+    with pytest.raises(ValueError, match="init failed|arm1_base_radius"):  # MuJoCo's error
         m = spec.compile()
         mujoco.MjData(m)
 
@@ -450,6 +450,6 @@ def test_negative_object_drag_area_is_refused():
     xml = spec.to_xml()
     bad = xml.replace('key="drag_areas" value="', 'key="drag_areas" value="-')
     assert bad != xml
-    with pytest.raises(Exception, match="init failed|drag_areas"):
+    with pytest.raises(ValueError, match="init failed|drag_areas"):  # MuJoCo's error
         m = mujoco.MjModel.from_xml_string(bad)
         mujoco.MjData(m)

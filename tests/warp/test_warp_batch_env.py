@@ -7,7 +7,7 @@ import pytest
 
 pytest.importorskip("gymnasium")
 
-from octomj.env import load_batch  # noqa: E402
+from octomj.batched import BatchedWorlds, load_batch  # noqa: E402
 
 
 @pytest.mark.parametrize("task", ["reach", "swim"])
@@ -15,6 +15,7 @@ def test_warp_batch_follows_the_mujoco_batch(task):
     kw = dict(n_segments=4, seed=3, time_limit=0.06)
     warp = load_batch(task, 2, backend="warp", device="cpu", **kw)
     ref = load_batch(task, 2, backend="mujoco", **kw)
+    assert isinstance(warp, BatchedWorlds) and warp.backend == "warp"  # one protocol
     assert warp.action_spec().shape == ref.action_spec().shape
     for k, s in ref.observation_spec().items():
         w = warp.observation_spec()[k]
@@ -42,7 +43,7 @@ def test_warp_batch_follows_the_mujoco_batch(task):
 
 
 def test_vector_env_refuses_a_wrong_action_shape_and_an_unknown_argument():
-    from octomj.warp import make_vector_env
+    from octomj.batched import make_vector_env
     env = make_vector_env("reach", 2, backend="warp", device="cpu", n_segments=4)
     env.reset(seed=0)
     size = env.single_action_space.shape[0]
@@ -62,7 +63,7 @@ def test_a_warp_batch_prints_nothing_on_stdout():
     import subprocess
     import sys
 
-    code = ("from octomj.env import load_batch\n"
+    code = ("from octomj.batched import load_batch\n"
             "b = load_batch('reach', 1, backend='warp', device='cpu', n_segments=3)\n"
             "b.reset(); b.step(b.action_spec().generate_value())\n")
     run = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,

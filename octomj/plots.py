@@ -280,6 +280,7 @@ def save_all(sim, out_dir, scenario=None) -> list[Path]:
     if len(t) == 0:
         return []
     name = scenario.name if scenario is not None else ""
+    kind = scenario.kind if scenario is not None else ""  # what it measures: a copy's too
     metrics = scenario.metrics if scenario is not None else {}
     objects = tuple(o.name for o in sim.cfg.objects)
     if _free_pos(sim.model, q[:1], nm.BODY) is not None:  # the eight-arm robot
@@ -299,11 +300,11 @@ def save_all(sim, out_dir, scenario=None) -> list[Path]:
     ]
     bp = body_path_plot(sim.model, t, q, out / "body_path.png",
                         direction_deg=metrics.get("direction_deg",
-                                                  0.0 if name in ("crawl", "swim") else None),
+                                                  0.0 if kind in ("crawl", "swim") else None),
                         title=f"{name}: body path, top view" if name else "")
     if bp is not None:
         written.append(bp)
-    if name == "reach" and (bend := reach_bend_point_plot(sim, out / "bend_point.png",
+    if kind == "reach" and (bend := reach_bend_point_plot(sim, out / "bend_point.png",
                                                            f"{name}: bend point")):
         written.append(bend)  # the bend point's speed profile (plots_reach.py)
     return written

@@ -398,7 +398,7 @@ class Simulation:
         return {_WARNING_NAMES.get(i, str(i)): int(num[i]) for i in range(len(num)) if num[i]}
 
     def metrics(self) -> dict:
-        """The scenario-independent metrics (README.md, "Command line")."""
+        """The scenario-independent metrics (docs/usage.md, "Running a scenario")."""
         traj = self.trajectory()
         err = volume_error(self.model, traj["qpos"]) if len(traj["qpos"]) else None
         max_err = float(np.max(np.abs(err))) if err is not None and err.size else 0.0

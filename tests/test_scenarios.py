@@ -2,6 +2,7 @@
 bar (crawl and swim shortened where noted)."""
 
 import json
+from pathlib import Path
 
 import mujoco
 import numpy as np
@@ -112,3 +113,15 @@ def test_same_seed_same_trajectory(tmp_path):
                      "--duration", "0.5"]) == 0
     ta, tb = np.load(a / "trajectory.npz"), np.load(b / "trajectory.npz")
     assert np.array_equal(ta["qpos"], tb["qpos"]) and np.array_equal(ta["ctrl"], tb["ctrl"])
+
+
+def test_a_copied_reach_scenario_gets_the_reach_plots(tmp_path):
+    """The plots follow what a scenario measures (``[metrics] kind``), not its name: a copy of
+    reach under another name gets its bend-point plot."""
+    src = (Path(octomj.__file__).parent / "scenario_files" / "reach.toml").read_text()
+    copy = tmp_path / "my_reach.toml"
+    copy.write_text(src.replace('name = "reach"', 'name = "my_reach"')
+                    .replace("[metrics]", '[metrics]\nkind = "reach"', 1))
+    out = tmp_path / "out"
+    assert main(["run", str(copy), "--out", str(out), "--no-video", "--duration", "1.5"]) == 0
+    assert (out / "bend_point.png").stat().st_size > 10_000

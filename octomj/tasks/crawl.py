@@ -1,4 +1,4 @@
-"""Crawling (paper Fig. 11): the arms push against the floor with their suckers and the body
+"""Crawling (paper Fig. 14a): the arms push against the floor with their suckers and the body
 moves along a commanded direction (:mod:`octomj.tasks.locomotion`)."""
 
 from __future__ import annotations

@@ -1,4 +1,4 @@
-"""Elongation (paper Fig. 9): the arm lengthens by radial contraction at constant volume.
+"""Elongation (paper Fig. 12, left): the arm lengthens by radial contraction at constant volume.
 
 Scenario: the relative change of the measured arm's length from the first to the last
 recorded state (``arm_length_change``, positive when it lengthens).

@@ -1,4 +1,4 @@
-"""Fetching (paper Fig. 8): grasp an object with the suckers and bring it to the mouth.
+"""Fetching (paper Fig. 11): grasp an object with the suckers and bring it to the mouth.
 
 Scenario: the object's distance to the mouth at the end (the octopus' mouth site, or
 ``mouth_m`` for a single arm). Environment: the single arm 8 cm above the floor with a

@@ -1,4 +1,4 @@
-"""Pick-up and throw (paper Fig. 10): the suckers grasp an object, the arm swings and lets
+"""Pick-up and throw (paper Fig. 13): the suckers grasp an object, the arm swings and lets
 go. Scenario: whether the object was held, when it was released and how far it flew
 horizontally from release to its first touch of the floor (or the end of the run)."""
 

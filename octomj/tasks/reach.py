@@ -1,4 +1,4 @@
-"""Reaching (paper Fig. 7): the tip of one arm to a target point.
+"""Reaching (paper Fig. 10): the tip of one arm to a target point.
 
 Scenario: the tip's distance to ``target_m`` at the end. Environment: the single arm on a
 fixed base; the target is drawn within reach (40-90 % of the arm length, within 60 deg of

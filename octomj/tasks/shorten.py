@@ -1,4 +1,4 @@
-"""Shortening (paper Fig. 9): the arm shortens by longitudinal contraction at constant
+"""Shortening (paper Fig. 12, right): the arm shortens by longitudinal contraction at constant
 volume. Scenario: ``arm_length_change`` as for elongation (negative when it shortens)."""
 
 from __future__ import annotations

@@ -1,4 +1,4 @@
-"""Swimming (paper Fig. 12): the eight arms stroke together and the body moves through open
+"""Swimming (paper Fig. 14b): the eight arms stroke together and the body moves through open
 water. Scenario and environment measure the body's progress along the commanded direction
 (:mod:`octomj.tasks.locomotion`)."""
 

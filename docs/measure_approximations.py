@@ -21,7 +21,7 @@ from octomj import kinematics as kin
 from octomj import naming as nm
 from octomj.config import load_config
 from octomj.mjcf_builder import add_dof_damping, build_model
-from octomj.params import segment_params
+from octomj.model.params import segment_params
 
 
 def table(header, rows):
@@ -158,7 +158,7 @@ def static_sag(n, buoyancy=True, duration=6.0, bend_damping=0.003):
 
     The default arm's bending mode is lightly damped (period ~2 s in water), so extra joint
     damping on the bend hinges (statics unchanged) and no drag are used to settle it."""
-    from octomj.simulation import Simulation
+    from octomj.sim.simulation import Simulation
 
     ov = ["robot='arm'", f"arm.n_segments={n}", "hydrodynamics.enabled=false"]
     if not buoyancy:
@@ -259,7 +259,7 @@ def section_hydro():
 
     # objects: quadratic drag at the centre of mass (hydrodynamics plugin), no added mass
     from octomj.config import ObjectConfig
-    from octomj.scene import object_drag_area
+    from octomj.model.scene import object_drag_area
     ob = ObjectConfig()
     r = ob.size_m[0]
     vol = 4 / 3 * math.pi * r**3
@@ -278,7 +278,7 @@ def section_hydro():
 
 
 def section_suckers():
-    from octomj.suckers import series, weld_solref
+    from octomj.sim.suckers import series, weld_solref
 
     cfg = load_config(overrides=["robot='arm'"])
     model = build_model(cfg)

@@ -23,7 +23,7 @@ import mujoco
 from . import __version__
 from .config import Config
 from .mjcf_builder import _set_options, add_robot, spec_xml
-from .scene import add_scene
+from .model.scene import add_scene
 
 ROBOTS = {"octopus": "eight arms of 20 segments on a free body",
           "arm": "one arm of 20 segments on a fixed base"}

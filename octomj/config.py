@@ -2,7 +2,7 @@
 
 Every physical default lives here, next to where it comes from. Values are SI; units are
 in field names. A value of ``None`` for a muscle parameter means "derived from the tissue
-properties and the segment geometry" (see :mod:`octomj.params`); a float sets it for every
+properties and the segment geometry" (see :mod:`octomj.model.params`); a float sets it for every
 segment; a list of ``n_segments`` floats sets it per segment (base first).
 """
 

@@ -18,7 +18,7 @@ import numpy as np
 from . import naming as nm
 from .config import load_config
 from .mjcf_builder import arm_base_frame, build_model
-from .params import frustum_volume
+from .model.params import frustum_volume
 
 RING_ANGLES = np.array([0.0, 0.5, 1.0, 1.5]) * math.pi
 

@@ -11,7 +11,7 @@ piston) and the radial actuator drives a fixed tendon on it. The four longitudin
 ``..._long1..4`` sit at 0, 90, 180, 270 degrees: fixed tendons, Eq. 4 linearised in h,
 alpha and beta (default), or spatial tendons between ring sites on the base (radius R_b)
 and the platform (R_t). Masses: the segment's tissue rides on the platform body. What is
-seen: each arm is one skin ``arm{m}_skin`` bound to its platforms (:mod:`octomj.mjcf_skin`,
+seen: each arm is one skin ``arm{m}_skin`` bound to its platforms (:mod:`octomj.model.skin`,
 visual group 2); what collides: a capsule per segment (group 3).
 
 The robot and the scene (floor, lights, cameras) are built by separate functions into one
@@ -29,13 +29,13 @@ from . import naming as nm
 from . import plugins
 from .config import Config, check
 from .version import __version__
-from .params import (SegmentParams, added_rotational_inertia, bend_damping_floor,
+from .model.params import (SegmentParams, added_rotational_inertia, bend_damping_floor,
                      radius_gradient0, segment_params)
-from .mjcf_skin import add_arm_skin
-from .mjcf_muscles import add_muscles, fixed_rest_length
-from .scene import (ROBOT_BIT, ROBOT_COLLISION_CLASS, WORLD_BIT, add_objects, add_robot_contacts,
+from .model.skin import add_arm_skin
+from .model.muscles import add_muscles, fixed_rest_length
+from .model.scene import (ROBOT_BIT, ROBOT_COLLISION_CLASS, WORLD_BIT, add_objects, add_robot_contacts,
                     add_scene, object_drag_area)
-from .mjcf_damping import (add_dof_damping, damping_inertia_dt,  # noqa: F401 (API)
+from .model.damping import (add_dof_damping, damping_inertia_dt,  # noqa: F401 (API)
                            fold_damping_into_inertia, physical_armature)
 
 VISUAL_GROUP, COLLISION_GROUP = 2, 3
@@ -403,7 +403,7 @@ def build_spec(cfg: Config | None = None) -> mujoco.MjSpec:
 def finish_spec(spec: mujoco.MjSpec, cfg: Config) -> mujoco.MjSpec:
     """What octomj does to a spec once it holds every geom, before compiling it: with
     ``sim.contacts = "pairs"`` the robot's contacts become explicit pairs
-    (:func:`octomj.scene.add_robot_contacts`)."""
+    (:func:`octomj.model.scene.add_robot_contacts`)."""
     if cfg.sim.contacts == "pairs":
         add_robot_contacts(spec)
     return spec

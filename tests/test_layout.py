@@ -167,7 +167,7 @@ def test_packages_depend_one_way_counting_function_level_imports():
     """No cycle between the first-level packages, imports inside functions included; the
     command line (which imports everything) and the root package are left out."""
     graph = package_graph(_graph(everywhere=True))
-    leave = {"octomj", "octomj.cli", "octomj.cli_learning", "octomj.__main__"}
+    leave = {"octomj", "octomj.cli", "octomj.__main__"}
     graph = {a: {b for b in deps if b not in leave} for a, deps in graph.items()
              if a not in leave}
     assert _cycle(graph) is None, " -> ".join(_cycle(graph))
@@ -196,7 +196,8 @@ def test_a_cycle_would_be_found():
 def test_library_never_imports_the_command_line():
     graph = _graph()
     users = sorted(n for n, deps in graph.items()
-                   if "octomj.cli" in deps and n not in ("octomj.cli", "octomj.__main__"))
+                   if "octomj.cli" in deps and n != "octomj.__main__"
+                   and not n.startswith("octomj.cli"))
     assert users == []
 
 

@@ -15,7 +15,7 @@ from octomj.config import Config, load_config
 from octomj.errors import ConfigError
 from octomj.kinematics import ArmIndex, ArmState
 from octomj.mjcf_builder import build_model, damping_inertia_dt, physical_armature, to_xml
-from octomj.params import segment_params
+from octomj.model.params import segment_params
 
 GOLDEN = Path(__file__).parent / "data" / "golden_2arms_3segments.xml"
 
@@ -369,7 +369,7 @@ def test_a_changed_step_or_added_damping_keeps_the_inertia_consistent():
     """A model built for one step refuses another (its armature carries dt * C for the step
     it was built for); damping added through add_dof_damping joins the armature too."""
     from octomj.mjcf_builder import add_dof_damping
-    from octomj.simulation import Simulation
+    from octomj.sim.simulation import Simulation
 
     cfg = load_config(overrides=["robot='arm'", "arm.n_segments=3"])
     model = build_model(cfg)
@@ -388,7 +388,7 @@ def test_a_changed_step_or_added_damping_keeps_the_inertia_consistent():
 
 def test_damping_edits_and_integrator_changes_are_checked():
     from octomj.mjcf_builder import add_dof_damping
-    from octomj.simulation import Simulation
+    from octomj.sim.simulation import Simulation
 
     cfg = load_config(overrides=["robot='arm'", "arm.n_segments=3"])
     model = build_model(cfg)

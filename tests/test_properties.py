@@ -22,7 +22,7 @@ from hypothesis import strategies as st
 from octomj import cli
 from octomj.config import Config, ConfigError, ObjectConfig, load_config
 from octomj.controllers import Bend, Elongate, Grasp, Reach, Release, Schedule, Shorten
-from octomj.simulation import Simulation
+from octomj.sim.simulation import Simulation
 
 FAST = dict(deadline=None, derandomize=True, database=None,
             suppress_health_check=[HealthCheck.too_slow, HealthCheck.function_scoped_fixture])

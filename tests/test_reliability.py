@@ -17,7 +17,7 @@ import octomj  # noqa: F401  (registers the plugins for loading model.xml)
 from octomj import cli
 from octomj.config import load_config
 from octomj.scenarios import EXIT_DIVERGED, load_scenario
-from octomj.simulation import Simulation, atomic_write_bytes, atomic_write_text
+from octomj.sim.simulation import Simulation, atomic_write_bytes, atomic_write_text
 
 REPO = Path(__file__).resolve().parent.parent
 

@@ -2,7 +2,6 @@
 bar (crawl and swim shortened where noted)."""
 
 import json
-from pathlib import Path
 
 import mujoco
 import numpy as np
@@ -11,6 +10,7 @@ import pytest
 import octomj  # noqa: F401
 from octomj.arm_shape import bend_point_profile, opposite_bend
 from octomj.cli import main
+from octomj.scenarios import scenarios_dir
 
 
 def _run(tmp_path, name, *args):
@@ -118,7 +118,7 @@ def test_same_seed_same_trajectory(tmp_path):
 def test_a_copied_reach_scenario_gets_the_reach_plots(tmp_path):
     """The plots follow what a scenario measures (``[metrics] kind``), not its name: a copy of
     reach under another name gets its bend-point plot."""
-    src = (Path(octomj.__file__).parent / "scenario_files" / "reach.toml").read_text()
+    src = (scenarios_dir() / "reach.toml").read_text()
     copy = tmp_path / "my_reach.toml"
     copy.write_text(src.replace('name = "reach"', 'name = "my_reach"')
                     .replace("[metrics]", '[metrics]\nkind = "reach"', 1))

@@ -10,7 +10,7 @@ from octomj import env as envs
 from octomj import naming as nm
 from octomj.config import load_config
 from octomj.mjcf_builder import build_model, build_spec
-from octomj.scene import add_robot_contacts
+from octomj.model.scene import add_robot_contacts
 
 # two short arms, the body resting in the floor: body and arm geoms touch it
 LOW = ["arms.count=2", "arm.n_segments=3", "body.height_m=0.01"]

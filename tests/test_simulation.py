@@ -11,8 +11,8 @@ from octomj import kinematics
 from octomj.config import load_config
 from octomj.controllers import Action, Elongate, Idle, Schedule, Shorten
 from octomj.kinematics import segment_radii
-from octomj.observation import observe
-from octomj.simulation import ControllerError, Simulation
+from octomj.sim.observation import observe
+from octomj.sim.simulation import ControllerError, Simulation
 
 SMALL_ARM = ["robot='arm'", "arm.n_segments=5"]
 # Explicit Euler with the volume penalty at 20 ms: blows up at t ~ 0.14 s.

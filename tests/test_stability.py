@@ -12,11 +12,11 @@ import pytest
 import octomj.env as octo_env
 from octomj import naming as nm
 from octomj.config import Config, load_config
-from octomj.divergence import QUIET_WARNINGS, fastest_joint, no_step_runs
+from octomj.sim.divergence import QUIET_WARNINGS, fastest_joint, no_step_runs
 from octomj.mjcf_builder import build_model
-from octomj.params import added_rotational_inertia, bend_damping_floor, segment_params
+from octomj.model.params import added_rotational_inertia, bend_damping_floor, segment_params
 from octomj.scenarios import load_scenario
-from octomj.stability import bang_bang, format_stability, run_cell
+from octomj.bench.stability import bang_bang, format_stability, run_cell
 
 OLD_FORM = ["muscles.max_curvature_rate_rad_m_s=0", "suckers.min_timeconst_s=0",
             "hydrodynamics.added_inertia_coefficient=0", "suckers.release_time_s=0"]

@@ -1,12 +1,12 @@
-"""The sucker rules over arrays with closed-form distances (octomj.suckers.SuckerArrays, what
-the Warp batch runs) against octomj.suckers.Suckers (the same rules, MuJoCo's exact distances)
+"""The sucker rules over arrays with closed-form distances (octomj.sim.suckers.SuckerArrays, what
+the Warp batch runs) against octomj.sim.suckers.Suckers (the same rules, MuJoCo's exact distances)
 on the same states: the same attachments, releases and pull-offs, the same equality rows."""
 
 import numpy as np
 import pytest
 
 from octomj import env as octo_env
-from octomj.suckers import MIN_DAMPING_RATIO, SuckerArrays, scale_solrefs
+from octomj.sim.suckers import MIN_DAMPING_RATIO, SuckerArrays, scale_solrefs
 
 
 def _poses(d):

@@ -7,7 +7,7 @@ import pytest
 from octomj import naming as nm
 from octomj.config import load_config
 from octomj.mjcf_builder import build_model
-from octomj.suckers import SuckerCommand, Suckers, series, weld_solref
+from octomj.sim.suckers import SuckerCommand, Suckers, series, weld_solref
 
 FOOD = 'objects=[{name="food", pos_m=[0.19, 0.0, 0.265]}]'
 

@@ -16,7 +16,7 @@ wheel=$(ls "$work"/dist/octomj-*.whl)
 "$PYTHON" - "$wheel" <<'PY'
 import sys, zipfile
 names = set(zipfile.ZipFile(sys.argv[1]).namelist())
-for need in ("octomj/plugins/_build/liboctomj_plugins.so", "octomj/scenario_files/swim.toml"):
+for need in ("octomj/plugins/_build/liboctomj_plugins.so", "octomj/scenarios/files/swim.toml"):
     if need not in names:
         sys.exit(f"octomj: the wheel lacks {need}")
 PY

@@ -9,7 +9,7 @@ results of ``octomj bench --stability --json``.
 import json
 import sys
 
-from octomj.stability import format_stability
+from octomj.bench.stability import format_stability
 
 if __name__ == "__main__":
     before, after = (json.load(open(p)) for p in sys.argv[1:3])

@@ -2,20 +2,32 @@
 
 A controller holds no MuJoCo globals and no hidden state beyond its schedule; anything random
 draws from the ``numpy.random.Generator`` given to ``reset``. Observations are named arrays
-(see ``octomj.observation.observe``), so closed-loop controllers can use them directly.
+(see ``octomj.sim.observation.observe``), so closed-loop controllers can use them directly.
 """
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 from typing import Mapping, Protocol
 
 import mujoco
 import numpy as np
 
-from ..suckers import SuckerCommand
-
 Observation = Mapping[str, np.ndarray]
+
+
+@dataclass(frozen=True)
+class SuckerCommand:
+    """Set K_c of suckers ``segments`` (1-based) of ``arm``: > 0 arms them, 0 releases."""
+
+    arm: int
+    segments: tuple[int, ...]
+    gain: float
+
+    def __post_init__(self):
+        if not (math.isfinite(self.gain) and self.gain >= 0.0):
+            raise ValueError(f"sucker gain = {self.gain!r}: expected a finite number >= 0")
 
 
 @dataclass(frozen=True)

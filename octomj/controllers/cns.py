@@ -15,9 +15,8 @@ import numpy as np
 
 from ..errors import ConfigError
 from ..kinematics import count_arms, count_segments
-from ..suckers import SuckerCommand
 from ..validation import build, check_choice, check_number
-from .base import Action, Idle, Observation
+from .base import Action, Idle, Observation, SuckerCommand
 from .closed_loop import CLOSED_LOOP
 from .gaits import CrawlGait, Gait, SwimGait
 from .pns import MUSCLE_COMMANDS, PNS, SUCKER_COMMANDS, Grasp

@@ -17,9 +17,8 @@ import numpy as np
 
 from .. import naming as nm
 from ..kinematics import count_arms
-from ..suckers import SuckerCommand
 from ..validation import setting
-from .base import Action, Observation
+from .base import Action, Observation, SuckerCommand
 from .pns import RING, SEGMENTS, ArmMuscles, direction_weights, smoothstep
 
 # (2, 4): the unit directions (cos, sin) of the four longitudinal muscles on the ring

@@ -11,7 +11,7 @@ from dm_env import specs
 
 from ..controllers.pns import PNS, Bend, Elongate, Shorten, direction_weights
 from ..kinematics import count_arms
-from ..suckers import SuckerCommand
+from ..sim.suckers import SuckerCommand
 from ..validation import check_choice, check_number
 from .physics import Physics
 

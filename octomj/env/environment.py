@@ -85,7 +85,7 @@ from dm_env import specs
 
 from .. import naming as nm
 from .. import tasks as _tasks
-from ..divergence import QUIET_WARNINGS
+from ..sim.divergence import QUIET_WARNINGS
 from ..config import Config, deep_update, from_dict, parse_overrides
 from ..io import read_toml
 from ..tasks import Task

@@ -8,8 +8,8 @@ from dm_control import mujoco as dm_mujoco
 
 from ..config import Config
 from ..mjcf_builder import build_spec, finish_spec, spec_xml
-from ..observation import Observer
-from ..suckers import Suckers
+from ..sim.observation import Observer
+from ..sim.suckers import Suckers
 from ..tasks import Task
 
 
@@ -30,7 +30,7 @@ class Physics(dm_mujoco.Physics):
         physics.cfg = cfg
         return physics
 
-    # -- bookkeeping shared with octomj.simulation (one source of truth for the indices)
+    # -- bookkeeping shared with octomj.sim.simulation (one source of truth for the indices)
 
     @property
     def observer(self) -> Observer:

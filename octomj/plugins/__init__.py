@@ -23,7 +23,7 @@ from typing import TYPE_CHECKING
 import mujoco
 import numpy as np
 
-from octomj.params import segment_params
+from octomj.model.params import segment_params
 
 from .build import PluginBuildError, build_library, library_path
 

@@ -1,6 +1,6 @@
 """The arm's shape in a rendered scene at its current radii.
 
-Each arm is drawn by its skin (:mod:`octomj.mjcf_skin`), which MuJoCo poses on the platform
+Each arm is drawn by its skin (:mod:`octomj.model.skin`), which MuJoCo poses on the platform
 bodies at the nominal radii. The radii of the reduced arm follow the struts (R = R0
 sqrt(h0/h): an elongated arm is thinner), so after ``update_scene`` :class:`SkinRadii`
 scales every ring of the skin about its platform centre to the current radius: ring j,

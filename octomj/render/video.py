@@ -23,7 +23,7 @@ from .annotate import Annotations
 from .renderer import Renderer, save_png
 
 if TYPE_CHECKING:  # annotations only
-    from ..simulation import Simulation
+    from ..sim.simulation import Simulation
 
 VIDEO_SIZE = (640, 480)
 

@@ -27,7 +27,7 @@ import numpy as np
 from .. import naming as nm
 from ..config import Config
 from ..errors import ConfigError
-from ..observation import free_joint
+from ..sim.observation import free_joint
 
 
 # ----------------------------------------------------------------------------- declarations

@@ -14,7 +14,7 @@ on Warp's CPU device or a CUDA GPU. ``import octomj`` never imports this package
 * :mod:`~octomj.warp.world`: the task definitions (:mod:`octomj.tasks`) on one world of a
   batch: the Warp configuration of a task, its model, named state queries per world;
 * :mod:`~octomj.warp.suckers`: :class:`BatchSuckers`, the sucker rules
-  (:class:`octomj.suckers.SuckerArrays`) of every world (the ground or an object: one
+  (:class:`octomj.sim.suckers.SuckerArrays`) of every world (the ground or an object: one
   connect per target in the Warp model, since MuJoCo Warp shares ``eq_obj2id`` across
   worlds);
 * :mod:`~octomj.warp.vector_env`: swim, reach, crawl and fetch as a

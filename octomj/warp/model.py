@@ -9,7 +9,7 @@ from the same digits. :func:`topology` finds the segments by name exactly as
 
 Sucker targets (:func:`add_target_connects`): in MuJoCo C a segment's one inactive connect
 ``arm{m}_seg{jj}_sucker`` gets its second body (``eq_obj2id``) at attachment, the world body
-for the ground or an object's body (:mod:`octomj.suckers`). MuJoCo Warp keeps one
+for the ground or an object's body (:mod:`octomj.sim.suckers`). MuJoCo Warp keeps one
 ``eq_obj2id`` for all worlds (and sizes the sparse constraint Jacobian from it in
 ``put_model``), so the Warp model gives each segment one inactive connect per target
 instead: the original one (second body the world body: the ground) and a copy per object,

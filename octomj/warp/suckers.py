@@ -1,10 +1,10 @@
 """Suckers per world on a MuJoCo Warp batch: :class:`BatchSuckers`.
 
 Two ways to decide. ``decisions="batch"`` (the vector environments' default): every world
-at once in array operations (:class:`octomj.suckers.SuckerArrays`, the rules of
-:class:`octomj.suckers.Suckers` from the batch's poses; the same decisions as ``Suckers``
+at once in array operations (:class:`octomj.sim.suckers.SuckerArrays`, the rules of
+:class:`octomj.sim.suckers.Suckers` from the batch's poses; the same decisions as ``Suckers``
 on the same state, tested, with anchors from float32 poses). ``decisions="host"``, the
-reference: every world keeps its own :class:`octomj.suckers.Suckers` (gains K_c, which
+reference: every world keeps its own :class:`octomj.sim.suckers.Suckers` (gains K_c, which
 target each sucker holds), and the attach / release / pull-off decisions are that class's
 own code, run on the world's state: :class:`~octomj.warp.world.WorldPhysics` holds a float64 host copy of
 world ``i`` (its kinematics recomputed), :meth:`BatchSuckers.select` installs world ``i``'s
@@ -37,7 +37,7 @@ from __future__ import annotations
 import mujoco
 import numpy as np
 
-from ..suckers import SuckerArrays, Suckers
+from ..sim.suckers import SuckerArrays, Suckers
 from ..validation import check_choice
 from .model import target_equality
 from .world import WorldPhysics
@@ -48,8 +48,8 @@ DECISIONS = ("batch", "host")
 
 class BatchSuckers:
     """The suckers of every world of ``sim`` (module docstring); ``decisions``: "batch"
-    (every world at once, :class:`octomj.suckers.SuckerArrays`) or "host" (one
-    :class:`~octomj.suckers.Suckers` per world, run world by world on its host copy)."""
+    (every world at once, :class:`octomj.sim.suckers.SuckerArrays`) or "host" (one
+    :class:`~octomj.sim.suckers.Suckers` per world, run world by world on its host copy)."""
 
     def __init__(self, sim, world: WorldPhysics, decisions: str = "batch"):
         check_choice("sucker_decisions", decisions, DECISIONS, argument=True)

@@ -31,7 +31,7 @@ action's sucker values arm and release them by the rules of the Gymnasium enviro
 worlds whose suckers changed get their equality rows written into the batch before it
 steps (onto the Warp model's connect of the target held). ``sucker_decisions="batch"`` (the
 default) decides for every world at once from one batched kinematics pass;
-``sucker_decisions="host"`` runs each world's own :class:`octomj.suckers.Suckers` on its
+``sucker_decisions="host"`` runs each world's own :class:`octomj.sim.suckers.Suckers` on its
 float64 host copy, one world after another (the reference, bit for bit MuJoCo C's).
 
 Seeding: ``seed`` (constructor) or ``reset(seed=s)`` gives world ``i`` the random state

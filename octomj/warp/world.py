@@ -17,7 +17,7 @@
   Worlds go through it one after another in a Python loop: correct, not fast (about a
   kinematics pass and the objective's numpy per world and control step).
 
-Suckers: :class:`octomj.warp.suckers.BatchSuckers` keeps one ``octomj.suckers.Suckers`` per
+Suckers: :class:`octomj.warp.suckers.BatchSuckers` keeps one ``octomj.sim.suckers.Suckers`` per
 world and runs it on this Physics; their targets are the ground (crawl) and objects (fetch),
 each with its own connect in the Warp model (:func:`octomj.warp.model.add_target_connects`).
 """

@@ -7,7 +7,7 @@ import numpy as np
 
 from octomj.config import load_config
 from octomj.controllers import CrawlGait, Gait, Phases, SwimGait
-from octomj.simulation import Simulation
+from octomj.sim.simulation import Simulation
 
 FAST = ["sim.timestep_s=0.002"]
 

@@ -10,7 +10,7 @@ from octomj.config import load_config
 from octomj.controllers import Bend, Elongate, Reach, Schedule, Shorten
 from octomj.controllers.pns import direction_weights, minimum_jerk
 from octomj.kinematics import ArmIndex, ArmState
-from octomj.simulation import Simulation
+from octomj.sim.simulation import Simulation
 
 ARM = ["robot='arm'", "sim.timestep_s=0.002"]
 

@@ -225,7 +225,7 @@ def isovolume_qfrc(m, d, cfg) -> np.ndarray:
 def radial_qfrc(m, d, cfg) -> np.ndarray:
     """The reduced arm's radial piston on the strut by virtual work, Q = F dR_t/dh, less
     the nominal part MuJoCo applies itself (actuator gear and joint damping at h0)."""
-    from octomj.params import segment_params
+    from octomj.model.params import segment_params
 
     sp = segment_params(cfg)
     qfrc = np.zeros(m.nv)

@@ -6,7 +6,7 @@ import numpy as np
 
 from octomj.config import load_config
 from octomj.controllers import Bend, Elongate, Schedule, Shorten, SwimGait, Gait
-from octomj.simulation import Simulation
+from octomj.sim.simulation import Simulation
 
 EXACT = ["sim.integrator='rk4'", "sim.timestep_s=0.0005", "arm.n_segments=6"]
 

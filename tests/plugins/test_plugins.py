@@ -12,7 +12,8 @@ import numpy as np
 import pytest
 
 import octomj.plugins as plugins
-from octomj import mjcf_builder, scene
+from octomj import mjcf_builder
+from octomj.model import scene
 from octomj.config import Config
 from octomj.plugins import build as plugin_build
 

@@ -17,7 +17,7 @@ from octomj import kinematics as kin
 from octomj import naming as nm
 from octomj.config import load_config
 from octomj.mjcf_builder import build_model
-from octomj.params import segment_params
+from octomj.model.params import segment_params
 
 from .conftest import plugin_part
 

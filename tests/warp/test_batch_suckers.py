@@ -22,7 +22,7 @@ import pytest
 pytest.importorskip("gymnasium")
 
 from octomj.env.gym import OctoGymEnv  # noqa: E402
-from octomj.suckers import SuckerCommand  # noqa: E402
+from octomj.sim.suckers import SuckerCommand  # noqa: E402
 from octomj.warp.batch import BatchSim  # noqa: E402
 from octomj.warp.model import Models, split_plugins  # noqa: E402
 from octomj.warp.suckers import BatchSuckers  # noqa: E402

@@ -1,7 +1,7 @@
 """Fetch on MuJoCo Warp: suckers that hold the object in one world and the floor in another.
 
 The Warp model gives each segment one inactive connect per target (the world body, and
-``…_sucker@object``); each world's ``octomj.suckers.Suckers`` decides on its own state as on
+``…_sucker@object``); each world's ``octomj.sim.suckers.Suckers`` decides on its own state as on
 MuJoCo C, and its decision is switched onto the connect of the target it holds.
 
 * decisions: 3 worlds x 10 control steps (world 0 grasps the object, worlds 1 and 2 the
@@ -21,7 +21,7 @@ import pytest
 pytest.importorskip("gymnasium")
 
 from octomj.env.gym import OctoGymEnv  # noqa: E402
-from octomj.suckers import GROUND  # noqa: E402
+from octomj.sim.suckers import GROUND  # noqa: E402
 from octomj.tasks.fetch import FETCH_OBJECT  # noqa: E402
 from octomj.warp.model import target_equality  # noqa: E402
 from octomj.warp.vector_env import WarpVectorEnv  # noqa: E402

@@ -1,7 +1,7 @@
 """The command line's controller-making and stability commands: ``octomj train``,
 ``evaluate``, ``optimize``, ``run TASK --policy`` and ``bench --stability`` (argument
 parsing and printing only; the work is in :mod:`octomj.learning` and
-:mod:`octomj.stability`)."""
+:mod:`octomj.bench.stability`)."""
 
 from __future__ import annotations
 
@@ -10,8 +10,8 @@ import signal
 import sys
 from pathlib import Path
 
-from .errors import UsageError
-from .io import json_safe
+from ..errors import UsageError
+from ..io import json_safe
 
 EXIT_FAILED_RUNS = 1  # no trial of a study finished
 
@@ -101,7 +101,7 @@ def _policy_task(task: str, folder: str) -> None:
 
 
 def run_policy(args) -> int:
-    from .learning.policy import EVAL_SEED, replay
+    from ..learning.policy import EVAL_SEED, replay
 
     _policy_task(args.scenario, args.policy)
     given = [k for k in ("duration", "set") if getattr(args, k)]
@@ -119,7 +119,7 @@ def run_policy(args) -> int:
 
 
 def cmd_train(args) -> int:
-    from .learning.train import TrainConfig, train
+    from ..learning.train import TrainConfig, train
 
     cfg = TrainConfig(task=args.task.lower(), algo=args.algo, action_level=args.action_level,
                       steps=args.steps, envs=args.envs, seed=args.seed,
@@ -137,7 +137,7 @@ def cmd_train(args) -> int:
 
 
 def cmd_optimize(args) -> int:
-    from .learning.optimize import optimize
+    from ..learning.optimize import optimize
 
     name = Path(args.scenario).stem if args.scenario.endswith(".toml") else args.scenario
     out = Path(args.out) if args.out else Path("runs") / f"optimize_{name}"
@@ -158,7 +158,7 @@ def cmd_optimize(args) -> int:
 
 
 def cmd_evaluate(args) -> int:
-    from .learning.policy import evaluate
+    from ..learning.policy import evaluate
 
     if args.episodes < 1:
         raise UsageError(f"--episodes {args.episodes}: expected an integer >= 1")
@@ -191,9 +191,9 @@ def parse_episodes(text: str | None, tasks, default: int) -> dict[str, int]:
 
 def bench_stability(args) -> int:
     """``octomj bench --stability``: the divergence table (Markdown, or JSON)."""
-    from .stability import format_stability, run_stability
+    from ..bench.stability import format_stability, run_stability
 
-    from .env import TASKS
+    from ..env import TASKS
 
     episodes = parse_episodes(args.episodes, TASKS, 2 if args.quick else 100)
 

@@ -31,7 +31,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .config import Config, PerSegment
+from ..config import Config, PerSegment
 
 
 @dataclass(frozen=True)

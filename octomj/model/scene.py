@@ -8,8 +8,8 @@ import math
 import mujoco
 import numpy as np
 
-from . import naming as nm
-from .config import Config
+from .. import naming as nm
+from ..config import Config
 
 # Collision bits: world things (floor, objects) and the robot. Robot geoms never collide
 # with each other, only with the world.

@@ -32,7 +32,7 @@ Python API (what the command line uses)::
     scenario = load_scenario("reach", overrides=["arm.n_segments=10"], duration=2.0)
     sim = scenario.simulation(seed=0)          # or controller=MyController()
     sim.run(scenario.duration_s)
-    obs = sim.observe()                         # named arrays, see octomj.observation.Observer
+    obs = sim.observe()                         # named arrays, see octomj.sim.observation.Observer
     metrics = scenario.save(sim, "runs/reach", video=True)
 """
 
@@ -51,18 +51,19 @@ from typing import Any, Mapping
 
 import mujoco
 
-from .config import Config, ConfigError, deep_update, from_dict, parse_overrides
-from . import plots as plotting
-from . import scenario_format, tasks
-from .controllers import from_spec
-from .errors import VideoUnavailable
-from .outputs import OutputLock, SignalCatcher, clear_run_outputs
-from .render.video import attach_video, recorder_of, render_trajectory_video
-from .tasks.base import Recorded, body_length_m
-from .divergence import QUIET_WARNINGS, fastest_joint, no_step_runs, suggest
-from .mjcf_builder import to_xml
-from .simulation import ControllerError, Simulation
-from .validation import check_integer, check_number, check_substeps
+from ..config import Config, ConfigError, deep_update, from_dict, parse_overrides
+from .. import plots as plotting
+from .. import tasks
+from . import format as scenario_format
+from ..controllers import from_spec
+from ..errors import VideoUnavailable
+from ..outputs import OutputLock, SignalCatcher, clear_run_outputs
+from ..render.video import attach_video, recorder_of, render_trajectory_video
+from ..tasks.base import Recorded, body_length_m
+from ..sim.divergence import QUIET_WARNINGS, fastest_joint, no_step_runs, suggest
+from ..mjcf_builder import to_xml
+from ..sim.simulation import ControllerError, Simulation
+from ..validation import check_integer, check_number, check_substeps
 
 KINDS = tasks.NAMES
 EXIT_DIVERGED = 3
@@ -70,9 +71,9 @@ EXIT_CONTROLLER = 1
 
 
 def scenarios_dir() -> Path:
-    """The folder of the paper's scenarios: package data (``octomj/scenario_files``; the
+    """The folder of the paper's scenarios: package data (``octomj/scenarios/files``; the
     repository's ``scenarios/`` points there), so an installed octomj has them too."""
-    return Path(str(importlib.resources.files("octomj") / "scenario_files"))
+    return Path(str(importlib.resources.files("octomj.scenarios") / "files"))
 
 
 def available() -> list[str]:

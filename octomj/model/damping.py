@@ -8,8 +8,8 @@ import math
 import mujoco
 import numpy as np
 
-from . import naming as nm
-from .validation import check_integer
+from .. import naming as nm
+from ..validation import check_integer
 
 
 def fold_damping_into_inertia(spec: mujoco.MjSpec, dt: float) -> None:

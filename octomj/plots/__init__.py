@@ -25,13 +25,13 @@ from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 from matplotlib.patches import Circle
 
-from . import naming as nm
-from .kinematics import arm_world_transforms, count_arms
-from .kinematics import volume_error
-from .io import atomic_write_bytes, csv_cell
-from .observation import free_joint
-from .outputs import STATUS_DIVERGED, STATUS_FAILED, STATUS_OK
-from .plots_reach import reach_bend_point_plot
+from .. import naming as nm
+from ..kinematics import arm_world_transforms, count_arms
+from ..kinematics import volume_error
+from ..io import atomic_write_bytes, csv_cell
+from ..sim.observation import free_joint
+from ..outputs import STATUS_DIVERGED, STATUS_FAILED, STATUS_OK
+from .reach import reach_bend_point_plot
 
 CMAP = "viridis"
 
@@ -272,7 +272,7 @@ def body_path_plot(model: mujoco.MjModel, time: np.ndarray, qpos: np.ndarray, pa
 
 
 def save_all(sim, out_dir, scenario=None) -> list[Path]:
-    """The plots of a :class:`~octomj.simulation.Simulation` into ``out_dir``."""
+    """The plots of a :class:`~octomj.sim.simulation.Simulation` into ``out_dir``."""
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
     traj = sim.trajectory()

@@ -7,8 +7,8 @@ from __future__ import annotations
 import mujoco
 import numpy as np
 
-from . import naming as nm
-from .kinematics import ArmIndex, count_arms, reduced_radius_scale
+from .. import naming as nm
+from ..kinematics import ArmIndex, count_arms, reduced_radius_scale
 from .suckers import Suckers
 
 

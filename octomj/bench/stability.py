@@ -20,8 +20,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .divergence import QUIET_WARNINGS
-from .validation import check_choice
+from ..sim.divergence import QUIET_WARNINGS
+from ..validation import check_choice
 
 POLICIES = ("bang-bang", "uniform")
 LEVELS = ("muscle", "cns")
@@ -63,7 +63,7 @@ class Cell:
 def run_cell(task: str, level: str, policy: str, episodes: int, seed: int = 100,
              overrides=(), **env_kwargs) -> Cell:
     """``episodes`` episodes of ``task`` at ``level`` under ``policy`` (seeds from ``seed``)."""
-    from .env import load  # environments need dm_control; the module imports without it
+    from ..env import load  # environments need dm_control; the module imports without it
 
     check_choice("policy", policy, POLICIES, argument=True)
     draw = _POLICY[policy]
@@ -89,7 +89,7 @@ def run_cell(task: str, level: str, policy: str, episodes: int, seed: int = 100,
 
 def run_scenarios_in_air(names=None, overrides=(), gravity=(True, False)) -> list[dict]:
     """Every scenario with the water switched off (gravity on and off), to its end."""
-    from .scenarios import available, load_scenario
+    from ..scenarios import available, load_scenario
 
     rows = []
     for name in names or available():
@@ -112,7 +112,7 @@ def run_stability(episodes: dict | int = 100, tasks=None, levels=LEVELS, policie
                   time_limit: float | None = None) -> dict:
     """The whole table: ``episodes`` per cell (an int, or {task: int}) of the environments'
     own length (or ``time_limit`` s); ``progress(cell)`` is called after each cell."""
-    from .env import TASKS
+    from ..env import TASKS
 
     cells = []
     for task in tasks or TASKS:

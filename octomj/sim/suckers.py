@@ -34,28 +34,16 @@ from dataclasses import dataclass
 import mujoco
 import numpy as np
 
-from . import naming as nm
-from .config import Config
-from .kinematics import count_arms, count_segments
+from .. import naming as nm
+from ..config import Config
+from ..controllers.base import SuckerCommand  # noqa: F401 (the command the rules take)
+from ..kinematics import count_arms, count_segments
 
 GROUND = "ground"
 # A weak sucker (small K_c) has the series damping ratio sqrt(K_c) times the full one: at
 # K_c ~ 1e-3 an almost undamped weld of ~1 s period that drove the robot unstable. Below
 # this ratio the damping is raised (the stiffness K is kept).
 MIN_DAMPING_RATIO = 0.3
-
-
-@dataclass(frozen=True)
-class SuckerCommand:
-    """Set K_c of suckers ``segments`` (1-based) of ``arm``: > 0 arms them, 0 releases."""
-
-    arm: int
-    segments: tuple[int, ...]
-    gain: float
-
-    def __post_init__(self):
-        if not (math.isfinite(self.gain) and self.gain >= 0.0):
-            raise ValueError(f"sucker gain = {self.gain!r}: expected a finite number >= 0")
 
 
 def series(a: float, b: float) -> float:

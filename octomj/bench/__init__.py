@@ -41,19 +41,19 @@ import mujoco
 import numpy as np
 from mujoco import rollout
 
-from . import env as envs
-from . import naming as nm
-from . import plugins
-from .arrays import clip
-from .bench_table import format_table  # noqa: F401  re-exported: the bench's table
-from .config import Config
-from .errors import UsageError
-from .controllers.cns import Schedule
-from .controllers.gaits import Gait, SwimGait
-from .controllers.pns import Bend
-from .mjcf_builder import build_model, build_spec, finish_spec
-from .suckers import SuckerCommand, Suckers
-from .tasks import ENV_TASKS
+from .. import env as envs
+from .. import naming as nm
+from .. import plugins
+from ..arrays import clip
+from .table import format_table  # noqa: F401  re-exported: the bench's table
+from ..config import Config
+from ..errors import UsageError
+from ..controllers.cns import Schedule
+from ..controllers.gaits import Gait, SwimGait
+from ..controllers.pns import Bend
+from ..mjcf_builder import build_model, build_spec, finish_spec
+from ..sim.suckers import SuckerCommand, Suckers
+from ..tasks import ENV_TASKS
 
 BATCH_TASKS = ("swim", "crawl")  # the eight-arm tasks, timed as a threaded batch too
 CONTROL_PERIOD_S = 0.01  # 100 Hz control, the rate of a real robot's controller
@@ -439,7 +439,7 @@ def run_backend_bench(backend: str = "mujoco", worlds: int = 4, steps: int | Non
     if backend != "warp":
         raise ValueError(f"backend = {backend!r}: expected 'mujoco' or 'warp'")
     try:  # optional dependency (mujoco-warp, warp-lang): imported only for this backend
-        from .warp.bench import run_warp_bench
+        from ..warp.bench import run_warp_bench
     except ImportError as exc:
         raise UsageError("--backend warp needs mujoco-warp: pip install 'octomj[warp]'"
                          f" ({exc})") from None

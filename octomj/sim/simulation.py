@@ -44,20 +44,20 @@ import mujoco
 import numpy as np
 from tqdm import tqdm
 
-from . import naming as nm
-from .arrays import clip
-from .config import Config
-from .errors import ControllerError
-from .io import atomic_write_bytes, atomic_write_text, json_safe
-from .controllers.base import Action, Controller, Idle
-from .mjcf_builder import to_xml
-from .mjcf_damping import damping_inertia_dt
-from .kinematics import volume_error
+from .. import naming as nm
+from ..arrays import clip
+from ..config import Config
+from ..errors import ControllerError
+from ..io import atomic_write_bytes, atomic_write_text, json_safe
+from ..controllers.base import Action, Controller, Idle
+from ..mjcf_builder import to_xml
+from ..model.damping import damping_inertia_dt
+from ..kinematics import volume_error
 from .divergence import (KE_REFERENCE_SPEED_M_S, KE_RUNAWAY_FACTOR, divergence_message,
                          suggest)
 from .observation import Observer
 from .suckers import Suckers
-from .validation import check_number, check_substeps
+from ..validation import check_number, check_substeps
 
 
 _W = mujoco.mjtWarning

@@ -7,8 +7,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
-from . import tasks
-from .validation import XYZ, build, setting
+from .. import tasks
+from ..validation import XYZ, build, setting
 
 
 @dataclass(frozen=True)

@@ -20,7 +20,7 @@ import math
 import mujoco
 import numpy as np
 
-from . import naming as nm
+from .. import naming as nm
 from .params import SegmentParams
 
 SECTIONS = 16  # vertices per ring

@@ -11,10 +11,10 @@ from matplotlib import colormaps
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 
-from . import naming as nm
-from .arm_shape import bend_point_profile
-from .io import atomic_write_bytes
-from .kinematics import count_segments
+from .. import naming as nm
+from ..arm_shape import bend_point_profile
+from ..io import atomic_write_bytes
+from ..kinematics import count_segments
 
 
 def reach_bend_point_plot(sim, path, title: str = "") -> Path | None:

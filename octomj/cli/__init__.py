@@ -17,22 +17,22 @@ from pathlib import Path
 
 import mujoco
 
-from .version import __version__
-from .assets import write_assets
-from .config import Config, load_config
-from .cli_learning import (LEARNING_COMMANDS, add_learning_parsers, bench_stability, fmt,
+from ..version import __version__
+from ..assets import write_assets
+from ..config import Config, load_config
+from .learning import (LEARNING_COMMANDS, add_learning_parsers, bench_stability, fmt,
                            run_policy)
-from .errors import ConfigError, SweepError, UsageError
-from .io import json_safe
-from .mjcf_builder import to_xml
-from .plugins import library_path
-from .render import render_home
-from .scenarios import (EXIT_DIVERGED, Scenario, available, load_scenario, run_scenario,
+from ..errors import ConfigError, SweepError, UsageError
+from ..io import json_safe
+from ..mjcf_builder import to_xml
+from ..plugins import library_path
+from ..render import render_home
+from ..scenarios import (EXIT_DIVERGED, Scenario, available, load_scenario, run_scenario,
                         scenarios_dir)
-from .sweep import parse_grid, run_sweep, set_args
-from .sweep.results import DONE, STATUS_FAILED
-from .tasks import TASKS, headline_metric
-from .viewer import view
+from ..sweep import parse_grid, run_sweep, set_args
+from ..sweep.results import DONE, STATUS_FAILED
+from ..tasks import TASKS, headline_metric
+from ..viewer import view
 
 EXIT_USAGE = 2
 EXIT_INTERRUPTED = 130  # 128 + SIGINT
@@ -106,7 +106,7 @@ def _parser() -> argparse.ArgumentParser:
     be.add_argument("--stability", action="store_true",
                     help="instead of speed: divergences of every environment and action level "
                     "under bang-bang and uniform random actions, and the scenarios in air "
-                    "(octomj.stability); --episodes per cell")
+                    "(octomj.bench.stability); --episodes per cell")
     be.add_argument("--episodes", metavar="N|TASK=N,...",
                     help="episodes per cell for --stability: one number, or one per task "
                     "(reach=100,fetch=100,swim=20,crawl=10); default 100 (2 with --quick, "
@@ -276,7 +276,7 @@ def format_warp_table(r: dict) -> str:
 def cmd_bench(args) -> int:
     # the bench's environments import dm_control, which refuses an unknown MUJOCO_GL with a
     # traceback at import: imported here, after _main has checked it
-    from .bench import format_table, run_backend_bench, run_bench
+    from ..bench import format_table, run_backend_bench, run_bench
 
     if args.stability:
         return bench_stability(args)

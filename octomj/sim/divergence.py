@@ -6,7 +6,7 @@ from __future__ import annotations
 import mujoco
 import numpy as np
 
-from .config import Config
+from ..config import Config
 
 KE_RUNAWAY_FACTOR = 1000.0
 KE_REFERENCE_SPEED_M_S = 10.0

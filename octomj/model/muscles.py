@@ -9,8 +9,8 @@ import math
 import mujoco
 import numpy as np
 
-from . import naming as nm
-from .config import Config
+from .. import naming as nm
+from ..config import Config
 from .params import SegmentParams, radius_gradient0
 
 

@@ -109,7 +109,9 @@ def policy_env(policy: Policy, seed: int = EVAL_SEED):
     """The policy's task environment (its action level and arm) in the environment's own
     action units; one serves every episode (``run_episode`` reseeds it)."""
     meta = policy.meta
-    kwargs = {} if meta.get("n_segments") is None else {"n_segments": meta["n_segments"]}
+    kwargs = dict(meta.get("env_kwargs", {}))
+    if meta.get("n_segments") is not None:
+        kwargs["n_segments"] = meta["n_segments"]
     return make_env(meta["task"], meta["action_level"], seed, "native", **kwargs)
 
 

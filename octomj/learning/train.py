@@ -41,16 +41,24 @@ ALGOS = ("ppo", "sac")
 ACTION_SCALES = ("symmetric", "native")
 HYPERPARAMS_DIR = Path(__file__).parent / "hyperparams"
 POLICY_FILE, META_FILE, NORM_FILE = "policy.zip", "policy.json", "obs_norm.npz"
-_NOT_ALGO = ("net_arch", "log_std_init", "normalize_observations", "normalize_rewards")
+_NOT_ALGO = ("net_arch", "log_std_init", "normalize_observations", "normalize_rewards", "env")
 
 
 def hyperparameters(task: str, algo: str, path: str | os.PathLike | None = None) -> dict:
-    """The ``[algo]`` table of the task's hyperparameter file (or of ``path``)."""
+    """The ``[algo]`` table of the task's hyperparameter file (or of ``path``), with the
+    file's ``[env]`` table (the environment's keyword arguments, e.g. a reward term's
+    margin) under the key ``env``."""
     file = Path(path) if path else HYPERPARAMS_DIR / f"{task}.toml"
     data = read_toml(file, "--hyperparams")
     if algo not in data:
         raise ConfigError("--algo", algo, f"expected a table [{algo}] in {file}")
-    return dict(data[algo])
+    out = dict(data[algo])
+    env = data.get("env", {})
+    if not isinstance(env, dict):
+        raise ConfigError("env", env, f"expected a table [env] of environment arguments in "
+                          f"{file}")
+    out["env"] = dict(env)
+    return out
 
 
 def _need_sb3():
@@ -202,7 +210,9 @@ def train(cfg: TrainConfig, out: str | os.PathLike, resume: bool = False) -> dic
     elif meta_path.exists():
         raise ConfigError("--out", str(out), "holds a training run: --resume to continue it, "
                           "or another folder")
-    env_kwargs = {} if cfg.n_segments is None else {"n_segments": cfg.n_segments}
+    env_kwargs = dict(hp.get("env", {}))
+    if cfg.n_segments is not None:
+        env_kwargs["n_segments"] = cfg.n_segments
     import torch
 
     # the networks are small: one thread learns as fast as many, and leaves the other cores
@@ -263,7 +273,8 @@ def _metadata(cfg, hp, policy_kwargs, steps, norm, wall_s, venv) -> dict:
 
     return {"task": cfg.task, "algo": cfg.algo, "action_level": cfg.action_level,
             "action_scale": cfg.action_scale, "seed": cfg.seed, "envs": cfg.envs,
-            "n_segments": cfg.n_segments, "steps": int(steps), "policy_kwargs": policy_kwargs,
+            "n_segments": cfg.n_segments, "env_kwargs": dict(hp.get("env", {})),
+            "steps": int(steps), "policy_kwargs": policy_kwargs,
             "hyperparameters": hp, "obs_size": int(venv.observation_space.shape[0]),
             "action_size": int(venv.action_space.shape[0]), "control_dt_s": CONTROL_DT,
             "obs_norm": norm is not None and bool(norm.norm_obs),

@@ -18,6 +18,7 @@ from ..config import Config
 from ..errors import ConfigError
 from ..kinematics import ArmIndex
 from ..mjcf_builder import arm_base_frame
+from ..validation import check_number
 from .base import (EnvSpec, Objective, Recorded, Task, offset_bounds, position_bounds,
                    scalar)
 
@@ -49,14 +50,20 @@ class ReachObjective(Objective):
     """Tip of the single arm to a target point.
 
     Reward terms: ``reach`` = tolerance(|tip - target|, bounds (0, target_radius), margin =
-    arm length / 2, gaussian) in [0, 1]; ``control`` = -control_cost * mean(ctrl^2).
+    arm length / 2, gaussian) in [0, 1]; ``control`` = -control_cost * mean(ctrl^2); with
+    ``precision_margin_m`` > 0 also ``precision``, the same tolerance with that margin (a
+    sharper peak for the last centimetres; 0, the default: no such term).
     """
 
     episode_state = ("target",)
 
-    def __init__(self, target_radius_m: float = 0.01, **kwargs):
+    def __init__(self, target_radius_m: float = 0.01, precision_margin_m: float = 0.0,
+                 **kwargs):
         super().__init__(**kwargs)
-        self.target_radius_m = float(target_radius_m)
+        self.target_radius_m = check_number("target_radius_m", target_radius_m, gt=0.0,
+                                            argument=True)
+        self.precision_margin_m = check_number("precision_margin_m", precision_margin_m,
+                                               ge=0.0, argument=True)
         self.target = np.zeros(3)
 
     def randomize(self, physics, random):
@@ -84,9 +91,13 @@ class ReachObjective(Objective):
     def reward_terms(self, physics):
         d = scalar(np.linalg.norm(physics.tip_positions()[..., 0, :] - self.target, axis=-1))
         margin = 0.5 * physics.cfg.arm.length_m
-        return {"reach": rewards.tolerance(d, bounds=(0.0, self.target_radius_m),
-                                           margin=margin),
-                "control": self.control_term(physics)}
+        terms = {"reach": rewards.tolerance(d, bounds=(0.0, self.target_radius_m),
+                                            margin=margin)}
+        if self.precision_margin_m > 0.0:
+            terms["precision"] = rewards.tolerance(d, bounds=(0.0, self.target_radius_m),
+                                                   margin=self.precision_margin_m)
+        terms["control"] = self.control_term(physics)
+        return terms
 
 
 TASK = Task(

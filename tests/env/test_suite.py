@@ -446,3 +446,19 @@ def test_dm_control_render_shows_whole_arms_after_random_actions(task):
     labels, n = ndimage.label(ndimage.binary_closing(with_skins, iterations=2))
     sizes = np.bincount(labels.ravel())[1:]
     assert sizes.max() >= 0.97 * sizes.sum(), sizes  # one piece
+
+
+def test_reach_precision_term_is_a_sharper_tolerance():
+    """``precision_margin_m`` adds a term: 1 within the target radius, 0.1 at the radius plus
+    the margin (dm_control's gaussian tolerance), beside the wide ``reach`` term."""
+    env = octo_env.load("reach", seed=0, n_segments=3, precision_margin_m=0.03)
+    env.reset()
+    obj = env.task.objective
+    tip = env.physics.tip_positions()[0]
+    for d, want in ((0.005, 1.0), (0.04, 0.1)):
+        obj.target = tip + np.array([d, 0.0, 0.0])
+        terms = obj.reward_terms(env.physics)
+        assert terms["precision"] == pytest.approx(want, rel=1e-9), d
+        assert terms["reach"] > terms["precision"] or d < 0.01
+    assert "precision" not in octo_env.load("reach", n_segments=3).task.objective.reward_terms(
+        env.physics)

@@ -17,7 +17,10 @@ from octomj.cli import main  # noqa: E402
 from octomj.learning.policy import Policy, evaluate, policy_env, run_episode  # noqa: E402
 from octomj.learning.train import TrainConfig, read_progress, train  # noqa: E402
 
-SMALL = '''[ppo]
+SMALL = '''[env]
+precision_margin_m = 0.03
+
+[ppo]
 n_steps = 64
 batch_size = 32
 n_epochs = 2
@@ -59,6 +62,7 @@ def test_a_training_run_writes_its_folder(trained):
                  "learning_curve.png"):
         assert (out / name).exists(), name
     assert meta["steps"] == 320 and meta["action_scale"] == "symmetric"
+    assert meta["env_kwargs"] == {"precision_margin_m": 0.03}  # the file's [env] table
     assert sorted(p.name for p in (out / "checkpoints").glob("*.zip")) == \
         ["steps_160.zip", "steps_320.zip"]
     assert list(out.glob("events.out.tfevents.*"))  # TensorBoard

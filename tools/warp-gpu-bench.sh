@@ -1,71 +1,71 @@
 #!/usr/bin/env bash
-# The GPU table of docs/performance.md ("Batched on MuJoCo Warp"): the full default model,
-# 1, 64, 1024 and 8192 worlds on one CUDA GPU, aggregate physics steps/s and device memory.
-# Run from the repository root on a machine with a GPU, after `make setup`:
-#   bash tools/warp-gpu-bench.sh [OUT_DIR]
-# Writes OUT_DIR/warp_<N>.json (one `octomj bench --backend warp --json` each) and
-# OUT_DIR/table.md. The first run compiles Warp's CUDA kernels (minutes; cached after).
+# The GPU table of docs/performance.md ("Batched on MuJoCo Warp"), one part per call so that
+# each fits a 10-minute command. Run from the repository root:
+#
+#   bash tools/warp-gpu-bench.sh OUT setup WHEELS   # install mujoco, mujoco-warp, warp-lang
+#                                                   # from WHEELS/*.whl (a wheel split with
+#                                                   # `split -b 60M` as NAME.whl.part-aa, ...
+#                                                   # is joined first) into .gpu-site/
+#   bash tools/warp-gpu-bench.sh OUT model N [newton|cg [ITERATIONS]]  # the full model, N worlds
+#   bash tools/warp-gpu-bench.sh OUT env TASK N     # a vector environment (needs dm-control
+#                                                   # and gymnasium as well)
+#   bash tools/warp-gpu-bench.sh OUT table          # OUT/table.md from the parts' JSON
+#
+# Each part writes OUT/<part>.json (an {"error": ...} object if it failed or ran past LIMIT
+# seconds, default 540). Warp's kernel cache lives in .warp-cache/ (ignored by git), so a
+# later call on the same machine skips the compilation. DEVICE=cpu rehearses without a GPU.
 set -euo pipefail
-OUT=${1:-runs/warp-gpu}
-PY=${PY:-.venv/bin/python}
-STEPS=${STEPS:-100}
-DEVICE=${DEVICE:-cuda:0}  # DEVICE=cpu checks the script without a GPU
-mkdir -p "$OUT"
-nvidia-smi --query-gpu=name,memory.total,driver_version --format=csv,noheader | tee "$OUT/gpu.txt" || true
-export DEVICE
-for N in ${WORLDS:-1 64 1024 8192}; do
-  # deviation against MuJoCo C only for the small batches (C replays one world)
-  timeout 900 "$PY" -m octomj bench --backend warp --device "$DEVICE" --worlds "$N" \
-    --steps "$STEPS" --json > "$OUT/warp_$N.json" || echo "{\"worlds\": $N, \"error\": $?}" > "$OUT/warp_$N.json"
-  cat "$OUT/warp_$N.json"
-done
-# the vector environments (physics, batched kinematics and the host's array work per control
-# step; the crawl's sucker decisions are a host loop over worlds): environment steps/s
-for TASK in swim crawl; do
-  for N in ${ENV_WORLDS:-64 1024}; do
-    DEVICE="$DEVICE" timeout 900 "$PY" - "$TASK" "$N" > "$OUT/env_${TASK}_$N.json" <<'PYEOF' || echo "{\"task\": \"$TASK\", \"worlds\": $N, \"error\": 1}" > "$OUT/env_${TASK}_$N.json"
-import contextlib, json, os, sys, time
-import numpy as np
-task, n = sys.argv[1], int(sys.argv[2])
-with contextlib.redirect_stdout(sys.stderr):  # Warp's messages: stdout is the JSON alone
-    from octomj.batched import make_vector_env
-    env = make_vector_env(task, n, backend="warp", device=os.environ["DEVICE"], seed=0)
-    env.reset(seed=0)
-    rng = np.random.default_rng(0)
-    acts = rng.uniform(0, 1, (21, n) + env.single_action_space.shape)
-    env.step(acts[0])  # compiles the kernels
-    t0 = time.perf_counter()
-    for a in acts[1:]:
-        env.step(a)
-    wall = time.perf_counter() - t0
-print(json.dumps({"task": task, "worlds": n, "env_steps_per_second": 20 * n / wall,
-                  "control_steps_per_second": 20 / wall}))
-PYEOF
-    cat "$OUT/env_${TASK}_$N.json"
-  done
-done
-"$PY" - "$OUT" <<'PYEOF'
-import json, pathlib, sys
-out = pathlib.Path(sys.argv[1])
-rows = ["| worlds | steps/s (aggregate) | realtime factor (aggregate) | memory (MiB) | max deviation vs C |",
-        "|---:|---:|---:|---:|---:|"]
-dev = ""
-for f in sorted(out.glob("warp_*.json"), key=lambda p: int(p.stem.split("_")[1])):
-    r = json.loads(f.read_text())
-    if "error" in r:
-        rows.append(f"| {r['worlds']} | failed ({r['error']}) | | | |"); continue
-    dev = r["device"]
-    mem = f"{r['memory_bytes'] / 2**20:.0f}" if r.get("memory_bytes") else "n/a"
-    d = r.get("max_state_deviation_vs_cpu")
-    dstr = f"{d:.1e}" if d is not None else "n/a"
-    rows.append(f"| {r['worlds']} | {r['steps_per_second']:,.0f} | "
-                f"{r['realtime_factor_aggregate']:,.1f} | {mem} | {dstr} |")
-rows += ["", "| environment | worlds | environment steps/s (summed) |", "|---|---:|---:|"]
-for f in sorted(out.glob("env_*.json")):
-    r = json.loads(f.read_text())
-    rate = "failed" if "error" in r else f"{r['env_steps_per_second']:,.0f}"
-    rows.append(f"| {r['task']} | {r['worlds']} | {rate} |")
-text = f"Device: {dev}\n\n" + "\n".join(rows) + "\n"
-(out / "table.md").write_text(text)
-print(text)
-PYEOF
+OUT=${1:?usage: warp-gpu-bench.sh OUT PART [ARGS] (see the header)}
+PART=${2:?usage: warp-gpu-bench.sh OUT PART [ARGS] (see the header)}
+shift 2
+ROOT=$(cd "$(dirname "$0")/.." && pwd)
+if [ -z "${PY:-}" ]; then
+  if [ -x "$ROOT/.venv/bin/python" ]; then PY="$ROOT/.venv/bin/python"; else PY=python3; fi
+fi
+LIMIT=${LIMIT:-540}
+export WARP_CACHE_PATH=${WARP_CACHE_PATH:-$ROOT/.warp-cache}
+export PYTHONPATH="$ROOT/.gpu-site:$ROOT${PYTHONPATH:+:$PYTHONPATH}"
+mkdir -p "$OUT" "$WARP_CACHE_PATH"
+
+run() {  # NAME, then the helper's arguments: OUT/NAME.json, or an error object
+  local name=$1; shift
+  if timeout "$LIMIT" "$PY" "$ROOT/tools/warp_gpu_bench.py" "$@" > "$OUT/$name.json"; then
+    cat "$OUT/$name.json"
+  else
+    local rc=$?
+    echo "{\"error\": \"exit $rc (124: past $LIMIT s)\", \"part\": \"$name\"}" | tee "$OUT/$name.json"
+  fi
+}
+
+case "$PART" in
+  setup)
+    WHEELS=${1:?setup needs the folder of wheels}
+    for first in "$WHEELS"/*.whl.part-aa; do
+      [ -e "$first" ] || continue
+      whl=${first%.part-aa}
+      cat "$whl".part-* > "$whl"
+    done
+    "$PY" -m pip install --no-index --no-deps --target "$ROOT/.gpu-site" "$WHEELS"/*.whl
+    (cd "$ROOT" && "$PY" -c "import octomj.plugins.build as b; b.build_library()") \
+      || echo "octomj: plugin library not built (the model bench does not need it)"
+    command -v nvidia-smi > /dev/null && nvidia-smi --query-gpu=name,memory.total,driver_version \
+      --format=csv,noheader | tee "$OUT/gpu.txt" || true
+    ;;
+  model)
+    N=${1:?model needs N}; SOLVER=${2:-newton}; ITER=${3:-}
+    run "model_$(printf %05d "$N")_${SOLVER}${ITER:+_$ITER}" model "$N" --solver "$SOLVER" \
+      ${ITER:+--iterations "$ITER"} --steps "${STEPS:-100}" --device "${DEVICE:-cuda:0}"
+    ;;
+  env)
+    TASK=${1:?env needs TASK}; N=${2:?env needs N}
+    run "env_${TASK}_$(printf %05d "$N")" env "$TASK" "$N" --steps "${STEPS:-20}" \
+      --device "${DEVICE:-cuda:0}"
+    ;;
+  table)
+    "$PY" "$ROOT/tools/warp_gpu_bench.py" table "$OUT"
+    ;;
+  *)
+    echo "warp-gpu-bench.sh: unknown part '$PART' (setup, model, env, table)" >&2
+    exit 2
+    ;;
+esac

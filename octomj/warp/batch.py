@@ -52,6 +52,27 @@ def quiet_warp() -> None:
         wp.config.quiet = True
 
 
+#: the overflows that drop constraint rows or contacts (the solver's iteration limits are not)
+CAPACITY_OVERFLOWS = (mjw.OverflowType.NEFC | mjw.OverflowType.NJMAX_NNZ
+                      | mjw.OverflowType.BROADPHASE | mjw.OverflowType.NARROWPHASE
+                      | mjw.OverflowType.CCD)
+
+
+class CapacityError(RuntimeError):
+    """A world of a batch needed more constraint rows or contacts than were allocated."""
+
+    def __init__(self, sim: "BatchSim", worlds, bits: int):
+        names = [f.name.lower() for f in mjw.OverflowType
+                 if f.name not in ("NONE", "ALL") and f & bits and f.bit_count() == 1]
+        self.worlds, self.bits = [int(w) for w in worlds], bits
+        which = ", ".join(map(str, self.worlds[:8])) + (" ..." if len(self.worlds) > 8 else "")
+        super().__init__(
+            f"MuJoCo Warp ran out of room in world(s) {which}: {', '.join(names)} overflow "
+            f"(njmax = {sim.njmax} constraint rows, nconmax = {sim.nconmax} contacts per "
+            "world); rows beyond them are dropped, so the step is wrong: pass larger njmax / "
+            "nconmax")
+
+
 class BatchSim:
     """``nworld`` copies of the model of ``cfg`` on MuJoCo Warp (module docstring)."""
 
@@ -84,9 +105,10 @@ class BatchSim:
                 mujoco.mj_resetDataKeyframe(mjm, d0, key)
             mujoco.mj_forward(mjm, d0)
             self.d0 = d0
-            self.d = mjw.put_data(mjm, d0, nworld=self.nworld,
-                                  nconmax=nconmax if nconmax is not None else 64,
-                                  njmax=njmax if njmax is not None else 256)
+            self.nconmax = int(nconmax) if nconmax is not None else 64
+            self.njmax = int(njmax) if njmax is not None else 256
+            self.d = mjw.put_data(mjm, d0, nworld=self.nworld, nconmax=self.nconmax,
+                                  njmax=self.njmax)
         self._init = {k: getattr(self.d, k).numpy()[0].copy()
                       for k in ("qpos", "qvel", "act", "ctrl", "eq_active")}
         self._model0 = ({f: getattr(self.m, f).numpy()[0].copy() for f in PER_WORLD_MODEL}
@@ -134,6 +156,22 @@ class BatchSim:
         for w, v in rows.items():
             a[w] = v
         arr.assign(a)
+
+    def overflowed(self) -> np.ndarray:
+        """(nworld,) MuJoCo Warp's overflow bits since the last :meth:`check_capacity`:
+        capacity overflows only (constraint rows beyond njmax, contacts beyond nconmax,
+        the collision buffers), not the solver's iteration limit."""
+        bits = self.d.overflow.numpy().astype(np.int64)
+        return bits & int(CAPACITY_OVERFLOWS)
+
+    def check_capacity(self) -> None:
+        """Raise :class:`CapacityError` naming the worlds and the capacity to raise if any
+        world overflowed one (MuJoCo Warp then drops rows silently); clears the bits."""
+        bits = self.overflowed()
+        self.d.overflow.zero_()
+        if bits.any():
+            worlds = np.flatnonzero(bits)
+            raise CapacityError(self, worlds, int(np.bitwise_or.reduce(bits[worlds])))
 
     def time(self) -> np.ndarray:
         return self.d.time.numpy()

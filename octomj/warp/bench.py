@@ -19,11 +19,13 @@ from __future__ import annotations
 import time
 from dataclasses import replace
 
+import mujoco
 import mujoco_warp as mjw  # optional dependency: the `warp` extra
 import numpy as np
 import warp as wp  # optional dependency: the `warp` extra
 
 from ..config import Config
+from ..validation import check_choice, check_integer
 from .batch import BatchSim, quiet_warp
 from .compare import trajectory_deviation
 from .model import build
@@ -38,15 +40,24 @@ def _memory(device) -> int | None:
         return None
 
 
+SOLVERS = {"newton": mujoco.mjtSolver.mjSOL_NEWTON, "cg": mujoco.mjtSolver.mjSOL_CG}
+
+
 def run_warp_bench(worlds: int = 4, steps: int = 20, n_segments: int | None = None,
-                   device=None, deviation: bool = True) -> dict:
-    """One JSON-ready dict (module docstring)."""
+                   device=None, deviation: bool = True, solver: str | None = None,
+                   iterations: int | None = None) -> dict:
+    """One JSON-ready dict (module docstring); ``solver`` ("newton" or "cg") and
+    ``iterations`` replace the model's for the batch (the reference keeps its own)."""
     quiet_warp()
     wp.init()
     cfg = Config()
     if n_segments is not None:
         cfg = replace(cfg, arm=replace(cfg.arm, n_segments=int(n_segments)))
     models = build(cfg, with_c=deviation)
+    if solver is not None:
+        models.bare.opt.solver = SOLVERS[check_choice("solver", solver, SOLVERS, argument=True)]
+    if iterations is not None:
+        models.bare.opt.iterations = check_integer("iterations", iterations, ge=1)
     dev = wp.get_device(device)
     t0 = time.perf_counter()
     sim = BatchSim(models=models, nworld=worlds, device=dev)
@@ -83,6 +94,9 @@ def run_warp_bench(worlds: int = 4, steps: int = 20, n_segments: int | None = No
         "wall_s": wall,
         "setup_s": setup_s,
         "finite": finite,
+        "solver": {int(v): k for k, v in SOLVERS.items()}.get(int(sim.mjm.opt.solver), "other"),
+        "iterations": int(sim.mjm.opt.iterations),
+        "capacity_overflow_worlds": int(np.count_nonzero(sim.overflowed())),
         "memory_bytes": _memory(dev),
         "max_state_deviation_vs_cpu": None,
         "warp": wp.config.version,

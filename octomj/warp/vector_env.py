@@ -92,6 +92,7 @@ class WarpVectorEnv(VectorEnv):
                  activation_time_s: float | None = ACTIVATION_TIME_S,
                  action_level: str = "muscle", joint_noise_rad: float = 0.03,
                  bend_width: float = 0.3, sucker_decisions: str = "batch",
+                 nconmax: int | None = None, njmax: int | None = None,
                  **objective_kwargs):
         spec = warp_task(task).env
         num_envs = check_integer("num_envs", num_envs, ge=1)
@@ -102,8 +103,9 @@ class WarpVectorEnv(VectorEnv):
                                     action_level)
         self.models = warp_task_models(task, self.cfg)
         self.uses_suckers = needs_suckers(task)
-        nconmax, njmax = (constraint_capacity(self.models.bare) if self.uses_suckers
-                          else (None, None))
+        need = (constraint_capacity(self.models.bare) if self.uses_suckers else (None, None))
+        nconmax = need[0] if nconmax is None else check_integer("nconmax", nconmax, ge=1)
+        njmax = need[1] if njmax is None else check_integer("njmax", njmax, ge=1)
         self.sim = BatchSim(models=self.models, nworld=self.num_envs, device=device,
                             nconmax=nconmax, njmax=njmax)
         self.world = WorldPhysics(self.models)
@@ -282,6 +284,7 @@ class WarpVectorEnv(VectorEnv):
             self.suckers.flush()
         self.sim.set_ctrl(ctrl)
         self.sim.step(self.substeps)
+        self.sim.check_capacity()  # rows MuJoCo Warp dropped would make the step wrong
         messages = self._observe_all(live)
         terminated = messages != ""
         self._terms[terminated] = 0.0

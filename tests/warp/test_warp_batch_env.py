@@ -70,3 +70,21 @@ def test_a_warp_batch_prints_nothing_on_stdout():
                          timeout=300)
     assert run.returncode == 0, run.stderr[-2000:]
     assert run.stdout == ""
+
+
+def test_a_world_out_of_constraint_rows_stops_the_step_with_a_clear_error():
+    """MuJoCo Warp drops constraint rows beyond njmax without an error; the vector
+    environment checks its overflow bits every control step and names the capacity."""
+    from octomj.warp.batch import CapacityError
+    from octomj.warp.vector_env import WarpVectorEnv
+
+    env = WarpVectorEnv("crawl", 2, n_segments=4, device="cpu", seed=0, njmax=4)
+    env.reset(seed=0)
+    with pytest.raises(CapacityError, match=r"in world\(s\) [0-9, ]+: nefc overflow \(njmax = 4 "):
+        env.step(np.zeros((2,) + env.single_action_space.shape))
+    env.close()
+    ok = WarpVectorEnv("crawl", 2, n_segments=4, device="cpu", seed=0)  # the default room
+    ok.reset(seed=0)
+    for _ in range(3):
+        ok.step(np.zeros((2,) + ok.single_action_space.shape))
+    ok.close()

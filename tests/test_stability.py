@@ -183,3 +183,13 @@ def test_advice_when_no_step_runs_names_the_joint():
     text = no_step_runs(0.0003125, nm.bend_v(1, 3))
     assert "0.0003125 s" in text and repr(nm.bend_v(1, 3)) in text
     assert "muscles.max_curvature_rate_rad_m_s" in text
+
+
+def test_a_bang_bang_crawl_that_let_go_at_once_diverged_and_now_runs():
+    """CNS crawl seed 108: 17 loaded suckers of one arm let go in one control step at
+    t = 0.82 s and the step diverged; released over suckers.release_time_s (40 ms) they do
+    not (the default model otherwise unchanged)."""
+    at_once = _bang_bang_episode("crawl", "cns", 108, 45, ["suckers.release_time_s=0"])
+    assert at_once.diverged, "the case no longer diverges with an instant release"
+    gradual = _bang_bang_episode("crawl", "cns", 108, 45)
+    assert not gradual.diverged, gradual.divergence_message

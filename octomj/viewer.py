@@ -1,5 +1,6 @@
-"""``octomj view SCENARIO``: MuJoCo's interactive viewer with the scenario's controller in
-the loop, paced to real time (or a multiple of it), for people with a display.
+"""``octomj view SCENARIO`` (or ``TASK --policy DIR``): MuJoCo's interactive viewer with the
+scenario's controller (or a trained policy) in the loop, paced to real time (or a multiple of
+it), for people with a display.
 
 The viewer is MuJoCo's passive viewer (``mujoco.viewer.launch_passive``): the simulation
 runs in this loop, one control step at a time, and the window shows every step. Space
@@ -38,9 +39,35 @@ class Pacer:
             self.sleep(ahead)
 
 
+class ScenarioStepper:
+    """A scenario's simulation as the viewer steps it: one control step per call."""
+
+    def __init__(self, scenario, seed: int = 0, duration: float | None = None):
+        self.sim = scenario.simulation(seed=seed)
+        self.model, self.data = self.sim.model, self.sim.data
+        self.end = scenario.duration_s if duration is None else duration
+
+    @property
+    def time(self) -> float:
+        return float(self.sim.time)
+
+    @property
+    def done(self) -> bool:
+        return self.sim.time >= self.end - 0.5 * self.sim.dt or self.sim.diverged
+
+    @property
+    def divergence_message(self) -> str:
+        return self.sim.divergence_message if self.sim.diverged else ""
+
+    def advance(self) -> None:
+        self.sim.run(min(self.sim.control_dt, self.end - self.sim.time))
+
+
 def view(scenario, seed: int = 0, speed: float = 1.0, duration: float | None = None,
-         launch=None) -> dict:
-    """Run ``scenario`` in the passive viewer; returns {"sim_time_s", "closed", "paused_s"}.
+         launch=None, stepper=None) -> dict:
+    """Run ``scenario`` (or any ``stepper``: ``model``, ``data``, ``time``, ``done``,
+    ``divergence_message``, ``advance()``, e.g. a trained policy's episode) in the passive
+    viewer; returns {"sim_time_s", "closed", "paused_s", "diverged", "divergence_message"}.
 
     ``launch`` replaces ``mujoco.viewer.launch_passive`` (for tests)."""
     if not (speed > 0 and speed < float("inf")):
@@ -53,8 +80,7 @@ def view(scenario, seed: int = 0, speed: float = 1.0, duration: float | None = N
         import mujoco.viewer  # here, not at the top: it needs GLFW and a display
 
         launch = mujoco.viewer.launch_passive
-    sim = scenario.simulation(seed=seed)
-    end = scenario.duration_s if duration is None else duration
+    run = stepper if stepper is not None else ScenarioStepper(scenario, seed, duration)
     state = {"paused": False}
 
     def key(keycode: int) -> None:
@@ -63,10 +89,10 @@ def view(scenario, seed: int = 0, speed: float = 1.0, duration: float | None = N
 
     pacer = Pacer(speed)
     paused_s, closed = 0.0, False
-    viewer = launch(sim.model, sim.data, key_callback=key)
+    viewer = launch(run.model, run.data, key_callback=key)
     try:
-        pacer.restart(sim.time)
-        while sim.time < end - 0.5 * sim.dt and not sim.diverged:
+        pacer.restart(run.time)
+        while not run.done:
             if not viewer.is_running():
                 closed = True
                 break
@@ -75,12 +101,12 @@ def view(scenario, seed: int = 0, speed: float = 1.0, duration: float | None = N
                 viewer.sync()
                 time.sleep(0.02)
                 paused_s += time.perf_counter() - t0
-                pacer.restart(sim.time)
+                pacer.restart(run.time)
                 continue
             with viewer.lock():
-                sim.run(min(sim.control_dt, end - sim.time))
+                run.advance()
             viewer.sync()
-            pacer.wait(sim.time)
+            pacer.wait(run.time)
     finally:
         # close, then let the viewer's render thread finish before the window goes (leaving
         # it to the interpreter's exit can swap buffers into a destroyed window)
@@ -89,5 +115,6 @@ def view(scenario, seed: int = 0, speed: float = 1.0, duration: float | None = N
         while viewer.is_running() and time.perf_counter() < deadline:
             time.sleep(0.01)
         time.sleep(0.2)
-    return {"sim_time_s": float(sim.time), "closed": closed, "paused_s": paused_s,
-            "diverged": bool(sim.diverged), "divergence_message": sim.divergence_message}
+    message = run.divergence_message
+    return {"sim_time_s": float(run.time), "closed": closed, "paused_s": paused_s,
+            "diverged": bool(message), "divergence_message": message}

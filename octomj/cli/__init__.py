@@ -21,7 +21,7 @@ from ..version import __version__
 from ..assets import write_assets
 from ..config import Config, load_config
 from .learning import (LEARNING_COMMANDS, add_learning_parsers, bench_stability, fmt,
-                           run_policy)
+                           policy_stepper, run_policy)
 from ..errors import ConfigError, SweepError, UsageError
 from ..io import json_safe
 from ..mjcf_builder import to_xml
@@ -82,6 +82,9 @@ def _parser() -> argparse.ArgumentParser:
     v.add_argument("--duration", type=float, help="simulated seconds")
     v.add_argument("--seed", type=int, default=0)
     v.add_argument("--set", action="append", default=[], metavar="KEY=VALUE")
+    v.add_argument("--policy", metavar="DIR",
+                   help="watch a trained policy (octomj train's folder) on its task's "
+                   "environment instead of a scenario; SCENARIO is then the task")
 
     d = sub.add_parser("demo", help="the default scenario, for a first look")
     d.add_argument("--out", default="runs/demo")
@@ -233,16 +236,23 @@ def cmd_demo(args) -> int:
 
 
 def cmd_view(args) -> int:
-    """``octomj view SCENARIO [--speed X] [--duration S] [--seed N] [--set K=V]``."""
-    scenario = load_scenario(args.scenario, args.set)
+    """``octomj view SCENARIO [--speed X] [--duration S] [--seed N] [--set K=V]`` or
+    ``octomj view TASK --policy DIR``."""
+    scenario, stepper, name = None, None, args.scenario
+    if args.policy is not None:
+        stepper = policy_stepper(args)
+    else:
+        scenario = load_scenario(args.scenario, args.set)
+        name = scenario.name
     previous = mujoco.get_mju_user_warning()
     mujoco.set_mju_user_warning(lambda message: None)
     try:
-        result = view(scenario, seed=args.seed, speed=args.speed, duration=args.duration)
+        result = view(scenario, seed=args.seed, speed=args.speed, duration=args.duration,
+                      stepper=stepper)
     finally:
         mujoco.set_mju_user_warning(previous)
     how = "window closed" if result["closed"] else "done"
-    print(f"{scenario.name}: viewed {result['sim_time_s']:.2f} s simulated ({how})")
+    print(f"{name}: viewed {result['sim_time_s']:.2f} s simulated ({how})")
     if result["diverged"]:
         print(f"octomj: {result['divergence_message']}", file=sys.stderr)
         return EXIT_DIVERGED

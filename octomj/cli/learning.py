@@ -118,6 +118,17 @@ def run_policy(args) -> int:
     return 0
 
 
+def policy_stepper(args):
+    """The policy episode ``octomj view TASK --policy DIR`` shows."""
+    from ..learning.policy import EVAL_SEED, PolicyStepper
+
+    _policy_task(args.scenario, args.policy)
+    given = [k for k in ("duration", "set") if getattr(args, k)]
+    if given:
+        raise UsageError(f"--{given[0]}: not with --policy (the episode is the task's own)")
+    return PolicyStepper(args.policy, seed=EVAL_SEED if args.seed == 0 else args.seed)
+
+
 def cmd_train(args) -> int:
     from ..learning.train import TrainConfig, train
 

@@ -174,6 +174,31 @@ def evaluate(policy_dir: str | os.PathLike, episodes: int = 100, seed: int = EVA
     return summary
 
 
+class PolicyStepper:
+    """One held-out episode of a trained policy, a control step per :meth:`advance`: what
+    ``octomj view TASK --policy DIR`` shows (:func:`octomj.viewer.view`)."""
+
+    def __init__(self, policy_dir: str | os.PathLike, seed: int = EVAL_SEED):
+        self.policy = Policy(policy_dir)
+        self.env = policy_env(self.policy, seed)
+        self.low = self.env.action_space.low.astype(np.float64)
+        self.high = self.env.action_space.high.astype(np.float64)
+        self.obs, _ = self.env.reset(seed=seed)
+        physics = self.env.physics
+        self.model, self.data = physics.model.ptr, physics.data.ptr
+        self.done, self.divergence_message = False, ""
+
+    @property
+    def time(self) -> float:
+        return float(self.data.time)
+
+    def advance(self) -> None:
+        self.obs, _, terminated, truncated, info = self.env.step(
+            self.policy.act(self.obs, self.low, self.high))
+        self.done = bool(terminated or truncated)
+        self.divergence_message = info.get("divergence_message") or ""
+
+
 class _Recording:
     """What the video renderer reads from a simulation: the model and its recorded states."""
 

@@ -181,3 +181,39 @@ def test_without_the_rl_extra_the_commands_say_what_to_install(monkeypatch, tmp_
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 2 and all("pip install 'octomj[rl]'" in line for line in err)
     assert "invalid configuration" not in err[0]
+
+
+def test_view_policy_steps_the_policys_episode_as_run_episode_does(trained):
+    """``octomj view TASK --policy DIR`` steps the same held-out episode that evaluation
+    runs: one frame per control step, to the episode's end, the same final state."""
+    from octomj.learning.policy import PolicyStepper
+    from octomj.viewer import view
+
+    out, _ = trained
+    frames = []
+
+    class Viewer:
+        def __init__(self):
+            self.open = True
+
+        def is_running(self):
+            return self.open
+
+        def lock(self):
+            import contextlib
+            return contextlib.nullcontext()
+
+        def sync(self):
+            frames.append(1)
+
+        def close(self):
+            self.open = False
+
+    stepper = PolicyStepper(out, seed=7)
+    result = view(None, speed=1e6, stepper=stepper, launch=lambda m, d, key_callback: Viewer())
+    policy = Policy(out)
+    env = policy_env(policy, 7)
+    ref, _ = run_episode(policy, env, 7)
+    assert result["sim_time_s"] == pytest.approx(ref["time_s"]) and not result["diverged"]
+    assert len(frames) == round(ref["time_s"] / 0.02)
+    np.testing.assert_array_equal(stepper.data.qpos, env.physics.data.qpos)

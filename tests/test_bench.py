@@ -119,3 +119,21 @@ def test_the_loop_counts_the_time_inside_mj_step_apart(small_cfg):
     wall = time.perf_counter() - t0
     assert len(calls) == 10
     assert 0.0 < timing["physics_s"] <= wall - 10 * 0.002
+
+
+def test_markdown_table_carries_every_figure_and_the_machine(quick):
+    """The docs' bench table: the machine, each figure as the JSON has it, and each
+    target judged from the figure (a quick run is marked as no measurement)."""
+    from octomj.bench.table import markdown_table
+
+    text = markdown_table(quick)
+    assert quick["machine"]["cpu"] in text and "several-fold" in text
+    assert f"{quick['full_realtime_factor']:.2f}" in text
+    assert f"{quick['rollout_speedup']:.2f}" in text
+    assert "a smoke test" in text
+    fast = dict(quick, full_realtime_factor=9.0, quick=False)
+    slow = dict(quick, full_realtime_factor=1.0, quick=False)
+    row = next(line for line in markdown_table(fast).splitlines() if "full eight-arm" in line)
+    assert row.endswith("**yes** |")
+    row = next(line for line in markdown_table(slow).splitlines() if "full eight-arm" in line)
+    assert row.endswith("| no |")

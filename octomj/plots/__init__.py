@@ -306,7 +306,7 @@ def save_all(sim, out_dir, scenario=None) -> list[Path]:
         written.append(bp)
     if kind == "reach" and (bend := reach_bend_point_plot(sim, out / "bend_point.png",
                                                            f"{name}: bend point")):
-        written.append(bend)  # the bend point's speed profile (plots_reach.py)
+        written.append(bend)  # the bend point's speed profile (plots/reach.py)
     return written
 
 

@@ -5,7 +5,7 @@ control_dt=CONTROL_DT, time_limit=None, overrides=(), config=None,
 activation_time_s=ACTIVATION_TIME_S, action_level="muscle", joint_noise_rad=0.03,
 bend_width=0.3, sucker_decisions="batch", **objective_kwargs)``: ``num_envs`` worlds of one :class:`BatchSim`, one
 environment each, of a task defined in :mod:`octomj.tasks` (reach, swim, crawl and fetch:
-:data:`octomj.warp.world.WARP_TASKS`). ``octomj.warp.make_vector_env(task, num_envs,
+:data:`octomj.warp.world.WARP_TASKS`). ``octomj.batched.make_vector_env(task, num_envs,
 backend="warp")`` picks this (``backend="mujoco"`` gives Gymnasium's SyncVectorEnv over the
 MuJoCo C environments).
 

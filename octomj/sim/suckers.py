@@ -205,38 +205,37 @@ class SuckerArrays:
         solref (and stops a release)."""
         worlds = np.asarray(worlds, dtype=int)
         shape = (len(worlds),) + self.gain.shape[1:]
-        old = self.gain[worlds]
-        cmd = np.broadcast_to(np.asarray(gains, dtype=float), shape)
-        sets = np.ones(shape, bool) if mask is None else np.broadcast_to(mask, shape)
-        new = np.where(sets, cmd, old)
-        target = self.target[worlds]
-        held = target >= 0
-        release = held & sets & (cmd == 0.0)
-        fading = self.release_gain[worlds]
+        if mask is None:
+            w, a, j = (x.ravel() for x in np.indices(shape))
+        else:
+            w, a, j = np.nonzero(np.broadcast_to(mask, shape))
+        c = np.broadcast_to(np.asarray(gains, dtype=float), shape)[w, a, j]
+        ww = worlds[w]
+        old = self.gain[ww, a, j]
+        held = self.target[ww, a, j] >= 0
+        release = held & (c == 0.0)
+        new = c.copy()
         if self.cfg.release_time_s > 0.0:
-            start = release & (fading == 0.0)  # a release under way goes on
-            if start.any():
-                if time is None:
-                    raise ValueError("a sucker release over suckers.release_time_s needs "
-                                     "the worlds' times")
-                t0 = self.release_t0[worlds]
-                t0[start] = np.broadcast_to(np.asarray(time, float).reshape(-1, 1, 1),
-                                            shape)[start]
-                self.release_t0[worlds] = t0
-                fading[start] = old[start]
-            new = np.where(release, old, new)  # K_c falls in update, not at once
-            release = np.zeros(shape, bool)
-        fading[sets & (cmd > 0.0)] = 0.0  # re-armed: no longer letting go
-        self.release_gain[worlds] = fading
-        self.gain[worlds] = new
+            if release.any():
+                start = release & (self.release_gain[ww, a, j] == 0.0)  # one under way
+                if start.any():                                          # goes on
+                    if time is None:
+                        raise ValueError("a sucker release over suckers.release_time_s "
+                                         "needs the worlds' times")
+                    k = (ww[start], a[start], j[start])
+                    self.release_t0[k] = np.asarray(time, dtype=float)[w[start]]
+                    self.release_gain[k] = old[start]
+                new[release] = old[release]  # K_c falls in update, not at once
+            release = np.zeros_like(release)
+        rearm = c > 0.0  # no longer letting go
+        self.release_gain[ww[rearm], a[rearm], j[rearm]] = 0.0
+        self.gain[ww, a, j] = new
         if release.any():
-            target[release] = -1
-            self.target[worlds] = target
+            self.target[ww[release], a[release], j[release]] = -1
         rescale = held & (new > 0.0) & (old != new)
         if rescale.any():
-            w, a, j = np.nonzero(rescale)
-            w = worlds[w]
-            self._set_solref(w, a, j, self.columns(self.target[w, a, j]))
+            k = (ww[rescale], a[rescale], j[rescale])
+            self._set_solref(*k, self.columns(self.target[k]))
 
     def anchors(self, poses: dict, w, a, j, worlds) -> np.ndarray:
         """(k, 3) world positions of held suckers' anchors on their targets."""
@@ -398,11 +397,13 @@ class Suckers:
         rows, mask = found
         a = cmd.arm - 1
         held = self.attached_to[a, rows] >= 0
-        if (self.gain[a, rows] == cmd.gain).all() and (cmd.gain > 0.0 or not held.any()):
+        if not held.any():  # nothing held here: K_c alone (the rules' trivial branch)
+            self.gain[a, rows] = cmd.gain
+            return
+        if (self.gain[a, rows] == cmd.gain).all() and cmd.gain > 0.0:
             return  # nothing to change (the common case: a gait repeating its command)
         self.arrays.command(_WORLD, cmd.gain, mask, np.array([data.time]))
-        if held.any():
-            self._write(data)
+        self._write(data)
 
     def set_state(self, gain: np.ndarray, attached_to: np.ndarray, releasing=None) -> None:
         """Take another simulation's sucker state (gains, held targets' body ids and, if

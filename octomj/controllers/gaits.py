@@ -16,6 +16,7 @@ import mujoco
 import numpy as np
 
 from .. import naming as nm
+from ..arrays import clip
 from ..kinematics import count_arms
 from ..validation import setting
 from .base import Action, Observation, SuckerCommand
@@ -156,7 +157,9 @@ class GaitArrays:
         self.start_height[np.asarray(mask, bool)] = np.nan
 
     def __call__(self, t, body_quat=None, body_pos=None) -> tuple[np.ndarray, np.ndarray]:
-        t = np.broadcast_to(np.asarray(t, dtype=float), (self.n_worlds,))
+        t = np.asarray(t, dtype=float)
+        if t.shape != (self.n_worlds,):
+            t = np.broadcast_to(t, (self.n_worlds,))
         world_heading = heading(self.gait.direction_deg)
         if body_quat is None:
             rot = None
@@ -202,7 +205,7 @@ class GaitArrays:
         s = self.stroke(t)
         back = -head
         if up is not None and g.depth_gain:
-            back = back + np.clip(g.depth_gain * rise, -1.0, 1.0)[:, None] * up
+            back = back + clip(g.depth_gain * rise, -1.0, 1.0)[:, None] * up
         # every arm at once: righting factors and stroke weights; an arm pulls with each
         # muscle i in proportion to max(0, cos(ring_i - phi)) |p| = max(0, p . e_i), p the
         # backward direction's projection (px, py) on its base plane
@@ -210,7 +213,7 @@ class GaitArrays:
             righting = np.ones((self.n_worlds, 1))
         else:
             lean = up[:, 0:1] * self.frames[:, 0, 2] + up[:, 1:2] * self.frames[:, 1, 2]
-            righting = np.clip(1.0 + g.righting_gain * lean, 0.0, 2.0)  # (N, arms)
+            righting = clip(1.0 + g.righting_gain * lean, 0.0, 2.0)  # (N, arms)
         pxy = _matvec(self._plane.T[None], back)  # (N, arms * 2): px, py of each arm
         pulls = np.maximum(0.0, np.matmul(pxy.reshape(self.n_worlds, -1, 2), _RING_DIRECTIONS))
         # |p| (two of the four are zero); the row sums run left to right, as written out
@@ -218,7 +221,7 @@ class GaitArrays:
         rests = weight < 1e-6  # an arm along the heading rests
         long_idx, radial_idx = self.stroke_actuators()
         level = (g.level * s)[:, None] * righting
-        long = np.clip(level[:, :, None] * pulls, 0.0, 1.0)
+        long = clip(level[:, :, None] * pulls, 0.0, 1.0)
         long[rests] = 0.0
         weight[rests] = 0.0
         ctrl[:, long_idx] = long[:, :, None, :]
@@ -230,7 +233,7 @@ class GaitArrays:
         rear three arms push (the middle one hardest) when the heading lies along an arm."""
         f = self.frames  # z_a . heading, summed left to right
         along = head[:, 0:1] * f[:, 0, 2] + head[:, 1:2] * f[:, 1, 2] + head[:, 2:3] * f[:, 2, 2]
-        return np.clip((-along - PUSH_CUTOFF) / (1.0 - PUSH_CUTOFF), 0.0, 1.0)
+        return clip((-along - PUSH_CUTOFF) / (1.0 - PUSH_CUTOFF), 0.0, 1.0)
 
     def _crawl(self, ctrl, gains, t, head) -> None:
         g = self.gait

@@ -42,7 +42,7 @@ def smoothstep(x):
     if isinstance(x, float):  # the controllers' one number per call, without numpy's overhead
         x = clamp(x, 0.0, 1.0)
         return x * x * (3.0 - 2.0 * x)
-    x = np.clip(x, 0.0, 1.0)
+    x = clip(np.asarray(x, dtype=float), 0.0, 1.0)
     return x * x * (3.0 - 2.0 * x)
 
 

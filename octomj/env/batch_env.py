@@ -27,6 +27,7 @@ i)``; with ``seed=None`` the batch draws its base seed from the system's entropy
 
 from __future__ import annotations
 
+import abc
 import collections
 import os
 import time
@@ -56,15 +57,18 @@ def _batched(spec: specs.Array, n: int) -> specs.Array:
     return specs.Array(shape, spec.dtype, name=spec.name)
 
 
-def base_seed(seed) -> int:
-    """A batch's base seed: ``seed`` checked (world i gets seed + i), or None: a fresh one
-    from the operating system's entropy (as ``load`` draws a fresh random state), kept so
-    that the batch can be made again."""
+def batch_arguments(task: str, num_envs, seed) -> tuple[str, int, int]:
+    """A batch's checked task name (in its own case), world count and base seed (world i
+    gets seed + i; None: a fresh one from the operating system's entropy, as ``load`` draws
+    a fresh random state, kept so that the batch can be made again)."""
+    num_envs = check_integer("num_envs", num_envs, ge=1)
+    task = env_task(task).name
     seed = check_seed("seed", seed, none=True, upper=2**31)
-    return int(np.random.SeedSequence().entropy % 2**31) if seed is None else seed
+    seed = int(np.random.SeedSequence().entropy % 2**31) if seed is None else seed
+    return task, num_envs, seed
 
 
-class BatchTimeSteps:
+class BatchTimeSteps(abc.ABC):
     """dm_env's episode rules and specs over a world axis (module docstring); a backend
     implements :meth:`_reset_worlds` and :meth:`_step_worlds`."""
 
@@ -109,13 +113,13 @@ class BatchTimeSteps:
         self._last = last & ~first
         return dm_env.TimeStep(step_type, reward, discount, obs)
 
+    @abc.abstractmethod
     def _reset_worlds(self) -> collections.OrderedDict:
         """Every world reset; their observations."""
-        raise NotImplementedError
 
+    @abc.abstractmethod
     def _step_worlds(self, actions: np.ndarray) -> tuple:
         """One step of every world: (observations, reward (N,), discount (N,), last (N,))."""
-        raise NotImplementedError
 
     def close(self) -> None:
         pass
@@ -128,14 +132,13 @@ class BatchEnvironment(BatchTimeSteps):
 
     def __init__(self, task: str = "swim", num_envs: int = 4, seed: int | None = None,
                  threads: int | None = None, **kwargs):
-        num_envs = check_integer("num_envs", num_envs, ge=1)
-        task = env_task(task).name  # checked, in its own case
+        task, num_envs, self.seed = batch_arguments(task, num_envs, seed)
         if threads is not None:
             threads = check_integer("threads", threads, ge=1)
         if "device" in kwargs:
             raise ConfigError("device", kwargs["device"], "a Warp device: expected with "
                               "backend = 'warp' only", argument=True)
-        self.task, self.seed = task, base_seed(seed)
+        self.task = task
         self.threads = min(num_envs, available_cores() if threads is None else threads)
         self._pool = ThreadPoolExecutor(self.threads) if self.threads > 1 else None
         self._envs = [load(task, seed=self.seed + i, **kwargs) for i in range(num_envs)]

@@ -186,8 +186,8 @@ class SuckerArrays:
         self.target[worlds] = -1
         self.release_gain[worlds] = 0.0
 
-    def solrefs(self, w, a, j, column, gain) -> np.ndarray:
-        """(k, 2) the welds of suckers (w, a, j) on the targets of ``column`` at ``gain``:
+    def solrefs(self, a, j, column, gain) -> np.ndarray:
+        """(k, 2) the welds of suckers (a, j) (of any world) on the targets of ``column`` at ``gain``:
         the weld at K_c = 1 scaled by K_c, so that a fading K_c really weakens even a capped
         weld."""
         base = self.base_solref[a, j, column]
@@ -195,7 +195,7 @@ class SuckerArrays:
         return np.stack([tau, zeta], axis=1)
 
     def _set_solref(self, w, a, j, column) -> None:
-        self.eq_solref[w, a, j] = self.solrefs(w, a, j, column, self.gain[w, a, j])
+        self.eq_solref[w, a, j] = self.solrefs(a, j, column, self.gain[w, a, j])
 
     def command(self, worlds, gains, mask=None, time=None) -> None:
         """K_c of the suckers of ``worlds``: ``gains`` broadcast to (len(worlds), arms, n)
@@ -376,7 +376,6 @@ class Suckers:
         self._by_body = r.by_body
         self.gain = r.gain[0]  # views: the arrays' world 0
         self.attached_to = r.target[0]
-        self._data: mujoco.MjData | None = None  # the data the distances are asked about
         self._rows: dict[tuple[int, ...], tuple] = {}  # checked (arm, *segments) -> rows, mask
 
     # ------------------------------------------------------------------ commands and queries
@@ -452,7 +451,8 @@ class Suckers:
     def _poses(data: mujoco.MjData) -> dict:
         return {"site_xpos": data.site_xpos[None], "geom_xpos": data.geom_xpos[None],
                 "geom_xmat": data.geom_xmat[None], "xpos": data.xpos[None],
-                "xmat": data.xmat[None], "time": np.array([data.time])}
+                "xmat": data.xmat[None], "time": np.array([data.time]),
+                "data": data}  # for MuJoCo's exact distances (_distances)
 
     def distance(self, data: mujoco.MjData, a: int, s: int, target: str) -> float:
         """Surface distance between segment (a, s) (0-based) and a target, capped at A_d."""
@@ -468,10 +468,11 @@ class Suckers:
         segment may be within A_d of the target, else infinity."""
         out = np.full((len(a), len(self.targets)), np.inf)
         cap = self.cfg.activation_distance_m
-        near = self._maybe_near(self._data, self.geom[a, j], cap)
+        data = poses["data"]
+        near = self._maybe_near(data, self.geom[a, j], cap)
         for c, name in enumerate(self.targets):
             for i in np.flatnonzero(near[name]):
-                out[i, c] = self.distance(self._data, int(a[i]), int(j[i]), name)
+                out[i, c] = self.distance(data, int(a[i]), int(j[i]), name)
         return out
 
     def pulled_off(self, data: mujoco.MjData, a: int, s: int) -> bool:
@@ -493,11 +494,7 @@ class Suckers:
             return []
         before = self.attached_to.copy()
         fading = self.arrays.release_gain[0].any()
-        self._data = data
-        try:
-            events = self.arrays.update(_WORLD, self._poses(data))
-        finally:
-            self._data = None
+        events = self.arrays.update(_WORLD, self._poses(data))
         if events or fading or not np.array_equal(before, self.attached_to):
             self._write(data)
         return [(a + 1, j + 1, self.arrays.names[c]) for _, a, j, c in events]
@@ -544,7 +541,7 @@ class Suckers:
     def solref(self, a: int, s: int, target: str) -> tuple[float, float]:
         """The weld of Eq. 25 at this sucker's K_c (1 if it has none) on ``target``."""
         r = self.arrays
-        ref = r.solrefs(None, np.array([a]), np.array([s]), np.array([r.names.index(target)]),
+        ref = r.solrefs(np.array([a]), np.array([s]), np.array([r.names.index(target)]),
                         np.array([float(self.gain[a, s]) or 1.0]))[0]
         return float(ref[0]), float(ref[1])
 

@@ -8,10 +8,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..env.batch_env import BatchTimeSteps, base_seed
-from ..env.environment import env_task
+from ..env.batch_env import BatchTimeSteps, batch_arguments
 from ..errors import ConfigError
-from ..validation import check_integer
 from .vector_env import WarpVectorEnv
 
 
@@ -23,12 +21,11 @@ class WarpBatchEnvironment(BatchTimeSteps):
 
     def __init__(self, task: str = "swim", num_envs: int = 4, seed: int | None = None,
                  threads: int | None = None, **kwargs):
-        num_envs = check_integer("num_envs", num_envs, ge=1)
-        task = env_task(task).name
+        task, num_envs, self.seed = batch_arguments(task, num_envs, seed)
         if threads is not None:
             raise ConfigError("threads", threads, "the MuJoCo C backend's option (backend = "
                               "'mujoco'); Warp steps its worlds together", argument=True)
-        self.task, self.seed = task, base_seed(seed)
+        self.task = task
         self._vec = WarpVectorEnv(task, num_envs, seed=self.seed, **kwargs)
         super().__init__(num_envs, self._vec.obs_spec,
                          self._vec.tasks[0].action_spec(self._vec.world.physics))

@@ -5,6 +5,10 @@ that a change which should not alter the physics did not. Usage::
 
     .venv/bin/python tools/trajectory-digests.py > before.json   # on one checkout
     .venv/bin/python tools/trajectory-digests.py --compare before.json   # on the other
+
+``--set KEY=VALUE`` (repeatable) applies a configuration value to every scenario and
+environment: a new default with ``--set`` naming its earlier form should digest as the
+checkout before it did.
 """
 
 from __future__ import annotations
@@ -21,11 +25,11 @@ import numpy as np
 WALL_TIME = ("wall_time_s", "realtime_factor", "hooks_wall_time_s")
 
 
-def digest(name: str, seed: int = 0) -> str:
+def digest(name: str, seed: int = 0, overrides=()) -> str:
     """Digest of the trajectory and the (machine-independent) metrics of one scenario."""
     from octomj.scenarios import compute_metrics, load_scenario
 
-    scenario = load_scenario(name)
+    scenario = load_scenario(name, overrides=list(overrides))
     sim = scenario.simulation(seed=seed)
     sim.run(scenario.duration_s)
     h = hashlib.sha256()
@@ -37,11 +41,12 @@ def digest(name: str, seed: int = 0) -> str:
     return h.hexdigest()
 
 
-def env_digest(task: str, seed: int = 0, n_steps: int = 50, action_level: str = "muscle") -> str:
+def env_digest(task: str, seed: int = 0, n_steps: int = 50, action_level: str = "muscle",
+               overrides=()) -> str:
     """Digest of ``n_steps`` environment steps under seeded uniform random actions."""
     from octomj.env import load
 
-    env = load(task, seed=seed, action_level=action_level)
+    env = load(task, seed=seed, action_level=action_level, overrides=list(overrides))
     spec = env.action_spec()
     rng = np.random.default_rng(seed)
     h = hashlib.sha256()
@@ -63,16 +68,20 @@ def main(argv=None) -> int:
     p.add_argument("--env", action="store_true",
                    help="also digest 50 steps of every environment task at both action "
                         "levels")
+    p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
+                   help="a configuration value for every scenario and environment")
     args = p.parse_args(argv)
     from octomj.scenarios import available
 
     names = args.names or available()
-    out = {name: digest(name) for name in names}
+    sets = args.set
+    out = {name: digest(name, overrides=sets) for name in names}
     if args.env:
         from octomj.env import TASKS
 
-        out.update({f"env:{task}": env_digest(task) for task in TASKS})
-        out.update({f"env:{task}:cns": env_digest(task, action_level="cns") for task in TASKS})
+        out.update({f"env:{task}": env_digest(task, overrides=sets) for task in TASKS})
+        out.update({f"env:{task}:cns": env_digest(task, action_level="cns", overrides=sets)
+                    for task in TASKS})
     print(json.dumps(out, indent=1))
     if args.compare:
         with open(args.compare) as f:

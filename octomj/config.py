@@ -34,6 +34,14 @@ class ArmConfig:
     # 12 mm at the base tapering to ~2 mm (PyElastica 12 -> 1.2 mm; gym-softrobot 13 -> 4.2 mm).
     base_radius_m: float = _f(0.012, gt=0.0, le=1.0)
     tip_radius_m: float = _f(0.002, gt=0.0, le=1.0)
+    # The inertia of each bend hinge. Segment j's collision capsule and sucker ride on
+    # platform j and swing with its hinges at up to a segment's length, while the lumped
+    # mass sits at the platform as a thin slice: the 0.1 g tip's hinges had 7e-10 kg m^2
+    # against contacts and sucker pulls 6 mm away. "segment": each hinge carries at least
+    # segment j's tissue and, in water, its added water as a rod turning about the
+    # platform (the difference as the hinge's armature); "platform": the slice alone, the
+    # paper's lumped form (docs/model.md, "The hinges' inertia").
+    hinge_inertia: str = _f("segment", choices=("segment", "platform"))
 
 
 @dataclass(frozen=True)

@@ -30,7 +30,7 @@ from . import plugins
 from .config import Config, check
 from .version import __version__
 from .model.params import (SegmentParams, added_mass, added_rotational_inertia, bend_damping_floor,
-                     radius_gradient0, segment_params)
+                           hinge_armature, radius_gradient0, segment_params)
 from .model import mantle
 from .model.skin import add_arm_skin
 from .model.muscles import add_muscles, fixed_rest_length
@@ -186,7 +186,9 @@ def _add_arm(spec: mujoco.MjSpec, parent: mujoco.MjsBody, m: int, pos, rot: np.n
         strut, bend = _platform_passive(sp, k, j, cfg.sim.tendon_model == "fixed", reduced,
                                         cfg.volume.radial_forces == "linear")
         floor = bend_damping_floor(sp, k, j, mus.max_curvature_rate_rad_m_s)
-        bend = (bend[0], bend[1] + floor, bend[2])
+        slice_inertia = inertia_r + added_rotational_inertia(cfg, r_t, half_len)
+        bend = (bend[0], bend[1] + floor,
+                bend[2] + hinge_armature(cfg, sp, k, r_mean, slice_inertia))
         _add_piston(body, nm.strut(m, j), [0, 0, 1], h, *strut, mus.strut_range,
                     solref=BEND_LIMIT_SOLREF, solimp=BEND_LIMIT_SOLIMP)
         for name, axis in ((nm.bend_u(m, j), [1, 0, 0]), (nm.bend_v(m, j), [0, 1, 0])):

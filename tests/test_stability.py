@@ -1,6 +1,7 @@
 """Physics that holds under the actions learning produces and with the water off: the
-bend-rate bound, the water's added inertia, held strut limits, softer sucker welds, quiet
-environments, and the episodes and scenarios that used to diverge at the default step."""
+bend-rate bound, the water's added inertia, the hinges' segment inertia, held strut
+limits, softer sucker welds, quiet environments, and the episodes and scenarios that used
+to diverge at the default step."""
 
 import logging
 import math
@@ -18,8 +19,11 @@ from octomj.model.params import added_rotational_inertia, bend_damping_floor, se
 from octomj.scenarios import load_scenario
 from octomj.bench.stability import bang_bang, format_stability, run_cell
 
+# the hinges as the platforms' thin slices: the model before the hinges' segment inertia
+SLICE = ["arm.hinge_inertia=platform"]
 OLD_FORM = ["muscles.max_curvature_rate_rad_m_s=0", "suckers.min_timeconst_s=0",
-            "hydrodynamics.added_inertia_coefficient=0", "suckers.release_time_s=0"]
+            "hydrodynamics.added_inertia_coefficient=0",
+            "suckers.release_time_s=0"] + SLICE
 
 
 def test_bend_rate_bound_caps_one_muscles_terminal_bend_rate():
@@ -189,7 +193,53 @@ def test_a_bang_bang_crawl_that_let_go_at_once_diverged_and_now_runs():
     """CNS crawl seed 108: 17 loaded suckers of one arm let go in one control step at
     t = 0.82 s and the step diverged; released over suckers.release_time_s (40 ms) they do
     not (the default model otherwise unchanged)."""
-    at_once = _bang_bang_episode("crawl", "cns", 108, 45, ["suckers.release_time_s=0"])
+    at_once = _bang_bang_episode("crawl", "cns", 108, 45,
+                                 ["suckers.release_time_s=0"] + SLICE)
     assert at_once.diverged, "the case no longer diverges with an instant release"
-    gradual = _bang_bang_episode("crawl", "cns", 108, 45)
+    gradual = _bang_bang_episode("crawl", "cns", 108, 45, SLICE)
     assert not gradual.diverged, gradual.divergence_message
+
+
+@pytest.mark.parametrize("seed, steps", [(120, 40), (149, 25)])
+def test_bang_bang_crawls_that_whipped_their_tips_now_run(seed, steps):
+    """CNS crawl seeds 120 and 149 of the stability bench diverged at t = 0.62 and 0.32 s
+    with the tip's hinges as thin slices (the tip's hinge spun up to thousands of rad/s
+    against its sucker and the floor); with the segment's inertia on the hinges they run
+    on."""
+    old = _bang_bang_episode("crawl", "cns", seed, steps, SLICE)
+    assert old.diverged, "the case no longer diverges in the earlier form"
+    new = _bang_bang_episode("crawl", "cns", seed, steps)
+    assert not new.diverged, new.divergence_message
+
+
+def test_hinges_carry_the_segment_as_a_rod_about_the_platform():
+    """arm.hinge_inertia = "segment": each bend hinge's inertia of its own (the platform's
+    transverse inertia and what the hinge gains over the paper's "platform" form) is at
+    least segment j's tissue m h^2 / 3 and its water C_a rho_w pi R^2 h^3 / 3 about the
+    platform (to MJCF's digits), the slice where it is larger; in air the water's part is
+    gone."""
+    from octomj.mjcf_builder import physical_armature
+
+    def model(*extra):
+        return build_model(load_config(overrides=["robot=arm", *extra]))
+
+    cfg = Config()
+    sp = segment_params(cfg)
+    pairs = ((model(), model("arm.hinge_inertia=platform"), True),
+             (model("hydrodynamics.enabled=false"),
+              model("hydrodynamics.enabled=false", "arm.hinge_inertia=platform"), False))
+    gained = {}
+    for seg, plat, wet in pairs:
+        for j in (1, 10, 20):
+            k = j - 1
+            h, r = sp.h0[k], 0.5 * (sp.radii[k] + sp.radii[j])
+            rod = sp.mass[k] * h**2 / 3.0
+            if wet:
+                rod += cfg.water.density_kg_m3 * math.pi * r**2 * h**3 / 3.0
+            dof = seg.jnt_dofadr[seg.joint(nm.bend_u(1, j)).id]
+            slice_ = seg.body(nm.segment(1, j)).inertia[0]
+            extra = physical_armature(seg)[dof] - physical_armature(plat)[dof]
+            assert slice_ + extra == pytest.approx(max(rod, slice_), rel=1e-4), (j, wet)
+            gained[j, wet] = extra / slice_
+    assert gained[20, True] > 20  # the tip's slice was ~1/30 of its segment's rod
+    assert gained[1, True] < gained[10, True] < gained[20, True]  # most at the light tip

@@ -165,6 +165,19 @@ def added_rotational_inertia(cfg: Config, radius: float, length: float) -> float
         * length**3 / 12.0
 
 
+def hinge_armature(cfg: Config, sp: SegmentParams, k: int, radius: float,
+                   slice_inertia: float) -> float:
+    """Armature of platform k + 1's bend hinges with ``arm.hinge_inertia = "segment"``:
+    what segment k's tissue (mass m, length h) and its added water need beyond the
+    platform's own ``slice_inertia`` to turn as a rod about the platform, m h^2 / 3 +
+    4 x the water's added inertia about the rod's centre (kg m^2); 0 with "platform"."""
+    if cfg.arm.hinge_inertia == "platform":
+        return 0.0
+    h = float(sp.h0[k])
+    rod = float(sp.mass[k]) * h**2 / 3.0 + 4.0 * added_rotational_inertia(cfg, radius, h)
+    return max(0.0, rod - slice_inertia)
+
+
 def added_mass(cfg: Config, radius: float, length: float) -> float:
     """The water's added mass of a slice of arm (radius, length) moving across its axis,
     C_a rho_w pi R^2 L (kg), with the hydrodynamics on; 0 in air. It is lumped on the

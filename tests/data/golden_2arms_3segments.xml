@@ -83,22 +83,22 @@
         <body name="arm1_seg01" pos="0 0 0.0833333">
           <inertial pos="0 0 0" mass="0.0215416" diaginertia="2.45007e-05 2.45007e-05 8.09005e-07"/>
           <joint name="arm1_seg01_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="121.81" range="0.025 0.208333" ref="0.0833333" springref="0.0833333" armature="0.013735" damping="2.51843" limited="true"/>
-          <joint name="arm1_seg01_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00228732" range="-1.2 1.2" armature="4.50206e-07" damping="9.16395e-05" axis="1 0 0" limited="true"/>
-          <joint name="arm1_seg01_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00228732" range="-1.2 1.2" armature="4.50206e-07" damping="9.16395e-05" axis="0 1 0" limited="true"/>
+          <joint name="arm1_seg01_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00228732" range="-1.2 1.2" armature="0.000110224" damping="9.16395e-05" axis="1 0 0" limited="true"/>
+          <joint name="arm1_seg01_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00228732" range="-1.2 1.2" armature="0.000110224" damping="9.16395e-05" axis="0 1 0" limited="true"/>
           <geom name="arm1_seg01_collision" class="collision" size="0.0103333 0.0416667" pos="0 0 -0.0416667" quat="0 1 0 0" type="capsule"/>
           <site name="arm1_seg01_sucker" size="0.00361667" pos="0 -0.0129167 -0.0416667" group="4" rgba="0.95 0.85 0.8 1"/>
           <body name="arm1_seg02" pos="0 0 0.0833333">
             <inertial pos="0 0 0" mass="0.00878669" diaginertia="9.55163e-06 9.55163e-06 1.24966e-07"/>
             <joint name="arm1_seg02_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="56.4649" range="0.025 0.208333" ref="0.0833333" springref="0.0833333" armature="0.00630164" damping="1.1505" limited="true"/>
-            <joint name="arm1_seg02_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.000401528" range="-1.2 1.2" armature="1.04167e-07" damping="2.61412e-05" axis="1 0 0" limited="true"/>
-            <joint name="arm1_seg02_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.000401528" range="-1.2 1.2" armature="1.04167e-07" damping="2.61412e-05" axis="0 1 0" limited="true"/>
+            <joint name="arm1_seg02_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.000401528" range="-1.2 1.2" armature="5.24879e-05" damping="2.61412e-05" axis="1 0 0" limited="true"/>
+            <joint name="arm1_seg02_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.000401528" range="-1.2 1.2" armature="5.24879e-05" damping="2.61412e-05" axis="0 1 0" limited="true"/>
             <geom name="arm1_seg02_collision" class="collision" size="0.007 0.0416667" pos="0 0 -0.0416667" quat="0 1 0 0" type="capsule"/>
             <site name="arm1_seg02_sucker" size="0.00245" pos="0 -0.00875 -0.0416667" group="4" rgba="0.95 0.85 0.8 1"/>
             <body name="arm1_seg03" pos="0 0 0.0833333">
               <inertial pos="0 0 0" mass="0.00196384" diaginertia="3.63504e-07 3.63504e-07 3.92769e-09"/>
               <joint name="arm1_seg03_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="16.2525" range="0.025 0.208333" ref="0.0833333" springref="0.0833333" armature="0.00179911" damping="0.32665" limited="true"/>
-              <joint name="arm1_seg03_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="1.62525e-05" range="-1.2 1.2" armature="8.62511e-09" damping="2.82162e-06" axis="1 0 0" limited="true"/>
-              <joint name="arm1_seg03_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="1.62525e-05" range="-1.2 1.2" armature="8.62511e-09" damping="2.82162e-06" axis="0 1 0" limited="true"/>
+              <joint name="arm1_seg03_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="1.62525e-05" range="-1.2 1.2" armature="1.70638e-05" damping="2.82162e-06" axis="1 0 0" limited="true"/>
+              <joint name="arm1_seg03_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="1.62525e-05" range="-1.2 1.2" armature="1.70638e-05" damping="2.82162e-06" axis="0 1 0" limited="true"/>
               <geom name="arm1_seg03_collision" class="collision" size="0.00366667 0.0416667" pos="0 0 -0.0416667" quat="0 1 0 0" type="capsule"/>
               <site name="arm1_seg03_sucker" size="0.00128333" pos="0 -0.00458333 -0.0416667" group="4" rgba="0.95 0.85 0.8 1"/>
             </body>
@@ -110,22 +110,22 @@
         <body name="arm2_seg01" pos="0 0 0.0833333">
           <inertial pos="0 0 0" mass="0.0215416" diaginertia="2.45007e-05 2.45007e-05 8.09005e-07"/>
           <joint name="arm2_seg01_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="121.81" range="0.025 0.208333" ref="0.0833333" springref="0.0833333" armature="0.013735" damping="2.51843" limited="true"/>
-          <joint name="arm2_seg01_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00228732" range="-1.2 1.2" armature="4.50206e-07" damping="9.16395e-05" axis="1 0 0" limited="true"/>
-          <joint name="arm2_seg01_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00228732" range="-1.2 1.2" armature="4.50206e-07" damping="9.16395e-05" axis="0 1 0" limited="true"/>
+          <joint name="arm2_seg01_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00228732" range="-1.2 1.2" armature="0.000110224" damping="9.16395e-05" axis="1 0 0" limited="true"/>
+          <joint name="arm2_seg01_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00228732" range="-1.2 1.2" armature="0.000110224" damping="9.16395e-05" axis="0 1 0" limited="true"/>
           <geom name="arm2_seg01_collision" class="collision" size="0.0103333 0.0416667" pos="0 0 -0.0416667" quat="0 1 0 0" type="capsule"/>
           <site name="arm2_seg01_sucker" size="0.00361667" pos="0 -0.0129167 -0.0416667" group="4" rgba="0.95 0.85 0.8 1"/>
           <body name="arm2_seg02" pos="0 0 0.0833333">
             <inertial pos="0 0 0" mass="0.00878669" diaginertia="9.55163e-06 9.55163e-06 1.24966e-07"/>
             <joint name="arm2_seg02_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="56.4649" range="0.025 0.208333" ref="0.0833333" springref="0.0833333" armature="0.00630164" damping="1.1505" limited="true"/>
-            <joint name="arm2_seg02_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.000401528" range="-1.2 1.2" armature="1.04167e-07" damping="2.61412e-05" axis="1 0 0" limited="true"/>
-            <joint name="arm2_seg02_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.000401528" range="-1.2 1.2" armature="1.04167e-07" damping="2.61412e-05" axis="0 1 0" limited="true"/>
+            <joint name="arm2_seg02_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.000401528" range="-1.2 1.2" armature="5.24879e-05" damping="2.61412e-05" axis="1 0 0" limited="true"/>
+            <joint name="arm2_seg02_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.000401528" range="-1.2 1.2" armature="5.24879e-05" damping="2.61412e-05" axis="0 1 0" limited="true"/>
             <geom name="arm2_seg02_collision" class="collision" size="0.007 0.0416667" pos="0 0 -0.0416667" quat="0 1 0 0" type="capsule"/>
             <site name="arm2_seg02_sucker" size="0.00245" pos="0 -0.00875 -0.0416667" group="4" rgba="0.95 0.85 0.8 1"/>
             <body name="arm2_seg03" pos="0 0 0.0833333">
               <inertial pos="0 0 0" mass="0.00196384" diaginertia="3.63504e-07 3.63504e-07 3.92769e-09"/>
               <joint name="arm2_seg03_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="16.2525" range="0.025 0.208333" ref="0.0833333" springref="0.0833333" armature="0.00179911" damping="0.32665" limited="true"/>
-              <joint name="arm2_seg03_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="1.62525e-05" range="-1.2 1.2" armature="8.62511e-09" damping="2.82162e-06" axis="1 0 0" limited="true"/>
-              <joint name="arm2_seg03_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="1.62525e-05" range="-1.2 1.2" armature="8.62511e-09" damping="2.82162e-06" axis="0 1 0" limited="true"/>
+              <joint name="arm2_seg03_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="1.62525e-05" range="-1.2 1.2" armature="1.70638e-05" damping="2.82162e-06" axis="1 0 0" limited="true"/>
+              <joint name="arm2_seg03_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="1.62525e-05" range="-1.2 1.2" armature="1.70638e-05" damping="2.82162e-06" axis="0 1 0" limited="true"/>
               <geom name="arm2_seg03_collision" class="collision" size="0.00366667 0.0416667" pos="0 0 -0.0416667" quat="0 1 0 0" type="capsule"/>
               <site name="arm2_seg03_sucker" size="0.00128333" pos="0 -0.00458333 -0.0416667" group="4" rgba="0.95 0.85 0.8 1"/>
             </body>

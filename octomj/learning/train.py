@@ -53,18 +53,20 @@ _NOT_ALGO = ("net_arch", "log_std_init", "normalize_observations", "normalize_re
 
 def hyperparameters(task: str, algo: str, path: str | os.PathLike | None = None) -> dict:
     """The ``[algo]`` table of the task's hyperparameter file (or of ``path``), with the
-    file's ``[env]`` table (the environment's keyword arguments, e.g. a reward term's
-    margin) under the key ``env``."""
+    environment's keyword arguments (e.g. a reward term's margin) under the key ``env``:
+    the file's ``[env]`` table for every algorithm, then ``[algo.env]`` for this one."""
     file = Path(path) if path else HYPERPARAMS_DIR / f"{task}.toml"
     data = read_toml(file, "--hyperparams")
     if algo not in data:
         raise ConfigError("--algo", algo, f"expected a table [{algo}] in {file}")
     out = dict(data[algo])
-    env = data.get("env", {})
-    if not isinstance(env, dict):
-        raise ConfigError("env", env, f"expected a table [env] of environment arguments in "
-                          f"{file}")
-    out["env"] = dict(env)
+    env = {}
+    for key, table in (("env", data.get("env", {})), (f"{algo}.env", out.pop("env", {}))):
+        if not isinstance(table, dict):
+            raise ConfigError(key, table, f"expected a table [{key}] of environment "
+                              f"arguments in {file}")
+        env.update(table)
+    out["env"] = env
     return out
 
 

@@ -266,3 +266,22 @@ def test_a_resumed_sac_keeps_its_replay_buffer(tmp_path, small):
     model = SAC.load(out / "checkpoints" / "steps_144.zip", device="cpu")
     model.load_replay_buffer(out / "replay_buffer.pkl")
     assert model.replay_buffer.size() == 144  # 96 kept + 48 new, not 48
+
+
+def test_an_algorithms_env_table_joins_the_files(tmp_path):
+    """[env] reaches every algorithm, [algo.env] that one (and wins); reach's SAC trains
+    with the precision term, its PPO without; a non-table is refused by name."""
+    from octomj.learning.train import hyperparameters
+    from octomj.errors import ConfigError
+
+    assert hyperparameters("reach", "sac")["env"] == {"precision_margin_m": 0.04}
+    assert hyperparameters("reach", "ppo")["env"] == {}
+    f = tmp_path / "hp.toml"
+    f.write_text("[env]\na = 1\nb = 2\n[sac]\nlearning_rate = 1e-3\n[sac.env]\nb = 3\n"
+                 "[ppo]\nn_steps = 8\n")
+    sac = hyperparameters("reach", "sac", f)
+    assert sac["env"] == {"a": 1, "b": 3} and sac["learning_rate"] == 1e-3
+    assert hyperparameters("reach", "ppo", f)["env"] == {"a": 1, "b": 2}
+    f.write_text("[sac]\nenv = 3\n")
+    with pytest.raises(ConfigError, match="sac.env"):
+        hyperparameters("reach", "sac", f)

@@ -78,7 +78,7 @@ def add_learning_parsers(sub) -> None:
     ev = sub.add_parser("evaluate", help="a trained policy's success rate and return",
                         description="Run the policy in DIR on held-out episodes (seeds "
                         "1000000 on, never used in training) and write DIR/evaluation.json; "
-                        "--scripted runs the task's scripted controller (reach, swim) on "
+                        "--scripted runs the task's scripted controller (its scenario's) on "
                         "the same episodes instead.")
     ev.add_argument("task")
     who = ev.add_mutually_exclusive_group(required=True)

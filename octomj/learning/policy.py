@@ -94,15 +94,19 @@ class Policy:
         return a.astype(np.float64)
 
 
-#: tasks whose scenario controller drives the environment's muscle-level actions as it is
-SCRIPTED_TASKS = ("reach", "swim")
+#: tasks whose scenario controller drives the environment's muscle-level actions
+SCRIPTED_TASKS = ("reach", "fetch", "swim", "crawl")
 
 
 class Scripted:
     """A task's scripted controller (its scenario's ``[controller]`` table) as a policy: in
-    each episode aimed at that episode's goal (reach: the target; swim: the commanded
-    direction, without the scenario's depth hold) and run at the environment's control
-    period on the muscle-level actions."""
+    each episode aimed at that episode's goal (reach: the target; swim and crawl: the
+    commanded direction, the swim without the scenario's depth hold; fetch: the schedule
+    as it is, the object within its grasp) and run at the environment's control period on
+    the muscle-level actions. The environment takes one sucker value per arm (K_c / gain,
+    below its threshold none), so an arm's suckers follow the largest K_c the controller
+    gives any of them: the crawl's gait arms segments 17-19 alone and fades them out,
+    the environment arms the whole arm and lets go at the threshold."""
 
     def __init__(self, task: str):
         from ..validation import check_choice
@@ -126,9 +130,10 @@ class Scripted:
         spec = dict(scenario.controller)
         if self.task == "reach":
             spec["target_m"] = [float(x) for x in objective.target]
-        else:
+        elif self.task in ("swim", "crawl"):
             d = objective.direction
             spec["direction_deg"] = float(np.degrees(np.arctan2(d[1], d[0])))
+        if self.task == "swim":
             # the environment rewards horizontal progress alone and its robot, not trimmed
             # to neutral buoyancy, sinks: the scenario's depth hold would tilt the stroke
             # into holding depth (0.00 against 0.08 m/s along the direction, 6 episodes)
@@ -138,13 +143,24 @@ class Scripted:
         self.controller.reset(model, np.random.default_rng(seed))
         self.observer = Observer(model)
         self.env = env
+        mapping = env.dm_env.task.actions
+        self.n_suckers = mapping.n_arms if mapping.suckers else 0
+        self.full_gain = physics.suckers.cfg.gain
+        self.arm_gain = np.zeros(self.n_suckers)  # K_c the controller last gave each arm
 
     def act(self, obs, low: np.ndarray | None = None, high: np.ndarray | None = None):
         physics = self.env.physics
         data = physics.data.ptr
         action = self.controller(float(data.time), self.observer(data, physics.suckers))
-        ctrl = np.asarray(action.ctrl, dtype=np.float64)
-        return ctrl if low is None else np.clip(ctrl, low, high)
+        out = np.asarray(action.ctrl, dtype=np.float64)
+        if self.n_suckers:
+            if action.sucker_gains is not None:
+                self.arm_gain = np.asarray(action.sucker_gains, dtype=float).max(axis=-1)
+            for c in action.suckers:
+                self.arm_gain[c.arm - 1] = c.gain
+            values = self.arm_gain / self.full_gain if self.full_gain > 0 else self.arm_gain
+            out = np.concatenate([out, np.minimum(values, 1.0)])
+        return out if low is None else np.clip(out, low, high)
 
 
 def episode_result(env) -> dict:

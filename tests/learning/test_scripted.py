@@ -42,6 +42,42 @@ def test_the_scripted_reach_closes_on_each_episodes_target():
         assert r["tip_target_distance_m"] < 0.06, r
 
 
+def test_the_scripted_crawl_moves_along_each_episodes_direction():
+    """The crawl gait aimed along the episode's random direction through the environment's
+    one sucker value per arm: over 3 s from rest (one and a half strokes) at least
+    0.005 m/s along it in each of two episodes (0.014 and 0.027 measured; 0.031 over a
+    10 s episode, the scenario's gait 0.039)."""
+    for seed in (1_000_000, 1_000_001):
+        r = _episode("crawl", seed, time_limit=3.0)
+        assert not r["diverged"]
+        assert r["speed_along_m_s"] > 0.005, r
+
+
+def test_scripted_sucker_values_follow_each_arms_largest_gain():
+    """The environment's sucker value of an arm is the largest K_c the gait gives any of its
+    suckers over the full gain (none armed: 0), after the muscle activations."""
+    scripted = Scripted("crawl")
+    env = policy_env(scripted, 1_000_000)
+    env.reset(seed=1_000_000)
+    scripted.begin(env, 1_000_000)
+    physics = env.physics
+    data = physics.data.ptr
+    saw_armed = False
+    for _ in range(60):  # 1.2 s: the rear arms' first bend and push
+        obs = None
+        action = scripted.controller(float(data.time),
+                                     scripted.observer(data, physics.suckers))
+        values = scripted.act(obs)
+        nu = len(action.ctrl)
+        np.testing.assert_array_equal(values[:nu], action.ctrl)
+        want = np.asarray(action.sucker_gains).max(axis=-1) / physics.suckers.cfg.gain
+        np.testing.assert_allclose(values[nu:], np.minimum(want, 1.0))
+        saw_armed |= bool(np.any(want > 0))
+        env.step(values)
+    assert saw_armed
+    env.close()
+
+
 def test_evaluate_scripted_writes_its_folder(tmp_path, capsys):
     out = tmp_path / "scripted"
     assert main(["evaluate", "reach", "--scripted", "--episodes", "2", "--out", str(out)]) == 0
@@ -52,7 +88,8 @@ def test_evaluate_scripted_writes_its_folder(tmp_path, capsys):
 
 
 @pytest.mark.parametrize("argv, words", [
-    (["evaluate", "crawl", "--scripted"], "--scripted with task 'crawl': expected one of reach, swim"),
+    (["evaluate", "swimming", "--scripted"],
+     "--scripted with task 'swimming': expected one of reach, fetch, swim, crawl"),
     (["evaluate", "reach", "--policy", "p", "--out", "o"], "--out goes with --scripted"),
 ])
 def test_bad_scripted_arguments_are_named(argv, words, capsys):

@@ -174,8 +174,10 @@ def test_fixed_tendon_springs_dampers_and_masses_sit_on_the_joints():
     cfg = load_config(overrides=["robot='arm'", "arm.n_segments=4", "gravity=0",
                                  "muscles.strut.rest_length_m=0.058",
                                  "muscles.longitudinal.rest_length_m=0.066",
-                                 # the bend-rate bound's floor: test_stability
+                                 # the bend-rate bound's floor and the hinges'
+                                 # segment inertia: test_stability
                                  "muscles.max_curvature_rate_rad_m_s=0",
+                                 "arm.hinge_inertia=platform",
                                  "volume.mode='constraint'"])  # radial terms: test_radial
     model = build_model(cfg)
     sp = segment_params(cfg)

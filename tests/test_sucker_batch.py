@@ -50,7 +50,9 @@ def test_batched_decisions_equal_the_suckers_class(task):
     """40 control steps of random actions (crawl: the floor; fetch: the floor and the
     object; every 10th step every bend turned 0.3 rad, tearing held suckers off),
     every step's sucker command and update made both ways on the same state."""
-    env = octo_env.load(task, seed=0, n_segments=4)
+    # the platforms' slice inertia: the model these draws were chosen on to attach, release,
+    # pull off and rescale (the rules compared do not depend on it)
+    env = octo_env.load(task, seed=0, n_segments=4, overrides=["arm.hinge_inertia=platform"])
     physics = env.physics
     m, d = physics.model.ptr, physics.data.ptr
     spec = env.action_spec()

@@ -70,141 +70,141 @@
         <body name="arm1_seg01" pos="0 0 0.0125">
           <inertial pos="0 0 0" mass="0.00542537" diaginertia="3.1913e-07 3.1913e-07 3.58753e-07"/>
           <joint name="arm1_seg01_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="1041.12" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="0.00261317" damping="11.3929" limited="true"/>
-          <joint name="arm1_seg01_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0344222" range="-1.2 1.2" armature="7.48682e-08" damping="0.00103932" axis="1 0 0" limited="true"/>
-          <joint name="arm1_seg01_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0344222" range="-1.2 1.2" armature="7.48682e-08" damping="0.00103932" axis="0 1 0" limited="true"/>
+          <joint name="arm1_seg01_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0344222" range="-1.2 1.2" armature="3.3918e-07" damping="0.00103932" axis="1 0 0" limited="true"/>
+          <joint name="arm1_seg01_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0344222" range="-1.2 1.2" armature="3.3918e-07" damping="0.00103932" axis="0 1 0" limited="true"/>
           <geom name="arm1_seg01_collision" class="collision" size="0.01175 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
           <site name="arm1_seg01_sucker" size="0.0041125" pos="0 -0.0146875 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
           <body name="arm1_seg02" pos="0 0 0.0125">
             <inertial pos="0 0 0" mass="0.00496415" diaginertia="2.78035e-07 2.78035e-07 3.00331e-07"/>
             <joint name="arm1_seg02_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="954.416" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="0.00230212" damping="10.3996" limited="true"/>
-            <joint name="arm1_seg02_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0288711" range="-1.2 1.2" armature="6.27946e-08" damping="0.000911335" axis="1 0 0" limited="true"/>
-            <joint name="arm1_seg02_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0288711" range="-1.2 1.2" armature="6.27946e-08" damping="0.000911335" axis="0 1 0" limited="true"/>
+            <joint name="arm1_seg02_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0288711" range="-1.2 1.2" armature="3.19608e-07" damping="0.000911335" axis="1 0 0" limited="true"/>
+            <joint name="arm1_seg02_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0288711" range="-1.2 1.2" armature="3.19608e-07" damping="0.000911335" axis="0 1 0" limited="true"/>
             <geom name="arm1_seg02_collision" class="collision" size="0.01125 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
             <site name="arm1_seg02_sucker" size="0.0039375" pos="0 -0.0140625 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
             <body name="arm1_seg03" pos="0 0 0.0125">
               <inertial pos="0 0 0" mass="0.00452342" diaginertia="2.4119e-07 2.4119e-07 2.49354e-07"/>
               <joint name="arm1_seg03_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="871.478" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="0.00202056" damping="9.45527" limited="true"/>
-              <joint name="arm1_seg03_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0240201" range="-1.2 1.2" armature="5.22437e-08" damping="0.000794316" axis="1 0 0" limited="true"/>
-              <joint name="arm1_seg03_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0240201" range="-1.2 1.2" armature="5.22437e-08" damping="0.000794316" axis="0 1 0" limited="true"/>
+              <joint name="arm1_seg03_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0240201" range="-1.2 1.2" armature="2.9942e-07" damping="0.000794316" axis="1 0 0" limited="true"/>
+              <joint name="arm1_seg03_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0240201" range="-1.2 1.2" armature="2.9942e-07" damping="0.000794316" axis="0 1 0" limited="true"/>
               <geom name="arm1_seg03_collision" class="collision" size="0.01075 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
               <site name="arm1_seg03_sucker" size="0.0037625" pos="0 -0.0134375 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
               <body name="arm1_seg04" pos="0 0 0.0125">
                 <inertial pos="0 0 0" mass="0.00410319" diaginertia="2.08265e-07 2.08265e-07 2.0516e-07"/>
                 <joint name="arm1_seg04_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="792.31" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="0.00176636" damping="8.55938" limited="true"/>
-                <joint name="arm1_seg04_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0198077" range="-1.2 1.2" armature="4.30818e-08" damping="0.000687769" axis="1 0 0" limited="true"/>
-                <joint name="arm1_seg04_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0198077" range="-1.2 1.2" armature="4.30818e-08" damping="0.000687769" axis="0 1 0" limited="true"/>
+                <joint name="arm1_seg04_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0198077" range="-1.2 1.2" armature="2.78815e-07" damping="0.000687769" axis="1 0 0" limited="true"/>
+                <joint name="arm1_seg04_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0198077" range="-1.2 1.2" armature="2.78815e-07" damping="0.000687769" axis="0 1 0" limited="true"/>
                 <geom name="arm1_seg04_collision" class="collision" size="0.01025 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
                 <site name="arm1_seg04_sucker" size="0.0035875" pos="0 -0.0128125 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
                 <body name="arm1_seg05" pos="0 0 0.0125">
                   <inertial pos="0 0 0" mass="0.00370347" diaginertia="1.78944e-07 1.78944e-07 1.67119e-07"/>
                   <joint name="arm1_seg05_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="716.911" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="0.00153745" damping="7.71143" limited="true"/>
-                  <joint name="arm1_seg05_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0161753" range="-1.2 1.2" armature="3.51813e-08" damping="0.000591203" axis="1 0 0" limited="true"/>
-                  <joint name="arm1_seg05_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0161753" range="-1.2 1.2" armature="3.51813e-08" damping="0.000591203" axis="0 1 0" limited="true"/>
+                  <joint name="arm1_seg05_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0161753" range="-1.2 1.2" armature="2.57978e-07" damping="0.000591203" axis="1 0 0" limited="true"/>
+                  <joint name="arm1_seg05_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0161753" range="-1.2 1.2" armature="2.57978e-07" damping="0.000591203" axis="0 1 0" limited="true"/>
                   <geom name="arm1_seg05_collision" class="collision" size="0.00975 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
                   <site name="arm1_seg05_sucker" size="0.0034125" pos="0 -0.0121875 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
                   <body name="arm1_seg06" pos="0 0 0.0125">
                     <inertial pos="0 0 0" mass="0.00332424" diaginertia="1.52929e-07 1.52929e-07 1.34632e-07"/>
                     <joint name="arm1_seg06_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="645.283" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="0.00133191" damping="6.91089" limited="true"/>
-                    <joint name="arm1_seg06_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.013067" range="-1.2 1.2" armature="2.84207e-08" damping="0.000504127" axis="1 0 0" limited="true"/>
-                    <joint name="arm1_seg06_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.013067" range="-1.2 1.2" armature="2.84207e-08" damping="0.000504127" axis="0 1 0" limited="true"/>
+                    <joint name="arm1_seg06_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.013067" range="-1.2 1.2" armature="2.3709e-07" damping="0.000504127" axis="1 0 0" limited="true"/>
+                    <joint name="arm1_seg06_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.013067" range="-1.2 1.2" armature="2.3709e-07" damping="0.000504127" axis="0 1 0" limited="true"/>
                     <geom name="arm1_seg06_collision" class="collision" size="0.00925 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
                     <site name="arm1_seg06_sucker" size="0.0032375" pos="0 -0.0115625 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
                     <body name="arm1_seg07" pos="0 0 0.0125">
                       <inertial pos="0 0 0" mass="0.00296551" diaginertia="1.29934e-07 1.29934e-07 1.07129e-07"/>
                       <joint name="arm1_seg07_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="577.425" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="0.00114789" damping="6.15722" limited="true"/>
-                      <joint name="arm1_seg07_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0104297" range="-1.2 1.2" armature="2.26847e-08" damping="0.000426051" axis="1 0 0" limited="true"/>
-                      <joint name="arm1_seg07_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0104297" range="-1.2 1.2" armature="2.26847e-08" damping="0.000426051" axis="0 1 0" limited="true"/>
+                      <joint name="arm1_seg07_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0104297" range="-1.2 1.2" armature="2.16318e-07" damping="0.000426051" axis="1 0 0" limited="true"/>
+                      <joint name="arm1_seg07_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0104297" range="-1.2 1.2" armature="2.16318e-07" damping="0.000426051" axis="0 1 0" limited="true"/>
                       <geom name="arm1_seg07_collision" class="collision" size="0.00875 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
                       <site name="arm1_seg07_sucker" size="0.0030625" pos="0 -0.0109375 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
                       <body name="arm1_seg08" pos="0 0 0.0125">
                         <inertial pos="0 0 0" mass="0.00262727" diaginertia="1.09691e-07 1.09691e-07 8.40728e-08"/>
                         <joint name="arm1_seg08_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="513.336" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="0.000983642" damping="5.44991" limited="true"/>
-                        <joint name="arm1_seg08_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00821338" range="-1.2 1.2" armature="1.78641e-08" damping="0.000356483" axis="1 0 0" limited="true"/>
-                        <joint name="arm1_seg08_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00821338" range="-1.2 1.2" armature="1.78641e-08" damping="0.000356483" axis="0 1 0" limited="true"/>
+                        <joint name="arm1_seg08_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00821338" range="-1.2 1.2" armature="1.95823e-07" damping="0.000356483" axis="1 0 0" limited="true"/>
+                        <joint name="arm1_seg08_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00821338" range="-1.2 1.2" armature="1.95823e-07" damping="0.000356483" axis="0 1 0" limited="true"/>
                         <geom name="arm1_seg08_collision" class="collision" size="0.00825 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
                         <site name="arm1_seg08_sucker" size="0.0028875" pos="0 -0.0103125 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
                         <body name="arm1_seg09" pos="0 0 0.0125">
                           <inertial pos="0 0 0" mass="0.00230954" diaginertia="9.1945e-08 9.1945e-08 6.49559e-08"/>
                           <joint name="arm1_seg09_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="453.018" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="0.000837516" damping="4.78842" limited="true"/>
-                          <joint name="arm1_seg09_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00637056" range="-1.2 1.2" armature="1.3856e-08" damping="0.000294933" axis="1 0 0" limited="true"/>
-                          <joint name="arm1_seg09_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00637056" range="-1.2 1.2" armature="1.3856e-08" damping="0.000294933" axis="0 1 0" limited="true"/>
+                          <joint name="arm1_seg09_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00637056" range="-1.2 1.2" armature="1.75756e-07" damping="0.000294933" axis="1 0 0" limited="true"/>
+                          <joint name="arm1_seg09_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00637056" range="-1.2 1.2" armature="1.75756e-07" damping="0.000294933" axis="0 1 0" limited="true"/>
                           <geom name="arm1_seg09_collision" class="collision" size="0.00775 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
                           <site name="arm1_seg09_sucker" size="0.0027125" pos="0 -0.0096875 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
                           <body name="arm1_seg10" pos="0 0 0.0125">
                             <inertial pos="0 0 0" mass="0.00201231" diaginertia="7.64589e-08 7.64589e-08 4.93015e-08"/>
                             <joint name="arm1_seg10_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="396.469" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="0.000707965" damping="4.17222" limited="true"/>
-                            <joint name="arm1_seg10_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00485675" range="-1.2 1.2" armature="1.05634e-08" damping="0.00024091" axis="1 0 0" limited="true"/>
-                            <joint name="arm1_seg10_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00485675" range="-1.2 1.2" armature="1.05634e-08" damping="0.00024091" axis="0 1 0" limited="true"/>
+                            <joint name="arm1_seg10_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00485675" range="-1.2 1.2" armature="1.56257e-07" damping="0.00024091" axis="1 0 0" limited="true"/>
+                            <joint name="arm1_seg10_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00485675" range="-1.2 1.2" armature="1.56257e-07" damping="0.00024091" axis="0 1 0" limited="true"/>
                             <geom name="arm1_seg10_collision" class="collision" size="0.00725 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
                             <site name="arm1_seg10_sucker" size="0.0025375" pos="0 -0.0090625 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
                             <body name="arm1_seg11" pos="0 0 0.0125">
                               <inertial pos="0 0 0" mass="0.00173557" diaginertia="6.30094e-08 6.30094e-08 3.6664e-08"/>
                               <joint name="arm1_seg11_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="343.69" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="0.000593536" damping="3.6008" limited="true"/>
-                              <joint name="arm1_seg11_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00363023" range="-1.2 1.2" armature="7.89575e-09" damping="0.000193922" axis="1 0 0" limited="true"/>
-                              <joint name="arm1_seg11_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00363023" range="-1.2 1.2" armature="7.89575e-09" damping="0.000193922" axis="0 1 0" limited="true"/>
+                              <joint name="arm1_seg11_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00363023" range="-1.2 1.2" armature="1.3746e-07" damping="0.000193922" axis="1 0 0" limited="true"/>
+                              <joint name="arm1_seg11_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00363023" range="-1.2 1.2" armature="1.3746e-07" damping="0.000193922" axis="0 1 0" limited="true"/>
                               <geom name="arm1_seg11_collision" class="collision" size="0.00675 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
                               <site name="arm1_seg11_sucker" size="0.0023625" pos="0 -0.0084375 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
                               <body name="arm1_seg12" pos="0 0 0.0125">
                                 <inertial pos="0 0 0" mass="0.00147934" diaginertia="5.1389e-08 5.1389e-08 2.66281e-08"/>
                                 <joint name="arm1_seg12_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="294.681" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="0.000492877" damping="3.07361" limited="true"/>
-                                <joint name="arm1_seg12_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00265213" range="-1.2 1.2" armature="5.76839e-09" damping="0.00015348" axis="1 0 0" limited="true"/>
-                                <joint name="arm1_seg12_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00265213" range="-1.2 1.2" armature="5.76839e-09" damping="0.00015348" axis="0 1 0" limited="true"/>
+                                <joint name="arm1_seg12_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00265213" range="-1.2 1.2" armature="1.19487e-07" damping="0.00015348" axis="1 0 0" limited="true"/>
+                                <joint name="arm1_seg12_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00265213" range="-1.2 1.2" armature="1.19487e-07" damping="0.00015348" axis="0 1 0" limited="true"/>
                                 <geom name="arm1_seg12_collision" class="collision" size="0.00625 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
                                 <site name="arm1_seg12_sucker" size="0.0021875" pos="0 -0.0078125 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
                                 <body name="arm1_seg13" pos="0 0 0.0125">
                                   <inertial pos="0 0 0" mass="0.0012436" diaginertia="4.14053e-08 4.14053e-08 1.88094e-08"/>
                                   <joint name="arm1_seg13_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="249.442" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="0.000404733" damping="2.59014" limited="true"/>
-                                  <joint name="arm1_seg13_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00188641" range="-1.2 1.2" armature="4.10294e-09" damping="0.000119091" axis="1 0 0" limited="true"/>
-                                  <joint name="arm1_seg13_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00188641" range="-1.2 1.2" armature="4.10294e-09" damping="0.000119091" axis="0 1 0" limited="true"/>
+                                  <joint name="arm1_seg13_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00188641" range="-1.2 1.2" armature="1.02451e-07" damping="0.000119091" axis="1 0 0" limited="true"/>
+                                  <joint name="arm1_seg13_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00188641" range="-1.2 1.2" armature="1.02451e-07" damping="0.000119091" axis="0 1 0" limited="true"/>
                                   <geom name="arm1_seg13_collision" class="collision" size="0.00575 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
                                   <site name="arm1_seg13_sucker" size="0.0020125" pos="0 -0.0071875 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
                                   <body name="arm1_seg14" pos="0 0 0.0125">
                                     <inertial pos="0 0 0" mass="0.00102836" diaginertia="3.28818e-08 3.28818e-08 1.28545e-08"/>
                                     <joint name="arm1_seg14_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="207.973" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="0.000327948" damping="2.14986" limited="true"/>
-                                    <joint name="arm1_seg14_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00129983" range="-1.2 1.2" armature="2.82714e-09" damping="9.02662e-05" axis="1 0 0" limited="true"/>
-                                    <joint name="arm1_seg14_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00129983" range="-1.2 1.2" armature="2.82714e-09" damping="9.02662e-05" axis="0 1 0" limited="true"/>
+                                    <joint name="arm1_seg14_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00129983" range="-1.2 1.2" armature="8.64581e-08" damping="9.02662e-05" axis="1 0 0" limited="true"/>
+                                    <joint name="arm1_seg14_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00129983" range="-1.2 1.2" armature="8.64581e-08" damping="9.02662e-05" axis="0 1 0" limited="true"/>
                                     <geom name="arm1_seg14_collision" class="collision" size="0.00525 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
                                     <site name="arm1_seg14_sucker" size="0.0018375" pos="0 -0.0065625 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
                                     <body name="arm1_seg15" pos="0 0 0.0125">
                                       <inertial pos="0 0 0" mass="0.000833622" diaginertia="2.56568e-08 2.56568e-08 8.44042e-09"/>
                                       <joint name="arm1_seg15_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="170.274" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="0.000261465" damping="1.75223" limited="true"/>
-                                      <joint name="arm1_seg15_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.000862014" range="-1.2 1.2" armature="1.87488e-09" damping="6.65134e-05" axis="1 0 0" limited="true"/>
-                                      <joint name="arm1_seg15_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.000862014" range="-1.2 1.2" armature="1.87488e-09" damping="6.65134e-05" axis="0 1 0" limited="true"/>
+                                      <joint name="arm1_seg15_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.000862014" range="-1.2 1.2" armature="7.16028e-08" damping="6.65134e-05" axis="1 0 0" limited="true"/>
+                                      <joint name="arm1_seg15_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.000862014" range="-1.2 1.2" armature="7.16028e-08" damping="6.65134e-05" axis="0 1 0" limited="true"/>
                                       <geom name="arm1_seg15_collision" class="collision" size="0.00475 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
                                       <site name="arm1_seg15_sucker" size="0.0016625" pos="0 -0.0059375 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
                                       <body name="arm1_seg16" pos="0 0 0.0125">
                                         <inertial pos="0 0 0" mass="0.000659381" diaginertia="1.95844e-08 1.95844e-08 5.27505e-09"/>
                                         <joint name="arm1_seg16_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="136.345" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="0.000204323" damping="1.39674" limited="true"/>
-                                        <joint name="arm1_seg16_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00054538" range="-1.2 1.2" armature="1.1862e-09" damping="4.73421e-05" axis="1 0 0" limited="true"/>
-                                        <joint name="arm1_seg16_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00054538" range="-1.2 1.2" armature="1.1862e-09" damping="4.73421e-05" axis="0 1 0" limited="true"/>
+                                        <joint name="arm1_seg16_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00054538" range="-1.2 1.2" armature="5.79713e-08" damping="4.73421e-05" axis="1 0 0" limited="true"/>
+                                        <joint name="arm1_seg16_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00054538" range="-1.2 1.2" armature="5.79713e-08" damping="4.73421e-05" axis="0 1 0" limited="true"/>
                                         <geom name="arm1_seg16_collision" class="collision" size="0.00425 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
                                         <site name="arm1_seg16_sucker" size="0.0014875" pos="0 -0.0053125 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
                                         <body name="arm1_seg17" pos="0 0 0.0125">
                                           <inertial pos="0 0 0" mass="0.000505639" diaginertia="1.45339e-08 1.45339e-08 3.09704e-09"/>
                                           <joint name="arm1_seg17_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="106.186" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="0.000155663" damping="1.08285" limited="true"/>
-                                          <joint name="arm1_seg17_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.000325194" range="-1.2 1.2" armature="7.07297e-10" damping="3.22613e-05" axis="1 0 0" limited="true"/>
-                                          <joint name="arm1_seg17_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.000325194" range="-1.2 1.2" armature="7.07297e-10" damping="3.22613e-05" axis="0 1 0" limited="true"/>
+                                          <joint name="arm1_seg17_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.000325194" range="-1.2 1.2" armature="4.56404e-08" damping="3.22613e-05" axis="1 0 0" limited="true"/>
+                                          <joint name="arm1_seg17_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.000325194" range="-1.2 1.2" armature="4.56404e-08" damping="3.22613e-05" axis="0 1 0" limited="true"/>
                                           <geom name="arm1_seg17_collision" class="collision" size="0.00375 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
                                           <site name="arm1_seg17_sucker" size="0.0013125" pos="0 -0.0046875 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
                                           <body name="arm1_seg18" pos="0 0 0.0125">
                                             <inertial pos="0 0 0" mass="0.000372397" diaginertia="1.039e-08 1.039e-08 1.67578e-09"/>
                                             <joint name="arm1_seg18_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="79.7965" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="0.000114721" damping="0.810031" limited="true"/>
-                                            <joint name="arm1_seg18_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.000179542" range="-1.2 1.2" armature="3.90504e-10" damping="2.07803e-05" axis="1 0 0" limited="true"/>
-                                            <joint name="arm1_seg18_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.000179542" range="-1.2 1.2" armature="3.90504e-10" damping="2.07803e-05" axis="0 1 0" limited="true"/>
+                                            <joint name="arm1_seg18_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.000179542" range="-1.2 1.2" armature="3.4678e-08" damping="2.07803e-05" axis="1 0 0" limited="true"/>
+                                            <joint name="arm1_seg18_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.000179542" range="-1.2 1.2" armature="3.4678e-08" damping="2.07803e-05" axis="0 1 0" limited="true"/>
                                             <geom name="arm1_seg18_collision" class="collision" size="0.00325 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
                                             <site name="arm1_seg18_sucker" size="0.0011375" pos="0 -0.0040625 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
                                             <body name="arm1_seg19" pos="0 0 0.0125">
                                               <inertial pos="0 0 0" mass="0.000259653" diaginertia="7.0527e-09 7.0527e-09 8.11414e-10"/>
                                               <joint name="arm1_seg19_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="57.177" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="8.0834e-05" damping="0.577766" limited="true"/>
-                                              <joint name="arm1_seg19_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="8.9339e-05" range="-1.2 1.2" armature="1.94312e-10" damping="1.24082e-05" axis="1 0 0" limited="true"/>
-                                              <joint name="arm1_seg19_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="8.9339e-05" range="-1.2 1.2" armature="1.94312e-10" damping="1.24082e-05" axis="0 1 0" limited="true"/>
+                                              <joint name="arm1_seg19_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="8.9339e-05" range="-1.2 1.2" armature="2.51422e-08" damping="1.24082e-05" axis="1 0 0" limited="true"/>
+                                              <joint name="arm1_seg19_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="8.9339e-05" range="-1.2 1.2" armature="2.51422e-08" damping="1.24082e-05" axis="0 1 0" limited="true"/>
                                               <geom name="arm1_seg19_collision" class="collision" size="0.00275 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
                                               <site name="arm1_seg19_sucker" size="0.0009625" pos="0 -0.0034375 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
                                               <body name="arm1_seg20" pos="0 0 0.0125">
                                                 <inertial pos="0 0 0" mass="0.000104203" diaginertia="7.04692e-10 7.04692e-10 2.08405e-10"/>
                                                 <joint name="arm1_seg20_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="38.3274" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="5.34351e-05" damping="0.385523" limited="true"/>
-                                                <joint name="arm1_seg20_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="3.83274e-05" range="-1.2 1.2" armature="8.33622e-11" damping="6.65407e-06" axis="1 0 0" limited="true"/>
-                                                <joint name="arm1_seg20_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="3.83274e-05" range="-1.2 1.2" armature="8.33622e-11" damping="6.65407e-06" axis="0 1 0" limited="true"/>
+                                                <joint name="arm1_seg20_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="3.83274e-05" range="-1.2 1.2" armature="2.08153e-08" damping="6.65407e-06" axis="1 0 0" limited="true"/>
+                                                <joint name="arm1_seg20_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="3.83274e-05" range="-1.2 1.2" armature="2.08153e-08" damping="6.65407e-06" axis="0 1 0" limited="true"/>
                                                 <geom name="arm1_seg20_collision" class="collision" size="0.00225 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
                                                 <site name="arm1_seg20_sucker" size="0.0007875" pos="0 -0.0028125 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
                                               </body>
@@ -233,141 +233,141 @@
         <body name="arm2_seg01" pos="0 0 0.0125">
           <inertial pos="0 0 0" mass="0.00542537" diaginertia="3.1913e-07 3.1913e-07 3.58753e-07"/>
           <joint name="arm2_seg01_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="1041.12" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="0.00261317" damping="11.3929" limited="true"/>
-          <joint name="arm2_seg01_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0344222" range="-1.2 1.2" armature="7.48682e-08" damping="0.00103932" axis="1 0 0" limited="true"/>
-          <joint name="arm2_seg01_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0344222" range="-1.2 1.2" armature="7.48682e-08" damping="0.00103932" axis="0 1 0" limited="true"/>
+          <joint name="arm2_seg01_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0344222" range="-1.2 1.2" armature="3.3918e-07" damping="0.00103932" axis="1 0 0" limited="true"/>
+          <joint name="arm2_seg01_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0344222" range="-1.2 1.2" armature="3.3918e-07" damping="0.00103932" axis="0 1 0" limited="true"/>
           <geom name="arm2_seg01_collision" class="collision" size="0.01175 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
           <site name="arm2_seg01_sucker" size="0.0041125" pos="0 -0.0146875 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
           <body name="arm2_seg02" pos="0 0 0.0125">
             <inertial pos="0 0 0" mass="0.00496415" diaginertia="2.78035e-07 2.78035e-07 3.00331e-07"/>
             <joint name="arm2_seg02_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="954.416" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="0.00230212" damping="10.3996" limited="true"/>
-            <joint name="arm2_seg02_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0288711" range="-1.2 1.2" armature="6.27946e-08" damping="0.000911335" axis="1 0 0" limited="true"/>
-            <joint name="arm2_seg02_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0288711" range="-1.2 1.2" armature="6.27946e-08" damping="0.000911335" axis="0 1 0" limited="true"/>
+            <joint name="arm2_seg02_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0288711" range="-1.2 1.2" armature="3.19608e-07" damping="0.000911335" axis="1 0 0" limited="true"/>
+            <joint name="arm2_seg02_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0288711" range="-1.2 1.2" armature="3.19608e-07" damping="0.000911335" axis="0 1 0" limited="true"/>
             <geom name="arm2_seg02_collision" class="collision" size="0.01125 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
             <site name="arm2_seg02_sucker" size="0.0039375" pos="0 -0.0140625 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
             <body name="arm2_seg03" pos="0 0 0.0125">
               <inertial pos="0 0 0" mass="0.00452342" diaginertia="2.4119e-07 2.4119e-07 2.49354e-07"/>
               <joint name="arm2_seg03_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="871.478" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="0.00202056" damping="9.45527" limited="true"/>
-              <joint name="arm2_seg03_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0240201" range="-1.2 1.2" armature="5.22437e-08" damping="0.000794316" axis="1 0 0" limited="true"/>
-              <joint name="arm2_seg03_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0240201" range="-1.2 1.2" armature="5.22437e-08" damping="0.000794316" axis="0 1 0" limited="true"/>
+              <joint name="arm2_seg03_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0240201" range="-1.2 1.2" armature="2.9942e-07" damping="0.000794316" axis="1 0 0" limited="true"/>
+              <joint name="arm2_seg03_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0240201" range="-1.2 1.2" armature="2.9942e-07" damping="0.000794316" axis="0 1 0" limited="true"/>
               <geom name="arm2_seg03_collision" class="collision" size="0.01075 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
               <site name="arm2_seg03_sucker" size="0.0037625" pos="0 -0.0134375 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
               <body name="arm2_seg04" pos="0 0 0.0125">
                 <inertial pos="0 0 0" mass="0.00410319" diaginertia="2.08265e-07 2.08265e-07 2.0516e-07"/>
                 <joint name="arm2_seg04_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="792.31" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="0.00176636" damping="8.55938" limited="true"/>
-                <joint name="arm2_seg04_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0198077" range="-1.2 1.2" armature="4.30818e-08" damping="0.000687769" axis="1 0 0" limited="true"/>
-                <joint name="arm2_seg04_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0198077" range="-1.2 1.2" armature="4.30818e-08" damping="0.000687769" axis="0 1 0" limited="true"/>
+                <joint name="arm2_seg04_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0198077" range="-1.2 1.2" armature="2.78815e-07" damping="0.000687769" axis="1 0 0" limited="true"/>
+                <joint name="arm2_seg04_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0198077" range="-1.2 1.2" armature="2.78815e-07" damping="0.000687769" axis="0 1 0" limited="true"/>
                 <geom name="arm2_seg04_collision" class="collision" size="0.01025 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
                 <site name="arm2_seg04_sucker" size="0.0035875" pos="0 -0.0128125 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
                 <body name="arm2_seg05" pos="0 0 0.0125">
                   <inertial pos="0 0 0" mass="0.00370347" diaginertia="1.78944e-07 1.78944e-07 1.67119e-07"/>
                   <joint name="arm2_seg05_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="716.911" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="0.00153745" damping="7.71143" limited="true"/>
-                  <joint name="arm2_seg05_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0161753" range="-1.2 1.2" armature="3.51813e-08" damping="0.000591203" axis="1 0 0" limited="true"/>
-                  <joint name="arm2_seg05_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0161753" range="-1.2 1.2" armature="3.51813e-08" damping="0.000591203" axis="0 1 0" limited="true"/>
+                  <joint name="arm2_seg05_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0161753" range="-1.2 1.2" armature="2.57978e-07" damping="0.000591203" axis="1 0 0" limited="true"/>
+                  <joint name="arm2_seg05_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0161753" range="-1.2 1.2" armature="2.57978e-07" damping="0.000591203" axis="0 1 0" limited="true"/>
                   <geom name="arm2_seg05_collision" class="collision" size="0.00975 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
                   <site name="arm2_seg05_sucker" size="0.0034125" pos="0 -0.0121875 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
                   <body name="arm2_seg06" pos="0 0 0.0125">
                     <inertial pos="0 0 0" mass="0.00332424" diaginertia="1.52929e-07 1.52929e-07 1.34632e-07"/>
                     <joint name="arm2_seg06_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="645.283" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="0.00133191" damping="6.91089" limited="true"/>
-                    <joint name="arm2_seg06_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.013067" range="-1.2 1.2" armature="2.84207e-08" damping="0.000504127" axis="1 0 0" limited="true"/>
-                    <joint name="arm2_seg06_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.013067" range="-1.2 1.2" armature="2.84207e-08" damping="0.000504127" axis="0 1 0" limited="true"/>
+                    <joint name="arm2_seg06_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.013067" range="-1.2 1.2" armature="2.3709e-07" damping="0.000504127" axis="1 0 0" limited="true"/>
+                    <joint name="arm2_seg06_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.013067" range="-1.2 1.2" armature="2.3709e-07" damping="0.000504127" axis="0 1 0" limited="true"/>
                     <geom name="arm2_seg06_collision" class="collision" size="0.00925 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
                     <site name="arm2_seg06_sucker" size="0.0032375" pos="0 -0.0115625 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
                     <body name="arm2_seg07" pos="0 0 0.0125">
                       <inertial pos="0 0 0" mass="0.00296551" diaginertia="1.29934e-07 1.29934e-07 1.07129e-07"/>
                       <joint name="arm2_seg07_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="577.425" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="0.00114789" damping="6.15722" limited="true"/>
-                      <joint name="arm2_seg07_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0104297" range="-1.2 1.2" armature="2.26847e-08" damping="0.000426051" axis="1 0 0" limited="true"/>
-                      <joint name="arm2_seg07_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0104297" range="-1.2 1.2" armature="2.26847e-08" damping="0.000426051" axis="0 1 0" limited="true"/>
+                      <joint name="arm2_seg07_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0104297" range="-1.2 1.2" armature="2.16318e-07" damping="0.000426051" axis="1 0 0" limited="true"/>
+                      <joint name="arm2_seg07_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0104297" range="-1.2 1.2" armature="2.16318e-07" damping="0.000426051" axis="0 1 0" limited="true"/>
                       <geom name="arm2_seg07_collision" class="collision" size="0.00875 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
                       <site name="arm2_seg07_sucker" size="0.0030625" pos="0 -0.0109375 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
                       <body name="arm2_seg08" pos="0 0 0.0125">
                         <inertial pos="0 0 0" mass="0.00262727" diaginertia="1.09691e-07 1.09691e-07 8.40728e-08"/>
                         <joint name="arm2_seg08_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="513.336" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="0.000983642" damping="5.44991" limited="true"/>
-                        <joint name="arm2_seg08_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00821338" range="-1.2 1.2" armature="1.78641e-08" damping="0.000356483" axis="1 0 0" limited="true"/>
-                        <joint name="arm2_seg08_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00821338" range="-1.2 1.2" armature="1.78641e-08" damping="0.000356483" axis="0 1 0" limited="true"/>
+                        <joint name="arm2_seg08_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00821338" range="-1.2 1.2" armature="1.95823e-07" damping="0.000356483" axis="1 0 0" limited="true"/>
+                        <joint name="arm2_seg08_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00821338" range="-1.2 1.2" armature="1.95823e-07" damping="0.000356483" axis="0 1 0" limited="true"/>
                         <geom name="arm2_seg08_collision" class="collision" size="0.00825 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
                         <site name="arm2_seg08_sucker" size="0.0028875" pos="0 -0.0103125 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
                         <body name="arm2_seg09" pos="0 0 0.0125">
                           <inertial pos="0 0 0" mass="0.00230954" diaginertia="9.1945e-08 9.1945e-08 6.49559e-08"/>
                           <joint name="arm2_seg09_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="453.018" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="0.000837516" damping="4.78842" limited="true"/>
-                          <joint name="arm2_seg09_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00637056" range="-1.2 1.2" armature="1.3856e-08" damping="0.000294933" axis="1 0 0" limited="true"/>
-                          <joint name="arm2_seg09_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00637056" range="-1.2 1.2" armature="1.3856e-08" damping="0.000294933" axis="0 1 0" limited="true"/>
+                          <joint name="arm2_seg09_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00637056" range="-1.2 1.2" armature="1.75756e-07" damping="0.000294933" axis="1 0 0" limited="true"/>
+                          <joint name="arm2_seg09_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00637056" range="-1.2 1.2" armature="1.75756e-07" damping="0.000294933" axis="0 1 0" limited="true"/>
                           <geom name="arm2_seg09_collision" class="collision" size="0.00775 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
                           <site name="arm2_seg09_sucker" size="0.0027125" pos="0 -0.0096875 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
                           <body name="arm2_seg10" pos="0 0 0.0125">
                             <inertial pos="0 0 0" mass="0.00201231" diaginertia="7.64589e-08 7.64589e-08 4.93015e-08"/>
                             <joint name="arm2_seg10_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="396.469" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="0.000707965" damping="4.17222" limited="true"/>
-                            <joint name="arm2_seg10_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00485675" range="-1.2 1.2" armature="1.05634e-08" damping="0.00024091" axis="1 0 0" limited="true"/>
-                            <joint name="arm2_seg10_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00485675" range="-1.2 1.2" armature="1.05634e-08" damping="0.00024091" axis="0 1 0" limited="true"/>
+                            <joint name="arm2_seg10_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00485675" range="-1.2 1.2" armature="1.56257e-07" damping="0.00024091" axis="1 0 0" limited="true"/>
+                            <joint name="arm2_seg10_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00485675" range="-1.2 1.2" armature="1.56257e-07" damping="0.00024091" axis="0 1 0" limited="true"/>
                             <geom name="arm2_seg10_collision" class="collision" size="0.00725 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
                             <site name="arm2_seg10_sucker" size="0.0025375" pos="0 -0.0090625 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
                             <body name="arm2_seg11" pos="0 0 0.0125">
                               <inertial pos="0 0 0" mass="0.00173557" diaginertia="6.30094e-08 6.30094e-08 3.6664e-08"/>
                               <joint name="arm2_seg11_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="343.69" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="0.000593536" damping="3.6008" limited="true"/>
-                              <joint name="arm2_seg11_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00363023" range="-1.2 1.2" armature="7.89575e-09" damping="0.000193922" axis="1 0 0" limited="true"/>
-                              <joint name="arm2_seg11_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00363023" range="-1.2 1.2" armature="7.89575e-09" damping="0.000193922" axis="0 1 0" limited="true"/>
+                              <joint name="arm2_seg11_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00363023" range="-1.2 1.2" armature="1.3746e-07" damping="0.000193922" axis="1 0 0" limited="true"/>
+                              <joint name="arm2_seg11_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00363023" range="-1.2 1.2" armature="1.3746e-07" damping="0.000193922" axis="0 1 0" limited="true"/>
                               <geom name="arm2_seg11_collision" class="collision" size="0.00675 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
                               <site name="arm2_seg11_sucker" size="0.0023625" pos="0 -0.0084375 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
                               <body name="arm2_seg12" pos="0 0 0.0125">
                                 <inertial pos="0 0 0" mass="0.00147934" diaginertia="5.1389e-08 5.1389e-08 2.66281e-08"/>
                                 <joint name="arm2_seg12_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="294.681" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="0.000492877" damping="3.07361" limited="true"/>
-                                <joint name="arm2_seg12_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00265213" range="-1.2 1.2" armature="5.76839e-09" damping="0.00015348" axis="1 0 0" limited="true"/>
-                                <joint name="arm2_seg12_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00265213" range="-1.2 1.2" armature="5.76839e-09" damping="0.00015348" axis="0 1 0" limited="true"/>
+                                <joint name="arm2_seg12_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00265213" range="-1.2 1.2" armature="1.19487e-07" damping="0.00015348" axis="1 0 0" limited="true"/>
+                                <joint name="arm2_seg12_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00265213" range="-1.2 1.2" armature="1.19487e-07" damping="0.00015348" axis="0 1 0" limited="true"/>
                                 <geom name="arm2_seg12_collision" class="collision" size="0.00625 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
                                 <site name="arm2_seg12_sucker" size="0.0021875" pos="0 -0.0078125 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
                                 <body name="arm2_seg13" pos="0 0 0.0125">
                                   <inertial pos="0 0 0" mass="0.0012436" diaginertia="4.14053e-08 4.14053e-08 1.88094e-08"/>
                                   <joint name="arm2_seg13_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="249.442" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="0.000404733" damping="2.59014" limited="true"/>
-                                  <joint name="arm2_seg13_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00188641" range="-1.2 1.2" armature="4.10294e-09" damping="0.000119091" axis="1 0 0" limited="true"/>
-                                  <joint name="arm2_seg13_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00188641" range="-1.2 1.2" armature="4.10294e-09" damping="0.000119091" axis="0 1 0" limited="true"/>
+                                  <joint name="arm2_seg13_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00188641" range="-1.2 1.2" armature="1.02451e-07" damping="0.000119091" axis="1 0 0" limited="true"/>
+                                  <joint name="arm2_seg13_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00188641" range="-1.2 1.2" armature="1.02451e-07" damping="0.000119091" axis="0 1 0" limited="true"/>
                                   <geom name="arm2_seg13_collision" class="collision" size="0.00575 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
                                   <site name="arm2_seg13_sucker" size="0.0020125" pos="0 -0.0071875 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
                                   <body name="arm2_seg14" pos="0 0 0.0125">
                                     <inertial pos="0 0 0" mass="0.00102836" diaginertia="3.28818e-08 3.28818e-08 1.28545e-08"/>
                                     <joint name="arm2_seg14_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="207.973" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="0.000327948" damping="2.14986" limited="true"/>
-                                    <joint name="arm2_seg14_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00129983" range="-1.2 1.2" armature="2.82714e-09" damping="9.02662e-05" axis="1 0 0" limited="true"/>
-                                    <joint name="arm2_seg14_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00129983" range="-1.2 1.2" armature="2.82714e-09" damping="9.02662e-05" axis="0 1 0" limited="true"/>
+                                    <joint name="arm2_seg14_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00129983" range="-1.2 1.2" armature="8.64581e-08" damping="9.02662e-05" axis="1 0 0" limited="true"/>
+                                    <joint name="arm2_seg14_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00129983" range="-1.2 1.2" armature="8.64581e-08" damping="9.02662e-05" axis="0 1 0" limited="true"/>
                                     <geom name="arm2_seg14_collision" class="collision" size="0.00525 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
                                     <site name="arm2_seg14_sucker" size="0.0018375" pos="0 -0.0065625 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
                                     <body name="arm2_seg15" pos="0 0 0.0125">
                                       <inertial pos="0 0 0" mass="0.000833622" diaginertia="2.56568e-08 2.56568e-08 8.44042e-09"/>
                                       <joint name="arm2_seg15_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="170.274" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="0.000261465" damping="1.75223" limited="true"/>
-                                      <joint name="arm2_seg15_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.000862014" range="-1.2 1.2" armature="1.87488e-09" damping="6.65134e-05" axis="1 0 0" limited="true"/>
-                                      <joint name="arm2_seg15_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.000862014" range="-1.2 1.2" armature="1.87488e-09" damping="6.65134e-05" axis="0 1 0" limited="true"/>
+                                      <joint name="arm2_seg15_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.000862014" range="-1.2 1.2" armature="7.16028e-08" damping="6.65134e-05" axis="1 0 0" limited="true"/>
+                                      <joint name="arm2_seg15_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.000862014" range="-1.2 1.2" armature="7.16028e-08" damping="6.65134e-05" axis="0 1 0" limited="true"/>
                                       <geom name="arm2_seg15_collision" class="collision" size="0.00475 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
                                       <site name="arm2_seg15_sucker" size="0.0016625" pos="0 -0.0059375 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
                                       <body name="arm2_seg16" pos="0 0 0.0125">
                                         <inertial pos="0 0 0" mass="0.000659381" diaginertia="1.95844e-08 1.95844e-08 5.27505e-09"/>
                                         <joint name="arm2_seg16_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="136.345" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="0.000204323" damping="1.39674" limited="true"/>
-                                        <joint name="arm2_seg16_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00054538" range="-1.2 1.2" armature="1.1862e-09" damping="4.73421e-05" axis="1 0 0" limited="true"/>
-                                        <joint name="arm2_seg16_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00054538" range="-1.2 1.2" armature="1.1862e-09" damping="4.73421e-05" axis="0 1 0" limited="true"/>
+                                        <joint name="arm2_seg16_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00054538" range="-1.2 1.2" armature="5.79713e-08" damping="4.73421e-05" axis="1 0 0" limited="true"/>
+                                        <joint name="arm2_seg16_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00054538" range="-1.2 1.2" armature="5.79713e-08" damping="4.73421e-05" axis="0 1 0" limited="true"/>
                                         <geom name="arm2_seg16_collision" class="collision" size="0.00425 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
                                         <site name="arm2_seg16_sucker" size="0.0014875" pos="0 -0.0053125 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
                                         <body name="arm2_seg17" pos="0 0 0.0125">
                                           <inertial pos="0 0 0" mass="0.000505639" diaginertia="1.45339e-08 1.45339e-08 3.09704e-09"/>
                                           <joint name="arm2_seg17_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="106.186" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="0.000155663" damping="1.08285" limited="true"/>
-                                          <joint name="arm2_seg17_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.000325194" range="-1.2 1.2" armature="7.07297e-10" damping="3.22613e-05" axis="1 0 0" limited="true"/>
-                                          <joint name="arm2_seg17_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.000325194" range="-1.2 1.2" armature="7.07297e-10" damping="3.22613e-05" axis="0 1 0" limited="true"/>
+                                          <joint name="arm2_seg17_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.000325194" range="-1.2 1.2" armature="4.56404e-08" damping="3.22613e-05" axis="1 0 0" limited="true"/>
+                                          <joint name="arm2_seg17_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.000325194" range="-1.2 1.2" armature="4.56404e-08" damping="3.22613e-05" axis="0 1 0" limited="true"/>
                                           <geom name="arm2_seg17_collision" class="collision" size="0.00375 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
                                           <site name="arm2_seg17_sucker" size="0.0013125" pos="0 -0.0046875 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
                                           <body name="arm2_seg18" pos="0 0 0.0125">
                                             <inertial pos="0 0 0" mass="0.000372397" diaginertia="1.039e-08 1.039e-08 1.67578e-09"/>
                                             <joint name="arm2_seg18_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="79.7965" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="0.000114721" damping="0.810031" limited="true"/>
-                                            <joint name="arm2_seg18_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.000179542" range="-1.2 1.2" armature="3.90504e-10" damping="2.07803e-05" axis="1 0 0" limited="true"/>
-                                            <joint name="arm2_seg18_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.000179542" range="-1.2 1.2" armature="3.90504e-10" damping="2.07803e-05" axis="0 1 0" limited="true"/>
+                                            <joint name="arm2_seg18_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.000179542" range="-1.2 1.2" armature="3.4678e-08" damping="2.07803e-05" axis="1 0 0" limited="true"/>
+                                            <joint name="arm2_seg18_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.000179542" range="-1.2 1.2" armature="3.4678e-08" damping="2.07803e-05" axis="0 1 0" limited="true"/>
                                             <geom name="arm2_seg18_collision" class="collision" size="0.00325 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
                                             <site name="arm2_seg18_sucker" size="0.0011375" pos="0 -0.0040625 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
                                             <body name="arm2_seg19" pos="0 0 0.0125">
                                               <inertial pos="0 0 0" mass="0.000259653" diaginertia="7.0527e-09 7.0527e-09 8.11414e-10"/>
                                               <joint name="arm2_seg19_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="57.177" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="8.0834e-05" damping="0.577766" limited="true"/>
-                                              <joint name="arm2_seg19_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="8.9339e-05" range="-1.2 1.2" armature="1.94312e-10" damping="1.24082e-05" axis="1 0 0" limited="true"/>
-                                              <joint name="arm2_seg19_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="8.9339e-05" range="-1.2 1.2" armature="1.94312e-10" damping="1.24082e-05" axis="0 1 0" limited="true"/>
+                                              <joint name="arm2_seg19_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="8.9339e-05" range="-1.2 1.2" armature="2.51422e-08" damping="1.24082e-05" axis="1 0 0" limited="true"/>
+                                              <joint name="arm2_seg19_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="8.9339e-05" range="-1.2 1.2" armature="2.51422e-08" damping="1.24082e-05" axis="0 1 0" limited="true"/>
                                               <geom name="arm2_seg19_collision" class="collision" size="0.00275 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
                                               <site name="arm2_seg19_sucker" size="0.0009625" pos="0 -0.0034375 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
                                               <body name="arm2_seg20" pos="0 0 0.0125">
                                                 <inertial pos="0 0 0" mass="0.000104203" diaginertia="7.04692e-10 7.04692e-10 2.08405e-10"/>
                                                 <joint name="arm2_seg20_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="38.3274" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="5.34351e-05" damping="0.385523" limited="true"/>
-                                                <joint name="arm2_seg20_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="3.83274e-05" range="-1.2 1.2" armature="8.33622e-11" damping="6.65407e-06" axis="1 0 0" limited="true"/>
-                                                <joint name="arm2_seg20_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="3.83274e-05" range="-1.2 1.2" armature="8.33622e-11" damping="6.65407e-06" axis="0 1 0" limited="true"/>
+                                                <joint name="arm2_seg20_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="3.83274e-05" range="-1.2 1.2" armature="2.08153e-08" damping="6.65407e-06" axis="1 0 0" limited="true"/>
+                                                <joint name="arm2_seg20_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="3.83274e-05" range="-1.2 1.2" armature="2.08153e-08" damping="6.65407e-06" axis="0 1 0" limited="true"/>
                                                 <geom name="arm2_seg20_collision" class="collision" size="0.00225 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
                                                 <site name="arm2_seg20_sucker" size="0.0007875" pos="0 -0.0028125 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
                                               </body>
@@ -396,141 +396,141 @@
         <body name="arm3_seg01" pos="0 0 0.0125">
           <inertial pos="0 0 0" mass="0.00542537" diaginertia="3.1913e-07 3.1913e-07 3.58753e-07"/>
           <joint name="arm3_seg01_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="1041.12" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="0.00261317" damping="11.3929" limited="true"/>
-          <joint name="arm3_seg01_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0344222" range="-1.2 1.2" armature="7.48682e-08" damping="0.00103932" axis="1 0 0" limited="true"/>
-          <joint name="arm3_seg01_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0344222" range="-1.2 1.2" armature="7.48682e-08" damping="0.00103932" axis="0 1 0" limited="true"/>
+          <joint name="arm3_seg01_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0344222" range="-1.2 1.2" armature="3.3918e-07" damping="0.00103932" axis="1 0 0" limited="true"/>
+          <joint name="arm3_seg01_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0344222" range="-1.2 1.2" armature="3.3918e-07" damping="0.00103932" axis="0 1 0" limited="true"/>
           <geom name="arm3_seg01_collision" class="collision" size="0.01175 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
           <site name="arm3_seg01_sucker" size="0.0041125" pos="0 -0.0146875 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
           <body name="arm3_seg02" pos="0 0 0.0125">
             <inertial pos="0 0 0" mass="0.00496415" diaginertia="2.78035e-07 2.78035e-07 3.00331e-07"/>
             <joint name="arm3_seg02_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="954.416" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="0.00230212" damping="10.3996" limited="true"/>
-            <joint name="arm3_seg02_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0288711" range="-1.2 1.2" armature="6.27946e-08" damping="0.000911335" axis="1 0 0" limited="true"/>
-            <joint name="arm3_seg02_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0288711" range="-1.2 1.2" armature="6.27946e-08" damping="0.000911335" axis="0 1 0" limited="true"/>
+            <joint name="arm3_seg02_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0288711" range="-1.2 1.2" armature="3.19608e-07" damping="0.000911335" axis="1 0 0" limited="true"/>
+            <joint name="arm3_seg02_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0288711" range="-1.2 1.2" armature="3.19608e-07" damping="0.000911335" axis="0 1 0" limited="true"/>
             <geom name="arm3_seg02_collision" class="collision" size="0.01125 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
             <site name="arm3_seg02_sucker" size="0.0039375" pos="0 -0.0140625 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
             <body name="arm3_seg03" pos="0 0 0.0125">
               <inertial pos="0 0 0" mass="0.00452342" diaginertia="2.4119e-07 2.4119e-07 2.49354e-07"/>
               <joint name="arm3_seg03_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="871.478" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="0.00202056" damping="9.45527" limited="true"/>
-              <joint name="arm3_seg03_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0240201" range="-1.2 1.2" armature="5.22437e-08" damping="0.000794316" axis="1 0 0" limited="true"/>
-              <joint name="arm3_seg03_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0240201" range="-1.2 1.2" armature="5.22437e-08" damping="0.000794316" axis="0 1 0" limited="true"/>
+              <joint name="arm3_seg03_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0240201" range="-1.2 1.2" armature="2.9942e-07" damping="0.000794316" axis="1 0 0" limited="true"/>
+              <joint name="arm3_seg03_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0240201" range="-1.2 1.2" armature="2.9942e-07" damping="0.000794316" axis="0 1 0" limited="true"/>
               <geom name="arm3_seg03_collision" class="collision" size="0.01075 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
               <site name="arm3_seg03_sucker" size="0.0037625" pos="0 -0.0134375 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
               <body name="arm3_seg04" pos="0 0 0.0125">
                 <inertial pos="0 0 0" mass="0.00410319" diaginertia="2.08265e-07 2.08265e-07 2.0516e-07"/>
                 <joint name="arm3_seg04_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="792.31" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="0.00176636" damping="8.55938" limited="true"/>
-                <joint name="arm3_seg04_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0198077" range="-1.2 1.2" armature="4.30818e-08" damping="0.000687769" axis="1 0 0" limited="true"/>
-                <joint name="arm3_seg04_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0198077" range="-1.2 1.2" armature="4.30818e-08" damping="0.000687769" axis="0 1 0" limited="true"/>
+                <joint name="arm3_seg04_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0198077" range="-1.2 1.2" armature="2.78815e-07" damping="0.000687769" axis="1 0 0" limited="true"/>
+                <joint name="arm3_seg04_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0198077" range="-1.2 1.2" armature="2.78815e-07" damping="0.000687769" axis="0 1 0" limited="true"/>
                 <geom name="arm3_seg04_collision" class="collision" size="0.01025 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
                 <site name="arm3_seg04_sucker" size="0.0035875" pos="0 -0.0128125 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
                 <body name="arm3_seg05" pos="0 0 0.0125">
                   <inertial pos="0 0 0" mass="0.00370347" diaginertia="1.78944e-07 1.78944e-07 1.67119e-07"/>
                   <joint name="arm3_seg05_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="716.911" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="0.00153745" damping="7.71143" limited="true"/>
-                  <joint name="arm3_seg05_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0161753" range="-1.2 1.2" armature="3.51813e-08" damping="0.000591203" axis="1 0 0" limited="true"/>
-                  <joint name="arm3_seg05_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0161753" range="-1.2 1.2" armature="3.51813e-08" damping="0.000591203" axis="0 1 0" limited="true"/>
+                  <joint name="arm3_seg05_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0161753" range="-1.2 1.2" armature="2.57978e-07" damping="0.000591203" axis="1 0 0" limited="true"/>
+                  <joint name="arm3_seg05_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0161753" range="-1.2 1.2" armature="2.57978e-07" damping="0.000591203" axis="0 1 0" limited="true"/>
                   <geom name="arm3_seg05_collision" class="collision" size="0.00975 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
                   <site name="arm3_seg05_sucker" size="0.0034125" pos="0 -0.0121875 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
                   <body name="arm3_seg06" pos="0 0 0.0125">
                     <inertial pos="0 0 0" mass="0.00332424" diaginertia="1.52929e-07 1.52929e-07 1.34632e-07"/>
                     <joint name="arm3_seg06_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="645.283" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="0.00133191" damping="6.91089" limited="true"/>
-                    <joint name="arm3_seg06_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.013067" range="-1.2 1.2" armature="2.84207e-08" damping="0.000504127" axis="1 0 0" limited="true"/>
-                    <joint name="arm3_seg06_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.013067" range="-1.2 1.2" armature="2.84207e-08" damping="0.000504127" axis="0 1 0" limited="true"/>
+                    <joint name="arm3_seg06_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.013067" range="-1.2 1.2" armature="2.3709e-07" damping="0.000504127" axis="1 0 0" limited="true"/>
+                    <joint name="arm3_seg06_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.013067" range="-1.2 1.2" armature="2.3709e-07" damping="0.000504127" axis="0 1 0" limited="true"/>
                     <geom name="arm3_seg06_collision" class="collision" size="0.00925 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
                     <site name="arm3_seg06_sucker" size="0.0032375" pos="0 -0.0115625 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
                     <body name="arm3_seg07" pos="0 0 0.0125">
                       <inertial pos="0 0 0" mass="0.00296551" diaginertia="1.29934e-07 1.29934e-07 1.07129e-07"/>
                       <joint name="arm3_seg07_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="577.425" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="0.00114789" damping="6.15722" limited="true"/>
-                      <joint name="arm3_seg07_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0104297" range="-1.2 1.2" armature="2.26847e-08" damping="0.000426051" axis="1 0 0" limited="true"/>
-                      <joint name="arm3_seg07_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0104297" range="-1.2 1.2" armature="2.26847e-08" damping="0.000426051" axis="0 1 0" limited="true"/>
+                      <joint name="arm3_seg07_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0104297" range="-1.2 1.2" armature="2.16318e-07" damping="0.000426051" axis="1 0 0" limited="true"/>
+                      <joint name="arm3_seg07_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0104297" range="-1.2 1.2" armature="2.16318e-07" damping="0.000426051" axis="0 1 0" limited="true"/>
                       <geom name="arm3_seg07_collision" class="collision" size="0.00875 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
                       <site name="arm3_seg07_sucker" size="0.0030625" pos="0 -0.0109375 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
                       <body name="arm3_seg08" pos="0 0 0.0125">
                         <inertial pos="0 0 0" mass="0.00262727" diaginertia="1.09691e-07 1.09691e-07 8.40728e-08"/>
                         <joint name="arm3_seg08_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="513.336" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="0.000983642" damping="5.44991" limited="true"/>
-                        <joint name="arm3_seg08_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00821338" range="-1.2 1.2" armature="1.78641e-08" damping="0.000356483" axis="1 0 0" limited="true"/>
-                        <joint name="arm3_seg08_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00821338" range="-1.2 1.2" armature="1.78641e-08" damping="0.000356483" axis="0 1 0" limited="true"/>
+                        <joint name="arm3_seg08_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00821338" range="-1.2 1.2" armature="1.95823e-07" damping="0.000356483" axis="1 0 0" limited="true"/>
+                        <joint name="arm3_seg08_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00821338" range="-1.2 1.2" armature="1.95823e-07" damping="0.000356483" axis="0 1 0" limited="true"/>
                         <geom name="arm3_seg08_collision" class="collision" size="0.00825 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
                         <site name="arm3_seg08_sucker" size="0.0028875" pos="0 -0.0103125 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
                         <body name="arm3_seg09" pos="0 0 0.0125">
                           <inertial pos="0 0 0" mass="0.00230954" diaginertia="9.1945e-08 9.1945e-08 6.49559e-08"/>
                           <joint name="arm3_seg09_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="453.018" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="0.000837516" damping="4.78842" limited="true"/>
-                          <joint name="arm3_seg09_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00637056" range="-1.2 1.2" armature="1.3856e-08" damping="0.000294933" axis="1 0 0" limited="true"/>
-                          <joint name="arm3_seg09_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00637056" range="-1.2 1.2" armature="1.3856e-08" damping="0.000294933" axis="0 1 0" limited="true"/>
+                          <joint name="arm3_seg09_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00637056" range="-1.2 1.2" armature="1.75756e-07" damping="0.000294933" axis="1 0 0" limited="true"/>
+                          <joint name="arm3_seg09_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00637056" range="-1.2 1.2" armature="1.75756e-07" damping="0.000294933" axis="0 1 0" limited="true"/>
                           <geom name="arm3_seg09_collision" class="collision" size="0.00775 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
                           <site name="arm3_seg09_sucker" size="0.0027125" pos="0 -0.0096875 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
                           <body name="arm3_seg10" pos="0 0 0.0125">
                             <inertial pos="0 0 0" mass="0.00201231" diaginertia="7.64589e-08 7.64589e-08 4.93015e-08"/>
                             <joint name="arm3_seg10_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="396.469" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="0.000707965" damping="4.17222" limited="true"/>
-                            <joint name="arm3_seg10_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00485675" range="-1.2 1.2" armature="1.05634e-08" damping="0.00024091" axis="1 0 0" limited="true"/>
-                            <joint name="arm3_seg10_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00485675" range="-1.2 1.2" armature="1.05634e-08" damping="0.00024091" axis="0 1 0" limited="true"/>
+                            <joint name="arm3_seg10_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00485675" range="-1.2 1.2" armature="1.56257e-07" damping="0.00024091" axis="1 0 0" limited="true"/>
+                            <joint name="arm3_seg10_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00485675" range="-1.2 1.2" armature="1.56257e-07" damping="0.00024091" axis="0 1 0" limited="true"/>
                             <geom name="arm3_seg10_collision" class="collision" size="0.00725 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
                             <site name="arm3_seg10_sucker" size="0.0025375" pos="0 -0.0090625 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
                             <body name="arm3_seg11" pos="0 0 0.0125">
                               <inertial pos="0 0 0" mass="0.00173557" diaginertia="6.30094e-08 6.30094e-08 3.6664e-08"/>
                               <joint name="arm3_seg11_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="343.69" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="0.000593536" damping="3.6008" limited="true"/>
-                              <joint name="arm3_seg11_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00363023" range="-1.2 1.2" armature="7.89575e-09" damping="0.000193922" axis="1 0 0" limited="true"/>
-                              <joint name="arm3_seg11_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00363023" range="-1.2 1.2" armature="7.89575e-09" damping="0.000193922" axis="0 1 0" limited="true"/>
+                              <joint name="arm3_seg11_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00363023" range="-1.2 1.2" armature="1.3746e-07" damping="0.000193922" axis="1 0 0" limited="true"/>
+                              <joint name="arm3_seg11_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00363023" range="-1.2 1.2" armature="1.3746e-07" damping="0.000193922" axis="0 1 0" limited="true"/>
                               <geom name="arm3_seg11_collision" class="collision" size="0.00675 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
                               <site name="arm3_seg11_sucker" size="0.0023625" pos="0 -0.0084375 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
                               <body name="arm3_seg12" pos="0 0 0.0125">
                                 <inertial pos="0 0 0" mass="0.00147934" diaginertia="5.1389e-08 5.1389e-08 2.66281e-08"/>
                                 <joint name="arm3_seg12_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="294.681" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="0.000492877" damping="3.07361" limited="true"/>
-                                <joint name="arm3_seg12_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00265213" range="-1.2 1.2" armature="5.76839e-09" damping="0.00015348" axis="1 0 0" limited="true"/>
-                                <joint name="arm3_seg12_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00265213" range="-1.2 1.2" armature="5.76839e-09" damping="0.00015348" axis="0 1 0" limited="true"/>
+                                <joint name="arm3_seg12_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00265213" range="-1.2 1.2" armature="1.19487e-07" damping="0.00015348" axis="1 0 0" limited="true"/>
+                                <joint name="arm3_seg12_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00265213" range="-1.2 1.2" armature="1.19487e-07" damping="0.00015348" axis="0 1 0" limited="true"/>
                                 <geom name="arm3_seg12_collision" class="collision" size="0.00625 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
                                 <site name="arm3_seg12_sucker" size="0.0021875" pos="0 -0.0078125 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
                                 <body name="arm3_seg13" pos="0 0 0.0125">
                                   <inertial pos="0 0 0" mass="0.0012436" diaginertia="4.14053e-08 4.14053e-08 1.88094e-08"/>
                                   <joint name="arm3_seg13_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="249.442" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="0.000404733" damping="2.59014" limited="true"/>
-                                  <joint name="arm3_seg13_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00188641" range="-1.2 1.2" armature="4.10294e-09" damping="0.000119091" axis="1 0 0" limited="true"/>
-                                  <joint name="arm3_seg13_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00188641" range="-1.2 1.2" armature="4.10294e-09" damping="0.000119091" axis="0 1 0" limited="true"/>
+                                  <joint name="arm3_seg13_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00188641" range="-1.2 1.2" armature="1.02451e-07" damping="0.000119091" axis="1 0 0" limited="true"/>
+                                  <joint name="arm3_seg13_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00188641" range="-1.2 1.2" armature="1.02451e-07" damping="0.000119091" axis="0 1 0" limited="true"/>
                                   <geom name="arm3_seg13_collision" class="collision" size="0.00575 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
                                   <site name="arm3_seg13_sucker" size="0.0020125" pos="0 -0.0071875 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
                                   <body name="arm3_seg14" pos="0 0 0.0125">
                                     <inertial pos="0 0 0" mass="0.00102836" diaginertia="3.28818e-08 3.28818e-08 1.28545e-08"/>
                                     <joint name="arm3_seg14_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="207.973" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="0.000327948" damping="2.14986" limited="true"/>
-                                    <joint name="arm3_seg14_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00129983" range="-1.2 1.2" armature="2.82714e-09" damping="9.02662e-05" axis="1 0 0" limited="true"/>
-                                    <joint name="arm3_seg14_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00129983" range="-1.2 1.2" armature="2.82714e-09" damping="9.02662e-05" axis="0 1 0" limited="true"/>
+                                    <joint name="arm3_seg14_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00129983" range="-1.2 1.2" armature="8.64581e-08" damping="9.02662e-05" axis="1 0 0" limited="true"/>
+                                    <joint name="arm3_seg14_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00129983" range="-1.2 1.2" armature="8.64581e-08" damping="9.02662e-05" axis="0 1 0" limited="true"/>
                                     <geom name="arm3_seg14_collision" class="collision" size="0.00525 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
                                     <site name="arm3_seg14_sucker" size="0.0018375" pos="0 -0.0065625 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
                                     <body name="arm3_seg15" pos="0 0 0.0125">
                                       <inertial pos="0 0 0" mass="0.000833622" diaginertia="2.56568e-08 2.56568e-08 8.44042e-09"/>
                                       <joint name="arm3_seg15_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="170.274" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="0.000261465" damping="1.75223" limited="true"/>
-                                      <joint name="arm3_seg15_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.000862014" range="-1.2 1.2" armature="1.87488e-09" damping="6.65134e-05" axis="1 0 0" limited="true"/>
-                                      <joint name="arm3_seg15_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.000862014" range="-1.2 1.2" armature="1.87488e-09" damping="6.65134e-05" axis="0 1 0" limited="true"/>
+                                      <joint name="arm3_seg15_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.000862014" range="-1.2 1.2" armature="7.16028e-08" damping="6.65134e-05" axis="1 0 0" limited="true"/>
+                                      <joint name="arm3_seg15_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.000862014" range="-1.2 1.2" armature="7.16028e-08" damping="6.65134e-05" axis="0 1 0" limited="true"/>
                                       <geom name="arm3_seg15_collision" class="collision" size="0.00475 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
                                       <site name="arm3_seg15_sucker" size="0.0016625" pos="0 -0.0059375 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
                                       <body name="arm3_seg16" pos="0 0 0.0125">
                                         <inertial pos="0 0 0" mass="0.000659381" diaginertia="1.95844e-08 1.95844e-08 5.27505e-09"/>
                                         <joint name="arm3_seg16_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="136.345" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="0.000204323" damping="1.39674" limited="true"/>
-                                        <joint name="arm3_seg16_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00054538" range="-1.2 1.2" armature="1.1862e-09" damping="4.73421e-05" axis="1 0 0" limited="true"/>
-                                        <joint name="arm3_seg16_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00054538" range="-1.2 1.2" armature="1.1862e-09" damping="4.73421e-05" axis="0 1 0" limited="true"/>
+                                        <joint name="arm3_seg16_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00054538" range="-1.2 1.2" armature="5.79713e-08" damping="4.73421e-05" axis="1 0 0" limited="true"/>
+                                        <joint name="arm3_seg16_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00054538" range="-1.2 1.2" armature="5.79713e-08" damping="4.73421e-05" axis="0 1 0" limited="true"/>
                                         <geom name="arm3_seg16_collision" class="collision" size="0.00425 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
                                         <site name="arm3_seg16_sucker" size="0.0014875" pos="0 -0.0053125 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
                                         <body name="arm3_seg17" pos="0 0 0.0125">
                                           <inertial pos="0 0 0" mass="0.000505639" diaginertia="1.45339e-08 1.45339e-08 3.09704e-09"/>
                                           <joint name="arm3_seg17_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="106.186" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="0.000155663" damping="1.08285" limited="true"/>
-                                          <joint name="arm3_seg17_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.000325194" range="-1.2 1.2" armature="7.07297e-10" damping="3.22613e-05" axis="1 0 0" limited="true"/>
-                                          <joint name="arm3_seg17_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.000325194" range="-1.2 1.2" armature="7.07297e-10" damping="3.22613e-05" axis="0 1 0" limited="true"/>
+                                          <joint name="arm3_seg17_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.000325194" range="-1.2 1.2" armature="4.56404e-08" damping="3.22613e-05" axis="1 0 0" limited="true"/>
+                                          <joint name="arm3_seg17_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.000325194" range="-1.2 1.2" armature="4.56404e-08" damping="3.22613e-05" axis="0 1 0" limited="true"/>
                                           <geom name="arm3_seg17_collision" class="collision" size="0.00375 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
                                           <site name="arm3_seg17_sucker" size="0.0013125" pos="0 -0.0046875 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
                                           <body name="arm3_seg18" pos="0 0 0.0125">
                                             <inertial pos="0 0 0" mass="0.000372397" diaginertia="1.039e-08 1.039e-08 1.67578e-09"/>
                                             <joint name="arm3_seg18_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="79.7965" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="0.000114721" damping="0.810031" limited="true"/>
-                                            <joint name="arm3_seg18_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.000179542" range="-1.2 1.2" armature="3.90504e-10" damping="2.07803e-05" axis="1 0 0" limited="true"/>
-                                            <joint name="arm3_seg18_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.000179542" range="-1.2 1.2" armature="3.90504e-10" damping="2.07803e-05" axis="0 1 0" limited="true"/>
+                                            <joint name="arm3_seg18_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.000179542" range="-1.2 1.2" armature="3.4678e-08" damping="2.07803e-05" axis="1 0 0" limited="true"/>
+                                            <joint name="arm3_seg18_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.000179542" range="-1.2 1.2" armature="3.4678e-08" damping="2.07803e-05" axis="0 1 0" limited="true"/>
                                             <geom name="arm3_seg18_collision" class="collision" size="0.00325 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
                                             <site name="arm3_seg18_sucker" size="0.0011375" pos="0 -0.0040625 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
                                             <body name="arm3_seg19" pos="0 0 0.0125">
                                               <inertial pos="0 0 0" mass="0.000259653" diaginertia="7.0527e-09 7.0527e-09 8.11414e-10"/>
                                               <joint name="arm3_seg19_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="57.177" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="8.0834e-05" damping="0.577766" limited="true"/>
-                                              <joint name="arm3_seg19_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="8.9339e-05" range="-1.2 1.2" armature="1.94312e-10" damping="1.24082e-05" axis="1 0 0" limited="true"/>
-                                              <joint name="arm3_seg19_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="8.9339e-05" range="-1.2 1.2" armature="1.94312e-10" damping="1.24082e-05" axis="0 1 0" limited="true"/>
+                                              <joint name="arm3_seg19_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="8.9339e-05" range="-1.2 1.2" armature="2.51422e-08" damping="1.24082e-05" axis="1 0 0" limited="true"/>
+                                              <joint name="arm3_seg19_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="8.9339e-05" range="-1.2 1.2" armature="2.51422e-08" damping="1.24082e-05" axis="0 1 0" limited="true"/>
                                               <geom name="arm3_seg19_collision" class="collision" size="0.00275 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
                                               <site name="arm3_seg19_sucker" size="0.0009625" pos="0 -0.0034375 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
                                               <body name="arm3_seg20" pos="0 0 0.0125">
                                                 <inertial pos="0 0 0" mass="0.000104203" diaginertia="7.04692e-10 7.04692e-10 2.08405e-10"/>
                                                 <joint name="arm3_seg20_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="38.3274" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="5.34351e-05" damping="0.385523" limited="true"/>
-                                                <joint name="arm3_seg20_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="3.83274e-05" range="-1.2 1.2" armature="8.33622e-11" damping="6.65407e-06" axis="1 0 0" limited="true"/>
-                                                <joint name="arm3_seg20_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="3.83274e-05" range="-1.2 1.2" armature="8.33622e-11" damping="6.65407e-06" axis="0 1 0" limited="true"/>
+                                                <joint name="arm3_seg20_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="3.83274e-05" range="-1.2 1.2" armature="2.08153e-08" damping="6.65407e-06" axis="1 0 0" limited="true"/>
+                                                <joint name="arm3_seg20_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="3.83274e-05" range="-1.2 1.2" armature="2.08153e-08" damping="6.65407e-06" axis="0 1 0" limited="true"/>
                                                 <geom name="arm3_seg20_collision" class="collision" size="0.00225 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
                                                 <site name="arm3_seg20_sucker" size="0.0007875" pos="0 -0.0028125 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
                                               </body>
@@ -559,141 +559,141 @@
         <body name="arm4_seg01" pos="0 0 0.0125">
           <inertial pos="0 0 0" mass="0.00542537" diaginertia="3.1913e-07 3.1913e-07 3.58753e-07"/>
           <joint name="arm4_seg01_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="1041.12" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="0.00261317" damping="11.3929" limited="true"/>
-          <joint name="arm4_seg01_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0344222" range="-1.2 1.2" armature="7.48682e-08" damping="0.00103932" axis="1 0 0" limited="true"/>
-          <joint name="arm4_seg01_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0344222" range="-1.2 1.2" armature="7.48682e-08" damping="0.00103932" axis="0 1 0" limited="true"/>
+          <joint name="arm4_seg01_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0344222" range="-1.2 1.2" armature="3.3918e-07" damping="0.00103932" axis="1 0 0" limited="true"/>
+          <joint name="arm4_seg01_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0344222" range="-1.2 1.2" armature="3.3918e-07" damping="0.00103932" axis="0 1 0" limited="true"/>
           <geom name="arm4_seg01_collision" class="collision" size="0.01175 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
           <site name="arm4_seg01_sucker" size="0.0041125" pos="0 -0.0146875 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
           <body name="arm4_seg02" pos="0 0 0.0125">
             <inertial pos="0 0 0" mass="0.00496415" diaginertia="2.78035e-07 2.78035e-07 3.00331e-07"/>
             <joint name="arm4_seg02_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="954.416" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="0.00230212" damping="10.3996" limited="true"/>
-            <joint name="arm4_seg02_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0288711" range="-1.2 1.2" armature="6.27946e-08" damping="0.000911335" axis="1 0 0" limited="true"/>
-            <joint name="arm4_seg02_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0288711" range="-1.2 1.2" armature="6.27946e-08" damping="0.000911335" axis="0 1 0" limited="true"/>
+            <joint name="arm4_seg02_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0288711" range="-1.2 1.2" armature="3.19608e-07" damping="0.000911335" axis="1 0 0" limited="true"/>
+            <joint name="arm4_seg02_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0288711" range="-1.2 1.2" armature="3.19608e-07" damping="0.000911335" axis="0 1 0" limited="true"/>
             <geom name="arm4_seg02_collision" class="collision" size="0.01125 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
             <site name="arm4_seg02_sucker" size="0.0039375" pos="0 -0.0140625 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
             <body name="arm4_seg03" pos="0 0 0.0125">
               <inertial pos="0 0 0" mass="0.00452342" diaginertia="2.4119e-07 2.4119e-07 2.49354e-07"/>
               <joint name="arm4_seg03_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="871.478" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="0.00202056" damping="9.45527" limited="true"/>
-              <joint name="arm4_seg03_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0240201" range="-1.2 1.2" armature="5.22437e-08" damping="0.000794316" axis="1 0 0" limited="true"/>
-              <joint name="arm4_seg03_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0240201" range="-1.2 1.2" armature="5.22437e-08" damping="0.000794316" axis="0 1 0" limited="true"/>
+              <joint name="arm4_seg03_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0240201" range="-1.2 1.2" armature="2.9942e-07" damping="0.000794316" axis="1 0 0" limited="true"/>
+              <joint name="arm4_seg03_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0240201" range="-1.2 1.2" armature="2.9942e-07" damping="0.000794316" axis="0 1 0" limited="true"/>
               <geom name="arm4_seg03_collision" class="collision" size="0.01075 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
               <site name="arm4_seg03_sucker" size="0.0037625" pos="0 -0.0134375 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
               <body name="arm4_seg04" pos="0 0 0.0125">
                 <inertial pos="0 0 0" mass="0.00410319" diaginertia="2.08265e-07 2.08265e-07 2.0516e-07"/>
                 <joint name="arm4_seg04_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="792.31" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="0.00176636" damping="8.55938" limited="true"/>
-                <joint name="arm4_seg04_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0198077" range="-1.2 1.2" armature="4.30818e-08" damping="0.000687769" axis="1 0 0" limited="true"/>
-                <joint name="arm4_seg04_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0198077" range="-1.2 1.2" armature="4.30818e-08" damping="0.000687769" axis="0 1 0" limited="true"/>
+                <joint name="arm4_seg04_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0198077" range="-1.2 1.2" armature="2.78815e-07" damping="0.000687769" axis="1 0 0" limited="true"/>
+                <joint name="arm4_seg04_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0198077" range="-1.2 1.2" armature="2.78815e-07" damping="0.000687769" axis="0 1 0" limited="true"/>
                 <geom name="arm4_seg04_collision" class="collision" size="0.01025 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
                 <site name="arm4_seg04_sucker" size="0.0035875" pos="0 -0.0128125 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
                 <body name="arm4_seg05" pos="0 0 0.0125">
                   <inertial pos="0 0 0" mass="0.00370347" diaginertia="1.78944e-07 1.78944e-07 1.67119e-07"/>
                   <joint name="arm4_seg05_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="716.911" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="0.00153745" damping="7.71143" limited="true"/>
-                  <joint name="arm4_seg05_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0161753" range="-1.2 1.2" armature="3.51813e-08" damping="0.000591203" axis="1 0 0" limited="true"/>
-                  <joint name="arm4_seg05_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0161753" range="-1.2 1.2" armature="3.51813e-08" damping="0.000591203" axis="0 1 0" limited="true"/>
+                  <joint name="arm4_seg05_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0161753" range="-1.2 1.2" armature="2.57978e-07" damping="0.000591203" axis="1 0 0" limited="true"/>
+                  <joint name="arm4_seg05_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0161753" range="-1.2 1.2" armature="2.57978e-07" damping="0.000591203" axis="0 1 0" limited="true"/>
                   <geom name="arm4_seg05_collision" class="collision" size="0.00975 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
                   <site name="arm4_seg05_sucker" size="0.0034125" pos="0 -0.0121875 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
                   <body name="arm4_seg06" pos="0 0 0.0125">
                     <inertial pos="0 0 0" mass="0.00332424" diaginertia="1.52929e-07 1.52929e-07 1.34632e-07"/>
                     <joint name="arm4_seg06_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="645.283" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="0.00133191" damping="6.91089" limited="true"/>
-                    <joint name="arm4_seg06_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.013067" range="-1.2 1.2" armature="2.84207e-08" damping="0.000504127" axis="1 0 0" limited="true"/>
-                    <joint name="arm4_seg06_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.013067" range="-1.2 1.2" armature="2.84207e-08" damping="0.000504127" axis="0 1 0" limited="true"/>
+                    <joint name="arm4_seg06_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.013067" range="-1.2 1.2" armature="2.3709e-07" damping="0.000504127" axis="1 0 0" limited="true"/>
+                    <joint name="arm4_seg06_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.013067" range="-1.2 1.2" armature="2.3709e-07" damping="0.000504127" axis="0 1 0" limited="true"/>
                     <geom name="arm4_seg06_collision" class="collision" size="0.00925 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
                     <site name="arm4_seg06_sucker" size="0.0032375" pos="0 -0.0115625 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
                     <body name="arm4_seg07" pos="0 0 0.0125">
                       <inertial pos="0 0 0" mass="0.00296551" diaginertia="1.29934e-07 1.29934e-07 1.07129e-07"/>
                       <joint name="arm4_seg07_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="577.425" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="0.00114789" damping="6.15722" limited="true"/>
-                      <joint name="arm4_seg07_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0104297" range="-1.2 1.2" armature="2.26847e-08" damping="0.000426051" axis="1 0 0" limited="true"/>
-                      <joint name="arm4_seg07_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0104297" range="-1.2 1.2" armature="2.26847e-08" damping="0.000426051" axis="0 1 0" limited="true"/>
+                      <joint name="arm4_seg07_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0104297" range="-1.2 1.2" armature="2.16318e-07" damping="0.000426051" axis="1 0 0" limited="true"/>
+                      <joint name="arm4_seg07_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0104297" range="-1.2 1.2" armature="2.16318e-07" damping="0.000426051" axis="0 1 0" limited="true"/>
                       <geom name="arm4_seg07_collision" class="collision" size="0.00875 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
                       <site name="arm4_seg07_sucker" size="0.0030625" pos="0 -0.0109375 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
                       <body name="arm4_seg08" pos="0 0 0.0125">
                         <inertial pos="0 0 0" mass="0.00262727" diaginertia="1.09691e-07 1.09691e-07 8.40728e-08"/>
                         <joint name="arm4_seg08_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="513.336" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="0.000983642" damping="5.44991" limited="true"/>
-                        <joint name="arm4_seg08_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00821338" range="-1.2 1.2" armature="1.78641e-08" damping="0.000356483" axis="1 0 0" limited="true"/>
-                        <joint name="arm4_seg08_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00821338" range="-1.2 1.2" armature="1.78641e-08" damping="0.000356483" axis="0 1 0" limited="true"/>
+                        <joint name="arm4_seg08_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00821338" range="-1.2 1.2" armature="1.95823e-07" damping="0.000356483" axis="1 0 0" limited="true"/>
+                        <joint name="arm4_seg08_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00821338" range="-1.2 1.2" armature="1.95823e-07" damping="0.000356483" axis="0 1 0" limited="true"/>
                         <geom name="arm4_seg08_collision" class="collision" size="0.00825 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
                         <site name="arm4_seg08_sucker" size="0.0028875" pos="0 -0.0103125 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
                         <body name="arm4_seg09" pos="0 0 0.0125">
                           <inertial pos="0 0 0" mass="0.00230954" diaginertia="9.1945e-08 9.1945e-08 6.49559e-08"/>
                           <joint name="arm4_seg09_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="453.018" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="0.000837516" damping="4.78842" limited="true"/>
-                          <joint name="arm4_seg09_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00637056" range="-1.2 1.2" armature="1.3856e-08" damping="0.000294933" axis="1 0 0" limited="true"/>
-                          <joint name="arm4_seg09_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00637056" range="-1.2 1.2" armature="1.3856e-08" damping="0.000294933" axis="0 1 0" limited="true"/>
+                          <joint name="arm4_seg09_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00637056" range="-1.2 1.2" armature="1.75756e-07" damping="0.000294933" axis="1 0 0" limited="true"/>
+                          <joint name="arm4_seg09_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00637056" range="-1.2 1.2" armature="1.75756e-07" damping="0.000294933" axis="0 1 0" limited="true"/>
                           <geom name="arm4_seg09_collision" class="collision" size="0.00775 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
                           <site name="arm4_seg09_sucker" size="0.0027125" pos="0 -0.0096875 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
                           <body name="arm4_seg10" pos="0 0 0.0125">
                             <inertial pos="0 0 0" mass="0.00201231" diaginertia="7.64589e-08 7.64589e-08 4.93015e-08"/>
                             <joint name="arm4_seg10_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="396.469" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="0.000707965" damping="4.17222" limited="true"/>
-                            <joint name="arm4_seg10_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00485675" range="-1.2 1.2" armature="1.05634e-08" damping="0.00024091" axis="1 0 0" limited="true"/>
-                            <joint name="arm4_seg10_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00485675" range="-1.2 1.2" armature="1.05634e-08" damping="0.00024091" axis="0 1 0" limited="true"/>
+                            <joint name="arm4_seg10_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00485675" range="-1.2 1.2" armature="1.56257e-07" damping="0.00024091" axis="1 0 0" limited="true"/>
+                            <joint name="arm4_seg10_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00485675" range="-1.2 1.2" armature="1.56257e-07" damping="0.00024091" axis="0 1 0" limited="true"/>
                             <geom name="arm4_seg10_collision" class="collision" size="0.00725 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
                             <site name="arm4_seg10_sucker" size="0.0025375" pos="0 -0.0090625 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
                             <body name="arm4_seg11" pos="0 0 0.0125">
                               <inertial pos="0 0 0" mass="0.00173557" diaginertia="6.30094e-08 6.30094e-08 3.6664e-08"/>
                               <joint name="arm4_seg11_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="343.69" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="0.000593536" damping="3.6008" limited="true"/>
-                              <joint name="arm4_seg11_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00363023" range="-1.2 1.2" armature="7.89575e-09" damping="0.000193922" axis="1 0 0" limited="true"/>
-                              <joint name="arm4_seg11_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00363023" range="-1.2 1.2" armature="7.89575e-09" damping="0.000193922" axis="0 1 0" limited="true"/>
+                              <joint name="arm4_seg11_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00363023" range="-1.2 1.2" armature="1.3746e-07" damping="0.000193922" axis="1 0 0" limited="true"/>
+                              <joint name="arm4_seg11_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00363023" range="-1.2 1.2" armature="1.3746e-07" damping="0.000193922" axis="0 1 0" limited="true"/>
                               <geom name="arm4_seg11_collision" class="collision" size="0.00675 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
                               <site name="arm4_seg11_sucker" size="0.0023625" pos="0 -0.0084375 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
                               <body name="arm4_seg12" pos="0 0 0.0125">
                                 <inertial pos="0 0 0" mass="0.00147934" diaginertia="5.1389e-08 5.1389e-08 2.66281e-08"/>
                                 <joint name="arm4_seg12_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="294.681" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="0.000492877" damping="3.07361" limited="true"/>
-                                <joint name="arm4_seg12_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00265213" range="-1.2 1.2" armature="5.76839e-09" damping="0.00015348" axis="1 0 0" limited="true"/>
-                                <joint name="arm4_seg12_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00265213" range="-1.2 1.2" armature="5.76839e-09" damping="0.00015348" axis="0 1 0" limited="true"/>
+                                <joint name="arm4_seg12_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00265213" range="-1.2 1.2" armature="1.19487e-07" damping="0.00015348" axis="1 0 0" limited="true"/>
+                                <joint name="arm4_seg12_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00265213" range="-1.2 1.2" armature="1.19487e-07" damping="0.00015348" axis="0 1 0" limited="true"/>
                                 <geom name="arm4_seg12_collision" class="collision" size="0.00625 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
                                 <site name="arm4_seg12_sucker" size="0.0021875" pos="0 -0.0078125 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
                                 <body name="arm4_seg13" pos="0 0 0.0125">
                                   <inertial pos="0 0 0" mass="0.0012436" diaginertia="4.14053e-08 4.14053e-08 1.88094e-08"/>
                                   <joint name="arm4_seg13_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="249.442" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="0.000404733" damping="2.59014" limited="true"/>
-                                  <joint name="arm4_seg13_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00188641" range="-1.2 1.2" armature="4.10294e-09" damping="0.000119091" axis="1 0 0" limited="true"/>
-                                  <joint name="arm4_seg13_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00188641" range="-1.2 1.2" armature="4.10294e-09" damping="0.000119091" axis="0 1 0" limited="true"/>
+                                  <joint name="arm4_seg13_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00188641" range="-1.2 1.2" armature="1.02451e-07" damping="0.000119091" axis="1 0 0" limited="true"/>
+                                  <joint name="arm4_seg13_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00188641" range="-1.2 1.2" armature="1.02451e-07" damping="0.000119091" axis="0 1 0" limited="true"/>
                                   <geom name="arm4_seg13_collision" class="collision" size="0.00575 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
                                   <site name="arm4_seg13_sucker" size="0.0020125" pos="0 -0.0071875 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
                                   <body name="arm4_seg14" pos="0 0 0.0125">
                                     <inertial pos="0 0 0" mass="0.00102836" diaginertia="3.28818e-08 3.28818e-08 1.28545e-08"/>
                                     <joint name="arm4_seg14_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="207.973" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="0.000327948" damping="2.14986" limited="true"/>
-                                    <joint name="arm4_seg14_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00129983" range="-1.2 1.2" armature="2.82714e-09" damping="9.02662e-05" axis="1 0 0" limited="true"/>
-                                    <joint name="arm4_seg14_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00129983" range="-1.2 1.2" armature="2.82714e-09" damping="9.02662e-05" axis="0 1 0" limited="true"/>
+                                    <joint name="arm4_seg14_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00129983" range="-1.2 1.2" armature="8.64581e-08" damping="9.02662e-05" axis="1 0 0" limited="true"/>
+                                    <joint name="arm4_seg14_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00129983" range="-1.2 1.2" armature="8.64581e-08" damping="9.02662e-05" axis="0 1 0" limited="true"/>
                                     <geom name="arm4_seg14_collision" class="collision" size="0.00525 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
                                     <site name="arm4_seg14_sucker" size="0.0018375" pos="0 -0.0065625 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
                                     <body name="arm4_seg15" pos="0 0 0.0125">
                                       <inertial pos="0 0 0" mass="0.000833622" diaginertia="2.56568e-08 2.56568e-08 8.44042e-09"/>
                                       <joint name="arm4_seg15_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="170.274" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="0.000261465" damping="1.75223" limited="true"/>
-                                      <joint name="arm4_seg15_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.000862014" range="-1.2 1.2" armature="1.87488e-09" damping="6.65134e-05" axis="1 0 0" limited="true"/>
-                                      <joint name="arm4_seg15_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.000862014" range="-1.2 1.2" armature="1.87488e-09" damping="6.65134e-05" axis="0 1 0" limited="true"/>
+                                      <joint name="arm4_seg15_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.000862014" range="-1.2 1.2" armature="7.16028e-08" damping="6.65134e-05" axis="1 0 0" limited="true"/>
+                                      <joint name="arm4_seg15_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.000862014" range="-1.2 1.2" armature="7.16028e-08" damping="6.65134e-05" axis="0 1 0" limited="true"/>
                                       <geom name="arm4_seg15_collision" class="collision" size="0.00475 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
                                       <site name="arm4_seg15_sucker" size="0.0016625" pos="0 -0.0059375 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
                                       <body name="arm4_seg16" pos="0 0 0.0125">
                                         <inertial pos="0 0 0" mass="0.000659381" diaginertia="1.95844e-08 1.95844e-08 5.27505e-09"/>
                                         <joint name="arm4_seg16_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="136.345" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="0.000204323" damping="1.39674" limited="true"/>
-                                        <joint name="arm4_seg16_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00054538" range="-1.2 1.2" armature="1.1862e-09" damping="4.73421e-05" axis="1 0 0" limited="true"/>
-                                        <joint name="arm4_seg16_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00054538" range="-1.2 1.2" armature="1.1862e-09" damping="4.73421e-05" axis="0 1 0" limited="true"/>
+                                        <joint name="arm4_seg16_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00054538" range="-1.2 1.2" armature="5.79713e-08" damping="4.73421e-05" axis="1 0 0" limited="true"/>
+                                        <joint name="arm4_seg16_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00054538" range="-1.2 1.2" armature="5.79713e-08" damping="4.73421e-05" axis="0 1 0" limited="true"/>
                                         <geom name="arm4_seg16_collision" class="collision" size="0.00425 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
                                         <site name="arm4_seg16_sucker" size="0.0014875" pos="0 -0.0053125 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
                                         <body name="arm4_seg17" pos="0 0 0.0125">
                                           <inertial pos="0 0 0" mass="0.000505639" diaginertia="1.45339e-08 1.45339e-08 3.09704e-09"/>
                                           <joint name="arm4_seg17_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="106.186" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="0.000155663" damping="1.08285" limited="true"/>
-                                          <joint name="arm4_seg17_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.000325194" range="-1.2 1.2" armature="7.07297e-10" damping="3.22613e-05" axis="1 0 0" limited="true"/>
-                                          <joint name="arm4_seg17_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.000325194" range="-1.2 1.2" armature="7.07297e-10" damping="3.22613e-05" axis="0 1 0" limited="true"/>
+                                          <joint name="arm4_seg17_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.000325194" range="-1.2 1.2" armature="4.56404e-08" damping="3.22613e-05" axis="1 0 0" limited="true"/>
+                                          <joint name="arm4_seg17_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.000325194" range="-1.2 1.2" armature="4.56404e-08" damping="3.22613e-05" axis="0 1 0" limited="true"/>
                                           <geom name="arm4_seg17_collision" class="collision" size="0.00375 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
                                           <site name="arm4_seg17_sucker" size="0.0013125" pos="0 -0.0046875 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
                                           <body name="arm4_seg18" pos="0 0 0.0125">
                                             <inertial pos="0 0 0" mass="0.000372397" diaginertia="1.039e-08 1.039e-08 1.67578e-09"/>
                                             <joint name="arm4_seg18_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="79.7965" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="0.000114721" damping="0.810031" limited="true"/>
-                                            <joint name="arm4_seg18_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.000179542" range="-1.2 1.2" armature="3.90504e-10" damping="2.07803e-05" axis="1 0 0" limited="true"/>
-                                            <joint name="arm4_seg18_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.000179542" range="-1.2 1.2" armature="3.90504e-10" damping="2.07803e-05" axis="0 1 0" limited="true"/>
+                                            <joint name="arm4_seg18_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.000179542" range="-1.2 1.2" armature="3.4678e-08" damping="2.07803e-05" axis="1 0 0" limited="true"/>
+                                            <joint name="arm4_seg18_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.000179542" range="-1.2 1.2" armature="3.4678e-08" damping="2.07803e-05" axis="0 1 0" limited="true"/>
                                             <geom name="arm4_seg18_collision" class="collision" size="0.00325 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
                                             <site name="arm4_seg18_sucker" size="0.0011375" pos="0 -0.0040625 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
                                             <body name="arm4_seg19" pos="0 0 0.0125">
                                               <inertial pos="0 0 0" mass="0.000259653" diaginertia="7.0527e-09 7.0527e-09 8.11414e-10"/>
                                               <joint name="arm4_seg19_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="57.177" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="8.0834e-05" damping="0.577766" limited="true"/>
-                                              <joint name="arm4_seg19_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="8.9339e-05" range="-1.2 1.2" armature="1.94312e-10" damping="1.24082e-05" axis="1 0 0" limited="true"/>
-                                              <joint name="arm4_seg19_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="8.9339e-05" range="-1.2 1.2" armature="1.94312e-10" damping="1.24082e-05" axis="0 1 0" limited="true"/>
+                                              <joint name="arm4_seg19_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="8.9339e-05" range="-1.2 1.2" armature="2.51422e-08" damping="1.24082e-05" axis="1 0 0" limited="true"/>
+                                              <joint name="arm4_seg19_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="8.9339e-05" range="-1.2 1.2" armature="2.51422e-08" damping="1.24082e-05" axis="0 1 0" limited="true"/>
                                               <geom name="arm4_seg19_collision" class="collision" size="0.00275 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
                                               <site name="arm4_seg19_sucker" size="0.0009625" pos="0 -0.0034375 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
                                               <body name="arm4_seg20" pos="0 0 0.0125">
                                                 <inertial pos="0 0 0" mass="0.000104203" diaginertia="7.04692e-10 7.04692e-10 2.08405e-10"/>
                                                 <joint name="arm4_seg20_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="38.3274" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="5.34351e-05" damping="0.385523" limited="true"/>
-                                                <joint name="arm4_seg20_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="3.83274e-05" range="-1.2 1.2" armature="8.33622e-11" damping="6.65407e-06" axis="1 0 0" limited="true"/>
-                                                <joint name="arm4_seg20_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="3.83274e-05" range="-1.2 1.2" armature="8.33622e-11" damping="6.65407e-06" axis="0 1 0" limited="true"/>
+                                                <joint name="arm4_seg20_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="3.83274e-05" range="-1.2 1.2" armature="2.08153e-08" damping="6.65407e-06" axis="1 0 0" limited="true"/>
+                                                <joint name="arm4_seg20_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="3.83274e-05" range="-1.2 1.2" armature="2.08153e-08" damping="6.65407e-06" axis="0 1 0" limited="true"/>
                                                 <geom name="arm4_seg20_collision" class="collision" size="0.00225 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
                                                 <site name="arm4_seg20_sucker" size="0.0007875" pos="0 -0.0028125 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
                                               </body>
@@ -722,141 +722,141 @@
         <body name="arm5_seg01" pos="0 0 0.0125">
           <inertial pos="0 0 0" mass="0.00542537" diaginertia="3.1913e-07 3.1913e-07 3.58753e-07"/>
           <joint name="arm5_seg01_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="1041.12" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="0.00261317" damping="11.3929" limited="true"/>
-          <joint name="arm5_seg01_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0344222" range="-1.2 1.2" armature="7.48682e-08" damping="0.00103932" axis="1 0 0" limited="true"/>
-          <joint name="arm5_seg01_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0344222" range="-1.2 1.2" armature="7.48682e-08" damping="0.00103932" axis="0 1 0" limited="true"/>
+          <joint name="arm5_seg01_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0344222" range="-1.2 1.2" armature="3.3918e-07" damping="0.00103932" axis="1 0 0" limited="true"/>
+          <joint name="arm5_seg01_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0344222" range="-1.2 1.2" armature="3.3918e-07" damping="0.00103932" axis="0 1 0" limited="true"/>
           <geom name="arm5_seg01_collision" class="collision" size="0.01175 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
           <site name="arm5_seg01_sucker" size="0.0041125" pos="0 -0.0146875 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
           <body name="arm5_seg02" pos="0 0 0.0125">
             <inertial pos="0 0 0" mass="0.00496415" diaginertia="2.78035e-07 2.78035e-07 3.00331e-07"/>
             <joint name="arm5_seg02_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="954.416" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="0.00230212" damping="10.3996" limited="true"/>
-            <joint name="arm5_seg02_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0288711" range="-1.2 1.2" armature="6.27946e-08" damping="0.000911335" axis="1 0 0" limited="true"/>
-            <joint name="arm5_seg02_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0288711" range="-1.2 1.2" armature="6.27946e-08" damping="0.000911335" axis="0 1 0" limited="true"/>
+            <joint name="arm5_seg02_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0288711" range="-1.2 1.2" armature="3.19608e-07" damping="0.000911335" axis="1 0 0" limited="true"/>
+            <joint name="arm5_seg02_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0288711" range="-1.2 1.2" armature="3.19608e-07" damping="0.000911335" axis="0 1 0" limited="true"/>
             <geom name="arm5_seg02_collision" class="collision" size="0.01125 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
             <site name="arm5_seg02_sucker" size="0.0039375" pos="0 -0.0140625 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
             <body name="arm5_seg03" pos="0 0 0.0125">
               <inertial pos="0 0 0" mass="0.00452342" diaginertia="2.4119e-07 2.4119e-07 2.49354e-07"/>
               <joint name="arm5_seg03_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="871.478" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="0.00202056" damping="9.45527" limited="true"/>
-              <joint name="arm5_seg03_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0240201" range="-1.2 1.2" armature="5.22437e-08" damping="0.000794316" axis="1 0 0" limited="true"/>
-              <joint name="arm5_seg03_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0240201" range="-1.2 1.2" armature="5.22437e-08" damping="0.000794316" axis="0 1 0" limited="true"/>
+              <joint name="arm5_seg03_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0240201" range="-1.2 1.2" armature="2.9942e-07" damping="0.000794316" axis="1 0 0" limited="true"/>
+              <joint name="arm5_seg03_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0240201" range="-1.2 1.2" armature="2.9942e-07" damping="0.000794316" axis="0 1 0" limited="true"/>
               <geom name="arm5_seg03_collision" class="collision" size="0.01075 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
               <site name="arm5_seg03_sucker" size="0.0037625" pos="0 -0.0134375 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
               <body name="arm5_seg04" pos="0 0 0.0125">
                 <inertial pos="0 0 0" mass="0.00410319" diaginertia="2.08265e-07 2.08265e-07 2.0516e-07"/>
                 <joint name="arm5_seg04_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="792.31" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="0.00176636" damping="8.55938" limited="true"/>
-                <joint name="arm5_seg04_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0198077" range="-1.2 1.2" armature="4.30818e-08" damping="0.000687769" axis="1 0 0" limited="true"/>
-                <joint name="arm5_seg04_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0198077" range="-1.2 1.2" armature="4.30818e-08" damping="0.000687769" axis="0 1 0" limited="true"/>
+                <joint name="arm5_seg04_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0198077" range="-1.2 1.2" armature="2.78815e-07" damping="0.000687769" axis="1 0 0" limited="true"/>
+                <joint name="arm5_seg04_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0198077" range="-1.2 1.2" armature="2.78815e-07" damping="0.000687769" axis="0 1 0" limited="true"/>
                 <geom name="arm5_seg04_collision" class="collision" size="0.01025 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
                 <site name="arm5_seg04_sucker" size="0.0035875" pos="0 -0.0128125 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
                 <body name="arm5_seg05" pos="0 0 0.0125">
                   <inertial pos="0 0 0" mass="0.00370347" diaginertia="1.78944e-07 1.78944e-07 1.67119e-07"/>
                   <joint name="arm5_seg05_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="716.911" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="0.00153745" damping="7.71143" limited="true"/>
-                  <joint name="arm5_seg05_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0161753" range="-1.2 1.2" armature="3.51813e-08" damping="0.000591203" axis="1 0 0" limited="true"/>
-                  <joint name="arm5_seg05_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0161753" range="-1.2 1.2" armature="3.51813e-08" damping="0.000591203" axis="0 1 0" limited="true"/>
+                  <joint name="arm5_seg05_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0161753" range="-1.2 1.2" armature="2.57978e-07" damping="0.000591203" axis="1 0 0" limited="true"/>
+                  <joint name="arm5_seg05_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0161753" range="-1.2 1.2" armature="2.57978e-07" damping="0.000591203" axis="0 1 0" limited="true"/>
                   <geom name="arm5_seg05_collision" class="collision" size="0.00975 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
                   <site name="arm5_seg05_sucker" size="0.0034125" pos="0 -0.0121875 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
                   <body name="arm5_seg06" pos="0 0 0.0125">
                     <inertial pos="0 0 0" mass="0.00332424" diaginertia="1.52929e-07 1.52929e-07 1.34632e-07"/>
                     <joint name="arm5_seg06_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="645.283" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="0.00133191" damping="6.91089" limited="true"/>
-                    <joint name="arm5_seg06_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.013067" range="-1.2 1.2" armature="2.84207e-08" damping="0.000504127" axis="1 0 0" limited="true"/>
-                    <joint name="arm5_seg06_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.013067" range="-1.2 1.2" armature="2.84207e-08" damping="0.000504127" axis="0 1 0" limited="true"/>
+                    <joint name="arm5_seg06_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.013067" range="-1.2 1.2" armature="2.3709e-07" damping="0.000504127" axis="1 0 0" limited="true"/>
+                    <joint name="arm5_seg06_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.013067" range="-1.2 1.2" armature="2.3709e-07" damping="0.000504127" axis="0 1 0" limited="true"/>
                     <geom name="arm5_seg06_collision" class="collision" size="0.00925 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
                     <site name="arm5_seg06_sucker" size="0.0032375" pos="0 -0.0115625 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
                     <body name="arm5_seg07" pos="0 0 0.0125">
                       <inertial pos="0 0 0" mass="0.00296551" diaginertia="1.29934e-07 1.29934e-07 1.07129e-07"/>
                       <joint name="arm5_seg07_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="577.425" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="0.00114789" damping="6.15722" limited="true"/>
-                      <joint name="arm5_seg07_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0104297" range="-1.2 1.2" armature="2.26847e-08" damping="0.000426051" axis="1 0 0" limited="true"/>
-                      <joint name="arm5_seg07_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0104297" range="-1.2 1.2" armature="2.26847e-08" damping="0.000426051" axis="0 1 0" limited="true"/>
+                      <joint name="arm5_seg07_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0104297" range="-1.2 1.2" armature="2.16318e-07" damping="0.000426051" axis="1 0 0" limited="true"/>
+                      <joint name="arm5_seg07_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0104297" range="-1.2 1.2" armature="2.16318e-07" damping="0.000426051" axis="0 1 0" limited="true"/>
                       <geom name="arm5_seg07_collision" class="collision" size="0.00875 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
                       <site name="arm5_seg07_sucker" size="0.0030625" pos="0 -0.0109375 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
                       <body name="arm5_seg08" pos="0 0 0.0125">
                         <inertial pos="0 0 0" mass="0.00262727" diaginertia="1.09691e-07 1.09691e-07 8.40728e-08"/>
                         <joint name="arm5_seg08_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="513.336" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="0.000983642" damping="5.44991" limited="true"/>
-                        <joint name="arm5_seg08_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00821338" range="-1.2 1.2" armature="1.78641e-08" damping="0.000356483" axis="1 0 0" limited="true"/>
-                        <joint name="arm5_seg08_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00821338" range="-1.2 1.2" armature="1.78641e-08" damping="0.000356483" axis="0 1 0" limited="true"/>
+                        <joint name="arm5_seg08_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00821338" range="-1.2 1.2" armature="1.95823e-07" damping="0.000356483" axis="1 0 0" limited="true"/>
+                        <joint name="arm5_seg08_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00821338" range="-1.2 1.2" armature="1.95823e-07" damping="0.000356483" axis="0 1 0" limited="true"/>
                         <geom name="arm5_seg08_collision" class="collision" size="0.00825 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
                         <site name="arm5_seg08_sucker" size="0.0028875" pos="0 -0.0103125 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
                         <body name="arm5_seg09" pos="0 0 0.0125">
                           <inertial pos="0 0 0" mass="0.00230954" diaginertia="9.1945e-08 9.1945e-08 6.49559e-08"/>
                           <joint name="arm5_seg09_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="453.018" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="0.000837516" damping="4.78842" limited="true"/>
-                          <joint name="arm5_seg09_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00637056" range="-1.2 1.2" armature="1.3856e-08" damping="0.000294933" axis="1 0 0" limited="true"/>
-                          <joint name="arm5_seg09_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00637056" range="-1.2 1.2" armature="1.3856e-08" damping="0.000294933" axis="0 1 0" limited="true"/>
+                          <joint name="arm5_seg09_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00637056" range="-1.2 1.2" armature="1.75756e-07" damping="0.000294933" axis="1 0 0" limited="true"/>
+                          <joint name="arm5_seg09_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00637056" range="-1.2 1.2" armature="1.75756e-07" damping="0.000294933" axis="0 1 0" limited="true"/>
                           <geom name="arm5_seg09_collision" class="collision" size="0.00775 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
                           <site name="arm5_seg09_sucker" size="0.0027125" pos="0 -0.0096875 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
                           <body name="arm5_seg10" pos="0 0 0.0125">
                             <inertial pos="0 0 0" mass="0.00201231" diaginertia="7.64589e-08 7.64589e-08 4.93015e-08"/>
                             <joint name="arm5_seg10_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="396.469" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="0.000707965" damping="4.17222" limited="true"/>
-                            <joint name="arm5_seg10_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00485675" range="-1.2 1.2" armature="1.05634e-08" damping="0.00024091" axis="1 0 0" limited="true"/>
-                            <joint name="arm5_seg10_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00485675" range="-1.2 1.2" armature="1.05634e-08" damping="0.00024091" axis="0 1 0" limited="true"/>
+                            <joint name="arm5_seg10_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00485675" range="-1.2 1.2" armature="1.56257e-07" damping="0.00024091" axis="1 0 0" limited="true"/>
+                            <joint name="arm5_seg10_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00485675" range="-1.2 1.2" armature="1.56257e-07" damping="0.00024091" axis="0 1 0" limited="true"/>
                             <geom name="arm5_seg10_collision" class="collision" size="0.00725 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
                             <site name="arm5_seg10_sucker" size="0.0025375" pos="0 -0.0090625 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
                             <body name="arm5_seg11" pos="0 0 0.0125">
                               <inertial pos="0 0 0" mass="0.00173557" diaginertia="6.30094e-08 6.30094e-08 3.6664e-08"/>
                               <joint name="arm5_seg11_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="343.69" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="0.000593536" damping="3.6008" limited="true"/>
-                              <joint name="arm5_seg11_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00363023" range="-1.2 1.2" armature="7.89575e-09" damping="0.000193922" axis="1 0 0" limited="true"/>
-                              <joint name="arm5_seg11_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00363023" range="-1.2 1.2" armature="7.89575e-09" damping="0.000193922" axis="0 1 0" limited="true"/>
+                              <joint name="arm5_seg11_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00363023" range="-1.2 1.2" armature="1.3746e-07" damping="0.000193922" axis="1 0 0" limited="true"/>
+                              <joint name="arm5_seg11_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00363023" range="-1.2 1.2" armature="1.3746e-07" damping="0.000193922" axis="0 1 0" limited="true"/>
                               <geom name="arm5_seg11_collision" class="collision" size="0.00675 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
                               <site name="arm5_seg11_sucker" size="0.0023625" pos="0 -0.0084375 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
                               <body name="arm5_seg12" pos="0 0 0.0125">
                                 <inertial pos="0 0 0" mass="0.00147934" diaginertia="5.1389e-08 5.1389e-08 2.66281e-08"/>
                                 <joint name="arm5_seg12_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="294.681" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="0.000492877" damping="3.07361" limited="true"/>
-                                <joint name="arm5_seg12_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00265213" range="-1.2 1.2" armature="5.76839e-09" damping="0.00015348" axis="1 0 0" limited="true"/>
-                                <joint name="arm5_seg12_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00265213" range="-1.2 1.2" armature="5.76839e-09" damping="0.00015348" axis="0 1 0" limited="true"/>
+                                <joint name="arm5_seg12_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00265213" range="-1.2 1.2" armature="1.19487e-07" damping="0.00015348" axis="1 0 0" limited="true"/>
+                                <joint name="arm5_seg12_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00265213" range="-1.2 1.2" armature="1.19487e-07" damping="0.00015348" axis="0 1 0" limited="true"/>
                                 <geom name="arm5_seg12_collision" class="collision" size="0.00625 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
                                 <site name="arm5_seg12_sucker" size="0.0021875" pos="0 -0.0078125 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
                                 <body name="arm5_seg13" pos="0 0 0.0125">
                                   <inertial pos="0 0 0" mass="0.0012436" diaginertia="4.14053e-08 4.14053e-08 1.88094e-08"/>
                                   <joint name="arm5_seg13_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="249.442" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="0.000404733" damping="2.59014" limited="true"/>
-                                  <joint name="arm5_seg13_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00188641" range="-1.2 1.2" armature="4.10294e-09" damping="0.000119091" axis="1 0 0" limited="true"/>
-                                  <joint name="arm5_seg13_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00188641" range="-1.2 1.2" armature="4.10294e-09" damping="0.000119091" axis="0 1 0" limited="true"/>
+                                  <joint name="arm5_seg13_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00188641" range="-1.2 1.2" armature="1.02451e-07" damping="0.000119091" axis="1 0 0" limited="true"/>
+                                  <joint name="arm5_seg13_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00188641" range="-1.2 1.2" armature="1.02451e-07" damping="0.000119091" axis="0 1 0" limited="true"/>
                                   <geom name="arm5_seg13_collision" class="collision" size="0.00575 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
                                   <site name="arm5_seg13_sucker" size="0.0020125" pos="0 -0.0071875 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
                                   <body name="arm5_seg14" pos="0 0 0.0125">
                                     <inertial pos="0 0 0" mass="0.00102836" diaginertia="3.28818e-08 3.28818e-08 1.28545e-08"/>
                                     <joint name="arm5_seg14_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="207.973" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="0.000327948" damping="2.14986" limited="true"/>
-                                    <joint name="arm5_seg14_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00129983" range="-1.2 1.2" armature="2.82714e-09" damping="9.02662e-05" axis="1 0 0" limited="true"/>
-                                    <joint name="arm5_seg14_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00129983" range="-1.2 1.2" armature="2.82714e-09" damping="9.02662e-05" axis="0 1 0" limited="true"/>
+                                    <joint name="arm5_seg14_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00129983" range="-1.2 1.2" armature="8.64581e-08" damping="9.02662e-05" axis="1 0 0" limited="true"/>
+                                    <joint name="arm5_seg14_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00129983" range="-1.2 1.2" armature="8.64581e-08" damping="9.02662e-05" axis="0 1 0" limited="true"/>
                                     <geom name="arm5_seg14_collision" class="collision" size="0.00525 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
                                     <site name="arm5_seg14_sucker" size="0.0018375" pos="0 -0.0065625 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
                                     <body name="arm5_seg15" pos="0 0 0.0125">
                                       <inertial pos="0 0 0" mass="0.000833622" diaginertia="2.56568e-08 2.56568e-08 8.44042e-09"/>
                                       <joint name="arm5_seg15_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="170.274" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="0.000261465" damping="1.75223" limited="true"/>
-                                      <joint name="arm5_seg15_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.000862014" range="-1.2 1.2" armature="1.87488e-09" damping="6.65134e-05" axis="1 0 0" limited="true"/>
-                                      <joint name="arm5_seg15_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.000862014" range="-1.2 1.2" armature="1.87488e-09" damping="6.65134e-05" axis="0 1 0" limited="true"/>
+                                      <joint name="arm5_seg15_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.000862014" range="-1.2 1.2" armature="7.16028e-08" damping="6.65134e-05" axis="1 0 0" limited="true"/>
+                                      <joint name="arm5_seg15_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.000862014" range="-1.2 1.2" armature="7.16028e-08" damping="6.65134e-05" axis="0 1 0" limited="true"/>
                                       <geom name="arm5_seg15_collision" class="collision" size="0.00475 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
                                       <site name="arm5_seg15_sucker" size="0.0016625" pos="0 -0.0059375 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
                                       <body name="arm5_seg16" pos="0 0 0.0125">
                                         <inertial pos="0 0 0" mass="0.000659381" diaginertia="1.95844e-08 1.95844e-08 5.27505e-09"/>
                                         <joint name="arm5_seg16_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="136.345" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="0.000204323" damping="1.39674" limited="true"/>
-                                        <joint name="arm5_seg16_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00054538" range="-1.2 1.2" armature="1.1862e-09" damping="4.73421e-05" axis="1 0 0" limited="true"/>
-                                        <joint name="arm5_seg16_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00054538" range="-1.2 1.2" armature="1.1862e-09" damping="4.73421e-05" axis="0 1 0" limited="true"/>
+                                        <joint name="arm5_seg16_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00054538" range="-1.2 1.2" armature="5.79713e-08" damping="4.73421e-05" axis="1 0 0" limited="true"/>
+                                        <joint name="arm5_seg16_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00054538" range="-1.2 1.2" armature="5.79713e-08" damping="4.73421e-05" axis="0 1 0" limited="true"/>
                                         <geom name="arm5_seg16_collision" class="collision" size="0.00425 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
                                         <site name="arm5_seg16_sucker" size="0.0014875" pos="0 -0.0053125 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
                                         <body name="arm5_seg17" pos="0 0 0.0125">
                                           <inertial pos="0 0 0" mass="0.000505639" diaginertia="1.45339e-08 1.45339e-08 3.09704e-09"/>
                                           <joint name="arm5_seg17_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="106.186" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="0.000155663" damping="1.08285" limited="true"/>
-                                          <joint name="arm5_seg17_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.000325194" range="-1.2 1.2" armature="7.07297e-10" damping="3.22613e-05" axis="1 0 0" limited="true"/>
-                                          <joint name="arm5_seg17_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.000325194" range="-1.2 1.2" armature="7.07297e-10" damping="3.22613e-05" axis="0 1 0" limited="true"/>
+                                          <joint name="arm5_seg17_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.000325194" range="-1.2 1.2" armature="4.56404e-08" damping="3.22613e-05" axis="1 0 0" limited="true"/>
+                                          <joint name="arm5_seg17_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.000325194" range="-1.2 1.2" armature="4.56404e-08" damping="3.22613e-05" axis="0 1 0" limited="true"/>
                                           <geom name="arm5_seg17_collision" class="collision" size="0.00375 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
                                           <site name="arm5_seg17_sucker" size="0.0013125" pos="0 -0.0046875 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
                                           <body name="arm5_seg18" pos="0 0 0.0125">
                                             <inertial pos="0 0 0" mass="0.000372397" diaginertia="1.039e-08 1.039e-08 1.67578e-09"/>
                                             <joint name="arm5_seg18_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="79.7965" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="0.000114721" damping="0.810031" limited="true"/>
-                                            <joint name="arm5_seg18_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.000179542" range="-1.2 1.2" armature="3.90504e-10" damping="2.07803e-05" axis="1 0 0" limited="true"/>
-                                            <joint name="arm5_seg18_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.000179542" range="-1.2 1.2" armature="3.90504e-10" damping="2.07803e-05" axis="0 1 0" limited="true"/>
+                                            <joint name="arm5_seg18_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.000179542" range="-1.2 1.2" armature="3.4678e-08" damping="2.07803e-05" axis="1 0 0" limited="true"/>
+                                            <joint name="arm5_seg18_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.000179542" range="-1.2 1.2" armature="3.4678e-08" damping="2.07803e-05" axis="0 1 0" limited="true"/>
                                             <geom name="arm5_seg18_collision" class="collision" size="0.00325 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
                                             <site name="arm5_seg18_sucker" size="0.0011375" pos="0 -0.0040625 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
                                             <body name="arm5_seg19" pos="0 0 0.0125">
                                               <inertial pos="0 0 0" mass="0.000259653" diaginertia="7.0527e-09 7.0527e-09 8.11414e-10"/>
                                               <joint name="arm5_seg19_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="57.177" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="8.0834e-05" damping="0.577766" limited="true"/>
-                                              <joint name="arm5_seg19_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="8.9339e-05" range="-1.2 1.2" armature="1.94312e-10" damping="1.24082e-05" axis="1 0 0" limited="true"/>
-                                              <joint name="arm5_seg19_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="8.9339e-05" range="-1.2 1.2" armature="1.94312e-10" damping="1.24082e-05" axis="0 1 0" limited="true"/>
+                                              <joint name="arm5_seg19_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="8.9339e-05" range="-1.2 1.2" armature="2.51422e-08" damping="1.24082e-05" axis="1 0 0" limited="true"/>
+                                              <joint name="arm5_seg19_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="8.9339e-05" range="-1.2 1.2" armature="2.51422e-08" damping="1.24082e-05" axis="0 1 0" limited="true"/>
                                               <geom name="arm5_seg19_collision" class="collision" size="0.00275 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
                                               <site name="arm5_seg19_sucker" size="0.0009625" pos="0 -0.0034375 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
                                               <body name="arm5_seg20" pos="0 0 0.0125">
                                                 <inertial pos="0 0 0" mass="0.000104203" diaginertia="7.04692e-10 7.04692e-10 2.08405e-10"/>
                                                 <joint name="arm5_seg20_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="38.3274" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="5.34351e-05" damping="0.385523" limited="true"/>
-                                                <joint name="arm5_seg20_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="3.83274e-05" range="-1.2 1.2" armature="8.33622e-11" damping="6.65407e-06" axis="1 0 0" limited="true"/>
-                                                <joint name="arm5_seg20_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="3.83274e-05" range="-1.2 1.2" armature="8.33622e-11" damping="6.65407e-06" axis="0 1 0" limited="true"/>
+                                                <joint name="arm5_seg20_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="3.83274e-05" range="-1.2 1.2" armature="2.08153e-08" damping="6.65407e-06" axis="1 0 0" limited="true"/>
+                                                <joint name="arm5_seg20_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="3.83274e-05" range="-1.2 1.2" armature="2.08153e-08" damping="6.65407e-06" axis="0 1 0" limited="true"/>
                                                 <geom name="arm5_seg20_collision" class="collision" size="0.00225 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
                                                 <site name="arm5_seg20_sucker" size="0.0007875" pos="0 -0.0028125 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
                                               </body>
@@ -885,141 +885,141 @@
         <body name="arm6_seg01" pos="0 0 0.0125">
           <inertial pos="0 0 0" mass="0.00542537" diaginertia="3.1913e-07 3.1913e-07 3.58753e-07"/>
           <joint name="arm6_seg01_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="1041.12" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="0.00261317" damping="11.3929" limited="true"/>
-          <joint name="arm6_seg01_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0344222" range="-1.2 1.2" armature="7.48682e-08" damping="0.00103932" axis="1 0 0" limited="true"/>
-          <joint name="arm6_seg01_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0344222" range="-1.2 1.2" armature="7.48682e-08" damping="0.00103932" axis="0 1 0" limited="true"/>
+          <joint name="arm6_seg01_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0344222" range="-1.2 1.2" armature="3.3918e-07" damping="0.00103932" axis="1 0 0" limited="true"/>
+          <joint name="arm6_seg01_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0344222" range="-1.2 1.2" armature="3.3918e-07" damping="0.00103932" axis="0 1 0" limited="true"/>
           <geom name="arm6_seg01_collision" class="collision" size="0.01175 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
           <site name="arm6_seg01_sucker" size="0.0041125" pos="0 -0.0146875 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
           <body name="arm6_seg02" pos="0 0 0.0125">
             <inertial pos="0 0 0" mass="0.00496415" diaginertia="2.78035e-07 2.78035e-07 3.00331e-07"/>
             <joint name="arm6_seg02_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="954.416" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="0.00230212" damping="10.3996" limited="true"/>
-            <joint name="arm6_seg02_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0288711" range="-1.2 1.2" armature="6.27946e-08" damping="0.000911335" axis="1 0 0" limited="true"/>
-            <joint name="arm6_seg02_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0288711" range="-1.2 1.2" armature="6.27946e-08" damping="0.000911335" axis="0 1 0" limited="true"/>
+            <joint name="arm6_seg02_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0288711" range="-1.2 1.2" armature="3.19608e-07" damping="0.000911335" axis="1 0 0" limited="true"/>
+            <joint name="arm6_seg02_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0288711" range="-1.2 1.2" armature="3.19608e-07" damping="0.000911335" axis="0 1 0" limited="true"/>
             <geom name="arm6_seg02_collision" class="collision" size="0.01125 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
             <site name="arm6_seg02_sucker" size="0.0039375" pos="0 -0.0140625 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
             <body name="arm6_seg03" pos="0 0 0.0125">
               <inertial pos="0 0 0" mass="0.00452342" diaginertia="2.4119e-07 2.4119e-07 2.49354e-07"/>
               <joint name="arm6_seg03_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="871.478" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="0.00202056" damping="9.45527" limited="true"/>
-              <joint name="arm6_seg03_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0240201" range="-1.2 1.2" armature="5.22437e-08" damping="0.000794316" axis="1 0 0" limited="true"/>
-              <joint name="arm6_seg03_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0240201" range="-1.2 1.2" armature="5.22437e-08" damping="0.000794316" axis="0 1 0" limited="true"/>
+              <joint name="arm6_seg03_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0240201" range="-1.2 1.2" armature="2.9942e-07" damping="0.000794316" axis="1 0 0" limited="true"/>
+              <joint name="arm6_seg03_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0240201" range="-1.2 1.2" armature="2.9942e-07" damping="0.000794316" axis="0 1 0" limited="true"/>
               <geom name="arm6_seg03_collision" class="collision" size="0.01075 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
               <site name="arm6_seg03_sucker" size="0.0037625" pos="0 -0.0134375 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
               <body name="arm6_seg04" pos="0 0 0.0125">
                 <inertial pos="0 0 0" mass="0.00410319" diaginertia="2.08265e-07 2.08265e-07 2.0516e-07"/>
                 <joint name="arm6_seg04_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="792.31" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="0.00176636" damping="8.55938" limited="true"/>
-                <joint name="arm6_seg04_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0198077" range="-1.2 1.2" armature="4.30818e-08" damping="0.000687769" axis="1 0 0" limited="true"/>
-                <joint name="arm6_seg04_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0198077" range="-1.2 1.2" armature="4.30818e-08" damping="0.000687769" axis="0 1 0" limited="true"/>
+                <joint name="arm6_seg04_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0198077" range="-1.2 1.2" armature="2.78815e-07" damping="0.000687769" axis="1 0 0" limited="true"/>
+                <joint name="arm6_seg04_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0198077" range="-1.2 1.2" armature="2.78815e-07" damping="0.000687769" axis="0 1 0" limited="true"/>
                 <geom name="arm6_seg04_collision" class="collision" size="0.01025 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
                 <site name="arm6_seg04_sucker" size="0.0035875" pos="0 -0.0128125 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
                 <body name="arm6_seg05" pos="0 0 0.0125">
                   <inertial pos="0 0 0" mass="0.00370347" diaginertia="1.78944e-07 1.78944e-07 1.67119e-07"/>
                   <joint name="arm6_seg05_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="716.911" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="0.00153745" damping="7.71143" limited="true"/>
-                  <joint name="arm6_seg05_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0161753" range="-1.2 1.2" armature="3.51813e-08" damping="0.000591203" axis="1 0 0" limited="true"/>
-                  <joint name="arm6_seg05_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0161753" range="-1.2 1.2" armature="3.51813e-08" damping="0.000591203" axis="0 1 0" limited="true"/>
+                  <joint name="arm6_seg05_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0161753" range="-1.2 1.2" armature="2.57978e-07" damping="0.000591203" axis="1 0 0" limited="true"/>
+                  <joint name="arm6_seg05_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0161753" range="-1.2 1.2" armature="2.57978e-07" damping="0.000591203" axis="0 1 0" limited="true"/>
                   <geom name="arm6_seg05_collision" class="collision" size="0.00975 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
                   <site name="arm6_seg05_sucker" size="0.0034125" pos="0 -0.0121875 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
                   <body name="arm6_seg06" pos="0 0 0.0125">
                     <inertial pos="0 0 0" mass="0.00332424" diaginertia="1.52929e-07 1.52929e-07 1.34632e-07"/>
                     <joint name="arm6_seg06_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="645.283" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="0.00133191" damping="6.91089" limited="true"/>
-                    <joint name="arm6_seg06_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.013067" range="-1.2 1.2" armature="2.84207e-08" damping="0.000504127" axis="1 0 0" limited="true"/>
-                    <joint name="arm6_seg06_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.013067" range="-1.2 1.2" armature="2.84207e-08" damping="0.000504127" axis="0 1 0" limited="true"/>
+                    <joint name="arm6_seg06_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.013067" range="-1.2 1.2" armature="2.3709e-07" damping="0.000504127" axis="1 0 0" limited="true"/>
+                    <joint name="arm6_seg06_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.013067" range="-1.2 1.2" armature="2.3709e-07" damping="0.000504127" axis="0 1 0" limited="true"/>
                     <geom name="arm6_seg06_collision" class="collision" size="0.00925 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
                     <site name="arm6_seg06_sucker" size="0.0032375" pos="0 -0.0115625 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
                     <body name="arm6_seg07" pos="0 0 0.0125">
                       <inertial pos="0 0 0" mass="0.00296551" diaginertia="1.29934e-07 1.29934e-07 1.07129e-07"/>
                       <joint name="arm6_seg07_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="577.425" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="0.00114789" damping="6.15722" limited="true"/>
-                      <joint name="arm6_seg07_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0104297" range="-1.2 1.2" armature="2.26847e-08" damping="0.000426051" axis="1 0 0" limited="true"/>
-                      <joint name="arm6_seg07_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0104297" range="-1.2 1.2" armature="2.26847e-08" damping="0.000426051" axis="0 1 0" limited="true"/>
+                      <joint name="arm6_seg07_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0104297" range="-1.2 1.2" armature="2.16318e-07" damping="0.000426051" axis="1 0 0" limited="true"/>
+                      <joint name="arm6_seg07_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0104297" range="-1.2 1.2" armature="2.16318e-07" damping="0.000426051" axis="0 1 0" limited="true"/>
                       <geom name="arm6_seg07_collision" class="collision" size="0.00875 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
                       <site name="arm6_seg07_sucker" size="0.0030625" pos="0 -0.0109375 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
                       <body name="arm6_seg08" pos="0 0 0.0125">
                         <inertial pos="0 0 0" mass="0.00262727" diaginertia="1.09691e-07 1.09691e-07 8.40728e-08"/>
                         <joint name="arm6_seg08_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="513.336" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="0.000983642" damping="5.44991" limited="true"/>
-                        <joint name="arm6_seg08_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00821338" range="-1.2 1.2" armature="1.78641e-08" damping="0.000356483" axis="1 0 0" limited="true"/>
-                        <joint name="arm6_seg08_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00821338" range="-1.2 1.2" armature="1.78641e-08" damping="0.000356483" axis="0 1 0" limited="true"/>
+                        <joint name="arm6_seg08_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00821338" range="-1.2 1.2" armature="1.95823e-07" damping="0.000356483" axis="1 0 0" limited="true"/>
+                        <joint name="arm6_seg08_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00821338" range="-1.2 1.2" armature="1.95823e-07" damping="0.000356483" axis="0 1 0" limited="true"/>
                         <geom name="arm6_seg08_collision" class="collision" size="0.00825 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
                         <site name="arm6_seg08_sucker" size="0.0028875" pos="0 -0.0103125 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
                         <body name="arm6_seg09" pos="0 0 0.0125">
                           <inertial pos="0 0 0" mass="0.00230954" diaginertia="9.1945e-08 9.1945e-08 6.49559e-08"/>
                           <joint name="arm6_seg09_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="453.018" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="0.000837516" damping="4.78842" limited="true"/>
-                          <joint name="arm6_seg09_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00637056" range="-1.2 1.2" armature="1.3856e-08" damping="0.000294933" axis="1 0 0" limited="true"/>
-                          <joint name="arm6_seg09_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00637056" range="-1.2 1.2" armature="1.3856e-08" damping="0.000294933" axis="0 1 0" limited="true"/>
+                          <joint name="arm6_seg09_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00637056" range="-1.2 1.2" armature="1.75756e-07" damping="0.000294933" axis="1 0 0" limited="true"/>
+                          <joint name="arm6_seg09_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00637056" range="-1.2 1.2" armature="1.75756e-07" damping="0.000294933" axis="0 1 0" limited="true"/>
                           <geom name="arm6_seg09_collision" class="collision" size="0.00775 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
                           <site name="arm6_seg09_sucker" size="0.0027125" pos="0 -0.0096875 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
                           <body name="arm6_seg10" pos="0 0 0.0125">
                             <inertial pos="0 0 0" mass="0.00201231" diaginertia="7.64589e-08 7.64589e-08 4.93015e-08"/>
                             <joint name="arm6_seg10_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="396.469" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="0.000707965" damping="4.17222" limited="true"/>
-                            <joint name="arm6_seg10_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00485675" range="-1.2 1.2" armature="1.05634e-08" damping="0.00024091" axis="1 0 0" limited="true"/>
-                            <joint name="arm6_seg10_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00485675" range="-1.2 1.2" armature="1.05634e-08" damping="0.00024091" axis="0 1 0" limited="true"/>
+                            <joint name="arm6_seg10_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00485675" range="-1.2 1.2" armature="1.56257e-07" damping="0.00024091" axis="1 0 0" limited="true"/>
+                            <joint name="arm6_seg10_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00485675" range="-1.2 1.2" armature="1.56257e-07" damping="0.00024091" axis="0 1 0" limited="true"/>
                             <geom name="arm6_seg10_collision" class="collision" size="0.00725 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
                             <site name="arm6_seg10_sucker" size="0.0025375" pos="0 -0.0090625 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
                             <body name="arm6_seg11" pos="0 0 0.0125">
                               <inertial pos="0 0 0" mass="0.00173557" diaginertia="6.30094e-08 6.30094e-08 3.6664e-08"/>
                               <joint name="arm6_seg11_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="343.69" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="0.000593536" damping="3.6008" limited="true"/>
-                              <joint name="arm6_seg11_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00363023" range="-1.2 1.2" armature="7.89575e-09" damping="0.000193922" axis="1 0 0" limited="true"/>
-                              <joint name="arm6_seg11_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00363023" range="-1.2 1.2" armature="7.89575e-09" damping="0.000193922" axis="0 1 0" limited="true"/>
+                              <joint name="arm6_seg11_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00363023" range="-1.2 1.2" armature="1.3746e-07" damping="0.000193922" axis="1 0 0" limited="true"/>
+                              <joint name="arm6_seg11_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00363023" range="-1.2 1.2" armature="1.3746e-07" damping="0.000193922" axis="0 1 0" limited="true"/>
                               <geom name="arm6_seg11_collision" class="collision" size="0.00675 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
                               <site name="arm6_seg11_sucker" size="0.0023625" pos="0 -0.0084375 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
                               <body name="arm6_seg12" pos="0 0 0.0125">
                                 <inertial pos="0 0 0" mass="0.00147934" diaginertia="5.1389e-08 5.1389e-08 2.66281e-08"/>
                                 <joint name="arm6_seg12_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="294.681" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="0.000492877" damping="3.07361" limited="true"/>
-                                <joint name="arm6_seg12_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00265213" range="-1.2 1.2" armature="5.76839e-09" damping="0.00015348" axis="1 0 0" limited="true"/>
-                                <joint name="arm6_seg12_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00265213" range="-1.2 1.2" armature="5.76839e-09" damping="0.00015348" axis="0 1 0" limited="true"/>
+                                <joint name="arm6_seg12_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00265213" range="-1.2 1.2" armature="1.19487e-07" damping="0.00015348" axis="1 0 0" limited="true"/>
+                                <joint name="arm6_seg12_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00265213" range="-1.2 1.2" armature="1.19487e-07" damping="0.00015348" axis="0 1 0" limited="true"/>
                                 <geom name="arm6_seg12_collision" class="collision" size="0.00625 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
                                 <site name="arm6_seg12_sucker" size="0.0021875" pos="0 -0.0078125 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
                                 <body name="arm6_seg13" pos="0 0 0.0125">
                                   <inertial pos="0 0 0" mass="0.0012436" diaginertia="4.14053e-08 4.14053e-08 1.88094e-08"/>
                                   <joint name="arm6_seg13_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="249.442" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="0.000404733" damping="2.59014" limited="true"/>
-                                  <joint name="arm6_seg13_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00188641" range="-1.2 1.2" armature="4.10294e-09" damping="0.000119091" axis="1 0 0" limited="true"/>
-                                  <joint name="arm6_seg13_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00188641" range="-1.2 1.2" armature="4.10294e-09" damping="0.000119091" axis="0 1 0" limited="true"/>
+                                  <joint name="arm6_seg13_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00188641" range="-1.2 1.2" armature="1.02451e-07" damping="0.000119091" axis="1 0 0" limited="true"/>
+                                  <joint name="arm6_seg13_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00188641" range="-1.2 1.2" armature="1.02451e-07" damping="0.000119091" axis="0 1 0" limited="true"/>
                                   <geom name="arm6_seg13_collision" class="collision" size="0.00575 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
                                   <site name="arm6_seg13_sucker" size="0.0020125" pos="0 -0.0071875 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
                                   <body name="arm6_seg14" pos="0 0 0.0125">
                                     <inertial pos="0 0 0" mass="0.00102836" diaginertia="3.28818e-08 3.28818e-08 1.28545e-08"/>
                                     <joint name="arm6_seg14_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="207.973" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="0.000327948" damping="2.14986" limited="true"/>
-                                    <joint name="arm6_seg14_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00129983" range="-1.2 1.2" armature="2.82714e-09" damping="9.02662e-05" axis="1 0 0" limited="true"/>
-                                    <joint name="arm6_seg14_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00129983" range="-1.2 1.2" armature="2.82714e-09" damping="9.02662e-05" axis="0 1 0" limited="true"/>
+                                    <joint name="arm6_seg14_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00129983" range="-1.2 1.2" armature="8.64581e-08" damping="9.02662e-05" axis="1 0 0" limited="true"/>
+                                    <joint name="arm6_seg14_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00129983" range="-1.2 1.2" armature="8.64581e-08" damping="9.02662e-05" axis="0 1 0" limited="true"/>
                                     <geom name="arm6_seg14_collision" class="collision" size="0.00525 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
                                     <site name="arm6_seg14_sucker" size="0.0018375" pos="0 -0.0065625 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
                                     <body name="arm6_seg15" pos="0 0 0.0125">
                                       <inertial pos="0 0 0" mass="0.000833622" diaginertia="2.56568e-08 2.56568e-08 8.44042e-09"/>
                                       <joint name="arm6_seg15_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="170.274" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="0.000261465" damping="1.75223" limited="true"/>
-                                      <joint name="arm6_seg15_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.000862014" range="-1.2 1.2" armature="1.87488e-09" damping="6.65134e-05" axis="1 0 0" limited="true"/>
-                                      <joint name="arm6_seg15_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.000862014" range="-1.2 1.2" armature="1.87488e-09" damping="6.65134e-05" axis="0 1 0" limited="true"/>
+                                      <joint name="arm6_seg15_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.000862014" range="-1.2 1.2" armature="7.16028e-08" damping="6.65134e-05" axis="1 0 0" limited="true"/>
+                                      <joint name="arm6_seg15_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.000862014" range="-1.2 1.2" armature="7.16028e-08" damping="6.65134e-05" axis="0 1 0" limited="true"/>
                                       <geom name="arm6_seg15_collision" class="collision" size="0.00475 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
                                       <site name="arm6_seg15_sucker" size="0.0016625" pos="0 -0.0059375 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
                                       <body name="arm6_seg16" pos="0 0 0.0125">
                                         <inertial pos="0 0 0" mass="0.000659381" diaginertia="1.95844e-08 1.95844e-08 5.27505e-09"/>
                                         <joint name="arm6_seg16_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="136.345" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="0.000204323" damping="1.39674" limited="true"/>
-                                        <joint name="arm6_seg16_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00054538" range="-1.2 1.2" armature="1.1862e-09" damping="4.73421e-05" axis="1 0 0" limited="true"/>
-                                        <joint name="arm6_seg16_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00054538" range="-1.2 1.2" armature="1.1862e-09" damping="4.73421e-05" axis="0 1 0" limited="true"/>
+                                        <joint name="arm6_seg16_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00054538" range="-1.2 1.2" armature="5.79713e-08" damping="4.73421e-05" axis="1 0 0" limited="true"/>
+                                        <joint name="arm6_seg16_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00054538" range="-1.2 1.2" armature="5.79713e-08" damping="4.73421e-05" axis="0 1 0" limited="true"/>
                                         <geom name="arm6_seg16_collision" class="collision" size="0.00425 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
                                         <site name="arm6_seg16_sucker" size="0.0014875" pos="0 -0.0053125 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
                                         <body name="arm6_seg17" pos="0 0 0.0125">
                                           <inertial pos="0 0 0" mass="0.000505639" diaginertia="1.45339e-08 1.45339e-08 3.09704e-09"/>
                                           <joint name="arm6_seg17_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="106.186" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="0.000155663" damping="1.08285" limited="true"/>
-                                          <joint name="arm6_seg17_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.000325194" range="-1.2 1.2" armature="7.07297e-10" damping="3.22613e-05" axis="1 0 0" limited="true"/>
-                                          <joint name="arm6_seg17_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.000325194" range="-1.2 1.2" armature="7.07297e-10" damping="3.22613e-05" axis="0 1 0" limited="true"/>
+                                          <joint name="arm6_seg17_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.000325194" range="-1.2 1.2" armature="4.56404e-08" damping="3.22613e-05" axis="1 0 0" limited="true"/>
+                                          <joint name="arm6_seg17_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.000325194" range="-1.2 1.2" armature="4.56404e-08" damping="3.22613e-05" axis="0 1 0" limited="true"/>
                                           <geom name="arm6_seg17_collision" class="collision" size="0.00375 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
                                           <site name="arm6_seg17_sucker" size="0.0013125" pos="0 -0.0046875 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
                                           <body name="arm6_seg18" pos="0 0 0.0125">
                                             <inertial pos="0 0 0" mass="0.000372397" diaginertia="1.039e-08 1.039e-08 1.67578e-09"/>
                                             <joint name="arm6_seg18_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="79.7965" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="0.000114721" damping="0.810031" limited="true"/>
-                                            <joint name="arm6_seg18_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.000179542" range="-1.2 1.2" armature="3.90504e-10" damping="2.07803e-05" axis="1 0 0" limited="true"/>
-                                            <joint name="arm6_seg18_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.000179542" range="-1.2 1.2" armature="3.90504e-10" damping="2.07803e-05" axis="0 1 0" limited="true"/>
+                                            <joint name="arm6_seg18_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.000179542" range="-1.2 1.2" armature="3.4678e-08" damping="2.07803e-05" axis="1 0 0" limited="true"/>
+                                            <joint name="arm6_seg18_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.000179542" range="-1.2 1.2" armature="3.4678e-08" damping="2.07803e-05" axis="0 1 0" limited="true"/>
                                             <geom name="arm6_seg18_collision" class="collision" size="0.00325 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
                                             <site name="arm6_seg18_sucker" size="0.0011375" pos="0 -0.0040625 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
                                             <body name="arm6_seg19" pos="0 0 0.0125">
                                               <inertial pos="0 0 0" mass="0.000259653" diaginertia="7.0527e-09 7.0527e-09 8.11414e-10"/>
                                               <joint name="arm6_seg19_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="57.177" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="8.0834e-05" damping="0.577766" limited="true"/>
-                                              <joint name="arm6_seg19_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="8.9339e-05" range="-1.2 1.2" armature="1.94312e-10" damping="1.24082e-05" axis="1 0 0" limited="true"/>
-                                              <joint name="arm6_seg19_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="8.9339e-05" range="-1.2 1.2" armature="1.94312e-10" damping="1.24082e-05" axis="0 1 0" limited="true"/>
+                                              <joint name="arm6_seg19_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="8.9339e-05" range="-1.2 1.2" armature="2.51422e-08" damping="1.24082e-05" axis="1 0 0" limited="true"/>
+                                              <joint name="arm6_seg19_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="8.9339e-05" range="-1.2 1.2" armature="2.51422e-08" damping="1.24082e-05" axis="0 1 0" limited="true"/>
                                               <geom name="arm6_seg19_collision" class="collision" size="0.00275 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
                                               <site name="arm6_seg19_sucker" size="0.0009625" pos="0 -0.0034375 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
                                               <body name="arm6_seg20" pos="0 0 0.0125">
                                                 <inertial pos="0 0 0" mass="0.000104203" diaginertia="7.04692e-10 7.04692e-10 2.08405e-10"/>
                                                 <joint name="arm6_seg20_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="38.3274" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="5.34351e-05" damping="0.385523" limited="true"/>
-                                                <joint name="arm6_seg20_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="3.83274e-05" range="-1.2 1.2" armature="8.33622e-11" damping="6.65407e-06" axis="1 0 0" limited="true"/>
-                                                <joint name="arm6_seg20_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="3.83274e-05" range="-1.2 1.2" armature="8.33622e-11" damping="6.65407e-06" axis="0 1 0" limited="true"/>
+                                                <joint name="arm6_seg20_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="3.83274e-05" range="-1.2 1.2" armature="2.08153e-08" damping="6.65407e-06" axis="1 0 0" limited="true"/>
+                                                <joint name="arm6_seg20_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="3.83274e-05" range="-1.2 1.2" armature="2.08153e-08" damping="6.65407e-06" axis="0 1 0" limited="true"/>
                                                 <geom name="arm6_seg20_collision" class="collision" size="0.00225 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
                                                 <site name="arm6_seg20_sucker" size="0.0007875" pos="0 -0.0028125 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
                                               </body>
@@ -1048,141 +1048,141 @@
         <body name="arm7_seg01" pos="0 0 0.0125">
           <inertial pos="0 0 0" mass="0.00542537" diaginertia="3.1913e-07 3.1913e-07 3.58753e-07"/>
           <joint name="arm7_seg01_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="1041.12" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="0.00261317" damping="11.3929" limited="true"/>
-          <joint name="arm7_seg01_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0344222" range="-1.2 1.2" armature="7.48682e-08" damping="0.00103932" axis="1 0 0" limited="true"/>
-          <joint name="arm7_seg01_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0344222" range="-1.2 1.2" armature="7.48682e-08" damping="0.00103932" axis="0 1 0" limited="true"/>
+          <joint name="arm7_seg01_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0344222" range="-1.2 1.2" armature="3.3918e-07" damping="0.00103932" axis="1 0 0" limited="true"/>
+          <joint name="arm7_seg01_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0344222" range="-1.2 1.2" armature="3.3918e-07" damping="0.00103932" axis="0 1 0" limited="true"/>
           <geom name="arm7_seg01_collision" class="collision" size="0.01175 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
           <site name="arm7_seg01_sucker" size="0.0041125" pos="0 -0.0146875 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
           <body name="arm7_seg02" pos="0 0 0.0125">
             <inertial pos="0 0 0" mass="0.00496415" diaginertia="2.78035e-07 2.78035e-07 3.00331e-07"/>
             <joint name="arm7_seg02_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="954.416" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="0.00230212" damping="10.3996" limited="true"/>
-            <joint name="arm7_seg02_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0288711" range="-1.2 1.2" armature="6.27946e-08" damping="0.000911335" axis="1 0 0" limited="true"/>
-            <joint name="arm7_seg02_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0288711" range="-1.2 1.2" armature="6.27946e-08" damping="0.000911335" axis="0 1 0" limited="true"/>
+            <joint name="arm7_seg02_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0288711" range="-1.2 1.2" armature="3.19608e-07" damping="0.000911335" axis="1 0 0" limited="true"/>
+            <joint name="arm7_seg02_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0288711" range="-1.2 1.2" armature="3.19608e-07" damping="0.000911335" axis="0 1 0" limited="true"/>
             <geom name="arm7_seg02_collision" class="collision" size="0.01125 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
             <site name="arm7_seg02_sucker" size="0.0039375" pos="0 -0.0140625 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
             <body name="arm7_seg03" pos="0 0 0.0125">
               <inertial pos="0 0 0" mass="0.00452342" diaginertia="2.4119e-07 2.4119e-07 2.49354e-07"/>
               <joint name="arm7_seg03_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="871.478" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="0.00202056" damping="9.45527" limited="true"/>
-              <joint name="arm7_seg03_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0240201" range="-1.2 1.2" armature="5.22437e-08" damping="0.000794316" axis="1 0 0" limited="true"/>
-              <joint name="arm7_seg03_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0240201" range="-1.2 1.2" armature="5.22437e-08" damping="0.000794316" axis="0 1 0" limited="true"/>
+              <joint name="arm7_seg03_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0240201" range="-1.2 1.2" armature="2.9942e-07" damping="0.000794316" axis="1 0 0" limited="true"/>
+              <joint name="arm7_seg03_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0240201" range="-1.2 1.2" armature="2.9942e-07" damping="0.000794316" axis="0 1 0" limited="true"/>
               <geom name="arm7_seg03_collision" class="collision" size="0.01075 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
               <site name="arm7_seg03_sucker" size="0.0037625" pos="0 -0.0134375 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
               <body name="arm7_seg04" pos="0 0 0.0125">
                 <inertial pos="0 0 0" mass="0.00410319" diaginertia="2.08265e-07 2.08265e-07 2.0516e-07"/>
                 <joint name="arm7_seg04_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="792.31" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="0.00176636" damping="8.55938" limited="true"/>
-                <joint name="arm7_seg04_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0198077" range="-1.2 1.2" armature="4.30818e-08" damping="0.000687769" axis="1 0 0" limited="true"/>
-                <joint name="arm7_seg04_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0198077" range="-1.2 1.2" armature="4.30818e-08" damping="0.000687769" axis="0 1 0" limited="true"/>
+                <joint name="arm7_seg04_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0198077" range="-1.2 1.2" armature="2.78815e-07" damping="0.000687769" axis="1 0 0" limited="true"/>
+                <joint name="arm7_seg04_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0198077" range="-1.2 1.2" armature="2.78815e-07" damping="0.000687769" axis="0 1 0" limited="true"/>
                 <geom name="arm7_seg04_collision" class="collision" size="0.01025 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
                 <site name="arm7_seg04_sucker" size="0.0035875" pos="0 -0.0128125 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
                 <body name="arm7_seg05" pos="0 0 0.0125">
                   <inertial pos="0 0 0" mass="0.00370347" diaginertia="1.78944e-07 1.78944e-07 1.67119e-07"/>
                   <joint name="arm7_seg05_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="716.911" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="0.00153745" damping="7.71143" limited="true"/>
-                  <joint name="arm7_seg05_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0161753" range="-1.2 1.2" armature="3.51813e-08" damping="0.000591203" axis="1 0 0" limited="true"/>
-                  <joint name="arm7_seg05_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0161753" range="-1.2 1.2" armature="3.51813e-08" damping="0.000591203" axis="0 1 0" limited="true"/>
+                  <joint name="arm7_seg05_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0161753" range="-1.2 1.2" armature="2.57978e-07" damping="0.000591203" axis="1 0 0" limited="true"/>
+                  <joint name="arm7_seg05_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0161753" range="-1.2 1.2" armature="2.57978e-07" damping="0.000591203" axis="0 1 0" limited="true"/>
                   <geom name="arm7_seg05_collision" class="collision" size="0.00975 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
                   <site name="arm7_seg05_sucker" size="0.0034125" pos="0 -0.0121875 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
                   <body name="arm7_seg06" pos="0 0 0.0125">
                     <inertial pos="0 0 0" mass="0.00332424" diaginertia="1.52929e-07 1.52929e-07 1.34632e-07"/>
                     <joint name="arm7_seg06_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="645.283" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="0.00133191" damping="6.91089" limited="true"/>
-                    <joint name="arm7_seg06_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.013067" range="-1.2 1.2" armature="2.84207e-08" damping="0.000504127" axis="1 0 0" limited="true"/>
-                    <joint name="arm7_seg06_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.013067" range="-1.2 1.2" armature="2.84207e-08" damping="0.000504127" axis="0 1 0" limited="true"/>
+                    <joint name="arm7_seg06_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.013067" range="-1.2 1.2" armature="2.3709e-07" damping="0.000504127" axis="1 0 0" limited="true"/>
+                    <joint name="arm7_seg06_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.013067" range="-1.2 1.2" armature="2.3709e-07" damping="0.000504127" axis="0 1 0" limited="true"/>
                     <geom name="arm7_seg06_collision" class="collision" size="0.00925 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
                     <site name="arm7_seg06_sucker" size="0.0032375" pos="0 -0.0115625 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
                     <body name="arm7_seg07" pos="0 0 0.0125">
                       <inertial pos="0 0 0" mass="0.00296551" diaginertia="1.29934e-07 1.29934e-07 1.07129e-07"/>
                       <joint name="arm7_seg07_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="577.425" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="0.00114789" damping="6.15722" limited="true"/>
-                      <joint name="arm7_seg07_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0104297" range="-1.2 1.2" armature="2.26847e-08" damping="0.000426051" axis="1 0 0" limited="true"/>
-                      <joint name="arm7_seg07_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0104297" range="-1.2 1.2" armature="2.26847e-08" damping="0.000426051" axis="0 1 0" limited="true"/>
+                      <joint name="arm7_seg07_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0104297" range="-1.2 1.2" armature="2.16318e-07" damping="0.000426051" axis="1 0 0" limited="true"/>
+                      <joint name="arm7_seg07_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0104297" range="-1.2 1.2" armature="2.16318e-07" damping="0.000426051" axis="0 1 0" limited="true"/>
                       <geom name="arm7_seg07_collision" class="collision" size="0.00875 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
                       <site name="arm7_seg07_sucker" size="0.0030625" pos="0 -0.0109375 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
                       <body name="arm7_seg08" pos="0 0 0.0125">
                         <inertial pos="0 0 0" mass="0.00262727" diaginertia="1.09691e-07 1.09691e-07 8.40728e-08"/>
                         <joint name="arm7_seg08_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="513.336" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="0.000983642" damping="5.44991" limited="true"/>
-                        <joint name="arm7_seg08_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00821338" range="-1.2 1.2" armature="1.78641e-08" damping="0.000356483" axis="1 0 0" limited="true"/>
-                        <joint name="arm7_seg08_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00821338" range="-1.2 1.2" armature="1.78641e-08" damping="0.000356483" axis="0 1 0" limited="true"/>
+                        <joint name="arm7_seg08_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00821338" range="-1.2 1.2" armature="1.95823e-07" damping="0.000356483" axis="1 0 0" limited="true"/>
+                        <joint name="arm7_seg08_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00821338" range="-1.2 1.2" armature="1.95823e-07" damping="0.000356483" axis="0 1 0" limited="true"/>
                         <geom name="arm7_seg08_collision" class="collision" size="0.00825 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
                         <site name="arm7_seg08_sucker" size="0.0028875" pos="0 -0.0103125 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
                         <body name="arm7_seg09" pos="0 0 0.0125">
                           <inertial pos="0 0 0" mass="0.00230954" diaginertia="9.1945e-08 9.1945e-08 6.49559e-08"/>
                           <joint name="arm7_seg09_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="453.018" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="0.000837516" damping="4.78842" limited="true"/>
-                          <joint name="arm7_seg09_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00637056" range="-1.2 1.2" armature="1.3856e-08" damping="0.000294933" axis="1 0 0" limited="true"/>
-                          <joint name="arm7_seg09_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00637056" range="-1.2 1.2" armature="1.3856e-08" damping="0.000294933" axis="0 1 0" limited="true"/>
+                          <joint name="arm7_seg09_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00637056" range="-1.2 1.2" armature="1.75756e-07" damping="0.000294933" axis="1 0 0" limited="true"/>
+                          <joint name="arm7_seg09_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00637056" range="-1.2 1.2" armature="1.75756e-07" damping="0.000294933" axis="0 1 0" limited="true"/>
                           <geom name="arm7_seg09_collision" class="collision" size="0.00775 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
                           <site name="arm7_seg09_sucker" size="0.0027125" pos="0 -0.0096875 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
                           <body name="arm7_seg10" pos="0 0 0.0125">
                             <inertial pos="0 0 0" mass="0.00201231" diaginertia="7.64589e-08 7.64589e-08 4.93015e-08"/>
                             <joint name="arm7_seg10_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="396.469" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="0.000707965" damping="4.17222" limited="true"/>
-                            <joint name="arm7_seg10_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00485675" range="-1.2 1.2" armature="1.05634e-08" damping="0.00024091" axis="1 0 0" limited="true"/>
-                            <joint name="arm7_seg10_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00485675" range="-1.2 1.2" armature="1.05634e-08" damping="0.00024091" axis="0 1 0" limited="true"/>
+                            <joint name="arm7_seg10_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00485675" range="-1.2 1.2" armature="1.56257e-07" damping="0.00024091" axis="1 0 0" limited="true"/>
+                            <joint name="arm7_seg10_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00485675" range="-1.2 1.2" armature="1.56257e-07" damping="0.00024091" axis="0 1 0" limited="true"/>
                             <geom name="arm7_seg10_collision" class="collision" size="0.00725 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
                             <site name="arm7_seg10_sucker" size="0.0025375" pos="0 -0.0090625 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
                             <body name="arm7_seg11" pos="0 0 0.0125">
                               <inertial pos="0 0 0" mass="0.00173557" diaginertia="6.30094e-08 6.30094e-08 3.6664e-08"/>
                               <joint name="arm7_seg11_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="343.69" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="0.000593536" damping="3.6008" limited="true"/>
-                              <joint name="arm7_seg11_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00363023" range="-1.2 1.2" armature="7.89575e-09" damping="0.000193922" axis="1 0 0" limited="true"/>
-                              <joint name="arm7_seg11_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00363023" range="-1.2 1.2" armature="7.89575e-09" damping="0.000193922" axis="0 1 0" limited="true"/>
+                              <joint name="arm7_seg11_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00363023" range="-1.2 1.2" armature="1.3746e-07" damping="0.000193922" axis="1 0 0" limited="true"/>
+                              <joint name="arm7_seg11_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00363023" range="-1.2 1.2" armature="1.3746e-07" damping="0.000193922" axis="0 1 0" limited="true"/>
                               <geom name="arm7_seg11_collision" class="collision" size="0.00675 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
                               <site name="arm7_seg11_sucker" size="0.0023625" pos="0 -0.0084375 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
                               <body name="arm7_seg12" pos="0 0 0.0125">
                                 <inertial pos="0 0 0" mass="0.00147934" diaginertia="5.1389e-08 5.1389e-08 2.66281e-08"/>
                                 <joint name="arm7_seg12_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="294.681" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="0.000492877" damping="3.07361" limited="true"/>
-                                <joint name="arm7_seg12_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00265213" range="-1.2 1.2" armature="5.76839e-09" damping="0.00015348" axis="1 0 0" limited="true"/>
-                                <joint name="arm7_seg12_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00265213" range="-1.2 1.2" armature="5.76839e-09" damping="0.00015348" axis="0 1 0" limited="true"/>
+                                <joint name="arm7_seg12_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00265213" range="-1.2 1.2" armature="1.19487e-07" damping="0.00015348" axis="1 0 0" limited="true"/>
+                                <joint name="arm7_seg12_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00265213" range="-1.2 1.2" armature="1.19487e-07" damping="0.00015348" axis="0 1 0" limited="true"/>
                                 <geom name="arm7_seg12_collision" class="collision" size="0.00625 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
                                 <site name="arm7_seg12_sucker" size="0.0021875" pos="0 -0.0078125 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
                                 <body name="arm7_seg13" pos="0 0 0.0125">
                                   <inertial pos="0 0 0" mass="0.0012436" diaginertia="4.14053e-08 4.14053e-08 1.88094e-08"/>
                                   <joint name="arm7_seg13_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="249.442" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="0.000404733" damping="2.59014" limited="true"/>
-                                  <joint name="arm7_seg13_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00188641" range="-1.2 1.2" armature="4.10294e-09" damping="0.000119091" axis="1 0 0" limited="true"/>
-                                  <joint name="arm7_seg13_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00188641" range="-1.2 1.2" armature="4.10294e-09" damping="0.000119091" axis="0 1 0" limited="true"/>
+                                  <joint name="arm7_seg13_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00188641" range="-1.2 1.2" armature="1.02451e-07" damping="0.000119091" axis="1 0 0" limited="true"/>
+                                  <joint name="arm7_seg13_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00188641" range="-1.2 1.2" armature="1.02451e-07" damping="0.000119091" axis="0 1 0" limited="true"/>
                                   <geom name="arm7_seg13_collision" class="collision" size="0.00575 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
                                   <site name="arm7_seg13_sucker" size="0.0020125" pos="0 -0.0071875 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
                                   <body name="arm7_seg14" pos="0 0 0.0125">
                                     <inertial pos="0 0 0" mass="0.00102836" diaginertia="3.28818e-08 3.28818e-08 1.28545e-08"/>
                                     <joint name="arm7_seg14_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="207.973" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="0.000327948" damping="2.14986" limited="true"/>
-                                    <joint name="arm7_seg14_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00129983" range="-1.2 1.2" armature="2.82714e-09" damping="9.02662e-05" axis="1 0 0" limited="true"/>
-                                    <joint name="arm7_seg14_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00129983" range="-1.2 1.2" armature="2.82714e-09" damping="9.02662e-05" axis="0 1 0" limited="true"/>
+                                    <joint name="arm7_seg14_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00129983" range="-1.2 1.2" armature="8.64581e-08" damping="9.02662e-05" axis="1 0 0" limited="true"/>
+                                    <joint name="arm7_seg14_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00129983" range="-1.2 1.2" armature="8.64581e-08" damping="9.02662e-05" axis="0 1 0" limited="true"/>
                                     <geom name="arm7_seg14_collision" class="collision" size="0.00525 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
                                     <site name="arm7_seg14_sucker" size="0.0018375" pos="0 -0.0065625 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
                                     <body name="arm7_seg15" pos="0 0 0.0125">
                                       <inertial pos="0 0 0" mass="0.000833622" diaginertia="2.56568e-08 2.56568e-08 8.44042e-09"/>
                                       <joint name="arm7_seg15_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="170.274" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="0.000261465" damping="1.75223" limited="true"/>
-                                      <joint name="arm7_seg15_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.000862014" range="-1.2 1.2" armature="1.87488e-09" damping="6.65134e-05" axis="1 0 0" limited="true"/>
-                                      <joint name="arm7_seg15_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.000862014" range="-1.2 1.2" armature="1.87488e-09" damping="6.65134e-05" axis="0 1 0" limited="true"/>
+                                      <joint name="arm7_seg15_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.000862014" range="-1.2 1.2" armature="7.16028e-08" damping="6.65134e-05" axis="1 0 0" limited="true"/>
+                                      <joint name="arm7_seg15_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.000862014" range="-1.2 1.2" armature="7.16028e-08" damping="6.65134e-05" axis="0 1 0" limited="true"/>
                                       <geom name="arm7_seg15_collision" class="collision" size="0.00475 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
                                       <site name="arm7_seg15_sucker" size="0.0016625" pos="0 -0.0059375 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
                                       <body name="arm7_seg16" pos="0 0 0.0125">
                                         <inertial pos="0 0 0" mass="0.000659381" diaginertia="1.95844e-08 1.95844e-08 5.27505e-09"/>
                                         <joint name="arm7_seg16_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="136.345" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="0.000204323" damping="1.39674" limited="true"/>
-                                        <joint name="arm7_seg16_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00054538" range="-1.2 1.2" armature="1.1862e-09" damping="4.73421e-05" axis="1 0 0" limited="true"/>
-                                        <joint name="arm7_seg16_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00054538" range="-1.2 1.2" armature="1.1862e-09" damping="4.73421e-05" axis="0 1 0" limited="true"/>
+                                        <joint name="arm7_seg16_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00054538" range="-1.2 1.2" armature="5.79713e-08" damping="4.73421e-05" axis="1 0 0" limited="true"/>
+                                        <joint name="arm7_seg16_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00054538" range="-1.2 1.2" armature="5.79713e-08" damping="4.73421e-05" axis="0 1 0" limited="true"/>
                                         <geom name="arm7_seg16_collision" class="collision" size="0.00425 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
                                         <site name="arm7_seg16_sucker" size="0.0014875" pos="0 -0.0053125 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
                                         <body name="arm7_seg17" pos="0 0 0.0125">
                                           <inertial pos="0 0 0" mass="0.000505639" diaginertia="1.45339e-08 1.45339e-08 3.09704e-09"/>
                                           <joint name="arm7_seg17_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="106.186" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="0.000155663" damping="1.08285" limited="true"/>
-                                          <joint name="arm7_seg17_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.000325194" range="-1.2 1.2" armature="7.07297e-10" damping="3.22613e-05" axis="1 0 0" limited="true"/>
-                                          <joint name="arm7_seg17_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.000325194" range="-1.2 1.2" armature="7.07297e-10" damping="3.22613e-05" axis="0 1 0" limited="true"/>
+                                          <joint name="arm7_seg17_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.000325194" range="-1.2 1.2" armature="4.56404e-08" damping="3.22613e-05" axis="1 0 0" limited="true"/>
+                                          <joint name="arm7_seg17_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.000325194" range="-1.2 1.2" armature="4.56404e-08" damping="3.22613e-05" axis="0 1 0" limited="true"/>
                                           <geom name="arm7_seg17_collision" class="collision" size="0.00375 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
                                           <site name="arm7_seg17_sucker" size="0.0013125" pos="0 -0.0046875 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
                                           <body name="arm7_seg18" pos="0 0 0.0125">
                                             <inertial pos="0 0 0" mass="0.000372397" diaginertia="1.039e-08 1.039e-08 1.67578e-09"/>
                                             <joint name="arm7_seg18_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="79.7965" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="0.000114721" damping="0.810031" limited="true"/>
-                                            <joint name="arm7_seg18_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.000179542" range="-1.2 1.2" armature="3.90504e-10" damping="2.07803e-05" axis="1 0 0" limited="true"/>
-                                            <joint name="arm7_seg18_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.000179542" range="-1.2 1.2" armature="3.90504e-10" damping="2.07803e-05" axis="0 1 0" limited="true"/>
+                                            <joint name="arm7_seg18_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.000179542" range="-1.2 1.2" armature="3.4678e-08" damping="2.07803e-05" axis="1 0 0" limited="true"/>
+                                            <joint name="arm7_seg18_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.000179542" range="-1.2 1.2" armature="3.4678e-08" damping="2.07803e-05" axis="0 1 0" limited="true"/>
                                             <geom name="arm7_seg18_collision" class="collision" size="0.00325 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
                                             <site name="arm7_seg18_sucker" size="0.0011375" pos="0 -0.0040625 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
                                             <body name="arm7_seg19" pos="0 0 0.0125">
                                               <inertial pos="0 0 0" mass="0.000259653" diaginertia="7.0527e-09 7.0527e-09 8.11414e-10"/>
                                               <joint name="arm7_seg19_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="57.177" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="8.0834e-05" damping="0.577766" limited="true"/>
-                                              <joint name="arm7_seg19_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="8.9339e-05" range="-1.2 1.2" armature="1.94312e-10" damping="1.24082e-05" axis="1 0 0" limited="true"/>
-                                              <joint name="arm7_seg19_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="8.9339e-05" range="-1.2 1.2" armature="1.94312e-10" damping="1.24082e-05" axis="0 1 0" limited="true"/>
+                                              <joint name="arm7_seg19_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="8.9339e-05" range="-1.2 1.2" armature="2.51422e-08" damping="1.24082e-05" axis="1 0 0" limited="true"/>
+                                              <joint name="arm7_seg19_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="8.9339e-05" range="-1.2 1.2" armature="2.51422e-08" damping="1.24082e-05" axis="0 1 0" limited="true"/>
                                               <geom name="arm7_seg19_collision" class="collision" size="0.00275 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
                                               <site name="arm7_seg19_sucker" size="0.0009625" pos="0 -0.0034375 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
                                               <body name="arm7_seg20" pos="0 0 0.0125">
                                                 <inertial pos="0 0 0" mass="0.000104203" diaginertia="7.04692e-10 7.04692e-10 2.08405e-10"/>
                                                 <joint name="arm7_seg20_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="38.3274" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="5.34351e-05" damping="0.385523" limited="true"/>
-                                                <joint name="arm7_seg20_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="3.83274e-05" range="-1.2 1.2" armature="8.33622e-11" damping="6.65407e-06" axis="1 0 0" limited="true"/>
-                                                <joint name="arm7_seg20_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="3.83274e-05" range="-1.2 1.2" armature="8.33622e-11" damping="6.65407e-06" axis="0 1 0" limited="true"/>
+                                                <joint name="arm7_seg20_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="3.83274e-05" range="-1.2 1.2" armature="2.08153e-08" damping="6.65407e-06" axis="1 0 0" limited="true"/>
+                                                <joint name="arm7_seg20_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="3.83274e-05" range="-1.2 1.2" armature="2.08153e-08" damping="6.65407e-06" axis="0 1 0" limited="true"/>
                                                 <geom name="arm7_seg20_collision" class="collision" size="0.00225 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
                                                 <site name="arm7_seg20_sucker" size="0.0007875" pos="0 -0.0028125 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
                                               </body>
@@ -1211,141 +1211,141 @@
         <body name="arm8_seg01" pos="0 0 0.0125">
           <inertial pos="0 0 0" mass="0.00542537" diaginertia="3.1913e-07 3.1913e-07 3.58753e-07"/>
           <joint name="arm8_seg01_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="1041.12" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="0.00261317" damping="11.3929" limited="true"/>
-          <joint name="arm8_seg01_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0344222" range="-1.2 1.2" armature="7.48682e-08" damping="0.00103932" axis="1 0 0" limited="true"/>
-          <joint name="arm8_seg01_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0344222" range="-1.2 1.2" armature="7.48682e-08" damping="0.00103932" axis="0 1 0" limited="true"/>
+          <joint name="arm8_seg01_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0344222" range="-1.2 1.2" armature="3.3918e-07" damping="0.00103932" axis="1 0 0" limited="true"/>
+          <joint name="arm8_seg01_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0344222" range="-1.2 1.2" armature="3.3918e-07" damping="0.00103932" axis="0 1 0" limited="true"/>
           <geom name="arm8_seg01_collision" class="collision" size="0.01175 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
           <site name="arm8_seg01_sucker" size="0.0041125" pos="0 -0.0146875 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
           <body name="arm8_seg02" pos="0 0 0.0125">
             <inertial pos="0 0 0" mass="0.00496415" diaginertia="2.78035e-07 2.78035e-07 3.00331e-07"/>
             <joint name="arm8_seg02_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="954.416" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="0.00230212" damping="10.3996" limited="true"/>
-            <joint name="arm8_seg02_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0288711" range="-1.2 1.2" armature="6.27946e-08" damping="0.000911335" axis="1 0 0" limited="true"/>
-            <joint name="arm8_seg02_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0288711" range="-1.2 1.2" armature="6.27946e-08" damping="0.000911335" axis="0 1 0" limited="true"/>
+            <joint name="arm8_seg02_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0288711" range="-1.2 1.2" armature="3.19608e-07" damping="0.000911335" axis="1 0 0" limited="true"/>
+            <joint name="arm8_seg02_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0288711" range="-1.2 1.2" armature="3.19608e-07" damping="0.000911335" axis="0 1 0" limited="true"/>
             <geom name="arm8_seg02_collision" class="collision" size="0.01125 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
             <site name="arm8_seg02_sucker" size="0.0039375" pos="0 -0.0140625 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
             <body name="arm8_seg03" pos="0 0 0.0125">
               <inertial pos="0 0 0" mass="0.00452342" diaginertia="2.4119e-07 2.4119e-07 2.49354e-07"/>
               <joint name="arm8_seg03_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="871.478" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="0.00202056" damping="9.45527" limited="true"/>
-              <joint name="arm8_seg03_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0240201" range="-1.2 1.2" armature="5.22437e-08" damping="0.000794316" axis="1 0 0" limited="true"/>
-              <joint name="arm8_seg03_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0240201" range="-1.2 1.2" armature="5.22437e-08" damping="0.000794316" axis="0 1 0" limited="true"/>
+              <joint name="arm8_seg03_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0240201" range="-1.2 1.2" armature="2.9942e-07" damping="0.000794316" axis="1 0 0" limited="true"/>
+              <joint name="arm8_seg03_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0240201" range="-1.2 1.2" armature="2.9942e-07" damping="0.000794316" axis="0 1 0" limited="true"/>
               <geom name="arm8_seg03_collision" class="collision" size="0.01075 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
               <site name="arm8_seg03_sucker" size="0.0037625" pos="0 -0.0134375 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
               <body name="arm8_seg04" pos="0 0 0.0125">
                 <inertial pos="0 0 0" mass="0.00410319" diaginertia="2.08265e-07 2.08265e-07 2.0516e-07"/>
                 <joint name="arm8_seg04_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="792.31" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="0.00176636" damping="8.55938" limited="true"/>
-                <joint name="arm8_seg04_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0198077" range="-1.2 1.2" armature="4.30818e-08" damping="0.000687769" axis="1 0 0" limited="true"/>
-                <joint name="arm8_seg04_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0198077" range="-1.2 1.2" armature="4.30818e-08" damping="0.000687769" axis="0 1 0" limited="true"/>
+                <joint name="arm8_seg04_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0198077" range="-1.2 1.2" armature="2.78815e-07" damping="0.000687769" axis="1 0 0" limited="true"/>
+                <joint name="arm8_seg04_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0198077" range="-1.2 1.2" armature="2.78815e-07" damping="0.000687769" axis="0 1 0" limited="true"/>
                 <geom name="arm8_seg04_collision" class="collision" size="0.01025 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
                 <site name="arm8_seg04_sucker" size="0.0035875" pos="0 -0.0128125 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
                 <body name="arm8_seg05" pos="0 0 0.0125">
                   <inertial pos="0 0 0" mass="0.00370347" diaginertia="1.78944e-07 1.78944e-07 1.67119e-07"/>
                   <joint name="arm8_seg05_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="716.911" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="0.00153745" damping="7.71143" limited="true"/>
-                  <joint name="arm8_seg05_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0161753" range="-1.2 1.2" armature="3.51813e-08" damping="0.000591203" axis="1 0 0" limited="true"/>
-                  <joint name="arm8_seg05_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0161753" range="-1.2 1.2" armature="3.51813e-08" damping="0.000591203" axis="0 1 0" limited="true"/>
+                  <joint name="arm8_seg05_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0161753" range="-1.2 1.2" armature="2.57978e-07" damping="0.000591203" axis="1 0 0" limited="true"/>
+                  <joint name="arm8_seg05_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0161753" range="-1.2 1.2" armature="2.57978e-07" damping="0.000591203" axis="0 1 0" limited="true"/>
                   <geom name="arm8_seg05_collision" class="collision" size="0.00975 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
                   <site name="arm8_seg05_sucker" size="0.0034125" pos="0 -0.0121875 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
                   <body name="arm8_seg06" pos="0 0 0.0125">
                     <inertial pos="0 0 0" mass="0.00332424" diaginertia="1.52929e-07 1.52929e-07 1.34632e-07"/>
                     <joint name="arm8_seg06_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="645.283" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="0.00133191" damping="6.91089" limited="true"/>
-                    <joint name="arm8_seg06_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.013067" range="-1.2 1.2" armature="2.84207e-08" damping="0.000504127" axis="1 0 0" limited="true"/>
-                    <joint name="arm8_seg06_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.013067" range="-1.2 1.2" armature="2.84207e-08" damping="0.000504127" axis="0 1 0" limited="true"/>
+                    <joint name="arm8_seg06_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.013067" range="-1.2 1.2" armature="2.3709e-07" damping="0.000504127" axis="1 0 0" limited="true"/>
+                    <joint name="arm8_seg06_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.013067" range="-1.2 1.2" armature="2.3709e-07" damping="0.000504127" axis="0 1 0" limited="true"/>
                     <geom name="arm8_seg06_collision" class="collision" size="0.00925 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
                     <site name="arm8_seg06_sucker" size="0.0032375" pos="0 -0.0115625 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
                     <body name="arm8_seg07" pos="0 0 0.0125">
                       <inertial pos="0 0 0" mass="0.00296551" diaginertia="1.29934e-07 1.29934e-07 1.07129e-07"/>
                       <joint name="arm8_seg07_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="577.425" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="0.00114789" damping="6.15722" limited="true"/>
-                      <joint name="arm8_seg07_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0104297" range="-1.2 1.2" armature="2.26847e-08" damping="0.000426051" axis="1 0 0" limited="true"/>
-                      <joint name="arm8_seg07_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0104297" range="-1.2 1.2" armature="2.26847e-08" damping="0.000426051" axis="0 1 0" limited="true"/>
+                      <joint name="arm8_seg07_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0104297" range="-1.2 1.2" armature="2.16318e-07" damping="0.000426051" axis="1 0 0" limited="true"/>
+                      <joint name="arm8_seg07_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.0104297" range="-1.2 1.2" armature="2.16318e-07" damping="0.000426051" axis="0 1 0" limited="true"/>
                       <geom name="arm8_seg07_collision" class="collision" size="0.00875 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
                       <site name="arm8_seg07_sucker" size="0.0030625" pos="0 -0.0109375 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
                       <body name="arm8_seg08" pos="0 0 0.0125">
                         <inertial pos="0 0 0" mass="0.00262727" diaginertia="1.09691e-07 1.09691e-07 8.40728e-08"/>
                         <joint name="arm8_seg08_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="513.336" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="0.000983642" damping="5.44991" limited="true"/>
-                        <joint name="arm8_seg08_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00821338" range="-1.2 1.2" armature="1.78641e-08" damping="0.000356483" axis="1 0 0" limited="true"/>
-                        <joint name="arm8_seg08_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00821338" range="-1.2 1.2" armature="1.78641e-08" damping="0.000356483" axis="0 1 0" limited="true"/>
+                        <joint name="arm8_seg08_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00821338" range="-1.2 1.2" armature="1.95823e-07" damping="0.000356483" axis="1 0 0" limited="true"/>
+                        <joint name="arm8_seg08_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00821338" range="-1.2 1.2" armature="1.95823e-07" damping="0.000356483" axis="0 1 0" limited="true"/>
                         <geom name="arm8_seg08_collision" class="collision" size="0.00825 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
                         <site name="arm8_seg08_sucker" size="0.0028875" pos="0 -0.0103125 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
                         <body name="arm8_seg09" pos="0 0 0.0125">
                           <inertial pos="0 0 0" mass="0.00230954" diaginertia="9.1945e-08 9.1945e-08 6.49559e-08"/>
                           <joint name="arm8_seg09_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="453.018" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="0.000837516" damping="4.78842" limited="true"/>
-                          <joint name="arm8_seg09_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00637056" range="-1.2 1.2" armature="1.3856e-08" damping="0.000294933" axis="1 0 0" limited="true"/>
-                          <joint name="arm8_seg09_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00637056" range="-1.2 1.2" armature="1.3856e-08" damping="0.000294933" axis="0 1 0" limited="true"/>
+                          <joint name="arm8_seg09_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00637056" range="-1.2 1.2" armature="1.75756e-07" damping="0.000294933" axis="1 0 0" limited="true"/>
+                          <joint name="arm8_seg09_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00637056" range="-1.2 1.2" armature="1.75756e-07" damping="0.000294933" axis="0 1 0" limited="true"/>
                           <geom name="arm8_seg09_collision" class="collision" size="0.00775 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
                           <site name="arm8_seg09_sucker" size="0.0027125" pos="0 -0.0096875 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
                           <body name="arm8_seg10" pos="0 0 0.0125">
                             <inertial pos="0 0 0" mass="0.00201231" diaginertia="7.64589e-08 7.64589e-08 4.93015e-08"/>
                             <joint name="arm8_seg10_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="396.469" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="0.000707965" damping="4.17222" limited="true"/>
-                            <joint name="arm8_seg10_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00485675" range="-1.2 1.2" armature="1.05634e-08" damping="0.00024091" axis="1 0 0" limited="true"/>
-                            <joint name="arm8_seg10_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00485675" range="-1.2 1.2" armature="1.05634e-08" damping="0.00024091" axis="0 1 0" limited="true"/>
+                            <joint name="arm8_seg10_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00485675" range="-1.2 1.2" armature="1.56257e-07" damping="0.00024091" axis="1 0 0" limited="true"/>
+                            <joint name="arm8_seg10_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00485675" range="-1.2 1.2" armature="1.56257e-07" damping="0.00024091" axis="0 1 0" limited="true"/>
                             <geom name="arm8_seg10_collision" class="collision" size="0.00725 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
                             <site name="arm8_seg10_sucker" size="0.0025375" pos="0 -0.0090625 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
                             <body name="arm8_seg11" pos="0 0 0.0125">
                               <inertial pos="0 0 0" mass="0.00173557" diaginertia="6.30094e-08 6.30094e-08 3.6664e-08"/>
                               <joint name="arm8_seg11_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="343.69" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="0.000593536" damping="3.6008" limited="true"/>
-                              <joint name="arm8_seg11_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00363023" range="-1.2 1.2" armature="7.89575e-09" damping="0.000193922" axis="1 0 0" limited="true"/>
-                              <joint name="arm8_seg11_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00363023" range="-1.2 1.2" armature="7.89575e-09" damping="0.000193922" axis="0 1 0" limited="true"/>
+                              <joint name="arm8_seg11_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00363023" range="-1.2 1.2" armature="1.3746e-07" damping="0.000193922" axis="1 0 0" limited="true"/>
+                              <joint name="arm8_seg11_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00363023" range="-1.2 1.2" armature="1.3746e-07" damping="0.000193922" axis="0 1 0" limited="true"/>
                               <geom name="arm8_seg11_collision" class="collision" size="0.00675 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
                               <site name="arm8_seg11_sucker" size="0.0023625" pos="0 -0.0084375 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
                               <body name="arm8_seg12" pos="0 0 0.0125">
                                 <inertial pos="0 0 0" mass="0.00147934" diaginertia="5.1389e-08 5.1389e-08 2.66281e-08"/>
                                 <joint name="arm8_seg12_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="294.681" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="0.000492877" damping="3.07361" limited="true"/>
-                                <joint name="arm8_seg12_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00265213" range="-1.2 1.2" armature="5.76839e-09" damping="0.00015348" axis="1 0 0" limited="true"/>
-                                <joint name="arm8_seg12_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00265213" range="-1.2 1.2" armature="5.76839e-09" damping="0.00015348" axis="0 1 0" limited="true"/>
+                                <joint name="arm8_seg12_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00265213" range="-1.2 1.2" armature="1.19487e-07" damping="0.00015348" axis="1 0 0" limited="true"/>
+                                <joint name="arm8_seg12_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00265213" range="-1.2 1.2" armature="1.19487e-07" damping="0.00015348" axis="0 1 0" limited="true"/>
                                 <geom name="arm8_seg12_collision" class="collision" size="0.00625 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
                                 <site name="arm8_seg12_sucker" size="0.0021875" pos="0 -0.0078125 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
                                 <body name="arm8_seg13" pos="0 0 0.0125">
                                   <inertial pos="0 0 0" mass="0.0012436" diaginertia="4.14053e-08 4.14053e-08 1.88094e-08"/>
                                   <joint name="arm8_seg13_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="249.442" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="0.000404733" damping="2.59014" limited="true"/>
-                                  <joint name="arm8_seg13_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00188641" range="-1.2 1.2" armature="4.10294e-09" damping="0.000119091" axis="1 0 0" limited="true"/>
-                                  <joint name="arm8_seg13_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00188641" range="-1.2 1.2" armature="4.10294e-09" damping="0.000119091" axis="0 1 0" limited="true"/>
+                                  <joint name="arm8_seg13_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00188641" range="-1.2 1.2" armature="1.02451e-07" damping="0.000119091" axis="1 0 0" limited="true"/>
+                                  <joint name="arm8_seg13_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00188641" range="-1.2 1.2" armature="1.02451e-07" damping="0.000119091" axis="0 1 0" limited="true"/>
                                   <geom name="arm8_seg13_collision" class="collision" size="0.00575 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
                                   <site name="arm8_seg13_sucker" size="0.0020125" pos="0 -0.0071875 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
                                   <body name="arm8_seg14" pos="0 0 0.0125">
                                     <inertial pos="0 0 0" mass="0.00102836" diaginertia="3.28818e-08 3.28818e-08 1.28545e-08"/>
                                     <joint name="arm8_seg14_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="207.973" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="0.000327948" damping="2.14986" limited="true"/>
-                                    <joint name="arm8_seg14_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00129983" range="-1.2 1.2" armature="2.82714e-09" damping="9.02662e-05" axis="1 0 0" limited="true"/>
-                                    <joint name="arm8_seg14_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00129983" range="-1.2 1.2" armature="2.82714e-09" damping="9.02662e-05" axis="0 1 0" limited="true"/>
+                                    <joint name="arm8_seg14_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00129983" range="-1.2 1.2" armature="8.64581e-08" damping="9.02662e-05" axis="1 0 0" limited="true"/>
+                                    <joint name="arm8_seg14_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00129983" range="-1.2 1.2" armature="8.64581e-08" damping="9.02662e-05" axis="0 1 0" limited="true"/>
                                     <geom name="arm8_seg14_collision" class="collision" size="0.00525 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
                                     <site name="arm8_seg14_sucker" size="0.0018375" pos="0 -0.0065625 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
                                     <body name="arm8_seg15" pos="0 0 0.0125">
                                       <inertial pos="0 0 0" mass="0.000833622" diaginertia="2.56568e-08 2.56568e-08 8.44042e-09"/>
                                       <joint name="arm8_seg15_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="170.274" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="0.000261465" damping="1.75223" limited="true"/>
-                                      <joint name="arm8_seg15_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.000862014" range="-1.2 1.2" armature="1.87488e-09" damping="6.65134e-05" axis="1 0 0" limited="true"/>
-                                      <joint name="arm8_seg15_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.000862014" range="-1.2 1.2" armature="1.87488e-09" damping="6.65134e-05" axis="0 1 0" limited="true"/>
+                                      <joint name="arm8_seg15_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.000862014" range="-1.2 1.2" armature="7.16028e-08" damping="6.65134e-05" axis="1 0 0" limited="true"/>
+                                      <joint name="arm8_seg15_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.000862014" range="-1.2 1.2" armature="7.16028e-08" damping="6.65134e-05" axis="0 1 0" limited="true"/>
                                       <geom name="arm8_seg15_collision" class="collision" size="0.00475 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
                                       <site name="arm8_seg15_sucker" size="0.0016625" pos="0 -0.0059375 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
                                       <body name="arm8_seg16" pos="0 0 0.0125">
                                         <inertial pos="0 0 0" mass="0.000659381" diaginertia="1.95844e-08 1.95844e-08 5.27505e-09"/>
                                         <joint name="arm8_seg16_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="136.345" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="0.000204323" damping="1.39674" limited="true"/>
-                                        <joint name="arm8_seg16_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00054538" range="-1.2 1.2" armature="1.1862e-09" damping="4.73421e-05" axis="1 0 0" limited="true"/>
-                                        <joint name="arm8_seg16_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00054538" range="-1.2 1.2" armature="1.1862e-09" damping="4.73421e-05" axis="0 1 0" limited="true"/>
+                                        <joint name="arm8_seg16_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00054538" range="-1.2 1.2" armature="5.79713e-08" damping="4.73421e-05" axis="1 0 0" limited="true"/>
+                                        <joint name="arm8_seg16_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.00054538" range="-1.2 1.2" armature="5.79713e-08" damping="4.73421e-05" axis="0 1 0" limited="true"/>
                                         <geom name="arm8_seg16_collision" class="collision" size="0.00425 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
                                         <site name="arm8_seg16_sucker" size="0.0014875" pos="0 -0.0053125 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
                                         <body name="arm8_seg17" pos="0 0 0.0125">
                                           <inertial pos="0 0 0" mass="0.000505639" diaginertia="1.45339e-08 1.45339e-08 3.09704e-09"/>
                                           <joint name="arm8_seg17_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="106.186" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="0.000155663" damping="1.08285" limited="true"/>
-                                          <joint name="arm8_seg17_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.000325194" range="-1.2 1.2" armature="7.07297e-10" damping="3.22613e-05" axis="1 0 0" limited="true"/>
-                                          <joint name="arm8_seg17_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.000325194" range="-1.2 1.2" armature="7.07297e-10" damping="3.22613e-05" axis="0 1 0" limited="true"/>
+                                          <joint name="arm8_seg17_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.000325194" range="-1.2 1.2" armature="4.56404e-08" damping="3.22613e-05" axis="1 0 0" limited="true"/>
+                                          <joint name="arm8_seg17_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.000325194" range="-1.2 1.2" armature="4.56404e-08" damping="3.22613e-05" axis="0 1 0" limited="true"/>
                                           <geom name="arm8_seg17_collision" class="collision" size="0.00375 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
                                           <site name="arm8_seg17_sucker" size="0.0013125" pos="0 -0.0046875 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
                                           <body name="arm8_seg18" pos="0 0 0.0125">
                                             <inertial pos="0 0 0" mass="0.000372397" diaginertia="1.039e-08 1.039e-08 1.67578e-09"/>
                                             <joint name="arm8_seg18_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="79.7965" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="0.000114721" damping="0.810031" limited="true"/>
-                                            <joint name="arm8_seg18_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.000179542" range="-1.2 1.2" armature="3.90504e-10" damping="2.07803e-05" axis="1 0 0" limited="true"/>
-                                            <joint name="arm8_seg18_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.000179542" range="-1.2 1.2" armature="3.90504e-10" damping="2.07803e-05" axis="0 1 0" limited="true"/>
+                                            <joint name="arm8_seg18_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.000179542" range="-1.2 1.2" armature="3.4678e-08" damping="2.07803e-05" axis="1 0 0" limited="true"/>
+                                            <joint name="arm8_seg18_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="0.000179542" range="-1.2 1.2" armature="3.4678e-08" damping="2.07803e-05" axis="0 1 0" limited="true"/>
                                             <geom name="arm8_seg18_collision" class="collision" size="0.00325 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
                                             <site name="arm8_seg18_sucker" size="0.0011375" pos="0 -0.0040625 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
                                             <body name="arm8_seg19" pos="0 0 0.0125">
                                               <inertial pos="0 0 0" mass="0.000259653" diaginertia="7.0527e-09 7.0527e-09 8.11414e-10"/>
                                               <joint name="arm8_seg19_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="57.177" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="8.0834e-05" damping="0.577766" limited="true"/>
-                                              <joint name="arm8_seg19_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="8.9339e-05" range="-1.2 1.2" armature="1.94312e-10" damping="1.24082e-05" axis="1 0 0" limited="true"/>
-                                              <joint name="arm8_seg19_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="8.9339e-05" range="-1.2 1.2" armature="1.94312e-10" damping="1.24082e-05" axis="0 1 0" limited="true"/>
+                                              <joint name="arm8_seg19_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="8.9339e-05" range="-1.2 1.2" armature="2.51422e-08" damping="1.24082e-05" axis="1 0 0" limited="true"/>
+                                              <joint name="arm8_seg19_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="8.9339e-05" range="-1.2 1.2" armature="2.51422e-08" damping="1.24082e-05" axis="0 1 0" limited="true"/>
                                               <geom name="arm8_seg19_collision" class="collision" size="0.00275 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
                                               <site name="arm8_seg19_sucker" size="0.0009625" pos="0 -0.0034375 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
                                               <body name="arm8_seg20" pos="0 0 0.0125">
                                                 <inertial pos="0 0 0" mass="0.000104203" diaginertia="7.04692e-10 7.04692e-10 2.08405e-10"/>
                                                 <joint name="arm8_seg20_strut" type="slide" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="38.3274" range="0.00375 0.03125" ref="0.0125" springref="0.0125" armature="5.34351e-05" damping="0.385523" limited="true"/>
-                                                <joint name="arm8_seg20_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="3.83274e-05" range="-1.2 1.2" armature="8.33622e-11" damping="6.65407e-06" axis="1 0 0" limited="true"/>
-                                                <joint name="arm8_seg20_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="3.83274e-05" range="-1.2 1.2" armature="8.33622e-11" damping="6.65407e-06" axis="0 1 0" limited="true"/>
+                                                <joint name="arm8_seg20_bend_u" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="3.83274e-05" range="-1.2 1.2" armature="2.08153e-08" damping="6.65407e-06" axis="1 0 0" limited="true"/>
+                                                <joint name="arm8_seg20_bend_v" solreflimit="0.005" solimplimit="0.99 0.9999" stiffness="3.83274e-05" range="-1.2 1.2" armature="2.08153e-08" damping="6.65407e-06" axis="0 1 0" limited="true"/>
                                                 <geom name="arm8_seg20_collision" class="collision" size="0.00225 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule"/>
                                                 <site name="arm8_seg20_sucker" size="0.0007875" pos="0 -0.0028125 -0.00625" group="4" rgba="0.95 0.85 0.8 1"/>
                                               </body>

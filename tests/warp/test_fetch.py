@@ -35,8 +35,10 @@ FREE_TOL = 1e-5  # nothing held (measured 1.3e-7)
 
 @pytest.fixture(scope="module")
 def fetch():
+    # the platforms' slice inertia: the model on which these seeds and draws grasp and
+    # hold (the rules compared do not depend on it)
     env = WarpVectorEnv("fetch", num_envs=3, n_segments=N, device="cpu", seed=0,
-                        sucker_decisions="host")
+                        sucker_decisions="host", overrides=["arm.hinge_inertia=platform"])
     yield env
     env.close()
 
@@ -167,7 +169,7 @@ def test_observation_and_reward_equal_the_gymnasium_env(fetch):
     assert not (term | trunc).any()
     assert FETCH_OBJECT in env.suckers.holding(0).values()  # the grasp term counts
     assert GROUND in env.suckers.holding(1).values()
-    gym_env = OctoGymEnv("fetch", n_segments=N)
+    gym_env = OctoGymEnv("fetch", n_segments=N, overrides=["arm.hinge_inertia=platform"])
     physics, task = gym_env.physics, gym_env.dm_env.task
     bs = env.suckers
     for i in range(env.num_envs):

@@ -15,8 +15,11 @@ N = 4
 
 @pytest.mark.parametrize("task", ["crawl", "fetch"])
 def test_batched_decisions_follow_the_host_decisions(task):
+    # the platforms' slice inertia: the model on which these draws attach and let go (the
+    # rules compared do not depend on it)
     envs = {d: WarpVectorEnv(task, num_envs=3, n_segments=N, device="cpu", seed=0,
-                             sucker_decisions=d) for d in ("batch", "host")}
+                             sucker_decisions=d, overrides=["arm.hinge_inertia=platform"])
+            for d in ("batch", "host")}
     for env in envs.values():
         env.reset(seed=4)
     rng = np.random.default_rng(7)

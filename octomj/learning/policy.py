@@ -101,8 +101,8 @@ SCRIPTED_TASKS = ("reach", "fetch", "swim", "crawl")
 class Scripted:
     """A task's scripted controller (its scenario's ``[controller]`` table) as a policy: in
     each episode aimed at that episode's goal (reach: the target; swim and crawl: the
-    commanded direction, the swim without the scenario's depth hold; fetch: the schedule
-    as it is, the object within its grasp) and run at the environment's control period on
+    commanded direction, the swim without the scenario's depth hold; fetch: the scenario's
+    schedule as it is, open loop) and run at the environment's control period on
     the muscle-level actions. The environment takes one sucker value per arm (K_c / gain,
     below its threshold none), so an arm's suckers follow the largest K_c the controller
     gives any of them: the crawl's gait arms segments 17-19 alone and fades them out,

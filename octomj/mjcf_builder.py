@@ -174,19 +174,18 @@ def _add_arm(spec: mujoco.MjSpec, parent: mujoco.MjsBody, m: int, pos, rot: np.n
         mass = float(0.5 * (sp.mass[k] + (sp.mass[j] if j < sp.n else 0.0)))
         half_len = 0.5 * float(h + (sp.h0[j] if j < sp.n else 0.0))
         inertia_r = mass * (3 * r_t**2 + half_len**2) / 12.0
+        slice_inertia = inertia_r + added_rotational_inertia(cfg, r_t, half_len)  # transverse
         water = added_mass(cfg, r_t, half_len)
         body = body.add_body(
             name=nm.segment(m, j), pos=[0.0, 0.0, float(h)], mass=mass + water,
-            ipos=[0.0, 0.0, 0.0],
-            inertia=[inertia_r + added_rotational_inertia(cfg, r_t, half_len)] * 2
-            + [0.5 * mass * r_t**2], explicitinertial=True,
+            ipos=[0.0, 0.0, 0.0], inertia=[slice_inertia] * 2 + [0.5 * mass * r_t**2],
+            explicitinertial=True,
         )
         if water > 0.0:  # the added water moves with the segment but weighs nothing
             body.gravcomp = water / (mass + water)
         strut, bend = _platform_passive(sp, k, j, cfg.sim.tendon_model == "fixed", reduced,
                                         cfg.volume.radial_forces == "linear")
         floor = bend_damping_floor(sp, k, j, mus.max_curvature_rate_rad_m_s)
-        slice_inertia = inertia_r + added_rotational_inertia(cfg, r_t, half_len)
         bend = (bend[0], bend[1] + floor,
                 bend[2] + hinge_armature(cfg, sp, k, r_mean, slice_inertia))
         _add_piston(body, nm.strut(m, j), [0, 0, 1], h, *strut, mus.strut_range,

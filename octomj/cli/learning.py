@@ -137,30 +137,15 @@ def policy_stepper(args):
     return PolicyStepper(args.policy, seed=EVAL_SEED if args.seed == 0 else args.seed)
 
 
-def _resumed_scale(out: Path, resume: bool) -> str | None:
-    """The action scale of the run that ``--resume`` continues in ``out`` (None: no run
-    there, or not resuming): a resumed run keeps its own unless told otherwise."""
-    from ..learning.train import META_FILE
-
-    meta = out / META_FILE
-    if not resume or not meta.exists():
-        return None
-    try:
-        return json.loads(meta.read_text()).get("action_scale")
-    except (OSError, ValueError):
-        return None  # train names the broken folder
-
-
 def cmd_train(args) -> int:
     from ..learning.train import TrainConfig, train
 
-    out = Path(args.out) if args.out else Path("runs") / (
-        f"train_{args.task.lower()}_{args.algo}_{args.action_level}_s{args.seed}")
-    scale = args.action_scale or _resumed_scale(out, args.resume) or "native"
     cfg = TrainConfig(task=args.task.lower(), algo=args.algo, action_level=args.action_level,
                       steps=args.steps, envs=args.envs, seed=args.seed,
-                      action_scale=scale, checkpoint_steps=args.checkpoint_steps,
+                      action_scale=args.action_scale, checkpoint_steps=args.checkpoint_steps,
                       hyperparams=args.hyperparams, n_segments=args.segments).check()
+    out = Path(args.out) if args.out else Path("runs") / (
+        f"train_{cfg.task}_{cfg.algo}_{cfg.action_level}_s{cfg.seed}")
     try:
         meta = train(cfg, out, resume=args.resume)
     except KeyboardInterrupt as exc:

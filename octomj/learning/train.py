@@ -34,7 +34,7 @@ import os
 import signal
 import sys
 import time
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 
 import numpy as np
@@ -127,7 +127,7 @@ class TrainConfig:
     steps: int = 100_000
     envs: int = 2
     seed: int = 0
-    action_scale: str = "native"
+    action_scale: str | None = None  # None: "native", or with resume the run's own
     checkpoint_steps: int = 50_000
     hyperparams: str | None = None  # a TOML file instead of the task's own
     n_segments: int | None = None  # segments per arm (smaller for smoke tests)
@@ -138,7 +138,8 @@ class TrainConfig:
         for key, value, allowed in (("task", self.task, TASKS), ("--algo", self.algo, ALGOS),
                                     ("--action-level", self.action_level, ACTION_LEVELS),
                                     ("--action-scale", self.action_scale, ACTION_SCALES)):
-            check_choice(key, value, allowed)
+            if value is not None or key != "--action-scale":
+                check_choice(key, value, allowed)
         for key, value in (("--steps", self.steps), ("--envs", self.envs),
                            ("--checkpoint-steps", self.checkpoint_steps)):
             check_number(key, value, ge=1, integer=True)
@@ -212,6 +213,8 @@ def train(cfg: TrainConfig, out: str | os.PathLike, resume: bool = False) -> dic
         if not meta_path.exists():
             raise ConfigError("--resume", str(out), f"expected a training folder ({META_FILE})")
         previous = json.loads(meta_path.read_text())
+        if cfg.action_scale is None:  # a resumed run keeps its own unless told otherwise
+            cfg = replace(cfg, action_scale=previous.get("action_scale", "native"))
         for key in ("task", "algo", "action_level", "action_scale", "seed"):
             if previous[key] != getattr(cfg, key):
                 raise ConfigError(f"--{key.replace('_', '-')}", getattr(cfg, key),
@@ -219,6 +222,8 @@ def train(cfg: TrainConfig, out: str | os.PathLike, resume: bool = False) -> dic
     elif meta_path.exists():
         raise ConfigError("--out", str(out), "holds a training run: --resume to continue it, "
                           "or another folder")
+    if cfg.action_scale is None:
+        cfg = replace(cfg, action_scale="native")
     env_kwargs = dict(hp.get("env", {}))
     if cfg.n_segments is not None:
         env_kwargs["n_segments"] = cfg.n_segments

@@ -75,6 +75,26 @@ def test_crawl_advances_half_a_body_length_without_zig_zag(tmp_path):
     assert held_any, "the rear arms must really anchor"
 
 
+
+def test_crawl_converges_at_first_order_in_the_step():
+    """The crawl's displacement over its first 4 s at 2.5, 1.25 and 0.625 ms: in the
+    scenario's own form (damping stepped by the integrator) each halving of the step takes
+    off about half the change before (measured 0.43; the bound 0.6), as a first-order method
+    should. With the damping folded into the inertia the constraint solver sees M + dt C and
+    the change does not shrink (measured 1.05), which cost the crawl its 1 % of dt/8
+    (docs/performance.md, "The default step")."""
+    from octomj.scenarios import compute_metrics, load_scenario
+
+    scenario = load_scenario("crawl")
+    assert scenario.config.sim.implicit_damping == "integrator"
+    x = []
+    for dt in (0.0025, 0.00125, 0.000625):
+        sim = scenario.with_overrides([f"sim.timestep_s={dt}"]).simulation(seed=0)
+        sim.run(4.0)
+        x.append(compute_metrics(scenario, sim)["body_displacement_m"])
+    first, second = abs(x[1] - x[0]), abs(x[2] - x[1])
+    assert first > 1e-5 and second / first < 0.6, x
+
 def test_reach_bend_point_speed_is_bell_shaped(tmp_path):
     """The bend point's speed rises and falls smoothly over the front's travel (Gutfreund et
     al. 1996, 1998): it starts and ends near rest (< 15 % of the peak in the first and last

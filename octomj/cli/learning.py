@@ -88,6 +88,9 @@ def add_learning_parsers(sub) -> None:
     ev.add_argument("--episodes", type=int, default=100)
     ev.add_argument("--out", help="with --scripted: the folder for evaluation.json "
                     "(default runs/scripted_TASK)")
+    ev.add_argument("--scenario", metavar="FILE",
+                    help="with --scripted: the scenario (name or TOML path) whose "
+                    "controller runs, instead of the task's own")
 
 
 def _interrupted(exc: KeyboardInterrupt, what: str, kept: str) -> int:
@@ -189,11 +192,15 @@ def cmd_evaluate(args) -> int:
                              f"{', '.join(SCRIPTED_TASKS)} (the tasks whose scenario "
                              "controller acts through the environment's muscle level)")
         args.policy = args.out or f"runs/scripted_{args.task.lower()}"
-        s = evaluate(args.policy, args.episodes, scripted=args.task.lower())
+        s = evaluate(args.policy, args.episodes, scripted=args.task.lower(),
+                     scenario=args.scenario)
     else:
         if args.out:
             raise UsageError("--out goes with --scripted (a policy's evaluation is written "
                              "into its folder)")
+        if args.scenario:
+            raise UsageError("--scenario goes with --scripted (a trained policy brings its "
+                             "own controller)")
         _policy_task(args.task, args.policy)
         s = evaluate(args.policy, args.episodes)
     extra = "".join(f", {k} {fmt(s[k])}" for k in s if k.endswith("_median"))

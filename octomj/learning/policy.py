@@ -106,13 +106,17 @@ class Scripted:
     the muscle-level actions. The environment takes one sucker value per arm (K_c / gain,
     below its threshold none), so an arm's suckers follow the largest K_c the controller
     gives any of them: the crawl's gait arms segments 17-19 alone and fades them out,
-    the environment arms the whole arm and lets go at the threshold."""
+    the environment arms the whole arm and lets go at the threshold. ``scenario`` (a name
+    or TOML path): whose ``[controller]`` table to run instead of the task's own scenario's
+    (its ``[config]`` is not applied: the robot is the environment's)."""
 
-    def __init__(self, task: str):
+    def __init__(self, task: str, scenario: str | os.PathLike | None = None):
+        from ..scenarios import load_scenario
         from ..validation import check_choice
 
         check_choice("task", task, SCRIPTED_TASKS, argument=True)
         self.meta = {"task": task, "action_level": "muscle", "env_kwargs": {}}
+        self.scenario = load_scenario(task if scenario is None else scenario)
         self.controller = self.observer = self.env = None
 
     @property
@@ -121,10 +125,10 @@ class Scripted:
 
     def begin(self, env, seed: int) -> None:
         """The controller of the episode ``env`` has just been reset to."""
-        from ..scenarios import load_scenario, make_controller
+        from ..scenarios import make_controller
         from ..sim.observation import Observer
 
-        scenario = load_scenario(self.task)
+        scenario = self.scenario
         physics = env.physics
         objective = env.dm_env.task.objective
         spec = dict(scenario.controller)
@@ -221,13 +225,15 @@ def run_episode(policy: Policy, env, seed: int, record: bool = False):
 
 
 def evaluate(policy_dir: str | os.PathLike, episodes: int = 100, seed: int = EVAL_SEED,
-             progress=None, scripted: str | None = None) -> dict:
+             progress=None, scripted: str | None = None,
+             scenario: str | os.PathLike | None = None) -> dict:
     """The policy over ``episodes`` held-out episodes (seeds ``seed`` on): success rate,
     return (mean, sd), the task's measure, divergences. Written to evaluation.json in
-    ``policy_dir``. ``scripted`` a task name: its scripted controller (:class:`Scripted`)
-    instead of a trained policy, the results written to ``policy_dir``."""
+    ``policy_dir``. ``scripted`` a task name: its scripted controller (:class:`Scripted`,
+    from ``scenario`` if given) instead of a trained policy, the results written to
+    ``policy_dir``."""
     if scripted is not None:
-        policy = Scripted(scripted)
+        policy = Scripted(scripted, scenario)
         Path(policy_dir).mkdir(parents=True, exist_ok=True)
     else:
         policy = Policy(policy_dir)
@@ -242,7 +248,8 @@ def evaluate(policy_dir: str | os.PathLike, episodes: int = 100, seed: int = EVA
     env.close()
     returns = np.array([r["return"] for r in rows])
     summary = {"task": policy.task,
-               "policy": "scripted" if scripted is not None else str(policy_dir),
+               "policy": ("scripted" if scenario is None else f"scripted: {scenario}")
+               if scripted is not None else str(policy_dir),
                "episodes": episodes,
                "seeds": [seed, seed + episodes - 1],
                "success_rate": float(np.mean([bool(r.get("success")) for r in rows])),

@@ -2,6 +2,7 @@
 held-out episodes, aimed at each episode's goal (the baseline beside a learned policy)."""
 
 import json
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -10,8 +11,12 @@ from octomj.cli import main
 from octomj.learning.policy import Scripted, policy_env, run_episode
 
 
-def _episode(task: str, seed: int, **env_kwargs) -> dict:
-    scripted = Scripted(task)
+FLOOR_FETCH = (Path(__file__).parents[2] / "docs" / "results" / "scripted_fetch_floor"
+               / "best.toml")
+
+
+def _episode(task: str, seed: int, scenario=None, **env_kwargs) -> dict:
+    scripted = Scripted(task, scenario)
     scripted.meta["env_kwargs"] = env_kwargs
     env = policy_env(scripted, seed)
     result, _ = run_episode(scripted, env, seed)
@@ -87,10 +92,31 @@ def test_evaluate_scripted_writes_its_folder(tmp_path, capsys):
     assert "reach: success" in capsys.readouterr().out
 
 
+
+def test_a_scenario_file_gives_the_scripted_controller():
+    """``--scenario``: the fetch schedule optimised for the environment's floor-resting object
+    (docs/learning.md) brings the second held-out episode's object to 4.1 cm of the mouth,
+    where the fetch scenario's own schedule, written for food hanging in the water, leaves it
+    18.4 cm off (the bound: half the default's distance)."""
+    seed = 1_000_001
+    own = _episode("fetch", seed)["object_mouth_distance_m"]
+    floor = _episode("fetch", seed, FLOOR_FETCH)["object_mouth_distance_m"]
+    assert floor < 0.5 * own, (floor, own)
+
+
+def test_evaluate_names_the_scenario_it_ran(tmp_path):
+    out = tmp_path / "floor"
+    assert main(["evaluate", "fetch", "--scripted", "--scenario", str(FLOOR_FETCH),
+                 "--episodes", "1", "--out", str(out)]) == 0
+    s = json.loads((out / "evaluation.json").read_text())
+    assert s["policy"] == f"scripted: {FLOOR_FETCH}"
+
 @pytest.mark.parametrize("argv, words", [
     (["evaluate", "swimming", "--scripted"],
      "--scripted with task 'swimming': expected one of reach, fetch, swim, crawl"),
     (["evaluate", "reach", "--policy", "p", "--out", "o"], "--out goes with --scripted"),
+    (["evaluate", "reach", "--policy", "p", "--scenario", "s"],
+     "--scenario goes with --scripted"),
 ])
 def test_bad_scripted_arguments_are_named(argv, words, capsys):
     assert main(argv) == 2

@@ -219,6 +219,11 @@ def train(cfg: TrainConfig, out: str | os.PathLike, resume: bool = False) -> dic
             if previous[key] != getattr(cfg, key):
                 raise ConfigError(f"--{key.replace('_', '-')}", getattr(cfg, key),
                                   f"expected {previous[key]!r}, as the run resumed was")
+        taken = int(previous.get("steps", 0))
+        if taken >= cfg.steps:
+            raise ConfigError("--steps", cfg.steps, f"expected more than the {taken} steps "
+                              f"the run in {out} has taken (--resume continues it up to "
+                              "--steps)")
     elif meta_path.exists():
         raise ConfigError("--out", str(out), "holds a training run: --resume to continue it, "
                           "or another folder")

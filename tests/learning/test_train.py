@@ -188,6 +188,10 @@ def test_a_symmetric_policy_acts_in_the_environments_units(tmp_path, small):
     assert main(cmd + ["--steps", "256", "--resume"]) == 0
     resumed = json.loads((out / "policy.json").read_text())
     assert resumed["action_scale"] == "symmetric" and resumed["steps"] >= 256
+    # a resume with no steps left to take is refused by name, its progress left as it was
+    parts = sorted(p.name for p in out.glob("progress*.csv"))
+    assert main(cmd + ["--steps", str(resumed["steps"]), "--resume"]) == 2
+    assert sorted(p.name for p in out.glob("progress*.csv")) == parts
     assert main(cmd + ["--steps", "384", "--resume", "--action-scale", "native"]) == 2
 
 

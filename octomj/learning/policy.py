@@ -101,7 +101,7 @@ SCRIPTED_TASKS = ("reach", "fetch", "swim", "crawl")
 class Scripted:
     """A task's scripted controller (its scenario's ``[controller]`` table) as a policy: in
     each episode aimed at that episode's goal (reach: the target; swim and crawl: the
-    commanded direction, the swim without the scenario's depth hold; fetch: the scenario's
+    commanded direction, the swim with the scenario's depth hold; fetch: the scenario's
     schedule as it is, open loop) and run at the environment's control period on
     the muscle-level actions. The environment takes one sucker value per arm (K_c / gain,
     below its threshold none), so an arm's suckers follow the largest K_c the controller
@@ -137,11 +137,6 @@ class Scripted:
         elif self.task in ("swim", "crawl"):
             d = objective.direction
             spec["direction_deg"] = float(np.degrees(np.arctan2(d[1], d[0])))
-        if self.task == "swim":
-            # the environment rewards horizontal progress alone and its robot, not trimmed
-            # to neutral buoyancy, sinks: the scenario's depth hold would tilt the stroke
-            # into holding depth (0.00 against 0.08 m/s along the direction, 6 episodes)
-            spec["depth_gain"] = 0.0
         model = physics.model.ptr
         self.controller = make_controller(spec, model, physics.cfg)
         self.controller.reset(model, np.random.default_rng(seed))

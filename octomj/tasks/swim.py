@@ -17,10 +17,12 @@ TASK = Task(
     headline="body_displacement_m", metrics=metrics, params=("direction_deg",),
     env=EnvSpec(
         objective=SwimObjective,
-        # Open water: the body starts high so that it does not reach the floor in an episode
-        # (idle, the 2 % denser-than-water octopus sinks at ~9 cm/s, its terminal speed in
-        # arm drag). PGS: random strokes drive a few bend joints into their limits; Newton's
-        # solve of those few rows factors the whole 486-dof Hessian (137 -> 210 steps/s
-        # measured; with crawl's hundreds of contact and sucker rows Newton is the faster)
-        config={"body.height_m": 1.5, "sim.solver": "pgs"},
+        # Open water: the body starts high so that a stroke does not reach the floor in an
+        # episode, and the robot is trimmed to neutral buoyancy as the swim scenario's (the
+        # arms' excess weight in water carried by a lighter body; untrimmed, the idle robot
+        # sinks at ~9 cm/s, its terminal speed in arm drag). PGS: random strokes drive a few
+        # bend joints into their limits; Newton's solve of those few rows factors the whole
+        # 486-dof Hessian (137 -> 210 steps/s measured; with crawl's hundreds of contact and
+        # sucker rows Newton is the faster)
+        config={"body.height_m": 1.5, "body.density_kg_m3": 992.0, "sim.solver": "pgs"},
         time_limit_s=10.0, gym_id="octomj/Swim-v0", robot="octopus"))

@@ -25,9 +25,10 @@ def _episode(task: str, seed: int, scenario=None, **env_kwargs) -> dict:
 
 
 def test_the_scripted_swim_moves_along_each_episodes_direction():
-    """The swim gait aimed along the episode's random direction: 0.06-0.08 m/s over 10 s
-    episodes (the scenario's gait, trimmed to neutral buoyancy, 0.09); here over 3 s, from
-    rest, at least 0.02 m/s along it in each of two episodes with different directions."""
+    """The swim gait aimed along the episode's random direction, with the scenario's depth
+    hold on the environment's neutrally trimmed robot: 0.088-0.089 m/s over 10 s episodes
+    (the scenario 0.105); here over 3 s, from rest, at least 0.02 m/s along it in each of
+    two episodes with different directions."""
     directions = []
     for seed in (1_000_000, 1_000_001):
         r = _episode("swim", seed, time_limit=3.0)

@@ -108,7 +108,8 @@ class Scripted:
     gives any of them: the crawl's gait arms segments 17-19 alone and fades them out,
     the environment arms the whole arm and lets go at the threshold. ``scenario`` (a name
     or TOML path): whose ``[controller]`` table to run instead of the task's own scenario's
-    (its ``[config]`` is not applied: the robot is the environment's)."""
+    (its ``[config]`` is not applied: the robot is the environment's); a controller of the
+    task's own kind is aimed at each episode's goal, any other runs as written."""
 
     def __init__(self, task: str, scenario: str | os.PathLike | None = None):
         from ..scenarios import load_scenario
@@ -117,6 +118,8 @@ class Scripted:
         check_choice("task", task, SCRIPTED_TASKS, argument=True)
         self.meta = {"task": task, "action_level": "muscle", "env_kwargs": {}}
         self.scenario = load_scenario(task if scenario is None else scenario)
+        self.own_type = (self.scenario if scenario is None
+                         else load_scenario(task)).controller.get("type")
         self.controller = self.observer = self.env = None
 
     @property
@@ -132,7 +135,9 @@ class Scripted:
         physics = env.physics
         objective = env.dm_env.task.objective
         spec = dict(scenario.controller)
-        if self.task == "reach":
+        if spec.get("type") != self.own_type:
+            pass  # another kind of controller (a schedule, say): it runs as written
+        elif self.task == "reach":
             spec["target_m"] = [float(x) for x in objective.target]
         elif self.task in ("swim", "crawl"):
             d = objective.direction

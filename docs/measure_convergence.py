@@ -19,6 +19,7 @@ import argparse
 import mujoco
 import numpy as np
 
+from measure_timestep import weld_timeconst  # docs/, beside this script
 from octomj.config import Config
 from octomj.scenarios import compute_metrics, load_scenario
 from octomj.tasks import headline_metric
@@ -46,7 +47,7 @@ def main() -> None:
     ap.add_argument("--dt", type=float, default=Config().sim.timestep_s)
     ap.add_argument("--halvings", type=int, default=3)
     args = ap.parse_args()
-    weld = max(Config().suckers.min_timeconst_s, 2.0 * args.dt)
+    weld = weld_timeconst(args.dt)
     steps = [args.dt / 2 ** k for k in range(args.halvings + 1)]
     cols = " | ".join(f"{1e3 * dt:g} ms" for dt in steps)
     print(f"| form | {cols} | changes between neighbours (x 1e-3) |")

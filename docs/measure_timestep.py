@@ -28,11 +28,16 @@ TO_TARGET = {"tip_target_distance_m", "object_mouth_distance_m"}  # absolute bou
 REFINE = 8
 
 
+def weld_timeconst(weld_dt: float) -> float:
+    """The sucker welds' time constant at the step ``weld_dt``: at least 2 dt and the
+    configured floor (10 ms by default; suckers.py), so that a refined run keeps the coarse
+    step's welds and integrates the same equations."""
+    return max(Config().suckers.min_timeconst_s, 2.0 * weld_dt)
+
+
 def run(name: str, dt: float, form: str, weld_dt: float) -> dict:
-    """``weld_dt``: the step whose sucker weld stiffness both runs use (the weld's time
-    constant is at least 2 dt and the configured floor: the same equations at both steps,
-    see suckers.py)."""
-    weld = max(Config().suckers.min_timeconst_s, 2.0 * weld_dt)  # the default floor, 10 ms
+    """``weld_dt``: the step whose sucker weld stiffness both runs use."""
+    weld = weld_timeconst(weld_dt)
     overrides = [f"sim.timestep_s={dt!r}", f"volume.mode='{form}'",
                  f"suckers.min_timeconst_s={weld!r}"]
     scenario = load_scenario(name).with_overrides(overrides)

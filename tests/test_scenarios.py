@@ -75,7 +75,6 @@ def test_crawl_advances_half_a_body_length_without_zig_zag(tmp_path):
     assert held_any, "the rear arms must really anchor"
 
 
-
 def test_crawl_converges_at_first_order_in_the_step():
     """The crawl's displacement over its first 4 s at 2.5, 1.25 and 0.625 ms: in the
     scenario's own form (damping stepped by the integrator) each halving of the step takes
@@ -94,6 +93,7 @@ def test_crawl_converges_at_first_order_in_the_step():
         x.append(compute_metrics(scenario, sim)["body_displacement_m"])
     first, second = abs(x[1] - x[0]), abs(x[2] - x[1])
     assert first > 1e-5 and second / first < 0.6, x
+
 
 def test_reach_bend_point_speed_is_bell_shaped(tmp_path):
     """The bend point's speed rises and falls smoothly over the front's travel (Gutfreund et

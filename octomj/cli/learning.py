@@ -111,22 +111,12 @@ def _policy_task(task: str, folder: str) -> None:
             raise UsageError(f"--policy {folder}: trained on {trained!r}, not {task!r}")
 
 
-def _one_torch_thread() -> None:
-    """A policy's small network acts fastest on one thread: torch's default of one per core
-    halved an evaluation's speed (2 reach episodes 1.61 s against 0.75 s, a training run
-    beside it), as it did training's. The command's own process: set once."""
-    try:
-        import torch
-    except ImportError:  # without the rl extra: the command itself says what to install
-        return
-    torch.set_num_threads(1)
-
-
 def run_policy(args) -> int:
     from ..learning.policy import EVAL_SEED, replay
+    from ..learning.train import one_torch_thread
 
     _policy_task(args.scenario, args.policy)
-    _one_torch_thread()
+    one_torch_thread()
     given = [k for k in ("duration", "set") if getattr(args, k)]
     if given:
         raise UsageError(f"--{given[0]}: not with --policy (the episode is the task's own)")
@@ -213,8 +203,10 @@ def cmd_evaluate(args) -> int:
         if args.scenario:
             raise UsageError("--scenario goes with --scripted (a trained policy brings its "
                              "own controller)")
+        from ..learning.train import one_torch_thread
+
         _policy_task(args.task, args.policy)
-        _one_torch_thread()
+        one_torch_thread()
         s = evaluate(args.policy, args.episodes)
     extra = "".join(f", {k} {fmt(s[k])}" for k in s if k.endswith("_median"))
     print(f"{s['task']}: success {100 * s['success_rate']:.0f} % of {s['episodes']} held-out "

@@ -117,9 +117,11 @@ class Scripted:
 
         check_choice("task", task, SCRIPTED_TASKS, argument=True)
         self.meta = {"task": task, "action_level": "muscle", "env_kwargs": {}}
-        self.scenario = load_scenario(task if scenario is None else scenario)
-        self.own_type = (self.scenario if scenario is None
-                         else load_scenario(task)).controller.get("type")
+        own = load_scenario(task)
+        self.scenario = own if scenario is None else load_scenario(scenario)
+        # a controller of the task's own kind takes each episode's goal
+        self.aimed = self.scenario.controller.get("type") == own.controller.get("type")
+        self.label = "scripted" if scenario is None else f"scripted: {scenario}"
         self.controller = self.observer = self.env = None
 
     @property
@@ -135,7 +137,7 @@ class Scripted:
         physics = env.physics
         objective = env.dm_env.task.objective
         spec = dict(scenario.controller)
-        if spec.get("type") != self.own_type:
+        if not self.aimed:
             pass  # another kind of controller (a schedule, say): it runs as written
         elif self.task == "reach":
             spec["target_m"] = [float(x) for x in objective.target]
@@ -248,8 +250,7 @@ def evaluate(policy_dir: str | os.PathLike, episodes: int = 100, seed: int = EVA
     env.close()
     returns = np.array([r["return"] for r in rows])
     summary = {"task": policy.task,
-               "policy": ("scripted" if scenario is None else f"scripted: {scenario}")
-               if scripted is not None else str(policy_dir),
+               "policy": policy.label if scripted is not None else str(policy_dir),
                "episodes": episodes,
                "seeds": [seed, seed + episodes - 1],
                "success_rate": float(np.mean([bool(r.get("success")) for r in rows])),

@@ -136,15 +136,28 @@ class TrainConfig:
         from ..env import ACTION_LEVELS, TASKS
 
         for key, value, allowed in (("task", self.task, TASKS), ("--algo", self.algo, ALGOS),
-                                    ("--action-level", self.action_level, ACTION_LEVELS),
-                                    ("--action-scale", self.action_scale, ACTION_SCALES)):
-            if value is not None or key != "--action-scale":
-                check_choice(key, value, allowed)
+                                    ("--action-level", self.action_level, ACTION_LEVELS)):
+            check_choice(key, value, allowed)
+        if self.action_scale is not None:  # None: resolved by train()
+            check_choice("--action-scale", self.action_scale, ACTION_SCALES)
         for key, value in (("--steps", self.steps), ("--envs", self.envs),
                            ("--checkpoint-steps", self.checkpoint_steps)):
             check_number(key, value, ge=1, integer=True)
         check_number("--seed", self.seed, ge=0, integer=True)
         return self
+
+
+def one_torch_thread() -> None:
+    """Torch on one thread in this process. The networks are small: one thread learns and
+    acts as fast as many and leaves the other cores to the worlds (torch's default of one
+    per core made every training step wait on them, and halved an evaluation's speed beside
+    a training run: 2 reach episodes 1.61 s against 0.75 s). Without torch, nothing to do
+    (the command that needs it says what to install)."""
+    try:
+        import torch
+    except ImportError:
+        return
+    torch.set_num_threads(1)
 
 
 def _model(cfg: TrainConfig, venv, hp: dict):
@@ -232,11 +245,7 @@ def train(cfg: TrainConfig, out: str | os.PathLike, resume: bool = False) -> dic
     env_kwargs = dict(hp.get("env", {}))
     if cfg.n_segments is not None:
         env_kwargs["n_segments"] = cfg.n_segments
-    import torch
-
-    # the networks are small: one thread learns as fast as many, and leaves the other cores
-    # to the worlds (torch's default of one thread per core made every step wait on them)
-    torch.set_num_threads(1)
+    one_torch_thread()
     with SignalCatcher() as caught, OutputLock(out):
         venv = vector_env(cfg.task, cfg.envs, cfg.action_level, cfg.seed, cfg.action_scale,
                           **env_kwargs)

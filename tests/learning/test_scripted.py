@@ -93,7 +93,6 @@ def test_evaluate_scripted_writes_its_folder(tmp_path, capsys):
     assert "reach: success" in capsys.readouterr().out
 
 
-
 def test_a_scenario_file_gives_the_scripted_controller():
     """``--scenario``: the fetch schedule optimised for the environment's floor-resting object
     (docs/learning.md) brings the second held-out episode's object to 4.1 cm of the mouth,
@@ -111,6 +110,7 @@ def test_evaluate_names_the_scenario_it_ran(tmp_path):
                  "--episodes", "1", "--out", str(out)]) == 0
     s = json.loads((out / "evaluation.json").read_text())
     assert s["policy"] == f"scripted: {FLOOR_FETCH}"
+
 
 @pytest.mark.parametrize("argv, words", [
     (["evaluate", "swimming", "--scripted"],

@@ -81,7 +81,12 @@ def _need_sb3():
 def make_env(task: str, action_level: str, seed: int, action_scale: str, **kwargs):
     """One Gymnasium environment as training sees it (actions rescaled if asked), not yet
     reset."""
-    import gymnasium
+    try:
+        import gymnasium
+    except ImportError:  # scripted evaluations need it without Stable-Baselines3
+        raise UsageError("the Gymnasium environments need gymnasium, which is not "
+                         "installed: pip install 'octomj[gym]' (or 'octomj[rl]' to train "
+                         "and replay policies too)") from None
 
     from ..env.gym import OctoGymEnv
 

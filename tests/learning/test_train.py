@@ -218,6 +218,15 @@ def test_without_the_rl_extra_the_commands_say_what_to_install(monkeypatch, tmp_
     assert "invalid configuration" not in err[0]
 
 
+def test_without_gymnasium_a_scripted_evaluation_says_what_to_install(monkeypatch, tmp_path,
+                                                                      capsys):
+    monkeypatch.setitem(sys.modules, "gymnasium", None)  # import fails as if absent
+    assert main(["evaluate", "reach", "--scripted", "--episodes", "1",
+                 "--out", str(tmp_path / "s")]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "pip install 'octomj[gym]'" in err[0]
+
+
 def test_view_policy_steps_the_policys_episode_as_run_episode_does(trained):
     """``octomj view TASK --policy DIR`` steps the same held-out episode that evaluation
     runs: one frame per control step, to the episode's end, the same final state."""

@@ -31,8 +31,8 @@ def add_learning_parsers(sub) -> None:
     tr = sub.add_parser(
         "train", help="reinforcement learning on an environment (Stable-Baselines3)",
         description="Train a policy on TASK's environment (reach, fetch, swim, crawl) into "
-        "DIR: policy.zip, policy.json, progress.csv, TensorBoard logs (tb/), checkpoints/ "
-        "and learning_curve.png. Hyperparameters: octomj/learning/hyperparams/TASK.toml "
+        "DIR: policy.zip, policy.json, progress.csv, TensorBoard events, checkpoints/, "
+        "evaluations.csv (held-out episodes along the way) and learning_curve.png. Hyperparameters: octomj/learning/hyperparams/TASK.toml "
         "or --hyperparams. Ctrl-C saves the latest state and exits 130; --resume goes on.")
     tr.add_argument("task")
     tr.add_argument("--algo", default="ppo", help="ppo (default) or sac")
@@ -46,6 +46,12 @@ def add_learning_parsers(sub) -> None:
                     help="worlds stepped in parallel, one process each (default 2)")
     tr.add_argument("--seed", type=int, default=0)
     tr.add_argument("--checkpoint-steps", type=int, default=50_000)
+    tr.add_argument("--eval-steps", type=int, default=50_000,
+                    help="evaluate the policy on held-out episodes every N steps into "
+                    "evaluations.csv (default 50000; 0: never)")
+    tr.add_argument("--eval-episodes", type=int, default=20,
+                    help="episodes of each evaluation (default 20: the first of evaluate's "
+                    "held-out seeds)")
     tr.add_argument("--hyperparams", metavar="FILE.toml")
     tr.add_argument("--segments", type=int, help="segments per arm (default 20)")
     tr.add_argument("--out", help="output folder (default runs/train_TASK_ALGO_LEVEL_sSEED)")
@@ -148,6 +154,7 @@ def cmd_train(args) -> int:
     cfg = TrainConfig(task=args.task.lower(), algo=args.algo, action_level=args.action_level,
                       steps=args.steps, envs=args.envs, seed=args.seed,
                       action_scale=args.action_scale, checkpoint_steps=args.checkpoint_steps,
+                      eval_steps=args.eval_steps, eval_episodes=args.eval_episodes,
                       hyperparams=args.hyperparams, n_segments=args.segments).check()
     out = Path(args.out) if args.out else Path("runs") / (
         f"train_{cfg.task}_{cfg.algo}_{cfg.action_level}_s{cfg.seed}")

@@ -248,21 +248,51 @@ def evaluate(policy_dir: str | os.PathLike, episodes: int = 100, seed: int = EVA
         if progress:
             progress(i + 1, result)
     env.close()
-    returns = np.array([r["return"] for r in rows])
     summary = {"task": policy.task,
                "policy": policy.label if scripted is not None else str(policy_dir),
-               "episodes": episodes,
-               "seeds": [seed, seed + episodes - 1],
-               "success_rate": float(np.mean([bool(r.get("success")) for r in rows])),
-               "return_mean": float(returns.mean()), "return_sd": float(returns.std()),
-               "diverged": int(sum(r["diverged"] for r in rows)),
-               "wall_s": round(time.perf_counter() - t0, 1), "episodes_detail": rows}
-    for key in ("tip_target_distance_m", "object_mouth_distance_m", "speed_along_m_s"):
-        values = [r[key] for r in rows if key in r]
-        if values:
-            summary[key + "_median"] = float(np.median(values))
+               "episodes": episodes, "seeds": [seed, seed + episodes - 1],
+               **summarize(rows), "wall_s": round(time.perf_counter() - t0, 1),
+               "episodes_detail": rows}
     write_json(Path(policy_dir) / "evaluation.json", summary)
     return summary
+
+
+#: the task's measure of an episode (:func:`episode_result`, :func:`run_episode`)
+MEASURES = ("tip_target_distance_m", "object_mouth_distance_m", "speed_along_m_s")
+
+
+def summarize(rows: list[dict]) -> dict:
+    """Episodes' results (:func:`run_episode`) summed up: success rate, return (mean, sd),
+    divergences and the median of the task's measure (``<measure>_median``)."""
+    returns = np.array([r["return"] for r in rows])
+    out = {"success_rate": float(np.mean([bool(r.get("success")) for r in rows])),
+           "return_mean": float(returns.mean()), "return_sd": float(returns.std()),
+           "diverged": int(sum(r["diverged"] for r in rows))}
+    for key in MEASURES:
+        values = [r[key] for r in rows if key in r]
+        if values:
+            out[key + "_median"] = float(np.median(values))
+    return out
+
+
+class TrainingPolicy:
+    """The policy a training run is learning, acting as its saved form would (:class:`Policy`:
+    deterministic, on the run's current observation normalisation, in the environment's
+    units), for the held-out evaluations during training. Acting changes nothing in the
+    run: no random draw, no update of the normalisation."""
+
+    def __init__(self, model, norm, task: str, action_scale: str):
+        self.model, self.norm, self.task = model, norm, task
+        self.symmetric = action_scale == "symmetric"
+
+    def act(self, obs: np.ndarray, low: np.ndarray, high: np.ndarray) -> np.ndarray:
+        x = np.asarray(obs, np.float32)[None]
+        if self.norm is not None and self.norm.norm_obs:
+            x = self.norm.normalize_obs(x)
+        a = self.model.predict(x, deterministic=True)[0][0]  # in the training box
+        if self.symmetric:
+            a = low + 0.5 * (np.clip(a, -1.0, 1.0) + 1.0) * (high - low)
+        return np.asarray(a, np.float64)
 
 
 class PolicyStepper:

@@ -47,7 +47,7 @@ ALGOS = ("ppo", "sac")
 ACTION_SCALES = ("symmetric", "native")
 HYPERPARAMS_DIR = Path(__file__).parent / "hyperparams"
 POLICY_FILE, META_FILE, NORM_FILE = "policy.zip", "policy.json", "obs_norm.npz"
-REPLAY_FILE = "replay_buffer.pkl"
+REPLAY_FILE, EVAL_FILE = "replay_buffer.pkl", "evaluations.csv"
 _NOT_ALGO = ("net_arch", "log_std_init", "normalize_observations", "normalize_rewards", "env")
 
 
@@ -136,6 +136,8 @@ class TrainConfig:
     checkpoint_steps: int = 50_000
     hyperparams: str | None = None  # a TOML file instead of the task's own
     n_segments: int | None = None  # segments per arm (smaller for smoke tests)
+    eval_steps: int = 50_000  # held-out evaluation every so many steps (0: none)
+    eval_episodes: int = 20  # episodes of each (the first of evaluate's held-out seeds)
 
     def check(self) -> "TrainConfig":
         from ..env import ACTION_LEVELS, TASKS
@@ -149,6 +151,8 @@ class TrainConfig:
                            ("--checkpoint-steps", self.checkpoint_steps)):
             check_number(key, value, ge=1, integer=True)
         check_number("--seed", self.seed, ge=0, integer=True)
+        check_number("--eval-steps", self.eval_steps, ge=0, integer=True)
+        check_number("--eval-episodes", self.eval_episodes, ge=1, integer=True)
         return self
 
 
@@ -179,8 +183,10 @@ def _model(cfg: TrainConfig, venv, hp: dict):
                device="cpu", **algo_kwargs), policy_kwargs
 
 
-def _progress(total: int, start: int, every: int, save, stop):
-    """A Stable-Baselines3 callback: a tqdm bar, a checkpoint every ``every`` steps, and a
+def _progress(total: int, start: int, every: int, save, stop, evaluate=None,
+              eval_every: int = 0):
+    """A Stable-Baselines3 callback: a tqdm bar, a checkpoint every ``every`` steps, a
+    held-out evaluation (``evaluate()``) at every multiple of ``eval_every`` steps, and a
     stop when ``stop()`` says so (a signal came)."""
     from stable_baselines3.common.callbacks import BaseCallback
     from tqdm import tqdm
@@ -188,6 +194,7 @@ def _progress(total: int, start: int, every: int, save, stop):
     class Progress(BaseCallback):
         def _on_training_start(self):
             self.next_save = start + every
+            self.next_eval = (start // eval_every + 1) * eval_every if eval_every else None
             self.bar = tqdm(total=total, initial=start, unit="step", file=sys.stderr,
                             delay=1.0, dynamic_ncols=True,
                             mininterval=0.5 if sys.stderr.isatty() else 10.0)
@@ -198,6 +205,9 @@ def _progress(total: int, start: int, every: int, save, stop):
             if n >= self.next_save:
                 save(checkpoint=True)
                 self.next_save += every
+            if self.next_eval is not None and n >= self.next_eval and not stop():
+                evaluate()
+                self.next_eval += eval_every
             return not stop()
 
         def _on_training_end(self):
@@ -291,18 +301,83 @@ def train(cfg: TrainConfig, out: str | os.PathLike, resume: bool = False) -> dic
             write_json(meta_path, _metadata(cfg, hp, policy_kwargs, model.num_timesteps,
                                             norm, time.perf_counter() - t0, venv))
 
+        evals = HeldOutEvaluation(out, model, norm, cfg, env_kwargs, start)
         callback = _progress(cfg.steps, start, cfg.checkpoint_steps, save,
-                             lambda: caught.signum is not None)
+                             lambda: caught.signum is not None, evals, cfg.eval_steps)
         remaining = max(0, cfg.steps - start)
         if remaining:
             model.learn(total_timesteps=remaining, callback=callback,
                         reset_num_timesteps=not resume or start == 0)
         save(checkpoint=True)
         venv.close()
+        evals.close()
     plot_learning_curve(out)
     if caught.signum is not None:
         raise KeyboardInterrupt(caught.signum)
     return json.loads(meta_path.read_text())
+
+
+class HeldOutEvaluation:
+    """The policy being trained on ``cfg.eval_episodes`` held-out episodes (the first of
+    ``octomj evaluate``'s seeds, never trained on), a row of ``evaluations.csv`` per call:
+    the success and the task's measure over training, beside the training return. Its world
+    is its own, so training goes on exactly as without it."""
+
+    def __init__(self, out: Path, model, norm, cfg: TrainConfig, env_kwargs: dict,
+                 start: int):
+        self.path = out / EVAL_FILE
+        self.model, self.norm, self.cfg, self.env_kwargs = model, norm, cfg, env_kwargs
+        self.env = None
+        if self.path.exists():  # a resumed run: rows past its checkpoint are redone
+            rows = _read_csv(self.path)
+            kept = [r for r in rows if int(float(r["steps"])) <= start]
+            if len(kept) < len(rows):
+                _write_csv(self.path, kept)
+
+    def __call__(self) -> dict:
+        from .policy import EVAL_SEED, TrainingPolicy, run_episode, summarize
+
+        cfg = self.cfg
+        if self.env is None:
+            self.env = make_env(cfg.task, cfg.action_level, EVAL_SEED, "native",
+                                **self.env_kwargs)
+        policy = TrainingPolicy(self.model, self.norm, cfg.task, cfg.action_scale)
+        t0 = time.perf_counter()
+        rows = [run_episode(policy, self.env, EVAL_SEED + i)[0]
+                for i in range(cfg.eval_episodes)]
+        row = {"steps": int(self.model.num_timesteps), "episodes": cfg.eval_episodes,
+               **summarize(rows), "wall_s": round(time.perf_counter() - t0, 1)}
+        rows = _read_csv(self.path) if self.path.exists() else []
+        _write_csv(self.path, rows + [{k: str(v) for k, v in row.items()}])
+        return row
+
+    def close(self) -> None:
+        if self.env is not None:
+            self.env.close()
+
+
+def _read_csv(path: Path) -> list[dict]:
+    with open(path, newline="") as f:
+        return list(csv.DictReader(f))
+
+
+def _write_csv(path: Path, rows: list[dict]) -> None:
+    keys = list(dict.fromkeys(k for r in rows for k in r))
+    tmp = path.with_suffix(".tmp")
+    with open(tmp, "w", newline="") as f:
+        w = csv.DictWriter(f, keys)
+        w.writeheader()
+        w.writerows(rows)
+    os.replace(tmp, path)
+
+
+def read_evaluations(out: str | os.PathLike) -> dict[str, np.ndarray]:
+    """evaluations.csv's columns as arrays (empty cells as NaN); empty without the file."""
+    path = Path(out) / EVAL_FILE
+    rows = _read_csv(path) if path.exists() else []
+    keys = list(dict.fromkeys(k for r in rows for k in r))
+    return {k: np.array([float(r[k]) if r.get(k) not in ("", None) else math.nan
+                         for r in rows]) for k in keys}
 
 
 def _metadata(cfg, hp, policy_kwargs, steps, norm, wall_s, venv) -> dict:
@@ -311,6 +386,7 @@ def _metadata(cfg, hp, policy_kwargs, steps, norm, wall_s, venv) -> dict:
     return {"task": cfg.task, "algo": cfg.algo, "action_level": cfg.action_level,
             "action_scale": cfg.action_scale, "seed": cfg.seed, "envs": cfg.envs,
             "n_segments": cfg.n_segments, "env_kwargs": dict(hp.get("env", {})),
+            "eval_steps": cfg.eval_steps, "eval_episodes": cfg.eval_episodes,
             "steps": int(steps), "policy_kwargs": policy_kwargs,
             "hyperparameters": hp, "obs_size": int(venv.observation_space.shape[0]),
             "action_size": int(venv.action_space.shape[0]), "control_dt_s": CONTROL_DT,
@@ -348,7 +424,9 @@ def read_progress(out: str | os.PathLike) -> dict[str, np.ndarray]:
 
 
 def plot_learning_curve(out: str | os.PathLike) -> Path | None:
-    """learning_curve.png: the mean episode return against environment steps."""
+    """learning_curve.png: the mean episode return against environment steps and, where
+    the run evaluated itself (evaluations.csv), the held-out success and the task's
+    measure below it."""
     p = read_progress(out)
     steps, ret = p.get("time/total_timesteps"), p.get("rollout/ep_rew_mean")
     if steps is None or ret is None or not np.isfinite(ret).any():
@@ -357,14 +435,29 @@ def plot_learning_curve(out: str | os.PathLike) -> Path | None:
 
     from ..plots import _save
 
-    fig = Figure(figsize=(6, 4))
-    ax = fig.add_subplot()
+    ev = read_evaluations(out)
+    fig = Figure(figsize=(6, 6.5 if ev else 4))
+    ax = fig.add_subplot(2, 1, 1) if ev else fig.add_subplot()
     ok = np.isfinite(ret)
     ax.plot(steps[ok], ret[ok], "-o" if ok.sum() < 50 else "-", ms=3, lw=1)
-    ax.set_xlabel("environment steps")
+    if not ev:
+        ax.set_xlabel("environment steps")
     ax.set_ylabel("mean episode return")
     meta = json.loads((Path(out) / META_FILE).read_text())
     ax.set_title(f"{meta['task']} ({meta['action_level']}), {meta['algo'].upper()}, "
                  f"seed {meta['seed']}")
+    if ev:
+        ax2 = fig.add_subplot(2, 1, 2, sharex=ax)
+        n = int(ev["episodes"][-1])
+        ax2.plot(ev["steps"], 100 * ev["success_rate"], "-o", ms=3, lw=1, color="C2")
+        ax2.set_ylabel(f"held-out success, % of {n}", color="C2")
+        ax2.set_ylim(-3, 103)
+        ax2.set_xlabel("environment steps")
+        measure = next((k for k in ev if k.endswith("_median")), None)
+        if measure is not None:
+            ax3 = ax2.twinx()
+            ax3.plot(ev["steps"], ev[measure], "-s", ms=3, lw=1, color="C3")
+            ax3.set_ylabel(measure.removesuffix("_median").replace("_", " ") + " (median)",
+                           color="C3")
     fig.tight_layout()
     return _save(fig, Path(out) / "learning_curve.png")

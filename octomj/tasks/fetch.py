@@ -18,6 +18,7 @@ from .. import naming as nm
 from ..config import Config
 from ..errors import ConfigError
 from ..mjcf_builder import arm_base_frame
+from ..validation import check_number
 from .base import (EnvSpec, Objective, Recorded, Task, free_velocity_bounds, offset_bounds,
                    position_bounds, scalar)
 
@@ -68,14 +69,20 @@ class FetchObjective(Objective):
     Reward terms: ``approach`` = 0.2 tolerance(nearest sucker-object surface distance,
     (0, A_d), margin = arm length / 2); ``grasp`` = 0.3 if any sucker holds the object;
     ``deliver`` = tolerance(|object - mouth|, (0, deliver_radius), margin = arm length,
-    gaussian); ``control`` = -control_cost * mean(ctrl^2).
+    gaussian); ``control`` = -control_cost * mean(ctrl^2); with ``precision_margin_m`` > 0
+    also ``precision``, the deliver tolerance with that margin (the reach's sharper term for
+    the last centimetres; 0, the default: no such term).
     """
 
     uses_suckers = True
 
-    def __init__(self, deliver_radius_m: float = 0.03, **kwargs):
+    def __init__(self, deliver_radius_m: float = 0.03, precision_margin_m: float = 0.0,
+                 **kwargs):
         super().__init__(**kwargs)
-        self.deliver_radius_m = float(deliver_radius_m)
+        self.deliver_radius_m = check_number("deliver_radius_m", deliver_radius_m, gt=0.0,
+                                             argument=True)
+        self.precision_margin_m = check_number("precision_margin_m", precision_margin_m,
+                                               ge=0.0, argument=True)
 
     def randomize(self, physics, random):
         cfg = physics.cfg
@@ -114,13 +121,17 @@ class FetchObjective(Objective):
         held = physics.holds(FETCH_OBJECT)
         d = scalar(np.linalg.norm(physics.mouth_position() - p, axis=-1))
         L = cfg.arm.length_m
-        return {
+        terms = {
             "approach": 0.2 * rewards.tolerance(
                 np.maximum(gap, 0.0), bounds=(0.0, cfg.suckers.activation_distance_m),
                 margin=0.5 * L),
             "grasp": scalar(np.where(held, 0.3, 0.0)),
-            "deliver": rewards.tolerance(d, bounds=(0.0, self.deliver_radius_m), margin=L),
-            "control": self.control_term(physics)}
+            "deliver": rewards.tolerance(d, bounds=(0.0, self.deliver_radius_m), margin=L)}
+        if self.precision_margin_m > 0.0:
+            terms["precision"] = rewards.tolerance(d, bounds=(0.0, self.deliver_radius_m),
+                                                   margin=self.precision_margin_m)
+        terms["control"] = self.control_term(physics)
+        return terms
 
 
 TASK = Task(

@@ -470,6 +470,29 @@ def test_reach_precision_term_is_a_sharper_tolerance():
         env.physics)
 
 
+def test_fetch_precision_term_is_a_sharper_tolerance():
+    """The fetch's ``precision_margin_m``, as the reach's: 1 within the deliver radius (3 cm),
+    0.1 at the radius plus the margin, beside the arm-wide ``deliver`` term; refused by name
+    when negative."""
+    import mujoco
+
+    env = octo_env.load("fetch", seed=0, n_segments=3, precision_margin_m=0.04)
+    env.reset()
+    physics, obj = env.physics, env.task.objective
+    qa = physics.observer.objects["object"][1][0]
+    mouth = physics.mouth_position()
+    for d, want in ((0.02, 1.0), (0.07, 0.1)):
+        physics.data.qpos[qa:qa + 3] = mouth + np.array([0.0, 0.0, d])
+        mujoco.mj_forward(physics.model.ptr, physics.data.ptr)
+        terms = obj.reward_terms(physics)
+        assert terms["precision"] == pytest.approx(want, rel=1e-9), d
+        assert terms["deliver"] > terms["precision"] or d < 0.03
+    assert "precision" not in octo_env.load("fetch", n_segments=3).task.objective.reward_terms(
+        physics)
+    with pytest.raises(ValueError, match="precision_margin_m"):
+        octo_env.load("fetch", n_segments=3, precision_margin_m=-0.01)
+
+
 def test_locomotion_clock_observation():
     """clock_period_s adds (sin, cos) of the phase 2 pi t / period; without it the
     observation has no clock (the environment as before)."""

@@ -298,3 +298,51 @@ def test_an_algorithms_env_table_joins_the_files(tmp_path):
     f.write_text("[sac]\nenv = 3\n")
     with pytest.raises(ConfigError, match="sac.env"):
         hyperparameters("reach", "sac", f)
+
+
+def test_held_out_evaluations_leave_the_training_as_it_was(tmp_path, small):
+    """Evaluating along the way steps a world of its own: the weights trained are the same
+    bytes with and without it, and a row is written at every multiple of --eval-steps."""
+    import zipfile
+    from octomj.learning.train import read_evaluations
+
+    cfg = TrainConfig(task="reach", algo="sac", steps=500, envs=1, seed=3,
+                      checkpoint_steps=250, hyperparams=str(small), n_segments=3,
+                      eval_steps=0)
+    train(cfg, tmp_path / "plain")
+    train(dataclasses.replace(cfg, eval_steps=250, eval_episodes=2), tmp_path / "eval")
+    weights = [zipfile.ZipFile(tmp_path / d / "policy.zip").read("policy.pth")
+               for d in ("plain", "eval")]
+    assert weights[0] == weights[1]
+    ev = read_evaluations(tmp_path / "eval")
+    assert ev["steps"].tolist() == [250, 500] and ev["episodes"].tolist() == [2, 2]
+    assert np.all(ev["tip_target_distance_m_median"] > 0) and np.all(ev["diverged"] == 0)
+    assert not (tmp_path / "plain" / "evaluations.csv").exists()
+
+
+def test_a_held_out_evaluation_is_what_evaluate_gives(tmp_path, small):
+    """The row written during training equals `evaluate` on the policy saved at that step
+    (no gradient step in between: learning starts after the run; the observation
+    normalisation has moved with every step)."""
+    from octomj.learning.train import read_evaluations
+
+    hp = tmp_path / "late.toml"
+    hp.write_text(small.read_text().replace("learning_starts = 32", "learning_starts = 10000"))
+    out = tmp_path / "run"
+    train(TrainConfig(task="reach", algo="sac", steps=250, envs=1, seed=4,
+                      checkpoint_steps=250, hyperparams=str(hp), n_segments=3,
+                      eval_steps=250, eval_episodes=2), out)
+    row = {k: v[0] for k, v in read_evaluations(out).items()}
+    s = evaluate(out, episodes=2)
+    for key in ("success_rate", "return_mean", "return_sd", "tip_target_distance_m_median"):
+        assert row[key] == pytest.approx(s[key], rel=1e-9, abs=1e-12), key
+
+
+def test_a_resumed_run_drops_the_evaluations_past_its_checkpoint(tmp_path):
+    """Rows written after the checkpoint a resume starts from are done again, not kept
+    twice."""
+    from octomj.learning.train import EVAL_FILE, HeldOutEvaluation, read_evaluations
+
+    (tmp_path / EVAL_FILE).write_text("steps,success_rate\n250,0.1\n500,0.2\n750,0.3\n")
+    HeldOutEvaluation(tmp_path, None, None, None, {}, start=500)
+    assert read_evaluations(tmp_path)["steps"].tolist() == [250, 500]

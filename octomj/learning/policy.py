@@ -30,6 +30,12 @@ REACH_SUCCESS_M = 0.02   # the tip within 2 cm of the target at the episode's en
 FETCH_SUCCESS_M = 0.03   # the object within 3 cm of the mouth at the episode's end
 
 
+def from_symmetric(a: np.ndarray, low: np.ndarray, high: np.ndarray) -> np.ndarray:
+    """An action in [-1, 1] mapped onto the box [low, high] (Gymnasium's RescaleAction
+    inverted)."""
+    return low + 0.5 * (a + 1.0) * (high - low)
+
+
 class Policy:
     """A trained policy: ``act(observation) -> action`` in the environment's own units."""
 
@@ -88,7 +94,7 @@ class Policy:
         if self.meta["action_scale"] == "symmetric" or self.meta["algo"] == "sac":
             a = np.clip(a, -1.0, 1.0)
             if low is not None:
-                a = low + 0.5 * (a + 1.0) * (high - low)
+                a = from_symmetric(a, low, high)
         elif low is not None:
             a = np.clip(a, low, high)
         return a.astype(np.float64)
@@ -291,7 +297,7 @@ class TrainingPolicy:
             x = self.norm.normalize_obs(x)
         a = self.model.predict(x, deterministic=True)[0][0]  # in the training box
         if self.symmetric:
-            a = low + 0.5 * (np.clip(a, -1.0, 1.0) + 1.0) * (high - low)
+            a = from_symmetric(np.clip(a, -1.0, 1.0), low, high)
         return np.asarray(a, np.float64)
 
 

@@ -206,7 +206,11 @@ def _progress(total: int, start: int, every: int, save, stop, evaluate=None,
                 save(checkpoint=True)
                 self.next_save += every
             if self.next_eval is not None and n >= self.next_eval and not stop():
-                evaluate()
+                row = evaluate()
+                measure = next((k for k in row if k.endswith("_median")), None)
+                self.bar.set_postfix_str(
+                    f"held-out success {100 * row['success_rate']:.0f} %"
+                    + (f", {measure} {row[measure]:.4g}" if measure else ""), refresh=False)
                 self.next_eval += eval_every
             return not stop()
 

@@ -119,7 +119,9 @@ def test_bad_training_arguments_are_named(tmp_path, capsys):
     for args, words in ((["--algo", "dqn"], "--algo = 'dqn'"),
                         (["--action-level", "joint"], "--action-level = 'joint'"),
                         (["--steps", "0"], "--steps = 0"),
-                        (["--action-scale", "wide"], "--action-scale = 'wide'")):
+                        (["--action-scale", "wide"], "--action-scale = 'wide'"),
+                        (["--eval-steps", "-5"], "--eval-steps = -5"),
+                        (["--eval-episodes", "0"], "--eval-episodes = 0")):
         assert main(["train", "reach", "--out", str(tmp_path / "t"), *args]) == 2
         assert words in capsys.readouterr().err
     assert main(["train", "walk", "--out", str(tmp_path / "t")]) == 2

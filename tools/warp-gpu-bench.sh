@@ -9,6 +9,9 @@
 #   bash tools/warp-gpu-bench.sh OUT model N [newton|cg [ITERATIONS]]  # the full model, N worlds
 #   bash tools/warp-gpu-bench.sh OUT env TASK N     # a vector environment (needs dm-control
 #                                                   # and gymnasium as well)
+#   bash tools/warp-gpu-bench.sh OUT train TASK N   # octomj train TASK --backend warp --envs N
+#                                                   # (PPO, STEPS steps, default 1M; needs
+#                                                   # torch and stable-baselines3 as well)
 #   bash tools/warp-gpu-bench.sh OUT table          # OUT/table.md from the parts' JSON
 #
 # Each part writes OUT/<part>.json (an {"error": ...} object if it failed or ran past LIMIT
@@ -61,11 +64,16 @@ case "$PART" in
     run "env_${TASK}_$(printf %05d "$N")" env "$TASK" "$N" --steps "${STEPS:-20}" \
       --device "${DEVICE:-cuda:0}"
     ;;
+  train)
+    TASK=${1:?train needs TASK}; N=${2:?train needs N}
+    run "train_${TASK}_$(printf %05d "$N")" train "$TASK" "$N" --steps "${STEPS:-1000000}" \
+      --out "$OUT/train_${TASK}_$N" --device "${DEVICE:-cuda:0}"
+    ;;
   table)
     "$PY" "$ROOT/tools/warp_gpu_bench.py" table "$OUT"
     ;;
   *)
-    echo "warp-gpu-bench.sh: unknown part '$PART' (setup, model, env, table)" >&2
+    echo "warp-gpu-bench.sh: unknown part '$PART' (setup, model, env, train, table)" >&2
     exit 2
     ;;
 esac

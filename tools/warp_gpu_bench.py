@@ -4,6 +4,7 @@ model measurement, so it runs where only mujoco, mujoco-warp and warp-lang are i
 
     python tools/warp_gpu_bench.py model N [--solver newton|cg] [--iterations K] [--steps S]
     python tools/warp_gpu_bench.py env TASK N [--steps S]
+    python tools/warp_gpu_bench.py train TASK N [--steps S] [--out DIR]
     python tools/warp_gpu_bench.py table OUT_DIR
 """
 
@@ -49,6 +50,26 @@ def env(args) -> dict:
             "control_steps_per_second": args.steps / wall}
 
 
+def train(args) -> dict:
+    """PPO on N worlds of one batch (``octomj train TASK --backend warp``, the task's
+    ``[ppo.warp]`` hyperparameters) for S steps: the wall time and the held-out success of
+    its evaluations (20 episodes on MuJoCo C every quarter of the run)."""
+    from octomj.learning.train import TrainConfig, read_evaluations
+    from octomj.learning.train import train as run
+
+    cfg = TrainConfig(task=args.task, algo="ppo", envs=args.n, steps=args.steps,
+                      backend="warp", device=args.device, eval_steps=max(1, args.steps // 4),
+                      checkpoint_steps=args.steps)
+    t0 = time.perf_counter()
+    meta = run(cfg, args.out)
+    wall = time.perf_counter() - t0
+    ev = read_evaluations(args.out)
+    return {"task": args.task, "worlds": args.n, "steps": meta["steps"], "wall_s": wall,
+            "env_steps_per_second": meta["steps"] / wall,
+            "held_out_success": [float(x) for x in ev.get("success_rate", [])],
+            "held_out_steps": [int(x) for x in ev.get("steps", [])]}
+
+
 def table(out: Path) -> str:
     rows = ["| worlds | solver (iterations) | physics steps/s, summed | × real time, summed "
             "| device memory (MiB) | capacity overflows | deviation vs MuJoCo C |",
@@ -73,6 +94,17 @@ def table(out: Path) -> str:
         rate = f"failed: {r['error']}" if "error" in r else f"{r['env_steps_per_second']:,.0f}"
         name = r.get('part', f.stem).split('_')
         rows.append(f"| {r.get('task', name[1])} | {r.get('worlds', int(name[-1]))} | {rate} |")
+    rows += ["", "| training (PPO) | worlds | steps | wall (s) | environment steps/s | "
+             "held-out success along the way |", "|---|---:|---:|---:|---:|---|"]
+    for f in sorted(out.glob("train_*.json")):
+        r = json.loads(f.read_text())
+        if "error" in r:
+            rows.append(f"| {f.stem} | | | failed: {r['error']} | | |")
+            continue
+        path = ", ".join(f"{100 * x:.0f} % at {n}" for x, n in
+                         zip(r["held_out_success"], r["held_out_steps"]))
+        rows.append(f"| {r['task']} | {r['worlds']} | {r['steps']} | {r['wall_s']:.0f} | "
+                    f"{r['env_steps_per_second']:,.0f} | {path} |")
     text = f"Device: {device or 'n/a'}\n\n" + "\n".join(rows) + "\n"
     (out / "table.md").write_text(text)
     return text
@@ -90,16 +122,21 @@ def main(argv=None) -> int:
     e.add_argument("task")
     e.add_argument("n", type=int)
     e.add_argument("--steps", type=int, default=20)
+    r = sub.add_parser("train")
+    r.add_argument("task")
+    r.add_argument("n", type=int)
+    r.add_argument("--steps", type=int, default=1_000_000)
+    r.add_argument("--out", type=Path, default=Path("runs/gpu_train"))
     t = sub.add_parser("table")
     t.add_argument("out", type=Path)
-    for q in (m, e):
+    for q in (m, e, r):
         q.add_argument("--device", default=os.environ.get("DEVICE", "cuda:0"))
     args = p.parse_args(argv)
     if args.what == "table":
         print(table(args.out))
         return 0
     with contextlib.redirect_stdout(sys.stderr):  # Warp's messages: stdout is the JSON alone
-        result = model(args) if args.what == "model" else env(args)
+        result = {"model": model, "env": env, "train": train}[args.what](args)
     print(json.dumps(result))
     return 0
 

@@ -43,8 +43,14 @@ def add_learning_parsers(sub) -> None:
                     "actions in [-1, 1]")
     tr.add_argument("--steps", type=int, default=100_000, help="environment steps in all")
     tr.add_argument("--envs", type=int, default=2,
-                    help="worlds stepped in parallel, one process each (default 2)")
+                    help="worlds stepped in parallel: one process each, or one batch with "
+                    "--backend warp (default 2)")
     tr.add_argument("--seed", type=int, default=0)
+    tr.add_argument("--backend", default="mujoco",
+                    help="mujoco: MuJoCo C, one world per process (default); warp: all "
+                    "--envs worlds in one MuJoCo Warp batch (the warp extra; a GPU)")
+    tr.add_argument("--device", help="Warp's device with --backend warp (cuda:0, cpu; "
+                    "default: Warp's own)")
     tr.add_argument("--checkpoint-steps", type=int, default=50_000)
     tr.add_argument("--eval-steps", type=int, default=50_000,
                     help="evaluate the policy on held-out episodes every N steps into "
@@ -155,6 +161,7 @@ def cmd_train(args) -> int:
                       steps=args.steps, envs=args.envs, seed=args.seed,
                       action_scale=args.action_scale, checkpoint_steps=args.checkpoint_steps,
                       eval_steps=args.eval_steps, eval_episodes=args.eval_episodes,
+                      backend=args.backend, device=args.device,
                       hyperparams=args.hyperparams, n_segments=args.segments).check()
     out = Path(args.out) if args.out else Path("runs") / (
         f"train_{cfg.task}_{cfg.algo}_{cfg.action_level}_s{cfg.seed}")

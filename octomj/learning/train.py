@@ -51,15 +51,24 @@ REPLAY_FILE, EVAL_FILE = "replay_buffer.pkl", "evaluations.csv"
 _NOT_ALGO = ("net_arch", "log_std_init", "normalize_observations", "normalize_rewards", "env")
 
 
-def hyperparameters(task: str, algo: str, path: str | os.PathLike | None = None) -> dict:
+def hyperparameters(task: str, algo: str, path: str | os.PathLike | None = None,
+                    backend: str = "mujoco") -> dict:
     """The ``[algo]`` table of the task's hyperparameter file (or of ``path``), with the
     environment's keyword arguments (e.g. a reward term's margin) under the key ``env``:
-    the file's ``[env]`` table for every algorithm, then ``[algo.env]`` for this one."""
+    the file's ``[env]`` table for every algorithm, then ``[algo.env]`` for this one. On the
+    Warp batch (``backend = "warp"``) an ``[algo.warp]`` table replaces the values it
+    names (thousands of worlds want other batch sizes than a few)."""
     file = Path(path) if path else HYPERPARAMS_DIR / f"{task}.toml"
     data = read_toml(file, "--hyperparams")
     if algo not in data:
         raise ConfigError("--algo", algo, f"expected a table [{algo}] in {file}")
     out = dict(data[algo])
+    batch = out.pop("warp", {})
+    if not isinstance(batch, dict):
+        raise ConfigError(f"{algo}.warp", batch, f"expected a table [{algo}.warp] of "
+                          f"hyperparameters in {file}")
+    if backend == "warp":
+        out.update(batch)
     env = {}
     for key, table in (("env", data.get("env", {})), (f"{algo}.env", out.pop("env", {}))):
         if not isinstance(table, dict):
@@ -111,12 +120,22 @@ def _factory(task, action_level, seed, action_scale, kwargs, worker: bool):
 
 
 def vector_env(task: str, n: int, action_level: str, seed: int, action_scale: str,
-               processes: bool | None = None, **kwargs):
+               processes: bool | None = None, backend: str = "mujoco", device=None,
+               **kwargs):
     """``n`` worlds as a Stable-Baselines3 vector environment, episode statistics recorded
-    (VecMonitor): one per process (SubprocVecEnv) for n > 1 unless ``processes`` is False,
-    in this process otherwise."""
+    (VecMonitor): on MuJoCo C one per process (SubprocVecEnv) for n > 1 unless
+    ``processes`` is False, in this process otherwise; on the Warp batch (``backend =
+    "warp"``, on ``device``) all of them in one batch (:class:`~.batch.BatchVecEnv`), world
+    i drawing the episodes of the MuJoCo world i."""
     from stable_baselines3.common.vec_env import DummyVecEnv, SubprocVecEnv, VecMonitor
 
+    if backend == "warp":
+        from ..warp.vector_env import WarpVectorEnv
+        from .batch import BatchVecEnv
+
+        return VecMonitor(BatchVecEnv(WarpVectorEnv(task, n, device=device,
+                                                    action_level=action_level, **kwargs),
+                                      action_scale))
     use_processes = n > 1 if processes is None else processes
     fns = [_factory(task, action_level, seed + i, action_scale, kwargs, use_processes)
            for i in range(n)]
@@ -138,12 +157,17 @@ class TrainConfig:
     n_segments: int | None = None  # segments per arm (smaller for smoke tests)
     eval_steps: int = 50_000  # held-out evaluation every so many steps (0: none)
     eval_episodes: int = 20  # episodes of each (the first of evaluate's held-out seeds)
+    backend: str = "mujoco"  # or "warp": every world in one MuJoCo Warp batch
+    device: str | None = None  # Warp's device for backend "warp" (None: Warp's default)
 
     def check(self) -> "TrainConfig":
         from ..env import ACTION_LEVELS, TASKS
 
+        from ..batched import BACKENDS
+
         for key, value, allowed in (("task", self.task, TASKS), ("--algo", self.algo, ALGOS),
-                                    ("--action-level", self.action_level, ACTION_LEVELS)):
+                                    ("--action-level", self.action_level, ACTION_LEVELS),
+                                    ("--backend", self.backend, BACKENDS)):
             check_choice(key, value, allowed)
         if self.action_scale is not None:  # None: resolved by train()
             check_choice("--action-scale", self.action_scale, ACTION_SCALES)
@@ -153,6 +177,9 @@ class TrainConfig:
         check_number("--seed", self.seed, ge=0, integer=True)
         check_number("--eval-steps", self.eval_steps, ge=0, integer=True)
         check_number("--eval-episodes", self.eval_episodes, ge=1, integer=True)
+        if self.device is not None and self.backend != "warp":
+            raise ConfigError("--device", self.device, "a Warp device: goes with --backend "
+                              "warp (MuJoCo C steps on the CPU)")
         return self
 
 
@@ -169,6 +196,12 @@ def one_torch_thread() -> None:
     torch.set_num_threads(1)
 
 
+def _torch_device(cfg: TrainConfig) -> str:
+    """The learner's device: the CPU beside MuJoCo C's worlds (small networks, one thread);
+    beside the Warp batch, a GPU where torch sees one (its batches are thousands wide)."""
+    return "auto" if cfg.backend == "warp" else "cpu"
+
+
 def _model(cfg: TrainConfig, venv, hp: dict):
     from stable_baselines3 import PPO, SAC
 
@@ -180,7 +213,7 @@ def _model(cfg: TrainConfig, venv, hp: dict):
     else:
         cls = SAC
     return cls("MlpPolicy", venv, seed=cfg.seed, policy_kwargs=policy_kwargs, verbose=0,
-               device="cpu", **algo_kwargs), policy_kwargs
+               device=_torch_device(cfg), **algo_kwargs), policy_kwargs
 
 
 def _progress(total: int, start: int, every: int, save, stop, evaluate=None,
@@ -239,7 +272,7 @@ def train(cfg: TrainConfig, out: str | os.PathLike, resume: bool = False) -> dic
 
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
-    hp = hyperparameters(cfg.task, cfg.algo, cfg.hyperparams)
+    hp = hyperparameters(cfg.task, cfg.algo, cfg.hyperparams, cfg.backend)
     meta_path = out / META_FILE
     if resume:
         if not meta_path.exists():
@@ -247,7 +280,8 @@ def train(cfg: TrainConfig, out: str | os.PathLike, resume: bool = False) -> dic
         previous = json.loads(meta_path.read_text())
         if cfg.action_scale is None:  # a resumed run keeps its own unless told otherwise
             cfg = replace(cfg, action_scale=previous.get("action_scale", "native"))
-        for key in ("task", "algo", "action_level", "action_scale", "seed"):
+        previous.setdefault("backend", "mujoco")  # runs from before the Warp backend
+        for key in ("task", "algo", "action_level", "action_scale", "seed", "backend"):
             if previous[key] != getattr(cfg, key):
                 raise ConfigError(f"--{key.replace('_', '-')}", getattr(cfg, key),
                                   f"expected {previous[key]!r}, as the run resumed was")
@@ -264,10 +298,11 @@ def train(cfg: TrainConfig, out: str | os.PathLike, resume: bool = False) -> dic
     env_kwargs = dict(hp.get("env", {}))
     if cfg.n_segments is not None:
         env_kwargs["n_segments"] = cfg.n_segments
-    one_torch_thread()
+    if cfg.backend == "mujoco":
+        one_torch_thread()
     with SignalCatcher() as caught, OutputLock(out):
         venv = vector_env(cfg.task, cfg.envs, cfg.action_level, cfg.seed, cfg.action_scale,
-                          **env_kwargs)
+                          backend=cfg.backend, device=cfg.device, **env_kwargs)
         norm = None
         if hp.get("normalize_observations") or hp.get("normalize_rewards"):
             norm = VecNormalize(venv, norm_obs=bool(hp.get("normalize_observations")),
@@ -279,7 +314,7 @@ def train(cfg: TrainConfig, out: str | os.PathLike, resume: bool = False) -> dic
             model, policy_kwargs = _model(cfg, venv, hp)
         else:
             cls = PPO if cfg.algo == "ppo" else SAC
-            model = cls.load(checkpoint, env=venv, device="cpu")  # our own file
+            model = cls.load(checkpoint, env=venv, device=_torch_device(cfg))  # our own file
             policy_kwargs = previous["policy_kwargs"]
             if hasattr(model, "load_replay_buffer") and (out / REPLAY_FILE).exists():
                 model.load_replay_buffer(out / REPLAY_FILE)  # our own file, as above
@@ -389,6 +424,7 @@ def _metadata(cfg, hp, policy_kwargs, steps, norm, wall_s, venv) -> dict:
 
     return {"task": cfg.task, "algo": cfg.algo, "action_level": cfg.action_level,
             "action_scale": cfg.action_scale, "seed": cfg.seed, "envs": cfg.envs,
+            "backend": cfg.backend, "device": cfg.device,
             "n_segments": cfg.n_segments, "env_kwargs": dict(hp.get("env", {})),
             "eval_steps": cfg.eval_steps, "eval_episodes": cfg.eval_episodes,
             "steps": int(steps), "policy_kwargs": policy_kwargs,

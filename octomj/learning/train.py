@@ -227,7 +227,9 @@ def _progress(total: int, start: int, every: int, save, stop, evaluate=None,
     class Progress(BaseCallback):
         def _on_training_start(self):
             self.next_save = start + every
-            self.next_eval = (start // eval_every + 1) * eval_every if eval_every else None
+            # the first multiple past the last row (one a signal cut short is done on resume)
+            last = evaluate.last_steps if evaluate is not None else start
+            self.next_eval = (last // eval_every + 1) * eval_every if eval_every else None
             self.bar = tqdm(total=total, initial=start, unit="step", file=sys.stderr,
                             delay=1.0, dynamic_ncols=True,
                             mininterval=0.5 if sys.stderr.isatty() else 10.0)
@@ -239,12 +241,14 @@ def _progress(total: int, start: int, every: int, save, stop, evaluate=None,
                 save(checkpoint=True)
                 self.next_save += every
             if self.next_eval is not None and n >= self.next_eval and not stop():
-                row = evaluate()
+                row = evaluate(stop)
+                self.next_eval += eval_every
+                if row is None:  # a signal came during it: no row, the run stops
+                    return False
                 measure = next((k for k in row if k.endswith("_median")), None)
                 self.bar.set_postfix_str(
                     f"held-out success {100 * row['success_rate']:.0f} %"
                     + (f", {measure} {row[measure]:.4g}" if measure else ""), refresh=False)
-                self.next_eval += eval_every
             return not stop()
 
         def _on_training_end(self):
@@ -367,13 +371,17 @@ class HeldOutEvaluation:
         self.path = out / EVAL_FILE
         self.model, self.norm, self.cfg, self.env_kwargs = model, norm, cfg, env_kwargs
         self.env = None
+        self.last_steps = 0  # the steps of the last row kept
         if self.path.exists():  # a resumed run: rows past its checkpoint are redone
             rows = _read_csv(self.path)
             kept = [r for r in rows if int(float(r["steps"])) <= start]
             if len(kept) < len(rows):
                 _write_csv(self.path, kept)
+            self.last_steps = max((int(float(r["steps"])) for r in kept), default=0)
 
-    def __call__(self) -> dict:
+    def __call__(self, stop=lambda: False) -> dict | None:
+        """The row written; None if ``stop()`` turned true between two episodes (a signal:
+        the run stops without waiting for the rest of the evaluation)."""
         from .policy import EVAL_SEED, TrainingPolicy, run_episode, summarize
 
         cfg = self.cfg
@@ -382,8 +390,11 @@ class HeldOutEvaluation:
                                 **self.env_kwargs)
         policy = TrainingPolicy(self.model, self.norm, cfg.task, cfg.action_scale)
         t0 = time.perf_counter()
-        rows = [run_episode(policy, self.env, EVAL_SEED + i)[0]
-                for i in range(cfg.eval_episodes)]
+        rows = []
+        for i in range(cfg.eval_episodes):
+            if stop():
+                return None
+            rows.append(run_episode(policy, self.env, EVAL_SEED + i)[0])
         row = {"steps": int(self.model.num_timesteps), "episodes": cfg.eval_episodes,
                **summarize(rows), "wall_s": round(time.perf_counter() - t0, 1)}
         rows = _read_csv(self.path) if self.path.exists() else []

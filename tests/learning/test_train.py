@@ -346,5 +346,32 @@ def test_a_resumed_run_drops_the_evaluations_past_its_checkpoint(tmp_path):
     from octomj.learning.train import EVAL_FILE, HeldOutEvaluation, read_evaluations
 
     (tmp_path / EVAL_FILE).write_text("steps,success_rate\n250,0.1\n500,0.2\n750,0.3\n")
-    HeldOutEvaluation(tmp_path, None, None, None, {}, start=500)
+    ev = HeldOutEvaluation(tmp_path, None, None, None, {}, start=600)
     assert read_evaluations(tmp_path)["steps"].tolist() == [250, 500]
+    assert ev.last_steps == 500  # the next evaluation: the first multiple past it
+
+
+def test_a_signal_during_an_evaluation_stops_it_between_episodes(tmp_path, small):
+    """Ctrl-C while the policy is being evaluated: the evaluation stops before its next
+    episode and writes no row (the run then saves and exits); asked again it runs them all."""
+    from octomj.learning.train import HeldOutEvaluation, read_evaluations
+
+    cfg = TrainConfig(task="reach", algo="sac", steps=250, envs=1, seed=3, hyperparams=str(small),
+                      n_segments=3, eval_steps=250, eval_episodes=3)
+    calls = []
+
+    def stop():
+        calls.append(1)
+        return len(calls) > 2  # true before the third episode
+
+    class Model:
+        num_timesteps = 250
+
+        def predict(self, x, deterministic):
+            return np.full((1, 6), 0.5), None
+
+    ev = HeldOutEvaluation(tmp_path, Model(), None, cfg, {"n_segments": 3}, start=0)
+    assert ev(stop) is None and not read_evaluations(tmp_path)
+    row = ev()
+    assert row["episodes"] == 3 and read_evaluations(tmp_path)["steps"].tolist() == [250]
+    ev.close()

@@ -510,5 +510,8 @@ def plot_learning_curve(out: str | os.PathLike) -> Path | None:
             ax3.plot(ev["steps"], ev[measure], "-s", ms=3, lw=1, color="C3")
             ax3.set_ylabel(measure.removesuffix("_median").replace("_", " ") + " (median)",
                            color="C3")
+    from matplotlib.ticker import EngFormatter
+
+    ax.xaxis.set_major_formatter(EngFormatter())  # 100k, 1M: step counts stay legible
     fig.tight_layout()
     return _save(fig, Path(out) / "learning_curve.png")

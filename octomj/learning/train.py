@@ -245,7 +245,7 @@ def _progress(total: int, start: int, every: int, save, stop, evaluate=None,
                 self.next_eval += eval_every
                 if row is None:  # a signal came during it: no row, the run stops
                     return False
-                measure = next((k for k in row if k.endswith("_median")), None)
+                measure = _measure_key(row)
                 self.bar.set_postfix_str(
                     f"held-out success {100 * row['success_rate']:.0f} %"
                     + (f", {measure} {row[measure]:.4g}" if measure else ""), refresh=False)
@@ -371,13 +371,12 @@ class HeldOutEvaluation:
         self.path = out / EVAL_FILE
         self.model, self.norm, self.cfg, self.env_kwargs = model, norm, cfg, env_kwargs
         self.env = None
-        self.last_steps = 0  # the steps of the last row kept
-        if self.path.exists():  # a resumed run: rows past its checkpoint are redone
-            rows = _read_csv(self.path)
-            kept = [r for r in rows if int(float(r["steps"])) <= start]
-            if len(kept) < len(rows):
-                _write_csv(self.path, kept)
-            self.last_steps = max((int(float(r["steps"])) for r in kept), default=0)
+        # a resumed run: rows past its checkpoint are dropped and done again
+        rows = _read_csv(self.path) if self.path.exists() else []
+        self.rows = [r for r in rows if int(float(r["steps"])) <= start]
+        if len(self.rows) < len(rows):
+            _write_csv(self.path, self.rows)
+        self.last_steps = max((int(float(r["steps"])) for r in self.rows), default=0)
 
     def __call__(self, stop=lambda: False) -> dict | None:
         """The row written; None if ``stop()`` turned true between two episodes (a signal:
@@ -397,8 +396,8 @@ class HeldOutEvaluation:
             rows.append(run_episode(policy, self.env, EVAL_SEED + i)[0])
         row = {"steps": int(self.model.num_timesteps), "episodes": cfg.eval_episodes,
                **summarize(rows), "wall_s": round(time.perf_counter() - t0, 1)}
-        rows = _read_csv(self.path) if self.path.exists() else []
-        _write_csv(self.path, rows + [{k: str(v) for k, v in row.items()}])
+        self.rows.append({k: str(v) for k, v in row.items()})
+        _write_csv(self.path, self.rows)
         return row
 
     def close(self) -> None:
@@ -424,7 +423,16 @@ def _write_csv(path: Path, rows: list[dict]) -> None:
 def read_evaluations(out: str | os.PathLike) -> dict[str, np.ndarray]:
     """evaluations.csv's columns as arrays (empty cells as NaN); empty without the file."""
     path = Path(out) / EVAL_FILE
-    rows = _read_csv(path) if path.exists() else []
+    return _columns(_read_csv(path) if path.exists() else [])
+
+
+def _measure_key(summary) -> str | None:
+    """The key of the task's median measure in an evaluation's summary or columns."""
+    return next((k for k in summary if k.endswith("_median")), None)
+
+
+def _columns(rows: list[dict]) -> dict[str, np.ndarray]:
+    """CSV rows as float columns, empty or missing cells as NaN."""
     keys = list(dict.fromkeys(k for r in rows for k in r))
     return {k: np.array([float(r[k]) if r.get(k) not in ("", None) else math.nan
                          for r in rows]) for k in keys}
@@ -467,11 +475,8 @@ def read_progress(out: str | os.PathLike) -> dict[str, np.ndarray]:
     rows = []
     for path in parts + [out / "progress.csv"]:
         if path.exists():
-            with open(path, newline="") as f:
-                rows += list(csv.DictReader(f))
-    keys = rows[0].keys() if rows else []
-    return {k: np.array([float(r[k]) if r.get(k) not in ("", None) else math.nan
-                         for r in rows]) for k in keys}
+            rows += _read_csv(path)
+    return _columns(rows)
 
 
 def plot_learning_curve(out: str | os.PathLike) -> Path | None:
@@ -504,7 +509,7 @@ def plot_learning_curve(out: str | os.PathLike) -> Path | None:
         ax2.set_ylabel(f"held-out success, % of {n}", color="C2")
         ax2.set_ylim(-3, 103)
         ax2.set_xlabel("environment steps")
-        measure = next((k for k in ev if k.endswith("_median")), None)
+        measure = _measure_key(ev)
         if measure is not None:
             ax3 = ax2.twinx()
             ax3.plot(ev["steps"], ev[measure], "-s", ms=3, lw=1, color="C3")

@@ -36,7 +36,9 @@ def add_learning_parsers(sub) -> None:
         "or --hyperparams. Ctrl-C saves the latest state and exits 130; --resume goes on.")
     tr.add_argument("task")
     tr.add_argument("--algo", default="ppo", help="ppo (default) or sac")
-    tr.add_argument("--action-level", default="cns", help="cns (default) or muscle")
+    tr.add_argument("--action-level", default="cns",
+                    help="cns (default), muscle or gait (the swim: its scripted gait with "
+                         "a learned correction of each arm's stroke)")
     tr.add_argument("--action-scale", default=None,
                     help="native: the environment's box, activations in [0, 1] (default, "
                     "measured to learn better; with --resume the run's own); symmetric: "

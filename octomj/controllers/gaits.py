@@ -156,17 +156,39 @@ class GaitArrays:
         """Forget the starting height of the worlds in ``mask`` (their episodes restart)."""
         self.start_height[np.asarray(mask, bool)] = np.nan
 
-    def __call__(self, t, body_quat=None, body_pos=None) -> tuple[np.ndarray, np.ndarray]:
+    def __call__(self, t, body_quat=None, body_pos=None, heading=None,
+                 stroke_offset=None) -> tuple[np.ndarray, np.ndarray]:
+        """``heading`` (N, 3): each world's own commanded direction (world frame, unit),
+        instead of the gait's ``direction_deg``; ``stroke_offset`` (N, n_arms): the swim
+        only, added to each arm's stroke drive (``level`` x the stroke, an activation)
+        before the righting factor, the sum clipped to [0, 1]: a policy's correction of
+        the gait (the ``gait`` action level of the environments)."""
         t = np.asarray(t, dtype=float)
         if t.shape != (self.n_worlds,):
             t = np.broadcast_to(t, (self.n_worlds,))
-        world_heading = self._heading
-        if body_quat is None:
-            rot = None
-            head = np.tile(world_heading, (self.n_worlds, 1))
+        if stroke_offset is not None:
+            if not isinstance(self.gait, SwimGait):
+                raise ValueError("stroke_offset: the swim gait's only")
+            stroke_offset = np.asarray(stroke_offset, dtype=float)
+            if stroke_offset.shape != (self.n_worlds, self.n_arms):
+                raise ValueError(f"stroke_offset of shape {stroke_offset.shape}: expected "
+                                 f"({self.n_worlds}, {self.n_arms})")
+        if heading is None:
+            world_heading = self._heading
+            if body_quat is None:
+                rot = None
+                head = np.tile(world_heading, (self.n_worlds, 1))
+            else:
+                rot = body_rotations(body_quat)
+                head = np.matmul(rot.transpose(0, 2, 1), world_heading)  # rot^T @ heading
         else:
-            rot = body_rotations(body_quat)
-            head = np.matmul(rot.transpose(0, 2, 1), world_heading)  # rot^T @ heading
+            world_heading = np.asarray(heading, dtype=float).reshape(self.n_worlds, 3)
+            if body_quat is None:
+                rot = None
+                head = world_heading.copy()
+            else:
+                rot = body_rotations(body_quat)
+                head = _matvec(rot.transpose(0, 2, 1), world_heading)  # rot^T @ heading
         ctrl = np.zeros((self.n_worlds, self.nu))
         gains = np.zeros((self.n_worlds, self.n_arms, self.n))
         if isinstance(self.gait, SwimGait):
@@ -177,7 +199,7 @@ class GaitArrays:
                 self.start_height[new] = z[new]
                 rise = z - self.start_height
             up = None if rot is None else rot[:, 2, :]  # the world's up in the body frame
-            self._swim(ctrl, t, head, up, rise)
+            self._swim(ctrl, t, head, up, rise, stroke_offset)
         else:
             self._crawl(ctrl, gains, t, head)
         return ctrl, gains
@@ -205,7 +227,7 @@ class GaitArrays:
                                 np.array([a.radial[rows] for a in self.arms]))
         return self._stroke_idx
 
-    def _swim(self, ctrl, t, head, up, rise) -> None:
+    def _swim(self, ctrl, t, head, up, rise, offset=None) -> None:
         g = self.gait
         s = self.stroke(t)
         back = -head
@@ -225,7 +247,10 @@ class GaitArrays:
         weight = np.sqrt((pulls * pulls).sum(axis=2))  # (N, arms)
         rests = weight < 1e-6  # an arm along the heading rests
         long_idx, radial_idx = self.stroke_actuators()
-        level = (g.level * s)[:, None] * righting
+        if offset is None:
+            level = (g.level * s)[:, None] * righting
+        else:  # each arm's drive corrected, kept an activation
+            level = clip((g.level * s)[:, None] + offset, 0.0, 1.0) * righting
         long = level[:, :, None] * pulls
         clip(long, 0.0, 1.0, out=long)
         if rests.any():

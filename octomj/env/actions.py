@@ -1,34 +1,51 @@
-"""Actions of the octomj environments: a flat vector -> actuator activations (muscle level)
-or stereotyped PNS commands per arm (CNS level), then one sucker value per arm.
+"""Actions of the octomj environments: a flat vector -> actuator activations (muscle level),
+stereotyped PNS commands per arm (CNS level) or corrections of the task's scripted gait per
+arm (gait level), then one sucker value per arm.
 
 The map is written once, over a leading world axis (:meth:`ActionMap.controls`); one world
 (:meth:`ActionMap.apply`) is a batch of one."""
 
 from __future__ import annotations
 
+from typing import NamedTuple
+
 import mujoco
 import numpy as np
 from dm_env import specs
 
 from .. import naming as nm
+from ..controllers.gaits import GaitArrays, SwimGait
 from ..controllers.pns import ArmMuscles, Bend, direction_weights
 from ..arrays import clip
 from ..kinematics import count_arms
 from ..validation import check_choice, check_number
 from .physics import Physics
 
-ACTION_LEVELS = ("muscle", "cns")
+ACTION_LEVELS = ("muscle", "cns", "gait")
 CNS_PARAMS = ("elongate", "shorten", "bend", "bend_cos", "bend_sin", "bend_centre")
 #: the mantle's actuators, a CNS-level action each where the model has the mantle
 MANTLE = (nm.MANTLE_MUSCLE, nm.FUNNEL_X, nm.FUNNEL_Y)
+
+
+class GaitState(NamedTuple):
+    """What the gait level's law reads of each world: simulated time (N,), body quaternion
+    (N, 4) and position (N, 3), the commanded heading (N, 3) in the world frame."""
+
+    time: np.ndarray
+    body_quat: np.ndarray
+    body_pos: np.ndarray
+    heading: np.ndarray
 
 
 class ActionMap:
     """Turns a flat action vector into actuator activations and per-arm sucker gains."""
 
     def __init__(self, physics: Physics, level: str, suckers: bool, bend_width: float = 0.3,
-                 sucker_threshold: float = 0.5):
+                 sucker_threshold: float = 0.5, gait: SwimGait | None = None):
         check_choice("action_level", level, ACTION_LEVELS, argument=True)
+        if level == "gait" and not isinstance(gait, SwimGait):
+            raise ValueError("action_level = 'gait' needs the task's swim gait (the swim "
+                             "task's); got " + type(gait).__name__)
         bend_width = check_number("bend_width", bend_width, gt=0.0, le=1.0, argument=True)
         sucker_threshold = check_number("sucker_threshold", sucker_threshold, ge=0.0, le=1.0,
                                         argument=True)
@@ -46,7 +63,12 @@ class ActionMap:
         # the CNS level (the muscle level has them among the actuators)
         ids = [mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_ACTUATOR, name) for name in MANTLE]
         self.mantle = np.array(ids if min(ids) >= 0 else [], dtype=int)
-        self.n_arm_params = len(CNS_PARAMS) * self.n_arms
+        # the gait level: the gait's law on this robot, one world (its depth hold's start)
+        self.gait = None
+        if level == "gait":
+            self.gait = GaitArrays(gait)
+            self.gait.reset(model, 1)
+        self.n_arm_params = (len(CNS_PARAMS) if level != "gait" else 1) * self.n_arms
         n_main = self.nu if level == "muscle" else self.n_arm_params + len(self.mantle)
         self.n_main = n_main
         self.size = n_main + (self.n_arms if suckers else 0)
@@ -58,6 +80,8 @@ class ActionMap:
             hi[:n_main] = np.where(lim, model.actuator_ctrlrange[:, 1], 1.0)
         else:
             per = np.array([[0, 1], [0, 1], [0, 1], [-1, 1], [-1, 1], [0, 1]], dtype=float)
+            if level == "gait":  # an arm's stroke drive lowered or raised by up to 1
+                per = np.array([[-1.0, 1.0]])
             k = self.n_arm_params
             lo[:k] = np.tile(per[:, 0], self.n_arms)
             hi[:k] = np.tile(per[:, 1], self.n_arms)
@@ -77,6 +101,9 @@ class ActionMap:
         """A label for every action entry."""
         if self.level == "muscle":
             out = [model.actuator(i).name for i in range(self.nu)]
+        elif self.level == "gait":
+            out = [f"arm{m}_stroke" for m in range(1, self.n_arms + 1)]
+            out += [model.actuator(int(i)).name for i in self.mantle]
         else:
             out = [f"arm{m}_{p}" for m in range(1, self.n_arms + 1) for p in CNS_PARAMS]
             out += [model.actuator(int(i)).name for i in self.mantle]
@@ -125,9 +152,20 @@ class ActionMap:
             raise ValueError(f"action has non-finite entries{where}")
         return clip(a, self.minimum, self.maximum)
 
-    def apply(self, action, physics: Physics) -> None:
-        """Write one world's action: :meth:`controls` on a batch of one."""
-        ctrl, suck = self._controls(self._checked(action, batch=False)[None])
+    def begin_episode(self) -> None:
+        """A new episode of the one world (the gait level's depth hold takes its new start)."""
+        if self.gait is not None:
+            self.gait.reset_worlds([True])
+
+    def apply(self, action, physics: Physics, direction=None) -> None:
+        """Write one world's action: :meth:`controls` on a batch of one (``direction``, the
+        commanded horizontal direction (2,): the gait level's)."""
+        state = None
+        if self.gait is not None:
+            state = GaitState(np.array([physics.data.time]), physics.body_quaternion()[None],
+                              physics.body_position()[None],
+                              np.append(np.asarray(direction, dtype=float), 0.0)[None])
+        ctrl, suck = self._controls(self._checked(action, batch=False)[None], state)
         physics.data.ctrl[:] = ctrl[0]
         if self.suckers:
             self.apply_suckers(suck[0], physics)
@@ -146,16 +184,26 @@ class ActionMap:
         values = np.asarray(values, dtype=np.float64)
         return np.where(values >= self.sucker_threshold, values * gain, 0.0)
 
-    def controls(self, actions) -> tuple[np.ndarray, np.ndarray]:
+    def controls(self, actions, state: "GaitState | None" = None) -> tuple[np.ndarray,
+                                                                              np.ndarray]:
         """(ctrl (N, nu), sucker values (N, n_arms), clipped) of N worlds' actions: at the
         CNS level each arm's Elongate, Shorten and Bend commands of Table 1, fully on (the
-        PNS command classes' activations, written over arrays)."""
-        return self._controls(self._checked(actions, batch=True))
+        PNS command classes' activations, written over arrays); at the gait level the gait
+        at each world's ``state``, each arm's stroke drive corrected by its entry."""
+        return self._controls(self._checked(actions, batch=True), state)
 
-    def _controls(self, a: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    def _controls(self, a: np.ndarray, state=None) -> tuple[np.ndarray, np.ndarray]:
         n_worlds = a.shape[0]
         if self.level == "muscle":
             return a[:, :self.nu].copy(), a[:, self.n_main:]
+        if self.level == "gait":
+            if state is None or len(state.time) != n_worlds or self.gait.n_worlds != n_worlds:
+                raise ValueError("the gait level: one world's state (the gait's law holds "
+                                 "one world's depth hold)")
+            ctrl, _ = self.gait(state.time, state.body_quat, state.body_pos, state.heading,
+                                stroke_offset=a[:, :self.n_arm_params])
+            ctrl[:, self.mantle] = a[:, self.n_arm_params:self.n_main]
+            return ctrl, a[:, self.n_main:]
         p = a[:, :self.n_arm_params].reshape(n_worlds, self.n_arms, len(CNS_PARAMS))
         elong, short, bend, c, s, centre = (p[..., k] for k in range(len(CNS_PARAMS)))
         # the bend's level scaled by min(1, |(cos, sin)|): continuous through (0, 0)

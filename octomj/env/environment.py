@@ -34,11 +34,15 @@ Actions (``action_level``)
                   fraction of the arm, default 0.3) centred at ``centre`` (0 = base,
                   1 = tip). Fetch and crawl add one sucker value per arm, in arm order, after
                   all the arms' command parameters.
+    ``"gait"``    the swim only: the swim scenario's gait aimed at the episode's direction
+                  (:class:`octomj.controllers.gaits.GaitArrays`), with one correction per
+                  arm in [-1, 1] added to that arm's stroke drive (clipped to [0, 1]); zeros
+                  are the scripted gait.
     The mantle (``overrides={"mantle.enabled": True}``, any eight-arm task): its circular
     muscle's activation in [0, 1] and the funnel's aim about the body's x and y axes in
     [-1, 1] (fractions of ``mantle.funnel_range_deg``), named ``mantle_circular``,
     ``funnel_x``, ``funnel_y``: the last three actuators at the muscle level, three entries
-    after the arms' at the CNS level (before any sucker values).
+    after the arms' at the CNS and gait levels (before any sucker values).
     An action must have the spec's shape and finite entries (else a ValueError names it);
     entries outside the spec's bounds are clipped to them, as a policy's unbounded samples
     (a Gaussian's) are taken by most RL code.
@@ -248,12 +252,32 @@ def load(task: str, seed=None, action_level: str = "muscle", *, n_segments: int 
     physics = make_physics(spec, cfg)
     own = {k: task_kwargs.pop(k) for k in _TASK_KWARGS if k in task_kwargs}
     objective = make_objective(spec.env, task_kwargs, also=_TASK_KWARGS)
-    task_obj = OctoTask(objective, action_level=action_level, random=seed, **own)
+    task_obj = OctoTask(objective, action_level=action_level, random=seed,
+                        gait=task_gait(task, action_level), **own)
     limit = spec.env.time_limit_s if time_limit is None else \
         check_number("time_limit", time_limit, gt=0.0, argument=True)
     task_obj.action_spec(physics)  # binds the action map (task.actions) to this model
     return Environment(physics, task_obj, cfg, task, time_limit=limit,
                        control_timestep=control_dt, flat_observation=flat_observation)
+
+
+def task_gait(task: str, action_level: str):
+    """The scripted gait that the ``gait`` action level corrects (the task's scenario's
+    [controller], aimed each step at the episode's direction); None at other levels."""
+    if action_level != "gait":
+        return None
+    name = env_task(task).env.gait
+    if name is None:
+        have = [t for t in TASKS if env_task(t).env.gait is not None]
+        raise ConfigError("action_level", "gait", f"a scripted gait to correct: task "
+                          f"{task!r} has none (the gait level exists for {', '.join(have)})",
+                          argument=True)
+    from ..controllers.cns import from_spec
+    from ..scenarios import load_scenario
+
+    table = dict(load_scenario(name).controller)
+    table.pop("direction_deg", None)  # each episode's own
+    return from_spec(table).gait
 
 
 def _check_seed(seed) -> None:

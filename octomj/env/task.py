@@ -57,7 +57,7 @@ class OctoTask(base.Task):
 
     def __init__(self, objective: Objective, action_level: str = "muscle", random=None,
                  joint_noise_rad: float = 0.03, bend_width: float = 0.3,
-                 sucker_threshold: float = 0.5):
+                 sucker_threshold: float = 0.5, gait=None):
         super().__init__(random=random)
         if action_level not in ACTION_LEVELS:
             raise ValueError(f"action_level = {action_level!r}: expected one of "
@@ -67,6 +67,7 @@ class OctoTask(base.Task):
         self.action_level = action_level
         self.joint_noise_rad = float(joint_noise_rad)
         self._bend_width, self._sucker_threshold = bend_width, sucker_threshold
+        self._gait = gait  # the gait level's SwimGait (octomj.env.actions)
         self.actions: ActionMap | None = None
         self._terms: dict | None = None  # this state's reward terms
         self._bounds: tuple | None = None  # (model, {key: (low, high)})
@@ -76,7 +77,7 @@ class OctoTask(base.Task):
     def _actions(self, physics: Physics) -> ActionMap:
         if self.actions is None:
             self.actions = ActionMap(physics, self.action_level, self.uses_suckers,
-                                     self._bend_width, self._sucker_threshold)
+                                     self._bend_width, self._sucker_threshold, self._gait)
         return self.actions
 
     def action_spec(self, physics):
@@ -92,12 +93,14 @@ class OctoTask(base.Task):
         physics.data.qpos[bends] += self.random.uniform(
             -self.joint_noise_rad, self.joint_noise_rad, size=bends.size)
         self.objective.randomize(physics, self.random)
+        self._actions(physics).begin_episode()
         self._terms = None
         super().initialize_episode(physics)
 
     def before_step(self, action, physics):
         self._terms = None
-        self._actions(physics).apply(action, physics)
+        self._actions(physics).apply(action, physics,
+                                     getattr(self.objective, "direction", None))
 
     def after_step(self, physics):
         self._terms = None  # a new state: the reward terms are computed once for it

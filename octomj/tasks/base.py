@@ -54,6 +54,8 @@ class EnvSpec:
     check: Callable[[Config], None] = lambda cfg: None  # further needs of the objective
     # further changes at the CNS action level (whole-arm commands), after ``config``
     cns_config: Mapping[str, Any] = field(default_factory=dict)
+    # the scenario whose [controller] gait the ``gait`` action level corrects (None: none)
+    gait: str | None = None
 
 
 def objective_parameters(cls: type) -> list[str]:

@@ -25,4 +25,4 @@ TASK = Task(
         # 486-dof Hessian (137 -> 210 steps/s measured; with crawl's hundreds of contact and
         # sucker rows Newton is the faster)
         config={"body.height_m": 1.5, "body.density_kg_m3": 992.0, "sim.solver": "pgs"},
-        time_limit_s=10.0, gym_id="octomj/Swim-v0", robot="octopus"))
+        time_limit_s=10.0, gym_id="octomj/Swim-v0", robot="octopus", gait="swim"))

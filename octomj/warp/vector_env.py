@@ -58,6 +58,7 @@ from ..env.batch import (BatchPhysics, BatchState, batch_observation, batch_out_
                          batch_reward_terms)
 from ..env.gym import OctoGymEnv
 from ..env.task import flat_bounds, observation_slices
+from ..errors import ConfigError
 from ..tasks.base import make_objective
 from ..validation import check_integer, check_number, check_seed, check_substeps
 from .batch import BatchSim, quiet_warp
@@ -95,6 +96,10 @@ class WarpVectorEnv(VectorEnv):
                  nconmax: int | None = None, njmax: int | None = None,
                  **objective_kwargs):
         spec = warp_task(task).env
+        if action_level == "gait":  # its law keeps a depth-hold start per world
+            raise ConfigError("action_level", "gait", "the MuJoCo C environments' only "
+                              "(backend = 'mujoco'); on the Warp batch: 'muscle' or 'cns'",
+                              argument=True)
         num_envs = check_integer("num_envs", num_envs, ge=1)
         seed = check_seed("seed", seed, none=True, upper=2**31)  # world i gets seed + i
         quiet_warp()  # before the models are built: building them starts Warp

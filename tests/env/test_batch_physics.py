@@ -84,7 +84,8 @@ def test_quaternion_rotation_matches_mujoco():
     np.testing.assert_allclose(quat_to_mat(q).reshape(5, 9), want, atol=1e-15)
 
 
-@pytest.mark.parametrize("level", octo_env.ACTION_LEVELS)
+# the gait level's law keeps one world's depth hold: a batch of one (tests/env/test_gait_level.py)
+@pytest.mark.parametrize("level", ("muscle", "cns"))
 @pytest.mark.parametrize("task, mantle", [("reach", False), ("crawl", False),
                                           ("swim", True)])
 def test_batched_controls_equal_the_action_maps(task, mantle, level):

@@ -375,3 +375,23 @@ def test_a_signal_during_an_evaluation_stops_it_between_episodes(tmp_path, small
     row = ev()
     assert row["episodes"] == 3 and read_evaluations(tmp_path)["steps"].tolist() == [250]
     ev.close()
+
+
+def test_the_gait_level_trains_and_evaluates(tmp_path):
+    """SAC on the swim's gait level: a policy of 8 stroke corrections that evaluates on the
+    environment it was trained on (the clock of its [env] table kept for the replay)."""
+    hp = tmp_path / "swim.toml"
+    hp.write_text(SMALL.split("[ppo]")[0].replace("precision_margin_m = 0.03",
+                                                  "clock_period_s = 1.0")
+                  + SMALL[SMALL.index("[sac]"):])
+    out = tmp_path / "swim_gait"
+    train(TrainConfig(task="swim", algo="sac", action_level="gait", steps=48, envs=1, seed=2,
+                      checkpoint_steps=48, eval_steps=0, hyperparams=str(hp), n_segments=3),
+          out)
+    policy = Policy(out)
+    assert policy.meta["action_level"] == "gait"
+    assert policy.meta["env_kwargs"] == {"clock_period_s": 1.0}
+    env = policy_env(policy)
+    assert env.action_space.shape == (8,) and "clock" in env.obs_keys
+    result, _ = run_episode(policy, env, seed=5)
+    assert not result["diverged"] and np.isfinite(result["speed_along_m_s"])

@@ -144,3 +144,11 @@ def test_configuration_is_the_tasks_with_a_warp_solver():
     assert task_config("swim", N).sim.solver == "pgs"
     assert warp_task_config("swim", N).sim.solver == "newton"
     assert warp_task_config("swim", N, overrides=["sim.solver=cg"]).sim.solver == "cg"
+
+
+def test_the_gait_level_is_refused_by_name():
+    """The gait level's law keeps one world's depth hold: the batch names what it takes."""
+    from octomj.errors import ConfigError
+
+    with pytest.raises(ConfigError, match="action_level.*gait.*'muscle' or 'cns'"):
+        WarpVectorEnv("swim", num_envs=2, action_level="gait", n_segments=3, device="cpu")

@@ -1,0 +1,122 @@
+"""The gait action level: the swim gait of the swim scenario, aimed at each episode's
+direction, with a correction of each arm's stroke drive per control step."""
+
+import numpy as np
+import pytest
+
+from octomj import env as octo_env
+from octomj.controllers.gaits import GaitArrays, SwimGait, heading
+from octomj.errors import ConfigError
+from octomj.learning.policy import Scripted
+
+N_SEG = 4
+
+
+def _steps(env, actions):
+    env.reset()
+    out = []
+    for a in actions:
+        env.step(a(env) if callable(a) else a)
+        out.append(env.physics.data.qpos.copy())
+    return np.array(out)
+
+
+def test_zero_correction_is_the_scripted_gait():
+    """Zero corrections drive the muscles as the swim's scripted controller does on the
+    muscle level, episode for episode (same seed: the same direction and start); the
+    trajectories agree to 1e-12 m over 1 s (the two read the body pose from different
+    arrays: data.qpos and the observer's)."""
+    gait = octo_env.load("swim", seed=4, action_level="gait", n_segments=N_SEG)
+    muscle = octo_env.load("swim", seed=4, action_level="muscle", n_segments=N_SEG)
+    assert gait.action_spec().shape == (8,)
+    np.testing.assert_array_equal(gait.action_spec().minimum, -1.0)
+    np.testing.assert_array_equal(gait.action_spec().maximum, 1.0)
+    assert gait.task.actions.labels[0] == "arm1_stroke"
+    a = _steps(gait, [np.zeros(8)] * 50)
+
+    class Env:  # what the scripted policy reads of a Gymnasium wrapper
+        dm_env, physics = muscle, muscle.physics
+
+    scripted = Scripted("swim")
+    muscle.reset()
+    scripted.begin(Env, 4)
+    b = []
+    for _ in range(50):
+        muscle.step(scripted.act(None))
+        b.append(muscle.physics.data.qpos.copy())
+    b = np.array(b)
+    assert np.abs(a - a[0]).max() > 0.01  # the arms stroke
+    np.testing.assert_allclose(a, b, rtol=0, atol=1e-12)
+
+
+def test_correction_raises_one_arm_and_is_clipped():
+    """An arm's entry adds to its stroke drive alone; the drive stays in [0, 1]."""
+    env = octo_env.load("swim", seed=0, action_level="gait", n_segments=N_SEG)
+    env.reset()
+    amap = env.task.actions
+    long_idx, _ = amap.gait.stroke_actuators()
+    base = env.physics.data.ctrl.copy()
+    env.task.before_step(np.zeros(8), env.physics)
+    zero = env.physics.data.ctrl.copy()
+    a = np.zeros(8)
+    a[2] = 0.5
+    env.task.before_step(a, env.physics)
+    one = env.physics.data.ctrl.copy()
+    changed = np.flatnonzero(one != zero)
+    assert set(changed) <= set(long_idx[2].ravel()) and len(changed) > 0
+    env.task.before_step(np.full(8, 1.0), env.physics)
+    assert env.physics.data.ctrl.max() <= 1.0
+    env.task.before_step(np.full(8, -1.0), env.physics)  # drives at 0: the arms relax
+    np.testing.assert_array_equal(env.physics.data.ctrl[long_idx.ravel()], 0.0)
+    assert base.shape == zero.shape
+
+
+def test_batch_of_worlds_with_own_headings_equals_each_world():
+    """GaitArrays with per-world headings and corrections: world i of the batch equals a
+    batch of one on world i's input, bit for bit."""
+    env = octo_env.load("swim", seed=0, action_level="muscle", n_segments=N_SEG)
+    model = env.physics.model.ptr
+    rng = np.random.default_rng(2)
+    n = 3
+    law = GaitArrays(SwimGait(depth_gain=10.0))
+    law.reset(model, n)
+    t = rng.uniform(0, 2, n)
+    quat = rng.normal(size=(n, 4))
+    quat /= np.linalg.norm(quat, axis=1, keepdims=True)
+    pos = rng.normal(size=(n, 3))
+    head = np.array([heading(d) for d in (0.0, 100.0, 250.0)])
+    off = rng.uniform(-1, 1, (n, 8))
+    ctrl, _ = law(t, quat, pos, head, off)
+    for i in range(n):
+        one = GaitArrays(SwimGait(depth_gain=10.0))
+        one.reset(model, 1)
+        c1, _ = one(t[i:i + 1], quat[i:i + 1], pos[i:i + 1], head[i:i + 1], off[i:i + 1])
+        np.testing.assert_array_equal(ctrl[i], c1[0])
+    with pytest.raises(ValueError, match="stroke_offset of shape"):
+        law(t, quat, pos, head, off[:, :3])
+
+
+def test_bang_bang_corrections_swim_without_diverging():
+    """Each entry at a bound (p = 0.5 each control step) through a 10 s episode of the
+    20-segment robot: no divergence."""
+    env = octo_env.load("swim", seed=7, action_level="gait")
+    spec = env.action_spec()
+    rng = np.random.default_rng(7)
+    ts = env.reset()
+    while not ts.last():
+        ts = env.step(np.where(rng.random(spec.shape) < 0.5, spec.minimum, spec.maximum))
+    assert not env.diverged, env.divergence_message
+    assert env.physics.data.time > 9.99
+
+
+def test_tasks_without_a_gait_refuse_the_level():
+    with pytest.raises(ConfigError, match="action_level.*gait.*reach.*exists for swim"):
+        octo_env.load("reach", action_level="gait")
+
+
+def test_same_seed_same_trajectory():
+    rng = np.random.default_rng(1)
+    actions = list(rng.uniform(-1, 1, (30, 8)))
+    a = _steps(octo_env.load("swim", seed=9, action_level="gait", n_segments=N_SEG), actions)
+    b = _steps(octo_env.load("swim", seed=9, action_level="gait", n_segments=N_SEG), actions)
+    np.testing.assert_array_equal(a, b)

@@ -9,7 +9,8 @@ Spaces
     muscle; the CNS layout of :mod:`octomj.env.actions`). Actions are clipped to the bounds.
     ``observation_space``: one flat ``Box(float32)`` with the bounds of the dm_control
     observation spec (every entry bounded, see :mod:`octomj.env.task`): the entries in their
-    order, each flattened (C order). ``env.observation_slices`` maps each name to its slice
+    order, each flattened (C order); ``observation_keys`` (a list of names) keeps those
+    entries only, in the same order (a smaller input for a policy that needs no more). ``env.observation_slices`` maps each name to its slice
     of the flat vector and ``env.action_names`` labels each action entry (the same labels
     as the dm_control action spec's name, which joins them by tabs).
 
@@ -28,10 +29,13 @@ Rendering
 
 from __future__ import annotations
 
+import collections
+
 import gymnasium
 import numpy as np
 from gymnasium import spaces
 
+from ..errors import ConfigError
 from ..render import Renderer
 from ..tasks import TASKS as _ALL_TASKS
 from ..validation import check_choice
@@ -50,7 +54,7 @@ class OctoGymEnv(gymnasium.Env):
 
     def __init__(self, task: str = "reach", action_level: str = "muscle",
                  render_mode: str | None = None, seed=None, width: int = 480,
-                 height: int = 360, camera=None, **load_kwargs):
+                 height: int = 360, camera=None, observation_keys=None, **load_kwargs):
         check_choice("task", task, TASKS, argument=True)
         if render_mode is not None:
             check_choice("render_mode", render_mode, self.metadata["render_modes"],
@@ -67,6 +71,9 @@ class OctoGymEnv(gymnasium.Env):
         self.action_names = self._env.task.actions.names(self._env.physics.model.ptr)
 
         spec = self._env.observation_spec()
+        if observation_keys is not None:  # a subset, in the environment's order
+            spec = collections.OrderedDict(
+                (k, spec[k]) for k in select_keys(observation_keys, list(spec)))
         self.obs_keys = list(spec)
         self.observation_slices = observation_slices(spec)
         low, high = flat_bounds(spec)
@@ -131,6 +138,22 @@ class OctoGymEnv(gymnasium.Env):
             self._renderer.close()
             self._renderer = None
         super().close()
+
+
+def select_keys(keys, available: list[str]) -> list[str]:
+    """The entries of ``available`` named in ``keys`` (a list of names), in their order;
+    a ConfigError names an unknown or repeated one and what is allowed."""
+    if isinstance(keys, str) or not all(isinstance(k, str) for k in keys) or not keys:
+        raise ConfigError("observation_keys", keys, "expected a non-empty list of observation "
+                          "names: " + ", ".join(available), argument=True)
+    for k in keys:
+        if k not in available:
+            raise ConfigError("observation_keys", k, "expected one of " + ", ".join(available),
+                              argument=True)
+    if len(set(keys)) != len(keys):
+        raise ConfigError("observation_keys", list(keys), "expected each name once",
+                          argument=True)
+    return [k for k in available if k in keys]
 
 
 def register_envs() -> list[str]:

@@ -133,6 +133,10 @@ def vector_env(task: str, n: int, action_level: str, seed: int, action_scale: st
         from ..warp.vector_env import WarpVectorEnv
         from .batch import BatchVecEnv
 
+        if "observation_keys" in kwargs:
+            raise ConfigError("observation_keys", kwargs["observation_keys"], "a Gymnasium "
+                              "environment's choice: with --backend mujoco only")
+
         return VecMonitor(BatchVecEnv(WarpVectorEnv(task, n, device=device,
                                                     action_level=action_level, **kwargs),
                                       action_scale))

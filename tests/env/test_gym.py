@@ -13,6 +13,7 @@ from gymnasium.utils.env_checker import check_env  # noqa: E402
 
 import octomj.env  # noqa: E402,F401  (registers the envs)
 from octomj.env.gym import ENV_IDS, OctoGymEnv, register_envs  # noqa: E402
+from octomj.errors import ConfigError  # noqa: E402
 from octomj.render import gl_unavailable_reason  # noqa: E402
 
 SMALL = dict(n_segments=3, time_limit=0.2)
@@ -140,3 +141,20 @@ def test_a_wrongly_shaped_action_is_refused_not_reshaped():
             env.step(np.zeros(shape, dtype=np.float32))
     env.step(np.full(n, 2.0, dtype=np.float32))  # outside the box: clipped, as documented
     np.testing.assert_array_equal(env.physics.data.ctrl, 1.0)
+
+
+def test_observation_keys_keep_a_subset_in_the_environments_order():
+    full = OctoGymEnv("swim", seed=1, n_segments=3)
+    part = OctoGymEnv("swim", seed=1, n_segments=3,
+                      observation_keys=["forward_speed", "body_quat", "direction_body"])
+    assert part.obs_keys == [k for k in full.obs_keys
+                             if k in ("forward_speed", "body_quat", "direction_body")]
+    a, _ = full.reset(seed=4)
+    b, _ = part.reset(seed=4)
+    want = np.concatenate([a[full.observation_slices[k]] for k in part.obs_keys])
+    np.testing.assert_array_equal(b, want)
+    assert part.observation_space.shape == (8,) and part.observation_space.contains(b)
+    with pytest.raises(ConfigError, match="observation_keys = 'tip'.*expected one of"):
+        OctoGymEnv("swim", n_segments=3, observation_keys=["tip"])
+    with pytest.raises(ConfigError, match="observation_keys.*non-empty list"):
+        OctoGymEnv("swim", n_segments=3, observation_keys="body_quat")

@@ -1,7 +1,7 @@
 """Divergence counts under the policies learning produces, and the scenarios in air.
 
 ``octomj bench --stability`` runs, for every environment (reach, fetch, swim, crawl) and
-action level (muscle, cns), episodes of the environment's own length under two policies:
+action level (muscle, cns; the swim's gait level too), episodes of the environment's own length under two policies:
 
 - ``bang-bang``: every action entry at one of its bounds, each drawn with p = 0.5 at every
   control step (what a Gaussian policy clipped to the bounds commands);
@@ -24,7 +24,7 @@ from ..sim.divergence import QUIET_WARNINGS
 from ..validation import check_choice
 
 POLICIES = ("bang-bang", "uniform")
-LEVELS = ("muscle", "cns")
+LEVELS = ("muscle", "cns", "gait")  # gait: the tasks with a gait to correct only
 
 
 def bang_bang(rng: np.random.Generator, low: np.ndarray, high: np.ndarray) -> np.ndarray:
@@ -113,11 +113,14 @@ def run_stability(episodes: dict | int = 100, tasks=None, levels=LEVELS, policie
     """The whole table: ``episodes`` per cell (an int, or {task: int}) of the environments'
     own length (or ``time_limit`` s); ``progress(cell)`` is called after each cell."""
     from ..env import TASKS
+    from ..env.environment import env_task
 
     cells = []
     for task in tasks or TASKS:
         n = episodes if isinstance(episodes, int) else episodes[task]
         for level in levels:
+            if level == "gait" and env_task(task).env.gait is None:
+                continue
             for policy in policies:
                 cell = run_cell(task, level, policy, n, seed, overrides, time_limit=time_limit)
                 cells.append(cell.as_dict())

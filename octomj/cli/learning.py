@@ -100,6 +100,10 @@ def add_learning_parsers(sub) -> None:
     who.add_argument("--scripted", action="store_true",
                      help="the task's scenario controller, aimed at each episode's goal")
     ev.add_argument("--episodes", type=int, default=100)
+    ev.add_argument("--checkpoint", type=int, metavar="STEPS",
+                    help="with --policy: the run's checkpoint at STEPS steps (its weights "
+                    "and that step's observation normalisation) into "
+                    "DIR/evaluation_STEPS.json, instead of the latest policy")
     ev.add_argument("--out", help="with --scripted: the folder for evaluation.json "
                     "(default runs/scripted_TASK)")
     ev.add_argument("--scenario", metavar="FILE",
@@ -198,7 +202,7 @@ def cmd_optimize(args) -> int:
 
 
 def cmd_evaluate(args) -> int:
-    from ..learning.policy import evaluate
+    from ..learning.policy import evaluate, evaluation_file
 
     if args.episodes < 1:
         raise UsageError(f"--episodes {args.episodes}: expected an integer >= 1")
@@ -209,6 +213,8 @@ def cmd_evaluate(args) -> int:
             raise UsageError(f"--scripted with task {args.task!r}: expected one of "
                              f"{', '.join(SCRIPTED_TASKS)} (the tasks whose scenario "
                              "controller acts through the environment's muscle level)")
+        if args.checkpoint is not None:
+            raise UsageError("--checkpoint goes with --policy (a trained run's checkpoint)")
         args.policy = args.out or f"runs/scripted_{args.task.lower()}"
         s = evaluate(args.policy, args.episodes, scripted=args.task.lower(),
                      scenario=args.scenario)
@@ -223,11 +229,12 @@ def cmd_evaluate(args) -> int:
 
         _policy_task(args.task, args.policy)
         one_torch_thread()
-        s = evaluate(args.policy, args.episodes)
+        s = evaluate(args.policy, args.episodes, checkpoint=args.checkpoint)
     extra = "".join(f", {k} {fmt(s[k])}" for k in s if k.endswith("_median"))
     print(f"{s['task']}: success {100 * s['success_rate']:.0f} % of {s['episodes']} held-out "
           f"episodes, return {s['return_mean']:.1f} +- {s['return_sd']:.1f}{extra}, "
-          f"{s['diverged']} diverged -> {Path(args.policy) / 'evaluation.json'}")
+          f"{s['diverged']} diverged -> "
+          f"{Path(args.policy) / evaluation_file(s.get('checkpoint_steps'))}")
     return 0
 
 

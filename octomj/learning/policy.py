@@ -22,7 +22,8 @@ import numpy as np
 
 from ..errors import ConfigError
 from ..io import write_json
-from .train import META_FILE, NORM_FILE, POLICY_FILE, _need_sb3, make_env
+from ..validation import check_number
+from .train import META_FILE, NORM_FILE, POLICY_FILE, _need_sb3, checkpoint_norm, make_env
 
 #: the held-out episodes of ``evaluate``: seeds from here on (training uses seed + world)
 EVAL_SEED = 1_000_000
@@ -36,10 +37,32 @@ def from_symmetric(a: np.ndarray, low: np.ndarray, high: np.ndarray) -> np.ndarr
     return low + 0.5 * (a + 1.0) * (high - low)
 
 
+def checkpoint_files(folder: Path, steps: int, meta: dict) -> tuple[Path, Path]:
+    """(weights, observation normalisation) of the checkpoint at ``steps`` in a run's
+    folder; a ConfigError names a checkpoint that is not there (and those that are) or one
+    saved without its normalisation."""
+    steps = check_number("--checkpoint", steps, ge=0, integer=True, argument=True)
+    ckpt = folder / "checkpoints"
+    weights = ckpt / f"steps_{steps}.zip"
+    if not weights.exists():
+        have = sorted(int(p.stem.split("_")[1]) for p in ckpt.glob("steps_*.zip"))
+        raise ConfigError("--checkpoint", steps, "expected the steps of one of the run's "
+                          "checkpoints: " + (", ".join(map(str, have)) or "none"),
+                          argument=True)
+    norm = ckpt / checkpoint_norm(steps)
+    if meta.get("obs_norm") and not norm.exists():
+        raise ConfigError("--checkpoint", steps, f"its observation normalisation ({norm.name}) "
+                          "is missing: checkpoints written before the runs kept it cannot "
+                          "be replayed exactly", argument=True)
+    return weights, norm
+
+
 class Policy:
     """A trained policy: ``act(observation) -> action`` in the environment's own units."""
 
-    def __init__(self, folder: str | os.PathLike):
+    def __init__(self, folder: str | os.PathLike, checkpoint: int | None = None):
+        """``checkpoint``: the policy of the run's checkpoint at that many steps (its
+        weights and that step's observation normalisation) instead of the latest."""
         _need_sb3()
         import gymnasium
         import torch
@@ -52,6 +75,9 @@ class Policy:
                               f"expected a folder with {POLICY_FILE} and {META_FILE} "
                               "(what octomj train writes)")
         self.meta = meta = json.loads(meta_path.read_text())
+        weights, norm_file = folder / POLICY_FILE, folder / NORM_FILE
+        if checkpoint is not None:
+            weights, norm_file = checkpoint_files(folder, checkpoint, meta)
         obs_space = gymnasium.spaces.Box(-np.inf, np.inf, (meta["obs_size"],), np.float32)
         act_space = gymnasium.spaces.Box(-1.0, 1.0, (meta["action_size"],), np.float32)
         kwargs = dict(meta["policy_kwargs"])
@@ -60,13 +86,13 @@ class Policy:
         else:
             from stable_baselines3.sac.policies import SACPolicy as cls
         self.net = cls(obs_space, act_space, lambda _: 0.0, **kwargs)
-        _, params, _ = load_from_zip_file(folder / POLICY_FILE, load_data=False, device="cpu")
+        _, params, _ = load_from_zip_file(weights, load_data=False, device="cpu")
         self.net.load_state_dict(params["policy"])
         self.net.set_training_mode(False)
         self._torch = torch
         self.mean = self.var = None
-        if meta.get("obs_norm") and (folder / NORM_FILE).exists():
-            with np.load(folder / NORM_FILE) as z:
+        if meta.get("obs_norm") and norm_file.exists():
+            with np.load(norm_file) as z:
                 self.mean, self.var = z["mean"].copy(), z["var"].copy()
         self.clip_obs = meta.get("clip_obs") or 10.0
 
@@ -234,17 +260,18 @@ def run_episode(policy: Policy, env, seed: int, record: bool = False):
 
 def evaluate(policy_dir: str | os.PathLike, episodes: int = 100, seed: int = EVAL_SEED,
              progress=None, scripted: str | None = None,
-             scenario: str | os.PathLike | None = None) -> dict:
+             scenario: str | os.PathLike | None = None,
+             checkpoint: int | None = None) -> dict:
     """The policy over ``episodes`` held-out episodes (seeds ``seed`` on): success rate,
     return (mean, sd), the task's measure, divergences. Written to evaluation.json in
-    ``policy_dir``. ``scripted`` a task name: its scripted controller (:class:`Scripted`,
-    from ``scenario`` if given) instead of a trained policy, the results written to
-    ``policy_dir``."""
+    ``policy_dir`` (``evaluation_STEPS.json`` for the ``checkpoint`` at STEPS steps).
+    ``scripted`` a task name: its scripted controller (:class:`Scripted`, from ``scenario``
+    if given) instead of a trained policy, the results written to ``policy_dir``."""
     if scripted is not None:
         policy = Scripted(scripted, scenario)
         Path(policy_dir).mkdir(parents=True, exist_ok=True)
     else:
-        policy = Policy(policy_dir)
+        policy = Policy(policy_dir, checkpoint)
     env = policy_env(policy, seed)
     rows = []
     t0 = time.perf_counter()
@@ -259,8 +286,15 @@ def evaluate(policy_dir: str | os.PathLike, episodes: int = 100, seed: int = EVA
                "episodes": episodes, "seeds": [seed, seed + episodes - 1],
                **summarize(rows), "wall_s": round(time.perf_counter() - t0, 1),
                "episodes_detail": rows}
-    write_json(Path(policy_dir) / "evaluation.json", summary)
+    if checkpoint is not None:
+        summary["checkpoint_steps"] = int(checkpoint)
+    write_json(Path(policy_dir) / evaluation_file(checkpoint), summary)
     return summary
+
+
+def evaluation_file(checkpoint: int | None = None) -> str:
+    """Where ``evaluate`` writes in the policy's folder."""
+    return "evaluation.json" if checkpoint is None else f"evaluation_{int(checkpoint)}.json"
 
 
 #: the task's measure of an episode (:func:`episode_result`, :func:`run_episode`)

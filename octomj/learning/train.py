@@ -261,6 +261,11 @@ def _progress(total: int, start: int, every: int, save, stop, evaluate=None,
     return Progress()
 
 
+def checkpoint_norm(steps: int) -> str:
+    """The name of a checkpoint's observation normalisation in ``checkpoints/``."""
+    return f"obs_norm_{int(steps)}.npz"
+
+
 def _latest_checkpoint(out: Path) -> Path | None:
     found = sorted((out / "checkpoints").glob("steps_*.zip"),
                    key=lambda p: int(p.stem.split("_")[1]))
@@ -340,6 +345,8 @@ def train(cfg: TrainConfig, out: str | os.PathLike, resume: bool = False) -> dic
             (out / "checkpoints").mkdir(exist_ok=True)
             if checkpoint:
                 model.save(out / "checkpoints" / f"steps_{model.num_timesteps}.zip")
+                if norm is not None:  # that step's normalisation: the checkpoint replays
+                    _save_norm(norm, out / "checkpoints" / checkpoint_norm(model.num_timesteps))
                 if hasattr(model, "save_replay_buffer"):  # off-policy: SAC
                     model.save_replay_buffer(out / REPLAY_FILE)
             model.save(out / POLICY_FILE)

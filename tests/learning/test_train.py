@@ -395,3 +395,31 @@ def test_the_gait_level_trains_and_evaluates(tmp_path):
     assert env.action_space.shape == (8,) and "clock" in env.obs_keys
     result, _ = run_episode(policy, env, seed=5)
     assert not result["diverged"] and np.isfinite(result["speed_along_m_s"])
+
+
+def test_a_checkpoint_replays_with_its_own_normalisation(trained, capsys):
+    """Each checkpoint keeps that step's observation normalisation: the policy of an
+    earlier checkpoint acts as Stable-Baselines3's load of it does on observations scaled
+    by the statistics of its step (not the latest), and evaluates into its own file."""
+    from stable_baselines3 import PPO
+
+    out, _ = trained
+    ckpt = sorted(int(p.stem.split("_")[1]) for p in (out / "checkpoints").glob("steps_*.zip"))
+    first = ckpt[0]
+    assert first < ckpt[-1] and (out / "checkpoints" / f"obs_norm_{first}.npz").exists()
+    early, latest = Policy(out, checkpoint=first), Policy(out)
+    assert not np.array_equal(early.mean, latest.mean)
+    with np.load(out / "checkpoints" / f"obs_norm_{first}.npz") as z:
+        np.testing.assert_array_equal(early.mean, z["mean"])
+    theirs = PPO.load(out / "checkpoints" / f"steps_{first}.zip", device="cpu")
+    obs = np.random.default_rng(2).normal(0, 1, early.meta["obs_size"]).astype(np.float32)
+    want, _ = theirs.predict(early.normalize(obs), deterministic=True)  # in its box
+    low, high = (x.astype(np.float64) for x in (theirs.action_space.low,
+                                                theirs.action_space.high))
+    np.testing.assert_allclose(early.act(obs, low, high), want, rtol=0, atol=1e-6)
+    assert main(["evaluate", "reach", "--policy", str(out), "--episodes", "1",
+                 "--checkpoint", str(first)]) == 0
+    assert json.loads((out / f"evaluation_{first}.json").read_text())["checkpoint_steps"] == first
+    assert main(["evaluate", "reach", "--policy", str(out), "--checkpoint", "7"]) == 2
+    err = capsys.readouterr().err
+    assert "--checkpoint = 7" in err and str(first) in err

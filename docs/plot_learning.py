@@ -1,10 +1,16 @@
-"""The held-out success of several training runs against their steps, in one figure.
+"""The held-out success (or the task's median measure) of several training runs against
+their steps, in one figure.
 
     .venv/bin/python docs/plot_learning.py OUT.png RUN_DIR [RUN_DIR ...] [--target 0.9]
+    .venv/bin/python docs/plot_learning.py OUT.png RUN_DIR --measure \
+        --line "0.089=the scripted gait"
 
 Each RUN_DIR holds an ``evaluations.csv`` (what ``octomj train`` writes along the way, or
 rows of ``octomj evaluate`` on the policy at those steps) and a ``policy.json``; one line
-per run, labelled with its seed. docs/learning.md draws the reach's seeds with it.
+per run, labelled with its seed. ``--measure`` draws the median of the task's measure (the
+reach's miss, the fetch's distance, the locomotion's speed) instead of the success rate;
+``--line VALUE=LABEL`` a reference level (a scripted controller's), in the plotted units.
+docs/learning.md draws the reach's seeds and the learned swim with it.
 """
 
 from __future__ import annotations
@@ -15,7 +21,12 @@ from pathlib import Path
 
 from matplotlib.figure import Figure
 
+from octomj.learning.policy import MEASURES
 from octomj.learning.train import read_evaluations
+
+LABELS = {"tip_target_distance_m": "median final miss, m",
+          "object_mouth_distance_m": "median object-mouth distance, m",
+          "speed_along_m_s": "median speed along the direction, m/s"}
 
 
 def main() -> None:
@@ -23,7 +34,12 @@ def main() -> None:
     ap.add_argument("out")
     ap.add_argument("runs", nargs="+")
     ap.add_argument("--target", type=float, help="a success rate to draw, e.g. 0.9")
+    ap.add_argument("--measure", action="store_true",
+                    help="the task's median measure instead of the success rate")
+    ap.add_argument("--line", action="append", default=[], metavar="VALUE=LABEL",
+                    help="a reference level to draw (repeatable)")
     args = ap.parse_args()
+    measure = None
     fig = Figure(figsize=(6.4, 4.2))
     ax = fig.add_subplot()
     title = None
@@ -34,16 +50,29 @@ def main() -> None:
         meta = json.loads((run / "policy.json").read_text())
         title = title or f"{meta['task']} ({meta['action_level']}), {meta['algo'].upper()}"
         n = sorted({int(e) for e in ev["episodes"]})
-        ax.plot(ev["steps"] / 1e3, 100 * ev["success_rate"], "-o", ms=4, lw=1.2,
+        if args.measure:
+            measure = next((m for m in MEASURES if f"{m}_median" in ev), None)
+            if measure is None:
+                raise SystemExit(f"{run}: its evaluations carry no measure")
+            y = ev[f"{measure}_median"]
+        else:
+            y = 100 * ev["success_rate"]
+        ax.plot(ev["steps"] / 1e3, y, "-o", ms=4, lw=1.2,
                 label=f"seed {meta['seed']} ({'/'.join(map(str, n))} episodes)")
     if args.target is not None:
         ax.axhline(100 * args.target, color="0.5", ls="--", lw=1,
                    label=f"target {100 * args.target:.0f} %")
+    for k, spec in enumerate(args.line):
+        value, _, label = spec.partition("=")
+        ax.axhline(float(value), color=f"C{k + 3}", ls=":", lw=1.2, label=label or value)
     ax.set_xlabel("environment steps (thousands)")
-    ax.set_ylabel("held-out episodes within the success bound, %")
-    ax.set_ylim(0, 100)
+    if measure is None:
+        ax.set_ylabel("held-out episodes within the success bound, %")
+        ax.set_ylim(0, 100)
+    else:
+        ax.set_ylabel(LABELS[measure])
     ax.set_title(title)
-    ax.legend(loc="lower right")
+    ax.legend(loc="lower right" if measure is None else "best")
     fig.tight_layout()
     fig.savefig(args.out, dpi=110)
     print(args.out)

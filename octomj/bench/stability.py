@@ -1,7 +1,7 @@
 """Divergence counts under the policies learning produces, and the scenarios in air.
 
 ``octomj bench --stability`` runs, for every environment (reach, fetch, swim, crawl) and
-action level (muscle, cns; the swim's gait level too), episodes of the environment's own length under two policies:
+action level (muscle, cns; gait for swim and crawl), episodes of the environment's own length under two policies:
 
 - ``bang-bang``: every action entry at one of its bounds, each drawn with p = 0.5 at every
   control step (what a Gaussian policy clipped to the bounds commands);

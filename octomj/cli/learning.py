@@ -37,8 +37,8 @@ def add_learning_parsers(sub) -> None:
     tr.add_argument("task")
     tr.add_argument("--algo", default="ppo", help="ppo (default) or sac")
     tr.add_argument("--action-level", default="cns",
-                    help="cns (default), muscle or gait (the swim: its scripted gait with "
-                         "a learned correction of each arm's stroke)")
+                    help="cns (default), muscle or gait (swim and crawl: the scripted gait "
+                         "with a learned correction per arm)")
     tr.add_argument("--action-scale", default=None,
                     help="native: the environment's box, activations in [0, 1] (default, "
                     "measured to learn better; with --resume the run's own); symmetric: "

@@ -157,21 +157,20 @@ class GaitArrays:
         self.start_height[np.asarray(mask, bool)] = np.nan
 
     def __call__(self, t, body_quat=None, body_pos=None, heading=None,
-                 stroke_offset=None) -> tuple[np.ndarray, np.ndarray]:
+                 correction=None) -> tuple[np.ndarray, np.ndarray]:
         """``heading`` (N, 3): each world's own commanded direction (world frame, unit),
-        instead of the gait's ``direction_deg``; ``stroke_offset`` (N, n_arms): the swim
-        only, added to each arm's stroke drive (``level`` x the stroke, an activation)
-        before the righting factor, the sum clipped to [0, 1]: a policy's correction of
-        the gait (the ``gait`` action level of the environments)."""
+        instead of the gait's ``direction_deg``; ``correction`` (N, n_arms): a policy's
+        change of the gait per arm (the ``gait`` action level of the environments), each
+        sum clipped to [0, 1]: the swim adds it to the arm's stroke drive (``level`` x the
+        stroke, an activation) before the righting factor; the crawl to the arm's push
+        weight (how much of the cycle's bend, push and hold the arm takes part in)."""
         t = np.asarray(t, dtype=float)
         if t.shape != (self.n_worlds,):
             t = np.broadcast_to(t, (self.n_worlds,))
-        if stroke_offset is not None:
-            if not isinstance(self.gait, SwimGait):
-                raise ValueError("stroke_offset: the swim gait's only")
-            stroke_offset = np.asarray(stroke_offset, dtype=float)
-            if stroke_offset.shape != (self.n_worlds, self.n_arms):
-                raise ValueError(f"stroke_offset of shape {stroke_offset.shape}: expected "
+        if correction is not None:
+            correction = np.asarray(correction, dtype=float)
+            if correction.shape != (self.n_worlds, self.n_arms):
+                raise ValueError(f"correction of shape {correction.shape}: expected "
                                  f"({self.n_worlds}, {self.n_arms})")
         if heading is None:
             world_heading = self._heading
@@ -199,9 +198,9 @@ class GaitArrays:
                 self.start_height[new] = z[new]
                 rise = z - self.start_height
             up = None if rot is None else rot[:, 2, :]  # the world's up in the body frame
-            self._swim(ctrl, t, head, up, rise, stroke_offset)
+            self._swim(ctrl, t, head, up, rise, correction)
         else:
-            self._crawl(ctrl, gains, t, head)
+            self._crawl(ctrl, gains, t, head, correction)
         return ctrl, gains
 
     def stroke(self, t: np.ndarray) -> np.ndarray:
@@ -267,11 +266,14 @@ class GaitArrays:
         along = head[:, 0:1] * f[:, 0, 2] + head[:, 1:2] * f[:, 1, 2] + head[:, 2:3] * f[:, 2, 2]
         return clip((-along - PUSH_CUTOFF) / (1.0 - PUSH_CUTOFF), 0.0, 1.0)
 
-    def _crawl(self, ctrl, gains, t, head) -> None:
+    def _crawl(self, ctrl, gains, t, head, correction=None) -> None:
         g = self.gait
         on = (t >= g.start_s) & (t < g.start_s + g.cycles * g.period_s)
         phase = ((t - g.start_s) / g.period_s) % 1.0
-        weights = np.where(on[:, None], self.push_weights(head), 0.0)
+        push = self.push_weights(head)
+        if correction is not None:  # each arm's part corrected, kept in [0, 1]
+            push = clip(push + correction, 0.0, 1.0)
+        weights = np.where(on[:, None], push, 0.0)
         x_push = (phase - g.bend_until) / (g.push_until - g.bend_until)
         x_let = (phase - g.push_until) / (1.0 - g.push_until)
         bending, pushing = phase < g.bend_until, (phase >= g.bend_until) & (phase < g.push_until)

@@ -14,7 +14,7 @@ import numpy as np
 from dm_env import specs
 
 from .. import naming as nm
-from ..controllers.gaits import GaitArrays, SwimGait
+from ..controllers.gaits import CrawlGait, GaitArrays, SwimGait
 from ..controllers.pns import ArmMuscles, Bend, direction_weights
 from ..arrays import clip
 from ..kinematics import count_arms
@@ -41,11 +41,11 @@ class ActionMap:
     """Turns a flat action vector into actuator activations and per-arm sucker gains."""
 
     def __init__(self, physics: Physics, level: str, suckers: bool, bend_width: float = 0.3,
-                 sucker_threshold: float = 0.5, gait: SwimGait | None = None):
+                 sucker_threshold: float = 0.5, gait: SwimGait | CrawlGait | None = None):
         check_choice("action_level", level, ACTION_LEVELS, argument=True)
-        if level == "gait" and not isinstance(gait, SwimGait):
-            raise ValueError("action_level = 'gait' needs the task's swim gait (the swim "
-                             "task's); got " + type(gait).__name__)
+        if level == "gait" and not isinstance(gait, (SwimGait, CrawlGait)):
+            raise ValueError("action_level = 'gait' needs the task's gait (a SwimGait or "
+                             "CrawlGait); got " + type(gait).__name__)
         bend_width = check_number("bend_width", bend_width, gt=0.0, le=1.0, argument=True)
         sucker_threshold = check_number("sucker_threshold", sucker_threshold, ge=0.0, le=1.0,
                                         argument=True)
@@ -63,15 +63,18 @@ class ActionMap:
         # the CNS level (the muscle level has them among the actuators)
         ids = [mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_ACTUATOR, name) for name in MANTLE]
         self.mantle = np.array(ids if min(ids) >= 0 else [], dtype=int)
-        # the gait level: the gait's law on this robot, one world (its depth hold's start)
+        # the gait level: the gait's law on this robot, one world (its depth hold's start);
+        # the gait works the suckers itself (the crawl's), through the per-arm values the
+        # environment takes: each arm's largest K_c over the full gain
         self.gait = None
         if level == "gait":
             self.gait = GaitArrays(gait)
             self.gait.reset(model, 1)
+            self.full_gain = physics.suckers.cfg.gain if suckers else 0.0
         self.n_arm_params = (len(CNS_PARAMS) if level != "gait" else 1) * self.n_arms
         n_main = self.nu if level == "muscle" else self.n_arm_params + len(self.mantle)
         self.n_main = n_main
-        self.size = n_main + (self.n_arms if suckers else 0)
+        self.size = n_main + (self.n_arms if suckers and level != "gait" else 0)
         lo = np.zeros(self.size)
         hi = np.ones(self.size)
         if level == "muscle":
@@ -102,12 +105,13 @@ class ActionMap:
         if self.level == "muscle":
             out = [model.actuator(i).name for i in range(self.nu)]
         elif self.level == "gait":
-            out = [f"arm{m}_stroke" for m in range(1, self.n_arms + 1)]
+            what = "stroke" if isinstance(self.gait.gait, SwimGait) else "push"
+            out = [f"arm{m}_{what}" for m in range(1, self.n_arms + 1)]
             out += [model.actuator(int(i)).name for i in self.mantle]
         else:
             out = [f"arm{m}_{p}" for m in range(1, self.n_arms + 1) for p in CNS_PARAMS]
             out += [model.actuator(int(i)).name for i in self.mantle]
-        if self.suckers:
+        if self.suckers and self.level != "gait":
             out += [f"arm{m}_sucker" for m in range(1, self.n_arms + 1)]
         return out
 
@@ -200,10 +204,13 @@ class ActionMap:
             if state is None or len(state.time) != n_worlds or self.gait.n_worlds != n_worlds:
                 raise ValueError("the gait level: one world's state (the gait's law holds "
                                  "one world's depth hold)")
-            ctrl, _ = self.gait(state.time, state.body_quat, state.body_pos, state.heading,
-                                stroke_offset=a[:, :self.n_arm_params])
+            ctrl, gains = self.gait(state.time, state.body_quat, state.body_pos,
+                                    state.heading, correction=a[:, :self.n_arm_params])
             ctrl[:, self.mantle] = a[:, self.n_arm_params:self.n_main]
-            return ctrl, a[:, self.n_main:]
+            if not self.suckers:
+                return ctrl, a[:, self.n_main:]
+            arm = gains.max(axis=-1)
+            return ctrl, np.minimum(arm / self.full_gain, 1.0) if self.full_gain > 0 else arm
         p = a[:, :self.n_arm_params].reshape(n_worlds, self.n_arms, len(CNS_PARAMS))
         elong, short, bend, c, s, centre = (p[..., k] for k in range(len(CNS_PARAMS)))
         # the bend's level scaled by min(1, |(cos, sin)|): continuous through (0, 0)

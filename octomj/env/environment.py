@@ -34,10 +34,11 @@ Actions (``action_level``)
                   fraction of the arm, default 0.3) centred at ``centre`` (0 = base,
                   1 = tip). Fetch and crawl add one sucker value per arm, in arm order, after
                   all the arms' command parameters.
-    ``"gait"``    the swim only: the swim scenario's gait aimed at the episode's direction
+    ``"gait"``    swim and crawl: the task's scenario gait aimed at the episode's direction
                   (:class:`octomj.controllers.gaits.GaitArrays`), with one correction per
-                  arm in [-1, 1] added to that arm's stroke drive (clipped to [0, 1]); zeros
-                  are the scripted gait.
+                  arm in [-1, 1] added to that arm's stroke drive (swim) or push weight
+                  (crawl, whose gait works the suckers), each clipped to [0, 1]; zeros are
+                  the scripted gait.
     The mantle (``overrides={"mantle.enabled": True}``, any eight-arm task): its circular
     muscle's activation in [0, 1] and the funnel's aim about the body's x and y axes in
     [-1, 1] (fractions of ``mantle.funnel_range_deg``), named ``mantle_circular``,

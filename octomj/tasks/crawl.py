@@ -24,4 +24,4 @@ TASK = Task(
         # every action level steps at the default 2.5 ms: the bend-rate bound
         # (muscles.max_curvature_rate_rad_m_s) keeps a sucker-held tip from whipping about its
         # sucker point, which had needed a 1.25 ms step at the CNS level
-        time_limit_s=10.0, gym_id="octomj/Crawl-v0", robot="octopus"))
+        time_limit_s=10.0, gym_id="octomj/Crawl-v0", robot="octopus", gait="crawl"))

@@ -1,5 +1,5 @@
-"""The gait action level: the swim gait of the swim scenario, aimed at each episode's
-direction, with a correction of each arm's stroke drive per control step."""
+"""The gait action level: the swim (crawl) gait of its scenario, aimed at each episode's
+direction, with a correction of each arm's stroke drive (push weight) per control step."""
 
 import numpy as np
 import pytest
@@ -21,31 +21,38 @@ def _steps(env, actions):
     return np.array(out)
 
 
-def test_zero_correction_is_the_scripted_gait():
-    """Zero corrections drive the muscles as the swim's scripted controller does on the
-    muscle level, episode for episode (same seed: the same direction and start); the
-    trajectories agree to 1e-12 m over 1 s (the two read the body pose from different
-    arrays: data.qpos and the observer's)."""
-    gait = octo_env.load("swim", seed=4, action_level="gait", n_segments=N_SEG)
-    muscle = octo_env.load("swim", seed=4, action_level="muscle", n_segments=N_SEG)
-    assert gait.action_spec().shape == (8,)
+@pytest.mark.parametrize("task, label", [("swim", "arm1_stroke"), ("crawl", "arm1_push")])
+def test_zero_correction_is_the_scripted_gait(task, label):
+    """Zero corrections drive the muscles (and the crawl's suckers) as the task's scripted
+    controller does on the muscle level, episode for episode (same seed: the same direction
+    and start); the trajectories agree to 1e-12 over 1 s (the two read the body pose from
+    different arrays: data.qpos and the observer's)."""
+    # the crawl's suckers are on segments 17-19: the whole arm, 1.5 s (its grip from 0.7 s)
+    n_seg, steps = (N_SEG, 50) if task == "swim" else (20, 75)
+    gait = octo_env.load(task, seed=4, action_level="gait", n_segments=n_seg)
+    muscle = octo_env.load(task, seed=4, action_level="muscle", n_segments=n_seg)
+    assert gait.action_spec().shape == (8,)  # one entry per arm: the gait works the suckers
     np.testing.assert_array_equal(gait.action_spec().minimum, -1.0)
     np.testing.assert_array_equal(gait.action_spec().maximum, 1.0)
-    assert gait.task.actions.labels[0] == "arm1_stroke"
-    a = _steps(gait, [np.zeros(8)] * 50)
+    assert gait.task.actions.labels[0] == label
+    a = _steps(gait, [np.zeros(8)] * steps)
 
     class Env:  # what the scripted policy reads of a Gymnasium wrapper
         dm_env, physics = muscle, muscle.physics
 
-    scripted = Scripted("swim")
+    scripted = Scripted(task)
     muscle.reset()
     scripted.begin(Env, 4)
     b = []
-    for _ in range(50):
+    for _ in range(steps):
         muscle.step(scripted.act(None))
         b.append(muscle.physics.data.qpos.copy())
     b = np.array(b)
-    assert np.abs(a - a[0]).max() > 0.01  # the arms stroke
+    assert np.abs(a - a[0]).max() > 0.01  # the arms move
+    if task == "crawl":  # the gait's suckers held, as the scripted controller's
+        assert gait.physics.sucker_attached().any()
+        np.testing.assert_array_equal(gait.physics.sucker_attached(),
+                                      muscle.physics.sucker_attached())
     np.testing.assert_allclose(a, b, rtol=0, atol=1e-12)
 
 
@@ -92,7 +99,7 @@ def test_batch_of_worlds_with_own_headings_equals_each_world():
         one.reset(model, 1)
         c1, _ = one(t[i:i + 1], quat[i:i + 1], pos[i:i + 1], head[i:i + 1], off[i:i + 1])
         np.testing.assert_array_equal(ctrl[i], c1[0])
-    with pytest.raises(ValueError, match="stroke_offset of shape"):
+    with pytest.raises(ValueError, match="correction of shape"):
         law(t, quat, pos, head, off[:, :3])
 
 
@@ -110,7 +117,7 @@ def test_bang_bang_corrections_swim_without_diverging():
 
 
 def test_tasks_without_a_gait_refuse_the_level():
-    with pytest.raises(ConfigError, match="action_level.*gait.*reach.*exists for swim"):
+    with pytest.raises(ConfigError, match="action_level.*gait.*reach.*exists for crawl, swim"):
         octo_env.load("reach", action_level="gait")
 
 
@@ -120,3 +127,25 @@ def test_same_seed_same_trajectory():
     a = _steps(octo_env.load("swim", seed=9, action_level="gait", n_segments=N_SEG), actions)
     b = _steps(octo_env.load("swim", seed=9, action_level="gait", n_segments=N_SEG), actions)
     np.testing.assert_array_equal(a, b)
+
+
+def test_a_crawl_correction_changes_one_arms_part():
+    """The crawl: an arm's entry adds to its push weight alone (its bend, push and sucker
+    hold); -1 everywhere takes every arm out of the cycle."""
+    env = octo_env.load("crawl", seed=0, action_level="gait", n_segments=N_SEG)
+    env.reset()
+    env.physics.data.time = 0.3  # within the bend phase
+    env.task.before_step(np.zeros(8), env.physics)
+    zero = env.physics.data.ctrl.copy()
+    muscles = env.task.actions.muscles
+    ids = [np.concatenate([np.ravel(m.long), np.ravel(m.radial)]) for m in muscles]
+    resting = [k for k in range(8) if not zero[ids[k]].any()]
+    assert 0 < len(resting) < 8  # the rear arms push, the others rest
+    k = resting[0]
+    a = np.zeros(8)
+    a[k] = 1.0  # a resting arm joins the cycle
+    env.task.before_step(a, env.physics)
+    changed = np.flatnonzero(env.physics.data.ctrl != zero)
+    assert len(changed) > 0 and set(changed) <= set(ids[k])
+    env.task.before_step(np.full(8, -1.0), env.physics)
+    np.testing.assert_array_equal(env.physics.data.ctrl, 0.0)

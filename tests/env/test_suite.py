@@ -107,7 +107,7 @@ def test_different_seed_different_episode():
 
 
 @pytest.mark.parametrize("task,level", [(t, lv) for t in TASKS for lv in LEVELS
-                                        if lv != "gait" or t == "swim"])
+                                        if lv != "gait" or t in ("swim", "crawl")])
 def test_random_policy_1000_steps_finite(task, level):
     # 3 segments for the octopus tasks keeps the test affordable on two cores
     n_seg = 3 if task in ("swim", "crawl") else N_SEG

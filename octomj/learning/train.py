@@ -52,25 +52,34 @@ _NOT_ALGO = ("net_arch", "log_std_init", "normalize_observations", "normalize_re
 
 
 def hyperparameters(task: str, algo: str, path: str | os.PathLike | None = None,
-                    backend: str = "mujoco") -> dict:
+                    backend: str = "mujoco", action_level: str = "cns") -> dict:
     """The ``[algo]`` table of the task's hyperparameter file (or of ``path``), with the
     environment's keyword arguments (e.g. a reward term's margin) under the key ``env``:
     the file's ``[env]`` table for every algorithm, then ``[algo.env]`` for this one. On the
     Warp batch (``backend = "warp"``) an ``[algo.warp]`` table replaces the values it
-    names (thousands of worlds want other batch sizes than a few)."""
+    names (thousands of worlds want other batch sizes than a few); at an action level, an
+    ``[algo.LEVEL]`` table (``[sac.gait]``) replaces them after it, its ``env`` table
+    (``[sac.gait.env]``) the environment's arguments last."""
+    from ..env import ACTION_LEVELS
+
     file = Path(path) if path else HYPERPARAMS_DIR / f"{task}.toml"
     data = read_toml(file, "--hyperparams")
     if algo not in data:
         raise ConfigError("--algo", algo, f"expected a table [{algo}] in {file}")
     out = dict(data[algo])
-    batch = out.pop("warp", {})
-    if not isinstance(batch, dict):
-        raise ConfigError(f"{algo}.warp", batch, f"expected a table [{algo}.warp] of "
-                          f"hyperparameters in {file}")
+    subtables = {name: out.pop(name, {}) for name in ("warp", *ACTION_LEVELS)}
+    for name, table in subtables.items():
+        if not isinstance(table, dict):
+            raise ConfigError(f"{algo}.{name}", table, f"expected a table [{algo}.{name}] "
+                              f"of hyperparameters in {file}")
     if backend == "warp":
-        out.update(batch)
+        out.update(subtables["warp"])
+    level = dict(subtables[action_level])
+    tables = [("env", data.get("env", {})), (f"{algo}.env", out.pop("env", {})),
+              (f"{algo}.{action_level}.env", level.pop("env", {}))]
+    out.update(level)
     env = {}
-    for key, table in (("env", data.get("env", {})), (f"{algo}.env", out.pop("env", {}))):
+    for key, table in tables:
         if not isinstance(table, dict):
             raise ConfigError(key, table, f"expected a table [{key}] of environment "
                               f"arguments in {file}")
@@ -285,7 +294,7 @@ def train(cfg: TrainConfig, out: str | os.PathLike, resume: bool = False) -> dic
 
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
-    hp = hyperparameters(cfg.task, cfg.algo, cfg.hyperparams, cfg.backend)
+    hp = hyperparameters(cfg.task, cfg.algo, cfg.hyperparams, cfg.backend, cfg.action_level)
     meta_path = out / META_FILE
     if resume:
         if not meta_path.exists():

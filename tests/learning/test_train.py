@@ -283,6 +283,28 @@ def test_a_resumed_sac_keeps_its_replay_buffer(tmp_path, small):
     assert model.replay_buffer.size() == 144  # 96 kept + 48 new, not 48
 
 
+def test_an_action_levels_table_replaces_values_last(tmp_path):
+    """[sac.gait] replaces [sac]'s values at the gait level only, and its env table the
+    environment's arguments after [env] and [sac.env]; the swim's file has one."""
+    from octomj.learning.train import hyperparameters
+    from octomj.errors import ConfigError
+
+    f = tmp_path / "hp.toml"
+    f.write_text("[env]\na = 1\n[sac]\nbatch_size = 8\ntau = 0.1\n[sac.env]\nb = 2\n"
+                 "[sac.gait]\nbatch_size = 16\n[sac.gait.env]\nb = 3\nc = 4\n")
+    gait = hyperparameters("swim", "sac", f, action_level="gait")
+    assert gait["batch_size"] == 16 and gait["tau"] == 0.1
+    assert gait["env"] == {"a": 1, "b": 3, "c": 4}
+    cns = hyperparameters("swim", "sac", f)
+    assert cns["batch_size"] == 8 and cns["env"] == {"a": 1, "b": 2} and "gait" not in cns
+    swim = hyperparameters("swim", "sac", action_level="gait")
+    assert swim["env"]["clock_period_s"] == 1.0 and "observation_keys" in swim["env"]
+    assert "observation_keys" not in hyperparameters("swim", "sac")["env"]
+    f.write_text("[sac]\ngait = 3\n")
+    with pytest.raises(ConfigError, match="sac.gait = 3"):
+        hyperparameters("swim", "sac", f, action_level="gait")
+
+
 def test_an_algorithms_env_table_joins_the_files(tmp_path):
     """[env] reaches every algorithm, [algo.env] that one (and wins); reach's SAC trains
     with the precision term, its PPO without; a non-table is refused by name."""

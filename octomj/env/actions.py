@@ -27,6 +27,14 @@ CNS_PARAMS = ("elongate", "shorten", "bend", "bend_cos", "bend_sin", "bend_centr
 MANTLE = (nm.MANTLE_MUSCLE, nm.FUNNEL_X, nm.FUNNEL_Y)
 
 
+def arm_sucker_values(arm_gain: np.ndarray, full_gain: float) -> np.ndarray:
+    """The per-arm sucker action that arms each arm with ``arm_gain`` (its suckers' largest
+    K_c, any leading axes): the gain over the configured full gain, at most 1 (a controller
+    that gives per-sucker gains drives the environment's per-arm sucker entries so)."""
+    arm_gain = np.asarray(arm_gain, dtype=np.float64)
+    return np.minimum(arm_gain / full_gain if full_gain > 0 else arm_gain, 1.0)
+
+
 class GaitState(NamedTuple):
     """What the gait level's law reads of each world: simulated time (N,), body quaternion
     (N, 4) and position (N, 3), the commanded heading (N, 3) in the world frame."""
@@ -209,8 +217,7 @@ class ActionMap:
             ctrl[:, self.mantle] = a[:, self.n_arm_params:self.n_main]
             if not self.suckers:
                 return ctrl, a[:, self.n_main:]
-            arm = gains.max(axis=-1)
-            return ctrl, np.minimum(arm / self.full_gain, 1.0) if self.full_gain > 0 else arm
+            return ctrl, arm_sucker_values(gains.max(axis=-1), self.full_gain)
         p = a[:, :self.n_arm_params].reshape(n_worlds, self.n_arms, len(CNS_PARAMS))
         elong, short, bend, c, s, centre = (p[..., k] for k in range(len(CNS_PARAMS)))
         # the bend's level scaled by min(1, |(cos, sin)|): continuous through (0, 0)

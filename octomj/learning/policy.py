@@ -20,6 +20,7 @@ from pathlib import Path
 
 import numpy as np
 
+from ..env.actions import arm_sucker_values
 from ..errors import ConfigError
 from ..io import write_json
 from ..validation import check_number
@@ -196,8 +197,7 @@ class Scripted:
                 self.arm_gain = np.asarray(action.sucker_gains, dtype=float).max(axis=-1)
             for c in action.suckers:
                 self.arm_gain[c.arm - 1] = c.gain
-            values = self.arm_gain / self.full_gain if self.full_gain > 0 else self.arm_gain
-            out = np.concatenate([out, np.minimum(values, 1.0)])
+            out = np.concatenate([out, arm_sucker_values(self.arm_gain, self.full_gain)])
         return out if low is None else np.clip(out, low, high)
 
 

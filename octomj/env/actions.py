@@ -91,7 +91,7 @@ class ActionMap:
             hi[:n_main] = np.where(lim, model.actuator_ctrlrange[:, 1], 1.0)
         else:
             per = np.array([[0, 1], [0, 1], [0, 1], [-1, 1], [-1, 1], [0, 1]], dtype=float)
-            if level == "gait":  # an arm's stroke drive lowered or raised by up to 1
+            if level == "gait":  # an arm's stroke drive (push weight) lowered or raised by 1
                 per = np.array([[-1.0, 1.0]])
             k = self.n_arm_params
             lo[:k] = np.tile(per[:, 0], self.n_arms)

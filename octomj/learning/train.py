@@ -150,6 +150,8 @@ def vector_env(task: str, n: int, action_level: str, seed: int, action_scale: st
                                                     action_level=action_level, **kwargs),
                                       action_scale))
     use_processes = n > 1 if processes is None else processes
+    if use_processes:  # a bad argument named here: in a worker it only breaks the pipe
+        make_env(task, action_level, seed, action_scale, **kwargs).close()
     fns = [_factory(task, action_level, seed + i, action_scale, kwargs, use_processes)
            for i in range(n)]
     venv = SubprocVecEnv(fns, start_method="spawn") if use_processes else DummyVecEnv(fns)
@@ -182,6 +184,17 @@ class TrainConfig:
                                     ("--action-level", self.action_level, ACTION_LEVELS),
                                     ("--backend", self.backend, BACKENDS)):
             check_choice(key, value, allowed)
+        if self.action_level == "gait":  # named here, not in a worker process
+            from ..env.environment import env_task
+
+            have = [t for t in TASKS if env_task(t).env.gait is not None]
+            if self.task not in have:
+                raise ConfigError("--action-level", "gait", f"a scripted gait to correct: "
+                                  f"task {self.task!r} has none (expected one of "
+                                  f"{', '.join(have)})")
+            if self.backend == "warp":
+                raise ConfigError("--action-level", "gait", "with --backend mujoco only "
+                                  "(the Warp batch takes muscle or cns)")
         if self.action_scale is not None:  # None: resolved by train()
             check_choice("--action-scale", self.action_scale, ACTION_SCALES)
         for key, value in (("--steps", self.steps), ("--envs", self.envs),

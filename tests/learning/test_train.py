@@ -121,11 +121,22 @@ def test_bad_training_arguments_are_named(tmp_path, capsys):
                         (["--steps", "0"], "--steps = 0"),
                         (["--action-scale", "wide"], "--action-scale = 'wide'"),
                         (["--eval-steps", "-5"], "--eval-steps = -5"),
-                        (["--eval-episodes", "0"], "--eval-episodes = 0")):
+                        (["--eval-episodes", "0"], "--eval-episodes = 0"),
+                        (["--action-level", "gait"], "--action-level = 'gait'")):
         assert main(["train", "reach", "--out", str(tmp_path / "t"), *args]) == 2
         assert words in capsys.readouterr().err
     assert main(["train", "walk", "--out", str(tmp_path / "t")]) == 2
     assert "task = 'walk'" in capsys.readouterr().err
+    assert main(["train", "swim", "--action-level", "gait", "--backend", "warp",
+                 "--out", str(tmp_path / "t")]) == 2
+    err = capsys.readouterr().err
+    assert "--backend mujoco only" in err and "Traceback" not in err
+    bad = tmp_path / "bad.toml"  # an environment argument that two worker processes get
+    bad.write_text("[env]\nobservation_keys = [\"tip\"]\n[ppo]\nn_steps = 8\n")
+    assert main(["train", "swim", "--envs", "2", "--segments", "3", "--hyperparams",
+                 str(bad), "--out", str(tmp_path / "t")]) == 2
+    err = capsys.readouterr().err
+    assert "observation_keys = 'tip'" in err and "Traceback" not in err
 
 
 def test_a_signal_keeps_the_latest_state_and_resume_goes_on(tmp_path, small):

@@ -172,22 +172,13 @@ class GaitArrays:
             if correction.shape != (self.n_worlds, self.n_arms):
                 raise ValueError(f"correction of shape {correction.shape}: expected "
                                  f"({self.n_worlds}, {self.n_arms})")
-        if heading is None:
-            world_heading = self._heading
-            if body_quat is None:
-                rot = None
-                head = np.tile(world_heading, (self.n_worlds, 1))
-            else:
-                rot = body_rotations(body_quat)
-                head = np.matmul(rot.transpose(0, 2, 1), world_heading)  # rot^T @ heading
+        rot = None if body_quat is None else body_rotations(body_quat)
+        if heading is None:  # the gait's own direction, one vector for every world
+            head = (np.tile(self._heading, (self.n_worlds, 1)) if rot is None
+                    else np.matmul(rot.transpose(0, 2, 1), self._heading))  # rot^T @ heading
         else:
-            world_heading = np.asarray(heading, dtype=float).reshape(self.n_worlds, 3)
-            if body_quat is None:
-                rot = None
-                head = world_heading.copy()
-            else:
-                rot = body_rotations(body_quat)
-                head = _matvec(rot.transpose(0, 2, 1), world_heading)  # rot^T @ heading
+            heading = np.asarray(heading, dtype=float).reshape(self.n_worlds, 3)
+            head = heading.copy() if rot is None else _matvec(rot.transpose(0, 2, 1), heading)
         ctrl = np.zeros((self.n_worlds, self.nu))
         gains = np.zeros((self.n_worlds, self.n_arms, self.n))
         if isinstance(self.gait, SwimGait):

@@ -262,6 +262,11 @@ def load(task: str, seed=None, action_level: str = "muscle", *, n_segments: int 
                        control_timestep=control_dt, flat_observation=flat_observation)
 
 
+def gait_tasks() -> list[str]:
+    """The tasks whose scripted gait the ``gait`` action level corrects."""
+    return [t for t in TASKS if env_task(t).env.gait is not None]
+
+
 def task_gait(task: str, action_level: str):
     """The scripted gait that the ``gait`` action level corrects (the task's scenario's
     [controller], aimed each step at the episode's direction); None at other levels."""
@@ -269,10 +274,9 @@ def task_gait(task: str, action_level: str):
         return None
     name = env_task(task).env.gait
     if name is None:
-        have = [t for t in TASKS if env_task(t).env.gait is not None]
         raise ConfigError("action_level", "gait", f"a scripted gait to correct: task "
-                          f"{task!r} has none (the gait level exists for {', '.join(have)})",
-                          argument=True)
+                          f"{task!r} has none (the gait level exists for "
+                          f"{', '.join(gait_tasks())})", argument=True)
     from ..controllers.cns import from_spec
     from ..scenarios import load_scenario
 

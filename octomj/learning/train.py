@@ -185,9 +185,9 @@ class TrainConfig:
                                     ("--backend", self.backend, BACKENDS)):
             check_choice(key, value, allowed)
         if self.action_level == "gait":  # named here, not in a worker process
-            from ..env.environment import env_task
+            from ..env.environment import gait_tasks
 
-            have = [t for t in TASKS if env_task(t).env.gait is not None]
+            have = gait_tasks()
             if self.task not in have:
                 raise ConfigError("--action-level", "gait", f"a scripted gait to correct: "
                                   f"task {self.task!r} has none (expected one of "

@@ -71,10 +71,12 @@ class ActionMap:
         # the CNS level (the muscle level has them among the actuators)
         ids = [mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_ACTUATOR, name) for name in MANTLE]
         self.mantle = np.array(ids if min(ids) >= 0 else [], dtype=int)
-        # the gait level: the gait's law on this robot, one world (its depth hold's start);
-        # the gait works the suckers itself (the crawl's), through the per-arm values the
-        # environment takes: each arm's largest K_c over the full gain
+        # the gait level: the gait's law on this robot, for one world until bind_worlds (each
+        # world keeps its depth hold's start); the gait works the suckers itself (the
+        # crawl's), through the per-arm values the environment takes: each arm's largest
+        # K_c over the full gain
         self.gait = None
+        self._model = model
         if level == "gait":
             self.gait = GaitArrays(gait)
             self.gait.reset(model, 1)
@@ -164,10 +166,19 @@ class ActionMap:
             raise ValueError(f"action has non-finite entries{where}")
         return clip(a, self.minimum, self.maximum)
 
-    def begin_episode(self) -> None:
-        """A new episode of the one world (the gait level's depth hold takes its new start)."""
+    def bind_worlds(self, n_worlds: int) -> None:
+        """Map the actions of ``n_worlds`` worlds at once (a batch; default one): the gait
+        level's law keeps a depth-hold start per world, the other levels nothing."""
         if self.gait is not None:
-            self.gait.reset_worlds([True])
+            self.gait.reset(self._model, n_worlds)
+
+    def begin_episode(self, world: int = 0) -> None:
+        """A new episode of world ``world`` (the gait level's depth hold takes its new
+        start there; the other worlds keep theirs)."""
+        if self.gait is not None:
+            mask = np.zeros(self.gait.n_worlds, bool)
+            mask[world] = True
+            self.gait.reset_worlds(mask)
 
     def apply(self, action, physics: Physics, direction=None) -> None:
         """Write one world's action: :meth:`controls` on a batch of one (``direction``, the
@@ -209,9 +220,11 @@ class ActionMap:
         if self.level == "muscle":
             return a[:, :self.nu].copy(), a[:, self.n_main:]
         if self.level == "gait":
-            if state is None or len(state.time) != n_worlds or self.gait.n_worlds != n_worlds:
-                raise ValueError("the gait level: one world's state (the gait's law holds "
-                                 "one world's depth hold)")
+            bound = self.gait.n_worlds
+            if state is None or len(state.time) != n_worlds or bound != n_worlds:
+                raise ValueError(f"the gait level: actions and state of the {bound} world(s) "
+                                 f"the map is bound to (bind_worlds), got {n_worlds} actions "
+                                 f"and {'no' if state is None else len(state.time)} states")
             ctrl, gains = self.gait(state.time, state.body_quat, state.body_pos,
                                     state.heading, correction=a[:, :self.n_arm_params])
             ctrl[:, self.mantle] = a[:, self.n_arm_params:self.n_main]

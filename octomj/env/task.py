@@ -67,8 +67,9 @@ class OctoTask(base.Task):
         self.action_level = action_level
         self.joint_noise_rad = float(joint_noise_rad)
         self._bend_width, self._sucker_threshold = bend_width, sucker_threshold
-        self._gait = gait  # the gait level's SwimGait (octomj.env.actions)
+        self._gait = gait  # the gait level's SwimGait or CrawlGait (octomj.env.actions)
         self.actions: ActionMap | None = None
+        self.world_index = 0  # this task's world in an action map shared by a batch
         self._terms: dict | None = None  # this state's reward terms
         self._bounds: tuple | None = None  # (model, {key: (low, high)})
         self._flat_bounds: tuple | None = None  # (bounds, keys, flat low, flat high)
@@ -93,7 +94,7 @@ class OctoTask(base.Task):
         physics.data.qpos[bends] += self.random.uniform(
             -self.joint_noise_rad, self.joint_noise_rad, size=bends.size)
         self.objective.randomize(physics, self.random)
-        self._actions(physics).begin_episode()
+        self._actions(physics).begin_episode(self.world_index)
         self._terms = None
         super().initialize_episode(physics)
 

@@ -142,10 +142,6 @@ def vector_env(task: str, n: int, action_level: str, seed: int, action_scale: st
         from ..warp.vector_env import WarpVectorEnv
         from .batch import BatchVecEnv
 
-        if "observation_keys" in kwargs:
-            raise ConfigError("observation_keys", kwargs["observation_keys"], "a Gymnasium "
-                              "environment's choice: with --backend mujoco only")
-
         return VecMonitor(BatchVecEnv(WarpVectorEnv(task, n, device=device,
                                                     action_level=action_level, **kwargs),
                                       action_scale))
@@ -192,9 +188,6 @@ class TrainConfig:
                 raise ConfigError("--action-level", "gait", f"a scripted gait to correct: "
                                   f"task {self.task!r} has none (expected one of "
                                   f"{', '.join(have)})")
-            if self.backend == "warp":
-                raise ConfigError("--action-level", "gait", "with --backend mujoco only "
-                                  "(the Warp batch takes muscle or cns)")
         if self.action_scale is not None:  # None: resolved by train()
             check_choice("--action-scale", self.action_scale, ACTION_SCALES)
         for key, value in (("--steps", self.steps), ("--envs", self.envs),

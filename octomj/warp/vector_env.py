@@ -3,8 +3,8 @@
 ``WarpVectorEnv(task="swim", num_envs=4, n_segments=None, device=None, seed=None,
 control_dt=CONTROL_DT, time_limit=None, overrides=(), config=None,
 activation_time_s=ACTIVATION_TIME_S, action_level="muscle", joint_noise_rad=0.03,
-bend_width=0.3, sucker_decisions="batch", **objective_kwargs)``: ``num_envs`` worlds of one :class:`BatchSim`, one
-environment each, of a task defined in :mod:`octomj.tasks` (reach, swim, crawl and fetch:
+bend_width=0.3, sucker_decisions="batch", observation_keys=None, **objective_kwargs)``:
+``num_envs`` worlds of one :class:`BatchSim`, one environment each, of a task defined in :mod:`octomj.tasks` (reach, swim, crawl and fetch:
 :data:`octomj.warp.world.WARP_TASKS`). ``octomj.batched.make_vector_env(task, num_envs,
 backend="warp")`` picks this (``backend="mujoco"`` gives Gymnasium's SyncVectorEnv over the
 MuJoCo C environments).
@@ -14,13 +14,16 @@ Everything the task defines comes from its definition, as for the Gymnasium envi
 (:func:`octomj.warp.world.warp_task_config`: :func:`octomj.env.task_config`, PGS replaced
 by Newton, which MuJoCo Warp has), time limit, action map and spaces, initial conditions
 (home pose, bend jitter, the objective's ``randomize``), observations in the same flat
-float32 layout with the same bounds, reward terms (``info["reward_<term>"]``, summing to the
+float32 layout with the same bounds (``observation_keys``: the same cut to the named
+entries), reward terms (``info["reward_<term>"]``, summing to the
 reward) and the divergence rule (a non-finite state or an observation outside its bounds
 ends the episode: ``terminated``, reward 0). Each world has its own
 :class:`octomj.env.OctoTask` (objective, random state), which draws its initial conditions on
 world ``i``'s state through :class:`octomj.warp.world.WorldPhysics` at a reset. Every
 control step is computed for all worlds at once in array operations: the actions' controls
-(muscle or CNS level, :meth:`octomj.env.actions.ActionMap.controls`), one batched kinematics
+(muscle, CNS or gait level, :meth:`octomj.env.actions.ActionMap.controls`; the gait level's
+law on every world's time, body pose and direction, each world with its own depth-hold
+start), one batched kinematics
 pass on the device, then the observations, their bounds and the reward terms of the same
 objective code over a world axis (:mod:`octomj.env.batch`, the objectives' episode state
 stacked), and the sucker decisions below.
@@ -47,6 +50,8 @@ observation with reward 0 and neither flag, the other worlds step on untouched.
 from __future__ import annotations
 
 
+import collections
+
 import gymnasium  # optional dependency: the gym extra
 import numpy as np
 from gymnasium import spaces
@@ -54,11 +59,12 @@ from gymnasium.vector import AutoresetMode, VectorEnv
 from gymnasium.vector.utils import batch_space
 
 from ..env import ACTIVATION_TIME_S, CONTROL_DT, OctoTask
+from ..env.actions import GaitState
 from ..env.batch import (BatchPhysics, BatchState, batch_observation, batch_out_of_bounds,
                          batch_reward_terms)
-from ..env.gym import OctoGymEnv
+from ..env.environment import task_gait
+from ..env.gym import OctoGymEnv, select_keys
 from ..env.task import flat_bounds, observation_slices
-from ..errors import ConfigError
 from ..tasks.base import make_objective
 from ..validation import check_integer, check_number, check_seed, check_substeps
 from .batch import BatchSim, quiet_warp
@@ -94,12 +100,9 @@ class WarpVectorEnv(VectorEnv):
                  action_level: str = "muscle", joint_noise_rad: float = 0.03,
                  bend_width: float = 0.3, sucker_decisions: str = "batch",
                  nconmax: int | None = None, njmax: int | None = None,
-                 **objective_kwargs):
+                 observation_keys=None, **objective_kwargs):
         spec = warp_task(task).env
-        if action_level == "gait":  # its law keeps a depth-hold start per world
-            raise ConfigError("action_level", "gait", "the MuJoCo C environments' only "
-                              "(backend = 'mujoco'); on the Warp batch: 'muscle' or 'cns'",
-                              argument=True)
+        gait = task_gait(task, action_level)  # None below the gait level
         num_envs = check_integer("num_envs", num_envs, ge=1)
         seed = check_seed("seed", seed, none=True, upper=2**31)  # world i gets seed + i
         quiet_warp()  # before the models are built: building them starts Warp
@@ -119,12 +122,14 @@ class WarpVectorEnv(VectorEnv):
         physics = self.world.physics
         self.tasks = [OctoTask(make_objective(spec, objective_kwargs), action_level=action_level,
                                random=None if seed is None else int(seed) + i,
-                               joint_noise_rad=joint_noise_rad, bend_width=bend_width)
+                               joint_noise_rad=joint_noise_rad, bend_width=bend_width,
+                               gait=gait)
                       for i in range(self.num_envs)]
         self.tasks[0].action_spec(physics)  # binds the action map to the model
         actions = self.tasks[0].actions
-        for t in self.tasks:  # one action map for all (it holds no per-world state)
-            t.actions = actions
+        actions.bind_worlds(self.num_envs)  # the gait level's depth holds, one per world
+        for i, t in enumerate(self.tasks):  # one action map for all, each task its world
+            t.actions, t.world_index = actions, i
         self.substeps = check_substeps("control_dt", control_dt, self.sim.dt, argument=True)
         self.control_dt = self.substeps * self.sim.dt
         limit = spec.time_limit_s if time_limit is None else \
@@ -134,6 +139,9 @@ class WarpVectorEnv(VectorEnv):
 
         self._load(self.world.read(self.sim), 0)
         obs_spec = self.tasks[0].observation_spec(physics)
+        if observation_keys is not None:  # a subset, in the environment's order
+            obs_spec = collections.OrderedDict(
+                (k, obs_spec[k]) for k in select_keys(observation_keys, list(obs_spec)))
         self.obs_spec = obs_spec  # one world's dm_env specs, in observation order
         self.obs_keys = list(obs_spec)
         self.observation_slices = observation_slices(obs_spec)
@@ -184,6 +192,14 @@ class WarpVectorEnv(VectorEnv):
             gain, target = self.suckers.state_arrays()
             state.sucker_gain, state.sucker_target = gain[rows], target[rows]
         return BatchPhysics(self.world.physics, state)
+
+    def gait_state(self) -> GaitState:
+        """What the gait level's law reads of every world before a control step: time, body
+        pose (host copies of the batch) and the episode's commanded direction."""
+        physics = self.batch_physics()
+        direction = np.asarray(self.objective.direction, dtype=float).reshape(-1, 2)
+        return GaitState(physics.time(), physics.body_quaternion(), physics.body_position(),
+                         np.concatenate([direction, np.zeros((len(direction), 1))], axis=1))
 
     def poses(self, rows=slice(None)) -> dict[str, np.ndarray]:
         """The poses of the ``rows`` worlds' current state (one batched kinematics pass, so
@@ -273,7 +289,10 @@ class WarpVectorEnv(VectorEnv):
         physics = self.world.physics
         ctrl = np.array(self.sim.get("ctrl"))
         actions_map = self.tasks[0].actions
-        if live.any():  # every live world's controls at once (the ended ones' are ignored)
+        if actions_map.gait is not None:  # the gait's law on every world's state at once
+            ctrl_all, suck_all = actions_map.controls(a, self.gait_state())
+            ctrl[live], suck = ctrl_all[live], suck_all[live]
+        elif live.any():  # every live world's controls at once (the ended ones' are ignored)
             ctrl[live], suck = actions_map.controls(a[live])
         if self.suckers is not None and live.any():
             if self.suckers.batched:  # every world's suckers at once, from the batch's poses

@@ -127,10 +127,6 @@ def test_bad_training_arguments_are_named(tmp_path, capsys):
         assert words in capsys.readouterr().err
     assert main(["train", "walk", "--out", str(tmp_path / "t")]) == 2
     assert "task = 'walk'" in capsys.readouterr().err
-    assert main(["train", "swim", "--action-level", "gait", "--backend", "warp",
-                 "--out", str(tmp_path / "t")]) == 2
-    err = capsys.readouterr().err
-    assert "--backend mujoco only" in err and "Traceback" not in err
     bad = tmp_path / "bad.toml"  # an environment argument that two worker processes get
     bad.write_text("[env]\nobservation_keys = [\"tip\"]\n[ppo]\nn_steps = 8\n")
     assert main(["train", "swim", "--envs", "2", "--segments", "3", "--hyperparams",

@@ -146,9 +146,48 @@ def test_configuration_is_the_tasks_with_a_warp_solver():
     assert warp_task_config("swim", N, overrides=["sim.solver=cg"]).sim.solver == "cg"
 
 
-def test_the_gait_level_is_refused_by_name():
-    """The gait level's law keeps one world's depth hold: the batch names what it takes."""
-    from octomj.errors import ConfigError
+def _gait_expectation(env, law, a):
+    """The gait level's controls of every world from the batch's own state, on a separate
+    law of N worlds (time, body pose, each episode's direction; mantle entries aside)."""
+    qa, _ = env.world.physics.observer.body_free
+    qpos = env.sim.get("qpos").astype(np.float64)
+    direction = np.asarray(env.objective.direction, dtype=float)
+    heading = np.concatenate([direction, np.zeros((env.num_envs, 1))], axis=1)
+    return law(env.sim.time().astype(np.float64), qpos[:, qa + 3:qa + 7], qpos[:, qa:qa + 3],
+               heading, correction=a[:, :law.n_arms])
 
-    with pytest.raises(ConfigError, match="action_level.*gait.*'muscle' or 'cns'"):
-        WarpVectorEnv("swim", num_envs=2, action_level="gait", n_segments=3, device="cpu")
+
+@pytest.mark.parametrize("task", ["swim", "crawl"])
+def test_the_gait_level_runs_every_worlds_own_law(task):
+    """Each world's controls are the gait's law at its own time, pose, direction and depth
+    hold start: resetting one world restarts its depth hold and keeps the other's (the
+    swim's depth gain is 10, so a shared start would change the other world's strokes);
+    the crawl's gait arms each world's suckers itself (K_c its gait's, per arm)."""
+    from octomj.controllers.gaits import GaitArrays
+    from octomj.env.environment import task_gait
+
+    env = WarpVectorEnv(task, num_envs=2, action_level="gait", n_segments=N, device="cpu",
+                        seed=5, observation_keys=["body_quat", "direction"])
+    assert env.single_observation_space.shape == (6,)
+    assert env.action_names[0].endswith("stroke" if task == "swim" else "push")
+    law = GaitArrays(task_gait(task, "gait"))
+    law.reset(env.world.physics.model.ptr, 2)
+    actions = env.tasks[0].actions
+    arms = np.setdiff1d(np.arange(actions.nu), actions.mantle)
+    rng = np.random.default_rng(0)
+    env.reset()
+    assert not np.allclose(env.objective.direction[0], env.objective.direction[1])
+    for k in range(6):
+        if k == 3:
+            env.reset(options={"reset_mask": [True, False]})
+            law.reset_worlds([True, False])
+        a = rng.uniform(-1.0, 1.0, (2,) + env.single_action_space.shape)
+        want, gains = _gait_expectation(env, law, a)
+        env.step(a)
+        got = env.sim.get("ctrl").astype(np.float64)
+        np.testing.assert_allclose(got[:, arms], want[:, arms], rtol=0, atol=1e-6)
+        if task == "crawl":  # each arm's suckers armed with the gait's largest gain
+            k_c, _ = env.suckers.state_arrays()
+            np.testing.assert_allclose(k_c.max(axis=-1), gains.max(axis=-1), rtol=1e-6)
+    assert np.isfinite(env._obs).all()
+    env.close()

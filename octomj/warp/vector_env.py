@@ -4,10 +4,10 @@
 control_dt=CONTROL_DT, time_limit=None, overrides=(), config=None,
 activation_time_s=ACTIVATION_TIME_S, action_level="muscle", joint_noise_rad=0.03,
 bend_width=0.3, sucker_decisions="batch", observation_keys=None, **objective_kwargs)``:
-``num_envs`` worlds of one :class:`BatchSim`, one environment each, of a task defined in :mod:`octomj.tasks` (reach, swim, crawl and fetch:
-:data:`octomj.warp.world.WARP_TASKS`). ``octomj.batched.make_vector_env(task, num_envs,
-backend="warp")`` picks this (``backend="mujoco"`` gives Gymnasium's SyncVectorEnv over the
-MuJoCo C environments).
+``num_envs`` worlds of one :class:`BatchSim`, one environment each, of a task defined in
+:mod:`octomj.tasks` (reach, swim, crawl and fetch: :data:`octomj.warp.world.WARP_TASKS`).
+``octomj.batched.make_vector_env(task, num_envs, backend="warp")`` picks this
+(``backend="mujoco"`` gives Gymnasium's SyncVectorEnv over the MuJoCo C environments).
 
 Everything the task defines comes from its definition, as for the Gymnasium environment
 :class:`octomj.env.gym.OctoGymEnv` of the same arguments: the configuration
@@ -15,18 +15,17 @@ Everything the task defines comes from its definition, as for the Gymnasium envi
 by Newton, which MuJoCo Warp has), time limit, action map and spaces, initial conditions
 (home pose, bend jitter, the objective's ``randomize``), observations in the same flat
 float32 layout with the same bounds (``observation_keys``: the same cut to the named
-entries), reward terms (``info["reward_<term>"]``, summing to the
-reward) and the divergence rule (a non-finite state or an observation outside its bounds
-ends the episode: ``terminated``, reward 0). Each world has its own
+entries), reward terms (``info["reward_<term>"]``, summing to the reward) and the divergence
+rule (a non-finite state or an observation outside its bounds ends the episode:
+``terminated``, reward 0). Each world has its own
 :class:`octomj.env.OctoTask` (objective, random state), which draws its initial conditions on
 world ``i``'s state through :class:`octomj.warp.world.WorldPhysics` at a reset. Every
 control step is computed for all worlds at once in array operations: the actions' controls
 (muscle, CNS or gait level, :meth:`octomj.env.actions.ActionMap.controls`; the gait level's
 law on every world's time, body pose and direction, each world with its own depth-hold
-start), one batched kinematics
-pass on the device, then the observations, their bounds and the reward terms of the same
-objective code over a world axis (:mod:`octomj.env.batch`, the objectives' episode state
-stacked), and the sucker decisions below.
+start), one batched kinematics pass on the device, then the observations, their bounds and
+the reward terms of the same objective code over a world axis (:mod:`octomj.env.batch`, the
+objectives' episode state stacked), and the sucker decisions below.
 
 Suckers (crawl: the floor; fetch: the object or the floor, :mod:`octomj.warp.suckers`): the
 action's sucker values arm and release them by the rules of the Gymnasium environment
@@ -48,7 +47,6 @@ observation with reward 0 and neither flag, the other worlds step on untouched.
 """
 
 from __future__ import annotations
-
 
 import collections
 

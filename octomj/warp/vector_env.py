@@ -193,10 +193,14 @@ class WarpVectorEnv(VectorEnv):
 
     def gait_state(self) -> GaitState:
         """What the gait level's law reads of every world before a control step: time, body
-        pose (host copies of the batch) and the episode's commanded direction."""
-        physics = self.batch_physics()
+        pose and the episode's commanded direction. The pose is the free joint's qpos, so
+        only qpos travels to the host: no kinematics pass, no copies of the bodies' and
+        sites' positions in the step."""
+        qa, _ = self.world.physics.observer.body_free
+        qpos = self._host("qpos")
         direction = np.asarray(self.objective.direction, dtype=float).reshape(-1, 2)
-        return GaitState(physics.time(), physics.body_quaternion(), physics.body_position(),
+        return GaitState(self.sim.time().astype(np.float64), qpos[:, qa + 3:qa + 7],
+                         qpos[:, qa:qa + 3],
                          np.concatenate([direction, np.zeros((len(direction), 1))], axis=1))
 
     def poses(self, rows=slice(None)) -> dict[str, np.ndarray]:

@@ -55,11 +55,12 @@ def hyperparameters(task: str, algo: str, path: str | os.PathLike | None = None,
                     backend: str = "mujoco", action_level: str = "cns") -> dict:
     """The ``[algo]`` table of the task's hyperparameter file (or of ``path``), with the
     environment's keyword arguments (e.g. a reward term's margin) under the key ``env``:
-    the file's ``[env]`` table for every algorithm, then ``[algo.env]`` for this one. On the
-    Warp batch (``backend = "warp"``) an ``[algo.warp]`` table replaces the values it
-    names (thousands of worlds want other batch sizes than a few); at an action level, an
-    ``[algo.LEVEL]`` table (``[sac.gait]``) replaces them after it, its ``env`` table
-    (``[sac.gait.env]``) the environment's arguments last."""
+    the file's ``[env]`` table for every algorithm, then ``[algo.env]`` for this one, then
+    the action level's ``[LEVEL.env]`` (``[gait.env]``: what the level's policies observe,
+    for every algorithm). On the Warp batch (``backend = "warp"``) an ``[algo.warp]`` table
+    replaces the values it names (thousands of worlds want other batch sizes than a few);
+    at an action level, an ``[algo.LEVEL]`` table (``[sac.gait]``) replaces them after it,
+    its ``env`` table (``[sac.gait.env]``) the environment's arguments last."""
     from ..env import ACTION_LEVELS
 
     file = Path(path) if path else HYPERPARAMS_DIR / f"{task}.toml"
@@ -75,7 +76,13 @@ def hyperparameters(task: str, algo: str, path: str | os.PathLike | None = None,
     if backend == "warp":
         out.update(subtables["warp"])
     level = dict(subtables[action_level])
+    level_wide = data.get(action_level, {})
+    if not isinstance(level_wide, dict) or set(level_wide) - {"env"}:
+        raise ConfigError(action_level, level_wide, f"expected only a table "
+                          f"[{action_level}.env] of environment arguments in {file} (the "
+                          f"level's hyperparameters go in [{algo}.{action_level}])")
     tables = [("env", data.get("env", {})), (f"{algo}.env", out.pop("env", {})),
+              (f"{action_level}.env", level_wide.get("env", {})),
               (f"{algo}.{action_level}.env", level.pop("env", {}))]
     out.update(level)
     env = {}

@@ -312,6 +312,32 @@ def test_an_action_levels_table_replaces_values_last(tmp_path):
         hyperparameters("swim", "sac", f, action_level="gait")
 
 
+def test_a_levels_own_env_table_reaches_every_algorithm(tmp_path):
+    """[gait.env] (what the level's policies observe) comes after [env] and [algo.env],
+    before [algo.gait.env], for PPO and SAC alike, at the gait level only; the swim's and
+    the crawl's files give both algorithms their clock; hyperparameters under [gait] are
+    refused by name."""
+    from octomj.learning.train import hyperparameters
+    from octomj.errors import ConfigError
+
+    f = tmp_path / "hp.toml"
+    f.write_text("[env]\na = 1\n[gait.env]\na = 2\nb = 2\nc = 2\n[sac]\ntau = 0.1\n"
+                 "[sac.env]\nb = 1\n[sac.gait.env]\nc = 3\n[ppo]\nn_steps = 8\n")
+    assert hyperparameters("swim", "sac", f, action_level="gait")["env"] == {
+        "a": 2, "b": 2, "c": 3}
+    assert hyperparameters("swim", "ppo", f, action_level="gait")["env"] == {
+        "a": 2, "b": 2, "c": 2}
+    assert hyperparameters("swim", "ppo", f)["env"] == {"a": 1}
+    for task, period in (("swim", 1.0), ("crawl", 2.0)):
+        for algo in ("ppo", "sac"):
+            env = hyperparameters(task, algo, action_level="gait")["env"]
+            assert env["clock_period_s"] == period and "clock" in env["observation_keys"]
+            assert "clock_period_s" not in hyperparameters(task, algo)["env"]
+    f.write_text("[gait]\nbatch_size = 16\n[sac]\ntau = 0.1\n")
+    with pytest.raises(ConfigError, match=r"gait = .*batch_size.*\[sac\.gait\]"):
+        hyperparameters("swim", "sac", f, action_level="gait")
+
+
 def test_an_algorithms_env_table_joins_the_files(tmp_path):
     """[env] reaches every algorithm, [algo.env] that one (and wins); reach's SAC trains
     with the precision term, its PPO without; a non-table is refused by name."""

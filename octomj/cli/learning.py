@@ -61,6 +61,10 @@ def add_learning_parsers(sub) -> None:
                     help="episodes of each evaluation (default 20: the first of evaluate's "
                     "held-out seeds)")
     tr.add_argument("--hyperparams", metavar="FILE.toml")
+    tr.add_argument("--gait", metavar="SCENARIO",
+                    help="with --action-level gait: correct this scenario's gait (its "
+                    "[controller], e.g. an optimised gait's best.toml) instead of the task's "
+                    "own; the policy keeps the table")
     tr.add_argument("--segments", type=int, help="segments per arm (default 20)")
     tr.add_argument("--out", help="output folder (default runs/train_TASK_ALGO_LEVEL_sSEED)")
     tr.add_argument("--resume", action="store_true",
@@ -168,7 +172,8 @@ def cmd_train(args) -> int:
                       action_scale=args.action_scale, checkpoint_steps=args.checkpoint_steps,
                       eval_steps=args.eval_steps, eval_episodes=args.eval_episodes,
                       backend=args.backend, device=args.device,
-                      hyperparams=args.hyperparams, n_segments=args.segments).check()
+                      hyperparams=args.hyperparams, n_segments=args.segments,
+                      gait=args.gait).check()
     out = Path(args.out) if args.out else Path("runs") / (
         f"train_{cfg.task}_{cfg.algo}_{cfg.action_level}_s{cfg.seed}")
     try:

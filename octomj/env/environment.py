@@ -231,7 +231,8 @@ class Environment(control.Environment):
 def load(task: str, seed=None, action_level: str = "muscle", *, n_segments: int | None = None,
          overrides=(), config=None, time_limit: float | None = None,
          control_dt: float = CONTROL_DT, flat_observation: bool = False,
-         activation_time_s: float | None = ACTIVATION_TIME_S, **task_kwargs) -> Environment:
+         activation_time_s: float | None = ACTIVATION_TIME_S, gait=None,
+         **task_kwargs) -> Environment:
     """A dm_control environment for ``task`` (one of :data:`TASKS`).
 
     ``seed``: an int, a ``numpy.random.RandomState`` or None, the task's random state.
@@ -240,10 +241,13 @@ def load(task: str, seed=None, action_level: str = "muscle", *, n_segments: int 
     own settings); ``config``: an optional TOML path. ``time_limit`` (s, default: the task's,
     5 for reach/fetch, 10 for swim/crawl), ``control_dt`` (s, a whole multiple of
     ``sim.timestep_s``), ``activation_time_s`` (muscle activation time constant, default
-    :data:`ACTIVATION_TIME_S`; None keeps the configuration's). Other keyword arguments go to
+    :data:`ACTIVATION_TIME_S`; None keeps the configuration's). ``gait`` (the gait level):
+    the gait to correct instead of the task's own, a scenario (name or file) or its
+    ``[controller]`` table (:func:`gait_table`). Other keyword arguments go to
     the task (``joint_noise_rad``, ``bend_width``, ``sucker_threshold``) or its objective
     (e.g. ``direction_deg``, ``target_speed_m_s``, ``control_cost``, ``target_radius_m``,
-    ``deliver_radius_m``; swim and crawl: ``clock_period_s``, a phase observation).
+    ``deliver_radius_m``; swim and crawl: ``clock_period_s``, a phase observation, "gait"
+    at the gait level: the gait's own period).
     """
     spec = env_task(task)
     task = spec.name  # the name in its own case
@@ -252,9 +256,9 @@ def load(task: str, seed=None, action_level: str = "muscle", *, n_segments: int 
     check_substeps("control_dt", control_dt, cfg.sim.timestep_s, argument=True)
     physics = make_physics(spec, cfg)
     own = {k: task_kwargs.pop(k) for k in _TASK_KWARGS if k in task_kwargs}
-    objective = make_objective(spec.env, task_kwargs, also=_TASK_KWARGS)
-    task_obj = OctoTask(objective, action_level=action_level, random=seed,
-                        gait=task_gait(task, action_level), **own)
+    gait = task_gait(task, action_level, gait)
+    objective = make_objective(spec.env, gait_clock(task_kwargs, gait), also=_TASK_KWARGS)
+    task_obj = OctoTask(objective, action_level=action_level, random=seed, gait=gait, **own)
     limit = spec.env.time_limit_s if time_limit is None else \
         check_number("time_limit", time_limit, gt=0.0, argument=True)
     task_obj.action_spec(physics)  # binds the action map (task.actions) to this model
@@ -267,22 +271,63 @@ def gait_tasks() -> list[str]:
     return [t for t in TASKS if env_task(t).env.gait is not None]
 
 
-def task_gait(task: str, action_level: str):
-    """The scripted gait that the ``gait`` action level corrects (the task's scenario's
-    [controller], aimed each step at the episode's direction); None at other levels."""
+def task_gait(task: str, action_level: str, gait=None):
+    """The scripted gait that the ``gait`` action level corrects (:func:`gait_table`'s,
+    aimed each step at the episode's direction); None at other levels."""
     if action_level != "gait":
+        if gait is not None:
+            raise ConfigError("gait", gait, "a gait to correct at action_level "
+                              f"'gait' only (this environment's: {action_level!r})",
+                              argument=True)
         return None
+    from ..controllers.cns import from_spec
+
+    return from_spec(gait_table(task, gait)).gait
+
+
+def gait_clock(kwargs: dict, gait) -> dict:
+    """The objective's arguments with ``clock_period_s = "gait"`` made the period of the
+    gait corrected (``gait``, from :func:`task_gait`): the clock follows the stroke whichever
+    gait lies underneath."""
+    if kwargs.get("clock_period_s") != "gait":
+        return kwargs
+    if gait is None:
+        raise ConfigError("clock_period_s", "gait", "the gait's period: at action_level "
+                          "'gait' only (else a number of seconds, 0: no clock)", argument=True)
+    return {**kwargs, "clock_period_s": float(gait.period_s)}
+
+
+def gait_table(task: str, gait=None) -> dict:
+    """The ``[controller]`` table of the gait that ``task``'s gait level corrects: the task's
+    scenario's (``gait`` None), another scenario's (a name or a file: its controller only,
+    the environment keeps its own robot and water) or a table itself; of the task's gait
+    type, without ``direction_deg`` (each episode's own)."""
     name = env_task(task).env.gait
     if name is None:
         raise ConfigError("action_level", "gait", f"a scripted gait to correct: task "
                           f"{task!r} has none (the gait level exists for "
                           f"{', '.join(gait_tasks())})", argument=True)
-    from ..controllers.cns import from_spec
+    from collections.abc import Mapping
+    from os import PathLike
+
     from ..scenarios import load_scenario
 
-    table = dict(load_scenario(name).controller)
-    table.pop("direction_deg", None)  # each episode's own
-    return from_spec(table).gait
+    own = dict(load_scenario(name).controller)
+    if gait is None:
+        table = own
+    elif isinstance(gait, (str, PathLike)):
+        table = dict(load_scenario(gait).controller)
+    elif isinstance(gait, Mapping):
+        table = dict(gait)
+    else:
+        raise ConfigError("gait", gait, "a scenario name or file, or a [controller] "
+                          "table", argument=True)
+    if table.get("type") != own["type"]:
+        raise ConfigError("gait", gait, f"expected a {own['type']!r} controller, the kind "
+                          f"of gait task {task!r} corrects (this one's type: "
+                          f"{table.get('type')!r})", argument=True)
+    table.pop("direction_deg", None)
+    return table
 
 
 def _check_seed(seed) -> None:

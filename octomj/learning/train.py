@@ -177,6 +177,7 @@ class TrainConfig:
     eval_episodes: int = 20  # episodes of each (the first of evaluate's held-out seeds)
     backend: str = "mujoco"  # or "warp": every world in one MuJoCo Warp batch
     device: str | None = None  # Warp's device for backend "warp" (None: Warp's default)
+    gait: str | None = None  # the gait level: another scenario's gait to correct (a file)
 
     def check(self) -> "TrainConfig":
         from ..env import ACTION_LEVELS, TASKS
@@ -203,6 +204,9 @@ class TrainConfig:
         check_number("--seed", self.seed, ge=0, integer=True)
         check_number("--eval-steps", self.eval_steps, ge=0, integer=True)
         check_number("--eval-episodes", self.eval_episodes, ge=1, integer=True)
+        if self.gait is not None and self.action_level != "gait":
+            raise ConfigError("--gait", self.gait, "a gait to correct: goes with "
+                              "--action-level gait")
         if self.device is not None and self.backend != "warp":
             raise ConfigError("--device", self.device, "a Warp device: goes with --backend "
                               "warp (MuJoCo C steps on the CPU)")
@@ -308,11 +312,24 @@ def train(cfg: TrainConfig, out: str | os.PathLike, resume: bool = False) -> dic
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     hp = hyperparameters(cfg.task, cfg.algo, cfg.hyperparams, cfg.backend, cfg.action_level)
+    if cfg.gait is not None:
+        hp["env"]["gait"] = cfg.gait
+    if "gait" in hp["env"]:  # the table itself, so that a replay needs no file
+        from ..env.environment import gait_table
+
+        hp["env"]["gait"] = gait_table(cfg.task, hp["env"]["gait"])
     meta_path = out / META_FILE
     if resume:
         if not meta_path.exists():
             raise ConfigError("--resume", str(out), f"expected a training folder ({META_FILE})")
         previous = json.loads(meta_path.read_text())
+        before = previous.get("env_kwargs", {}).get("gait")
+        if cfg.gait is None and before is not None:  # a resumed run keeps its own gait
+            hp["env"]["gait"] = before
+        elif hp["env"].get("gait") != before:
+            own = "the task's own" if before is None else f"the table {before}"
+            raise ConfigError("--gait", cfg.gait, f"the gait the run corrects ({own}), as "
+                              "the run resumed was")
         if cfg.action_scale is None:  # a resumed run keeps its own unless told otherwise
             cfg = replace(cfg, action_scale=previous.get("action_scale", "native"))
         previous.setdefault("backend", "mujoco")  # runs from before the Warp backend

@@ -60,7 +60,7 @@ from ..env import ACTIVATION_TIME_S, CONTROL_DT, OctoTask
 from ..env.actions import GaitState
 from ..env.batch import (BatchPhysics, BatchState, batch_observation, batch_out_of_bounds,
                          batch_reward_terms)
-from ..env.environment import task_gait
+from ..env.environment import gait_clock, task_gait
 from ..env.gym import OctoGymEnv, select_keys
 from ..env.task import flat_bounds, observation_slices
 from ..tasks.base import make_objective
@@ -98,9 +98,9 @@ class WarpVectorEnv(VectorEnv):
                  action_level: str = "muscle", joint_noise_rad: float = 0.03,
                  bend_width: float = 0.3, sucker_decisions: str = "batch",
                  nconmax: int | None = None, njmax: int | None = None,
-                 observation_keys=None, **objective_kwargs):
+                 observation_keys=None, gait=None, **objective_kwargs):
         spec = warp_task(task).env
-        gait = task_gait(task, action_level)  # None below the gait level
+        gait = task_gait(task, action_level, gait)  # None below the gait level
         num_envs = check_integer("num_envs", num_envs, ge=1)
         seed = check_seed("seed", seed, none=True, upper=2**31)  # world i gets seed + i
         quiet_warp()  # before the models are built: building them starts Warp
@@ -118,6 +118,7 @@ class WarpVectorEnv(VectorEnv):
         self.suckers = (BatchSuckers(self.sim, self.world, sucker_decisions)
                         if self.uses_suckers else None)
         physics = self.world.physics
+        objective_kwargs = gait_clock(objective_kwargs, gait)
         self.tasks = [OctoTask(make_objective(spec, objective_kwargs), action_level=action_level,
                                random=None if seed is None else int(seed) + i,
                                joint_noise_rad=joint_noise_rad, bend_width=bend_width,

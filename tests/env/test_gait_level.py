@@ -149,3 +149,31 @@ def test_a_crawl_correction_changes_one_arms_part():
     assert len(changed) > 0 and set(changed) <= set(ids[k])
     env.task.before_step(np.full(8, -1.0), env.physics)
     np.testing.assert_array_equal(env.physics.data.ctrl, 0.0)
+
+
+def test_another_scenarios_gait_is_corrected_and_its_clock_follows(tmp_path):
+    """``gait``: another scenario's gait (a file, or its [controller] table) replaces the
+    task's own under the corrections, all zeros driving it as the scripted controller of
+    that file does; ``clock_period_s = "gait"`` takes its period; a gait of the other kind,
+    or one below the gait level, is refused by name."""
+    f = tmp_path / "fast.toml"
+    f.write_text('name = "fast"\nduration_s = 1.0\n[controller]\ntype = "swim"\n'
+                 'direction_deg = 10.0\nperiod_s = 0.55\npower_fraction = 0.2\nlevel = 0.9\n')
+    env = octo_env.load("swim", seed=3, action_level="gait", n_segments=N_SEG, gait=f,
+                        clock_period_s="gait")
+    law = env.task.actions.gait.gait
+    assert (law.period_s, law.power_fraction, law.level) == (0.55, 0.2, 0.9)
+    assert env.task.objective.clock_period_s == 0.55
+    table = octo_env.load("swim", seed=3, action_level="gait", n_segments=N_SEG,
+                          gait={"type": "swim", "period_s": 0.55, "power_fraction": 0.2,
+                                "level": 0.9})
+    a = _steps(env, [np.zeros(8)] * 20)
+    np.testing.assert_array_equal(a, _steps(table, [np.zeros(8)] * 20))
+    own = octo_env.load("swim", seed=3, action_level="gait", n_segments=N_SEG)
+    assert np.abs(_steps(own, [np.zeros(8)] * 20) - a).max() > 1e-4  # another stroke
+    with pytest.raises(ConfigError, match="gait = 'crawl'.*'swim' controller"):
+        octo_env.load("swim", action_level="gait", n_segments=N_SEG, gait="crawl")
+    with pytest.raises(ConfigError, match="gait = 'swim'.*action_level 'gait' only"):
+        octo_env.load("swim", action_level="cns", n_segments=N_SEG, gait="swim")
+    with pytest.raises(ConfigError, match="clock_period_s = 'gait'.*action_level 'gait'"):
+        octo_env.load("swim", action_level="cns", n_segments=N_SEG, clock_period_s="gait")

@@ -305,7 +305,7 @@ def test_an_action_levels_table_replaces_values_last(tmp_path):
     cns = hyperparameters("swim", "sac", f)
     assert cns["batch_size"] == 8 and cns["env"] == {"a": 1, "b": 2} and "gait" not in cns
     swim = hyperparameters("swim", "sac", action_level="gait")
-    assert swim["env"]["clock_period_s"] == 1.0 and "observation_keys" in swim["env"]
+    assert swim["env"]["clock_period_s"] == "gait" and "observation_keys" in swim["env"]
     assert "observation_keys" not in hyperparameters("swim", "sac")["env"]
     f.write_text("[sac]\ngait = 3\n")
     with pytest.raises(ConfigError, match="sac.gait = 3"):
@@ -328,10 +328,10 @@ def test_a_levels_own_env_table_reaches_every_algorithm(tmp_path):
     assert hyperparameters("swim", "ppo", f, action_level="gait")["env"] == {
         "a": 2, "b": 2, "c": 2}
     assert hyperparameters("swim", "ppo", f)["env"] == {"a": 1}
-    for task, period in (("swim", 1.0), ("crawl", 2.0)):
+    for task in ("swim", "crawl"):
         for algo in ("ppo", "sac"):
             env = hyperparameters(task, algo, action_level="gait")["env"]
-            assert env["clock_period_s"] == period and "clock" in env["observation_keys"]
+            assert env["clock_period_s"] == "gait" and "clock" in env["observation_keys"]
             assert "clock_period_s" not in hyperparameters(task, algo)["env"]
     f.write_text("[gait]\nbatch_size = 16\n[sac]\ntau = 0.1\n")
     with pytest.raises(ConfigError, match=r"gait = .*batch_size.*\[sac\.gait\]"):
@@ -450,6 +450,37 @@ def test_the_gait_level_trains_and_evaluates(tmp_path):
     assert env.action_space.shape == (8,) and "clock" in env.obs_keys
     result, _ = run_episode(policy, env, seed=5)
     assert not result["diverged"] and np.isfinite(result["speed_along_m_s"])
+
+
+def test_the_gait_level_learns_over_another_scenarios_gait(tmp_path):
+    """--gait FILE: the policy corrects that file's gait, keeps its table (a replay needs no
+    file) and a clock at its period; a resumed run keeps the gait, another one is refused."""
+    from octomj.errors import ConfigError
+
+    hp = tmp_path / "swim.toml"
+    hp.write_text('[gait.env]\nclock_period_s = "gait"\n' + SMALL[SMALL.index("[sac]"):])
+    fast = tmp_path / "fast.toml"
+    fast.write_text('name = "fast"\nduration_s = 1.0\n[controller]\ntype = "swim"\n'
+                    'direction_deg = 10.0\nperiod_s = 0.55\npower_fraction = 0.2\n')
+    out = tmp_path / "swim_fast"
+    cfg = TrainConfig(task="swim", algo="sac", action_level="gait", steps=48, envs=1, seed=2,
+                      checkpoint_steps=48, eval_steps=0, hyperparams=str(hp), n_segments=3,
+                      gait=str(fast))
+    train(cfg, out)
+    fast.unlink()  # the policy carries the table
+    policy = Policy(out)
+    table = {"type": "swim", "period_s": 0.55, "power_fraction": 0.2}
+    assert policy.meta["env_kwargs"] == {"clock_period_s": "gait", "gait": table}
+    env = policy_env(policy)
+    assert env.dm_env.task.objective.clock_period_s == 0.55
+    assert env.dm_env.task.actions.gait.gait.period_s == 0.55
+    env.close()
+    train(dataclasses.replace(cfg, steps=96, gait=None), out, resume=True)
+    assert Policy(out).meta["env_kwargs"]["gait"] == table and Policy(out).meta["steps"] == 96
+    with pytest.raises(ConfigError, match="--gait = 'swim'.*the table"):
+        train(dataclasses.replace(cfg, steps=144, gait="swim"), out, resume=True)
+    with pytest.raises(ConfigError, match="--gait.*--action-level gait"):
+        TrainConfig(task="swim", action_level="cns", gait="swim").check()
 
 
 def test_a_checkpoint_replays_with_its_own_normalisation(trained, capsys):

@@ -177,3 +177,37 @@ def test_another_scenarios_gait_is_corrected_and_its_clock_follows(tmp_path):
         octo_env.load("swim", action_level="cns", n_segments=N_SEG, gait="swim")
     with pytest.raises(ConfigError, match="clock_period_s = 'gait'.*action_level 'gait'"):
         octo_env.load("swim", action_level="cns", n_segments=N_SEG, clock_period_s="gait")
+
+
+def test_a_crawl_correction_holds_with_the_part_it_leaves():
+    """The crawl's sucker K_c is continuous in the correction: a resting arm raised by 0.1
+    holds at 0.1 of the full K_c (under the environment's arming threshold, 0.5: random
+    corrections of +0.1 anchored the resting arms at full K_c and slowed the crawl fivefold),
+    raised fully at all of it; a pushing arm holds with the share of its part that is left,
+    all of it at zero correction (the scripted gait) and when raised."""
+    env = octo_env.load("crawl", seed=0, action_level="gait")  # suckers on segments 17-19
+    law = env.task.actions.gait
+    g = law.gait
+    t = np.array([g.start_s + g.period_s * 0.5 * (g.bend_until + g.push_until)])  # pushing
+    head = np.array([[1.0, 0.0, 0.0]])
+    own = law.push_weights(head)[0]
+    resting, pushing = np.flatnonzero(own == 0.0), np.flatnonzero(own > 0.0)
+    assert len(resting) and len(pushing)
+    r, p = resting[0], pushing[np.argmin(own[pushing])]
+
+    def hold(correction):
+        _, gains = law(t, None, None, head, correction=np.asarray(correction)[None])
+        return gains[0].max(axis=-1)
+
+    np.testing.assert_array_equal(hold(np.zeros(8)), np.where(own > 0.0, 1.0, 0.0))
+    c = np.zeros(8)
+    c[r] = 0.1
+    assert hold(c)[r] == pytest.approx(0.1)
+    assert env.task.actions.sucker_gains(hold(c), 1.0)[r] == 0.0  # not armed
+    c[r] = 1.0
+    assert hold(c)[r] == 1.0
+    c[:] = 0.0
+    c[p] = -0.5 * own[p]
+    assert hold(c)[p] == pytest.approx(0.5)
+    c[p] = 0.3
+    assert hold(c)[p] == 1.0

@@ -264,17 +264,15 @@ class GaitArrays:
         on = (t >= g.start_s) & (t < g.start_s + g.cycles * g.period_s)
         phase = ((t - g.start_s) / g.period_s) % 1.0
         push = own = self.push_weights(head)
-        share = None
         if correction is not None:  # each arm's part corrected, kept in [0, 1]
             push = clip(own + correction, 0.0, 1.0)
-            # the suckers' share of the hold, continuous in the correction: an arm of the
-            # gait's holds in proportion to what is left of its part (all of it if raised),
-            # an arm the gait leaves out by its corrected part alone, so that a small
-            # correction does not anchor it to the floor (K_c under the environment's
-            # threshold: random corrections of +0.1 held the resting arms at full K_c and
-            # slowed the crawl from 0.031 to 0.006 m/s)
-            share = np.where(own > 0.0, np.minimum(1.0, push / np.where(own > 0.0, own, 1.0)),
-                             push)
+        # the suckers' share of the hold, continuous in the correction: an arm of the gait's
+        # holds in proportion to what is left of its part (all of it if raised; exactly 1
+        # uncorrected), an arm the gait leaves out by its corrected part alone, so that a
+        # small correction does not anchor it to the floor (K_c under the environment's
+        # threshold: random corrections of +0.1 held the resting arms at full K_c and slowed
+        # the crawl from 0.031 to 0.006 m/s)
+        share = np.where(own > 0.0, np.minimum(1.0, push / np.where(own > 0.0, own, 1.0)), push)
         weights = np.where(on[:, None], push, 0.0)
         x_push = (phase - g.bend_until) / (g.push_until - g.bend_until)
         x_let = (phase - g.push_until) / (1.0 - g.push_until)
@@ -298,11 +296,7 @@ class GaitArrays:
         if held is not None:  # the anchored part keeps its shape until let go
             ctrl[:, held] = (wb * hold[:, None])[:, :, None, None] * pattern
         ctrl[:, radial] = (weights * g.push_level * push[:, None])[:, :, None]
-        if share is None:
-            gains[:, :, suckers] = np.where(weights > 0.0, gain[:, None], 0.0)[:, :, None]
-        else:
-            gains[:, :, suckers] = np.where(weights > 0.0, share * gain[:, None],
-                                            0.0)[:, :, None]
+        gains[:, :, suckers] = np.where(weights > 0.0, share * gain[:, None], 0.0)[:, :, None]
 
     def crawl_actuators(self):
         """Every arm's crawl actuators at once, computed once: the bent rows of longitudinal

@@ -44,6 +44,13 @@ class GaitState(NamedTuple):
     body_pos: np.ndarray
     heading: np.ndarray
 
+    @classmethod
+    def of(cls, time, body_pos, body_quat, direction) -> "GaitState":
+        """From each world's commanded horizontal direction (N, 2): the heading level."""
+        direction = np.asarray(direction, dtype=float).reshape(-1, 2)
+        return cls(np.asarray(time, dtype=np.float64), body_quat, body_pos,
+                   np.concatenate([direction, np.zeros((len(direction), 1))], axis=1))
+
 
 class ActionMap:
     """Turns a flat action vector into actuator activations and per-arm sucker gains."""
@@ -185,9 +192,8 @@ class ActionMap:
         commanded horizontal direction (2,): the gait level's)."""
         state = None
         if self.gait is not None:
-            state = GaitState(np.array([physics.data.time]), physics.body_quaternion()[None],
-                              physics.body_position()[None],
-                              np.append(np.asarray(direction, dtype=float), 0.0)[None])
+            state = GaitState.of([physics.data.time], physics.body_position()[None],
+                                 physics.body_quaternion()[None], direction)
         ctrl, suck = self._controls(self._checked(action, batch=False)[None], state)
         physics.data.ctrl[:] = ctrl[0]
         if self.suckers:

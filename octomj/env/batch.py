@@ -40,6 +40,13 @@ class BatchState:
     time: np.ndarray | None = None  # (N,) simulated seconds since each world's reset
 
 
+def free_pose(observer, qpos: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Each world's body position (N, 3) and quaternion (N, 4): views of its free joint's
+    entries in ``qpos`` (N, nq)."""
+    qa, _ = observer.body_free
+    return qpos[:, qa:qa + 3], qpos[:, qa + 3:qa + 7]
+
+
 class BatchPhysics:
     """The :class:`Physics` queries the tasks use, for N worlds: ``physics`` (one world of
     the same model) gives the indices, configuration and suckers' layout; ``state`` the
@@ -92,12 +99,10 @@ class BatchPhysics:
 
     # -- body, objects, mouth
     def body_position(self):
-        qa, _ = self.observer.body_free
-        return self.state.qpos[:, qa:qa + 3].copy()
+        return free_pose(self.observer, self.state.qpos)[0].copy()
 
     def body_quaternion(self):
-        qa, _ = self.observer.body_free
-        return self.state.qpos[:, qa + 3:qa + 7].copy()
+        return free_pose(self.observer, self.state.qpos)[1].copy()
 
     def body_velocity(self):
         _, da = self.observer.body_free

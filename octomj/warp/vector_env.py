@@ -59,7 +59,7 @@ from gymnasium.vector.utils import batch_space
 from ..env import ACTIVATION_TIME_S, CONTROL_DT, OctoTask
 from ..env.actions import GaitState
 from ..env.batch import (BatchPhysics, BatchState, batch_observation, batch_out_of_bounds,
-                         batch_reward_terms)
+                         batch_reward_terms, free_pose)
 from ..env.environment import gait_clock, task_gait
 from ..env.gym import OctoGymEnv, select_keys
 from ..env.task import flat_bounds, observation_slices
@@ -197,12 +197,8 @@ class WarpVectorEnv(VectorEnv):
         pose and the episode's commanded direction. The pose is the free joint's qpos, so
         only qpos travels to the host: no kinematics pass, no copies of the bodies' and
         sites' positions in the step."""
-        qa, _ = self.world.physics.observer.body_free
-        qpos = self._host("qpos")
-        direction = np.asarray(self.objective.direction, dtype=float).reshape(-1, 2)
-        return GaitState(self.sim.time().astype(np.float64), qpos[:, qa + 3:qa + 7],
-                         qpos[:, qa:qa + 3],
-                         np.concatenate([direction, np.zeros((len(direction), 1))], axis=1))
+        pos, quat = free_pose(self.world.physics.observer, self._host("qpos"))
+        return GaitState.of(self.sim.time(), pos, quat, self.objective.direction)
 
     def poses(self, rows=slice(None)) -> dict[str, np.ndarray]:
         """The poses of the ``rows`` worlds' current state (one batched kinematics pass, so

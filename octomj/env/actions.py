@@ -17,6 +17,7 @@ from .. import naming as nm
 from ..controllers.gaits import CrawlGait, GaitArrays, SwimGait
 from ..controllers.pns import ArmMuscles, Bend, direction_weights
 from ..arrays import clip
+from ..errors import ConfigError
 from ..kinematics import count_arms
 from ..validation import check_choice, check_number
 from .physics import Physics
@@ -56,11 +57,21 @@ class ActionMap:
     """Turns a flat action vector into actuator activations and per-arm sucker gains."""
 
     def __init__(self, physics: Physics, level: str, suckers: bool, bend_width: float = 0.3,
-                 sucker_threshold: float = 0.5, gait: SwimGait | CrawlGait | None = None):
+                 sucker_threshold: float = 0.5, gait: SwimGait | CrawlGait | None = None,
+                 correction_bound: float | None = None):
         check_choice("action_level", level, ACTION_LEVELS, argument=True)
         if level == "gait" and not isinstance(gait, (SwimGait, CrawlGait)):
             raise ValueError("action_level = 'gait' needs the task's gait (a SwimGait or "
                              "CrawlGait); got " + type(gait).__name__)
+        if correction_bound is not None and level != "gait":
+            raise ConfigError("correction_bound", correction_bound, "a bound of the gait's "
+                              f"corrections: at action_level 'gait' only (this one: "
+                              f"{level!r})", argument=True)
+        # the gait level's box: each arm's correction within +-bound (default 1, the whole
+        # stroke drive or push weight); a smaller box keeps a learner's exploration near the
+        # gait it corrects
+        self.correction_bound = 1.0 if correction_bound is None else check_number(
+            "correction_bound", correction_bound, gt=0.0, le=1.0, argument=True)
         bend_width = check_number("bend_width", bend_width, gt=0.0, le=1.0, argument=True)
         sucker_threshold = check_number("sucker_threshold", sucker_threshold, ge=0.0, le=1.0,
                                         argument=True)
@@ -100,8 +111,8 @@ class ActionMap:
             hi[:n_main] = np.where(lim, model.actuator_ctrlrange[:, 1], 1.0)
         else:
             per = np.array([[0, 1], [0, 1], [0, 1], [-1, 1], [-1, 1], [0, 1]], dtype=float)
-            if level == "gait":  # an arm's stroke drive (push weight) lowered or raised by 1
-                per = np.array([[-1.0, 1.0]])
+            if level == "gait":  # an arm's stroke drive (push weight) lowered or raised
+                per = np.array([[-1.0, 1.0]]) * self.correction_bound
             k = self.n_arm_params
             lo[:k] = np.tile(per[:, 0], self.n_arms)
             hi[:k] = np.tile(per[:, 1], self.n_arms)

@@ -115,7 +115,7 @@ CONTROL_DT = 0.02
 # the floor then diverges. 30 ms is within measured muscle activation times (tens of ms).
 ACTIVATION_TIME_S = 0.03
 #: keyword arguments of :func:`load` that go to the dm_control task rather than the objective
-_TASK_KWARGS = ("joint_noise_rad", "bend_width", "sucker_threshold")
+_TASK_KWARGS = ("joint_noise_rad", "bend_width", "sucker_threshold", "correction_bound")
 
 
 def env_task(task: str) -> Task:
@@ -244,7 +244,8 @@ def load(task: str, seed=None, action_level: str = "muscle", *, n_segments: int 
     :data:`ACTIVATION_TIME_S`; None keeps the configuration's). ``gait`` (the gait level):
     the gait to correct instead of the task's own, a scenario (name or file) or its
     ``[controller]`` table (:func:`gait_table`). Other keyword arguments go to
-    the task (``joint_noise_rad``, ``bend_width``, ``sucker_threshold``) or its objective
+    the task (``joint_noise_rad``, ``bend_width``, ``sucker_threshold``; the gait level's
+    ``correction_bound``, each arm's correction within +-bound, default 1) or its objective
     (e.g. ``direction_deg``, ``target_speed_m_s``, ``control_cost``, ``target_radius_m``,
     ``deliver_radius_m``; swim and crawl: ``clock_period_s``, a phase observation, "gait"
     at the gait level: the gait's own period).

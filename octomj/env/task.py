@@ -57,7 +57,7 @@ class OctoTask(base.Task):
 
     def __init__(self, objective: Objective, action_level: str = "muscle", random=None,
                  joint_noise_rad: float = 0.03, bend_width: float = 0.3,
-                 sucker_threshold: float = 0.5, gait=None):
+                 sucker_threshold: float = 0.5, gait=None, correction_bound=None):
         super().__init__(random=random)
         if action_level not in ACTION_LEVELS:
             raise ValueError(f"action_level = {action_level!r}: expected one of "
@@ -68,6 +68,7 @@ class OctoTask(base.Task):
         self.joint_noise_rad = float(joint_noise_rad)
         self._bend_width, self._sucker_threshold = bend_width, sucker_threshold
         self._gait = gait  # the gait level's SwimGait or CrawlGait (octomj.env.actions)
+        self._correction_bound = correction_bound  # the gait level's box (None: +-1)
         self.actions: ActionMap | None = None
         self.world_index = 0  # this task's world in an action map shared by a batch
         self._terms: dict | None = None  # this state's reward terms
@@ -78,7 +79,8 @@ class OctoTask(base.Task):
     def _actions(self, physics: Physics) -> ActionMap:
         if self.actions is None:
             self.actions = ActionMap(physics, self.action_level, self.uses_suckers,
-                                     self._bend_width, self._sucker_threshold, self._gait)
+                                     self._bend_width, self._sucker_threshold, self._gait,
+                                     self._correction_bound)
         return self.actions
 
     def action_spec(self, physics):

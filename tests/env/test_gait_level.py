@@ -211,3 +211,26 @@ def test_a_crawl_correction_holds_with_the_part_it_leaves():
     assert hold(c)[p] == pytest.approx(0.5)
     c[p] = 0.3
     assert hold(c)[p] == 1.0
+
+
+def test_correction_bound_shrinks_the_box_and_clips_to_it():
+    """``correction_bound`` b: the gait level's box is [-b, b] per arm, an action beyond it
+    acts as the bound itself; other levels refuse the key, as do bounds outside (0, 1]."""
+    env = octo_env.load("swim", seed=0, action_level="gait", n_segments=N_SEG,
+                        correction_bound=0.25)
+    np.testing.assert_array_equal(env.action_spec().minimum, -0.25)
+    np.testing.assert_array_equal(env.action_spec().maximum, 0.25)
+    env.reset()
+    ctrl = []
+    for a in (0.25, 0.9):
+        env.task.before_step(np.full(8, a), env.physics)
+        ctrl.append(env.physics.data.ctrl.copy())
+    np.testing.assert_array_equal(ctrl[0], ctrl[1])
+    env.task.before_step(np.zeros(8), env.physics)
+    assert not np.array_equal(env.physics.data.ctrl, ctrl[0])  # the bound does correct
+    with pytest.raises(ConfigError, match="correction_bound = 0.5: .*action_level 'gait'"):
+        octo_env.load("reach", action_level="cns", n_segments=N_SEG, correction_bound=0.5)
+    for bad in (0.0, 1.5):
+        with pytest.raises(ConfigError, match=f"correction_bound = {bad}"):
+            octo_env.load("crawl", action_level="gait", n_segments=N_SEG,
+                          correction_bound=bad)

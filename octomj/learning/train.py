@@ -330,6 +330,14 @@ def train(cfg: TrainConfig, out: str | os.PathLike, resume: bool = False) -> dic
             own = "the task's own" if before is None else f"the table {before}"
             raise ConfigError("--gait", cfg.gait, f"the gait the run corrects ({own}), as "
                               "the run resumed was")
+        # the environment the run learned on, whatever the file now says: its action box
+        # and observation are the policy's (a note where the file has changed since)
+        own = {k: v for k, v in previous.get("env_kwargs", {}).items() if k != "gait"}
+        now = {k: v for k, v in hp["env"].items() if k != "gait"}
+        if now != own:
+            print(f"octomj train: the run's own environment settings kept ({own}), not the "
+                  f"hyperparameter file's ({now})", file=sys.stderr)
+        hp["env"] = {**own, **({"gait": hp["env"]["gait"]} if "gait" in hp["env"] else {})}
         if cfg.action_scale is None:  # a resumed run keeps its own unless told otherwise
             cfg = replace(cfg, action_scale=previous.get("action_scale", "native"))
         previous.setdefault("backend", "mujoco")  # runs from before the Warp backend

@@ -509,3 +509,26 @@ def test_a_checkpoint_replays_with_its_own_normalisation(trained, capsys):
     assert main(["evaluate", "reach", "--policy", str(out), "--checkpoint", "7"]) == 2
     err = capsys.readouterr().err
     assert "--checkpoint = 7" in err and str(first) in err
+
+
+def test_a_resumed_run_keeps_its_own_environment(tmp_path, capsys):
+    """The hyperparameter file's [gait.env] changed after a run began (a correction bound
+    added): the resumed run keeps the environment it learned on, its box and clock, and
+    says so."""
+    hp = tmp_path / "swim.toml"
+    hp.write_text('[gait.env]\nclock_period_s = 1.0\n' + SMALL[SMALL.index("[sac]"):])
+    out = tmp_path / "swim_gait"
+    cfg = TrainConfig(task="swim", algo="sac", action_level="gait", steps=48, envs=1, seed=2,
+                      checkpoint_steps=48, eval_steps=0, hyperparams=str(hp), n_segments=3)
+    train(cfg, out)
+    hp.write_text('[gait.env]\nclock_period_s = 2.0\ncorrection_bound = 0.5\n'
+                  + SMALL[SMALL.index("[sac]"):])
+    capsys.readouterr()
+    train(dataclasses.replace(cfg, steps=96), out, resume=True)
+    assert "the run's own environment settings kept" in capsys.readouterr().err
+    policy = Policy(out)
+    assert policy.meta["steps"] == 96
+    assert policy.meta["env_kwargs"] == {"clock_period_s": 1.0}
+    env = policy_env(policy)
+    np.testing.assert_array_equal(env.action_space.high, 1.0)
+    env.close()

@@ -57,14 +57,16 @@ def main() -> None:
             y = ev[f"{measure}_median"]
         else:
             y = 100 * ev["success_rate"]
+        bound = meta.get("env_kwargs", {}).get("correction_bound")
+        box = "" if bound is None else f", corrections within ±{bound:g}"
         ax.plot(ev["steps"] / 1e3, y, "-o", ms=4, lw=1.2,
-                label=f"seed {meta['seed']} ({'/'.join(map(str, n))} episodes)")
+                label=f"seed {meta['seed']}{box} ({'/'.join(map(str, n))} episodes)")
     if args.target is not None:
         ax.axhline(100 * args.target, color="0.5", ls="--", lw=1,
                    label=f"target {100 * args.target:.0f} %")
     for k, spec in enumerate(args.line):
         value, _, label = spec.partition("=")
-        ax.axhline(float(value), color=f"C{k + 3}", ls=":", lw=1.2, label=label or value)
+        ax.axhline(float(value), color=f"C{k + max(3, len(args.runs))}", ls=":", lw=1.2, label=label or value)
     ax.set_xlabel("environment steps (thousands)")
     if measure is None:
         ax.set_ylabel("held-out episodes within the success bound, %")

@@ -66,7 +66,8 @@ def main() -> None:
                    label=f"target {100 * args.target:.0f} %")
     for k, spec in enumerate(args.line):
         value, _, label = spec.partition("=")
-        ax.axhline(float(value), color=f"C{k + max(3, len(args.runs))}", ls=":", lw=1.2, label=label or value)
+        ax.axhline(float(value), color=f"C{k + max(3, len(args.runs))}", ls=":", lw=1.2,
+                   label=label or value)
     ax.set_xlabel("environment steps (thousands)")
     if measure is None:
         ax.set_ylabel("held-out episodes within the success bound, %")

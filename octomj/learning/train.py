@@ -323,21 +323,20 @@ def train(cfg: TrainConfig, out: str | os.PathLike, resume: bool = False) -> dic
         if not meta_path.exists():
             raise ConfigError("--resume", str(out), f"expected a training folder ({META_FILE})")
         previous = json.loads(meta_path.read_text())
-        before = previous.get("env_kwargs", {}).get("gait")
-        if cfg.gait is None and before is not None:  # a resumed run keeps its own gait
-            hp["env"]["gait"] = before
-        elif hp["env"].get("gait") != before:
-            own = "the task's own" if before is None else f"the table {before}"
-            raise ConfigError("--gait", cfg.gait, f"the gait the run corrects ({own}), as "
+        # the environment the run learned on, whatever the file now says: its action box,
+        # observation and gait are the policy's (a note where the file has changed since);
+        # a gait asked for (or one where the run had none) must be the run's own
+        own = dict(previous.get("env_kwargs", {}))
+        before = own.get("gait")
+        if (cfg.gait is not None or before is None) and hp["env"].get("gait") != before:
+            what = "the task's own" if before is None else f"the table {before}"
+            raise ConfigError("--gait", cfg.gait, f"the gait the run corrects ({what}), as "
                               "the run resumed was")
-        # the environment the run learned on, whatever the file now says: its action box
-        # and observation are the policy's (a note where the file has changed since)
-        own = {k: v for k, v in previous.get("env_kwargs", {}).items() if k != "gait"}
         now = {k: v for k, v in hp["env"].items() if k != "gait"}
-        if now != own:
+        if now != {k: v for k, v in own.items() if k != "gait"}:
             print(f"octomj train: the run's own environment settings kept ({own}), not the "
                   f"hyperparameter file's ({now})", file=sys.stderr)
-        hp["env"] = {**own, **({"gait": hp["env"]["gait"]} if "gait" in hp["env"] else {})}
+        hp["env"] = own
         if cfg.action_scale is None:  # a resumed run keeps its own unless told otherwise
             cfg = replace(cfg, action_scale=previous.get("action_scale", "native"))
         previous.setdefault("backend", "mujoco")  # runs from before the Warp backend

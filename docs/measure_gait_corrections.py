@@ -7,7 +7,8 @@ exploration does to the gait it starts from.
 Each ``--range LO:HI`` draws every arm's correction uniformly in [LO, HI] at every control
 step (clipped to the action box; a generator seeded with 0 per range) on the first
 ``--episodes`` of ``octomj evaluate``'s held-out episodes, and records the median and mean
-speed along the commanded direction and the return. docs/learning.md reads the crawl's.
+speed along the commanded direction and the return; ``--gait SCENARIO`` corrects that
+scenario's gait instead (an optimised gait's best.toml). docs/learning.md reads them.
 """
 
 from __future__ import annotations
@@ -46,10 +47,16 @@ def main() -> None:
     ap.add_argument("task", choices=("swim", "crawl"))
     ap.add_argument("out")
     ap.add_argument("--episodes", type=int, default=10)
+    ap.add_argument("--gait", metavar="SCENARIO", default=None,
+                    help="correct this scenario's gait (as octomj train --gait)")
     ap.add_argument("--range", dest="ranges", type=span, action="append",
                     default=None, help="LO:HI (repeatable; default 0:0)")
     args = ap.parse_args()
-    env = make_env(args.task, "gait", EVAL_SEED, "native")
+    extra = {}
+    if args.gait is not None:
+        from octomj.env.environment import gait_table
+        extra["gait"] = gait_table(args.task, args.gait)
+    env = make_env(args.task, "gait", EVAL_SEED, "native", **extra)
     rows = []
     for lo, hi in args.ranges or [(0.0, 0.0)]:
         policy = RandomCorrections(args.task, lo, hi, np.random.default_rng(0))
@@ -57,7 +64,7 @@ def main() -> None:
         results = [run_episode(policy, env, EVAL_SEED + i)[0] for i in range(args.episodes)]
         speed = np.array([r["speed_along_m_s"] for r in results])
         ret = np.array([r["return"] for r in results])
-        row = {"range": [lo, hi], "episodes": args.episodes,
+        row = {"range": [lo, hi], "gait": args.gait, "episodes": args.episodes,
                "speed_along_m_s_median": float(np.median(speed)),
                "speed_along_m_s_mean": float(speed.mean()),
                "return_mean": float(ret.mean()), "return_sd": float(ret.std()),

@@ -24,10 +24,6 @@ from matplotlib.figure import Figure
 from octomj.learning.policy import MEASURES
 from octomj.learning.train import read_evaluations
 
-LABELS = {"tip_target_distance_m": "median final miss, m",
-          "object_mouth_distance_m": "median object-mouth distance, m",
-          "speed_along_m_s": "median speed along the direction, m/s"}
-
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
@@ -73,7 +69,7 @@ def main() -> None:
         ax.set_ylabel("held-out episodes within the success bound, %")
         ax.set_ylim(0, 100)
     else:
-        ax.set_ylabel(LABELS[measure])
+        ax.set_ylabel(MEASURES[measure])
     ax.set_title(title)
     ax.legend(loc="lower right" if measure is None else "best")
     fig.tight_layout()

@@ -297,8 +297,11 @@ def evaluation_file(checkpoint: int | None = None) -> str:
     return "evaluation.json" if checkpoint is None else f"evaluation_{int(checkpoint)}.json"
 
 
-#: the task's measure of an episode (:func:`episode_result`, :func:`run_episode`)
-MEASURES = ("tip_target_distance_m", "object_mouth_distance_m", "speed_along_m_s")
+#: the task's measure of an episode (:func:`episode_result`, :func:`run_episode`) and how
+#: a plot labels its median over held-out episodes
+MEASURES = {"tip_target_distance_m": "median final miss, m",
+            "object_mouth_distance_m": "median object-mouth distance, m",
+            "speed_along_m_s": "median speed along the direction, m/s"}
 
 
 def summarize(rows: list[dict]) -> dict:

@@ -547,6 +547,7 @@ def plot_learning_curve(out: str | os.PathLike) -> Path | None:
     from matplotlib.figure import Figure
 
     from ..plots import _save
+    from .policy import MEASURES
 
     ev = read_evaluations(out)
     fig = Figure(figsize=(6, 6.5 if ev else 4))
@@ -570,7 +571,7 @@ def plot_learning_curve(out: str | os.PathLike) -> Path | None:
         if measure is not None:
             ax3 = ax2.twinx()
             ax3.plot(ev["steps"], ev[measure], "-s", ms=3, lw=1, color="C3")
-            ax3.set_ylabel(measure.removesuffix("_median").replace("_", " ") + " (median)",
+            ax3.set_ylabel(MEASURES.get(measure.removesuffix("_median"), measure),
                            color="C3")
     from matplotlib.ticker import EngFormatter
 

@@ -71,7 +71,12 @@ def main() -> None:
     else:
         ax.set_ylabel(MEASURES[measure])
     ax.set_title(title)
-    ax.legend(loc="lower right" if measure is None else "best")
+    entries = len(args.runs) + len(args.line) + (args.target is not None)
+    if entries > 4:  # below the axes, where it hides no curve
+        fig.set_size_inches(6.4, 4.2 + 0.22 * ((entries + 1) // 2))
+        ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.14), ncol=2, fontsize=8)
+    else:
+        ax.legend(loc="lower right" if measure is None else "best")
     fig.tight_layout()
     fig.savefig(args.out, dpi=110)
     print(args.out)

@@ -2,7 +2,7 @@
 exploration does to the gait it starts from.
 
     .venv/bin/python docs/measure_gait_corrections.py crawl OUT.json --episodes 10 \
-        --range 0:0.1 --range=-0.1:0 --range=-1:1
+        --range 0:0.1 --range -0.1:0 --range -1:1
 
 Each ``--range LO:HI`` draws every arm's correction uniformly in [LO, HI] at every control
 step (clipped to the action box; a generator seeded with 0 per range) on the first
@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import sys
 import time
 from pathlib import Path
 
@@ -42,6 +43,18 @@ def span(text: str) -> tuple[float, float]:
     return lo, hi
 
 
+def _attach_ranges(argv: list[str]) -> list[str]:
+    """``--range -0.1:0`` as ``--range=-0.1:0``: argparse takes a value that starts with a
+    minus sign for an option."""
+    out = []
+    for arg in argv:
+        if out and out[-1] == "--range":
+            out[-1] = f"--range={arg}"
+        else:
+            out.append(arg)
+    return out
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("task", choices=("swim", "crawl"))
@@ -51,7 +64,7 @@ def main() -> None:
                     help="correct this scenario's gait (as octomj train --gait)")
     ap.add_argument("--range", dest="ranges", type=span, action="append",
                     default=None, help="LO:HI (repeatable; default 0:0)")
-    args = ap.parse_args()
+    args = ap.parse_args(_attach_ranges(sys.argv[1:]))
     extra = {}
     if args.gait is not None:
         from octomj.env.environment import gait_table

@@ -55,6 +55,7 @@ def main() -> None:
             y = 100 * ev["success_rate"]
         bound = meta.get("env_kwargs", {}).get("correction_bound")
         box = "" if bound is None else f", corrections within ±{bound:g}"
+        box += ", over its --gait" if "gait" in meta.get("env_kwargs", {}) else ""
         ax.plot(ev["steps"] / 1e3, y, "-o", ms=4, lw=1.2,
                 label=f"seed {meta['seed']}{box} ({'/'.join(map(str, n))} episodes)")
     if args.target is not None:

@@ -65,11 +65,7 @@ def main() -> None:
     ap.add_argument("--range", dest="ranges", type=span, action="append",
                     default=None, help="LO:HI (repeatable; default 0:0)")
     args = ap.parse_args(_attach_ranges(sys.argv[1:]))
-    extra = {}
-    if args.gait is not None:
-        from octomj.env.environment import gait_table
-        extra["gait"] = gait_table(args.task, args.gait)
-    env = make_env(args.task, "gait", EVAL_SEED, "native", **extra)
+    env = make_env(args.task, "gait", EVAL_SEED, "native", gait=args.gait)
     rows = []
     for lo, hi in args.ranges or [(0.0, 0.0)]:
         policy = RandomCorrections(args.task, lo, hi, np.random.default_rng(0))

@@ -21,7 +21,7 @@ from pathlib import Path
 
 from matplotlib.figure import Figure
 
-from octomj.learning.policy import MEASURES
+from octomj.learning.policy import MEASURES, median_key
 from octomj.learning.train import read_evaluations
 
 
@@ -47,15 +47,16 @@ def main() -> None:
         title = title or f"{meta['task']} ({meta['action_level']}), {meta['algo'].upper()}"
         n = sorted({int(e) for e in ev["episodes"]})
         if args.measure:
-            measure = next((m for m in MEASURES if f"{m}_median" in ev), None)
+            measure = median_key(ev)
             if measure is None:
                 raise SystemExit(f"{run}: its evaluations carry no measure")
-            y = ev[f"{measure}_median"]
+            y = ev[measure]
         else:
             y = 100 * ev["success_rate"]
-        bound = meta.get("env_kwargs", {}).get("correction_bound")
+        env = meta.get("env_kwargs", {})
+        bound = env.get("correction_bound")
         box = "" if bound is None else f", corrections within ±{bound:g}"
-        box += ", over its --gait" if "gait" in meta.get("env_kwargs", {}) else ""
+        box += ", over its --gait" if "gait" in env else ""
         ax.plot(ev["steps"] / 1e3, y, "-o", ms=4, lw=1.2,
                 label=f"seed {meta['seed']}{box} ({'/'.join(map(str, n))} episodes)")
     if args.target is not None:
@@ -70,7 +71,7 @@ def main() -> None:
         ax.set_ylabel("held-out episodes within the success bound, %")
         ax.set_ylim(0, 100)
     else:
-        ax.set_ylabel(MEASURES[measure])
+        ax.set_ylabel(MEASURES[measure.removesuffix("_median")])
     ax.set_title(title)
     entries = len(args.runs) + len(args.line) + (args.target is not None)
     if entries > 4:  # below the axes, where it hides no curve

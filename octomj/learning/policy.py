@@ -304,6 +304,12 @@ MEASURES = {"tip_target_distance_m": "median final miss, m",
             "speed_along_m_s": "median speed along the direction, m/s"}
 
 
+def median_key(summary) -> str | None:
+    """The ``<measure>_median`` key that an evaluation's summary (:func:`summarize`) or its
+    columns carry, None where they carry no measure."""
+    return next((f"{m}_median" for m in MEASURES if f"{m}_median" in summary), None)
+
+
 def summarize(rows: list[dict]) -> dict:
     """Episodes' results (:func:`run_episode`) summed up: success rate, return (mean, sd),
     divergences and the median of the task's measure (``<measure>_median``)."""

@@ -254,6 +254,8 @@ def _progress(total: int, start: int, every: int, save, stop, evaluate=None,
     from stable_baselines3.common.callbacks import BaseCallback
     from tqdm import tqdm
 
+    from .policy import median_key
+
     class Progress(BaseCallback):
         def _on_training_start(self):
             self.next_save = start + every
@@ -275,7 +277,7 @@ def _progress(total: int, start: int, every: int, save, stop, evaluate=None,
                 self.next_eval += eval_every
                 if row is None:  # a signal came during it: no row, the run stops
                     return False
-                measure = _measure_key(row)
+                measure = median_key(row)
                 self.bar.set_postfix_str(
                     f"held-out success {100 * row['success_rate']:.0f} %"
                     + (f", {measure} {row[measure]:.4g}" if measure else ""), refresh=False)
@@ -483,11 +485,6 @@ def read_evaluations(out: str | os.PathLike) -> dict[str, np.ndarray]:
     return _columns(_read_csv(path) if path.exists() else [])
 
 
-def _measure_key(summary) -> str | None:
-    """The key of the task's median measure in an evaluation's summary or columns."""
-    return next((k for k in summary if k.endswith("_median")), None)
-
-
 def _columns(rows: list[dict]) -> dict[str, np.ndarray]:
     """CSV rows as float columns, empty or missing cells as NaN."""
     keys = list(dict.fromkeys(k for r in rows for k in r))
@@ -547,7 +544,7 @@ def plot_learning_curve(out: str | os.PathLike) -> Path | None:
     from matplotlib.figure import Figure
 
     from ..plots import _save
-    from .policy import MEASURES
+    from .policy import MEASURES, median_key
 
     ev = read_evaluations(out)
     fig = Figure(figsize=(6, 6.5 if ev else 4))
@@ -567,7 +564,7 @@ def plot_learning_curve(out: str | os.PathLike) -> Path | None:
         ax2.set_ylabel(f"held-out success, % of {n}", color="C2")
         ax2.set_ylim(-3, 103)
         ax2.set_xlabel("environment steps")
-        measure = _measure_key(ev)
+        measure = median_key(ev)
         if measure is not None:
             ax3 = ax2.twinx()
             ax3.plot(ev["steps"], ev[measure], "-s", ms=3, lw=1, color="C3")
